@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.22)
+project(slamvp VERSION 0.1.0 LANGUAGES CXX)
+
+# SystemC 2.3.4 on Debian is built as C++17; other standards fail to link.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SLAMVP_WERROR "Treat warnings as errors" OFF)
+set(SLAMVP_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SystemC REQUIRED IMPORTED_TARGET systemc)
+pkg_check_modules(TLM REQUIRED IMPORTED_TARGET tlm)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(GTest REQUIRED)
+
+add_library(slamvp_warnings INTERFACE)
+target_compile_options(slamvp_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                                                 -Wnon-virtual-dtor -Wconversion -Wno-sign-conversion)
+if(SLAMVP_WERROR)
+  target_compile_options(slamvp_warnings INTERFACE -Werror)
+endif()
+if(SLAMVP_SANITIZE)
+  target_compile_options(slamvp_warnings INTERFACE -fsanitize=${SLAMVP_SANITIZE} -fno-omit-frame-pointer
+                                                   -fno-sanitize-recover=undefined)
+  target_link_options(slamvp_warnings INTERFACE -fsanitize=${SLAMVP_SANITIZE})
+endif()
+
+# SystemC and TLM headers are third-party: include them as system headers so
+# their warnings do not drown ours.
+add_library(slamvp_systemc INTERFACE)
+target_link_libraries(slamvp_systemc INTERFACE PkgConfig::SystemC)
+target_include_directories(slamvp_systemc SYSTEM INTERFACE ${SystemC_INCLUDE_DIRS} ${TLM_INCLUDE_DIRS})
+
+add_subdirectory(vp)
+
+enable_testing()
+add_subdirectory(tests)

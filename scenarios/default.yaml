@@ -1,0 +1,33 @@
+# The default scenario: the platform as it stands, on the ZedBoard's memory
+# map. A VGA camera at its natural 59.94 fps; two bus masters load the DDR:
+# a frame writer at the bandwidth of a 16-bit VGA stream, and a CPU-like
+# random reader of 32-byte cache lines. Runs in a few seconds.
+platform:
+  ddr:
+    base: 0x00000000
+    size: 512 MiB
+camera:
+  width: 640
+  height: 480
+  pixel_clock: 25.175 MHz
+traffic:
+  - name: video_writer
+    read_fraction: 0.0
+    pattern: sequential
+    base: 0x01000000
+    size: 600 KiB          # one 640x480 16-bit frame
+    burst_bytes: 128
+    bandwidth_MBps: 36.9   # 640 * 480 * 2 B * 60 fps
+  - name: cpu_reader
+    read_fraction: 1.0
+    pattern: random
+    base: 0x00100000
+    size: 4 MiB
+    burst_bytes: 32        # a Cortex-A9 L2 line
+    bandwidth_MBps: 50
+run:
+  frames: 3
+  seed: 1
+  trace:
+    categories: [all]
+    counter_window: 100 us

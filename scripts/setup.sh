@@ -1,0 +1,43 @@
+#!/bin/sh
+# Installs the Debian 12 packages slamvp needs, only those that are missing.
+# Idempotent; run as root. See README.md "Dependencies" for why each is here.
+set -eu
+
+PACKAGES="
+  build-essential
+  cmake
+  pkg-config
+  git
+  libsystemc-dev
+  libopencv-dev
+  libyaml-cpp-dev
+  libcli11-dev
+  nlohmann-json3-dev
+  libgtest-dev
+  libbenchmark-dev
+  python3
+"
+
+missing=""
+for pkg in $PACKAGES; do
+  if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed"; then
+    missing="$missing $pkg"
+  fi
+done
+
+if [ -z "$missing" ]; then
+  echo "setup: all packages present" >&2
+  exit 0
+fi
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "setup: missing packages:$missing (run as root to install them)" >&2
+  exit 1
+fi
+
+echo "setup: installing$missing" >&2
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+# shellcheck disable=SC2086
+apt-get install -y -qq --no-install-recommends $missing >/dev/null
+echo "setup: done" >&2

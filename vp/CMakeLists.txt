@@ -1,0 +1,36 @@
+# Scenario layer: plain C++, no SystemC, usable by tools and tests.
+add_library(slamvp_config STATIC
+  config/units.cpp
+  config/binder.cpp
+  config/scenario.cpp
+  config/loader.cpp
+  config/validate.cpp
+  kernel/trace_categories.cpp
+)
+target_include_directories(slamvp_config PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(slamvp_config PUBLIC yaml-cpp PRIVATE slamvp_warnings)
+
+# The platform: kernel helpers and component models (SystemC/TLM).
+add_library(slamvp_core STATIC
+  kernel/clock.cpp
+  kernel/stats.cpp
+  kernel/trace.cpp
+  kernel/windowed.cpp
+  kernel/report.cpp
+  bus/router.cpp
+  mem/host_memory.cpp
+  mem/fixed_latency_memory.cpp
+  traffic/traffic_generator.cpp
+  camera/video_timing.cpp
+  camera/camera.cpp
+  top/frame_table.cpp
+  top/platform.cpp
+  top/run_directory.cpp
+  top/run.cpp
+)
+target_link_libraries(slamvp_core PUBLIC slamvp_config slamvp_systemc nlohmann_json::nlohmann_json
+                                  PRIVATE slamvp_warnings)
+
+add_executable(slamvp cli/main.cpp)
+target_link_libraries(slamvp PRIVATE slamvp_core CLI11::CLI11 slamvp_warnings)
+set_target_properties(slamvp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

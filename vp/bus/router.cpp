@@ -1,0 +1,89 @@
+#include "router.h"
+
+#include <stdexcept>
+
+#include "vp/config/units.h"
+
+namespace vp {
+
+Router::Router(sc_core::sc_module_name name)
+    : sc_module(name), target_socket("target_socket"), initiator_socket("initiator_socket") {
+  target_socket.register_b_transport(this, &Router::b_transport);
+  target_socket.register_transport_dbg(this, &Router::transport_dbg);
+  target_socket.register_get_direct_mem_ptr(this, &Router::get_direct_mem_ptr);
+  initiator_socket.register_invalidate_direct_mem_ptr(this, &Router::invalidate_direct_mem_ptr);
+}
+
+void Router::map(unsigned port, uint64_t base, uint64_t size, const std::string& target_name) {
+  for (const Region& r : regions_) {
+    if (base < r.base + r.size && r.base < base + size) {
+      throw std::invalid_argument("address range of '" + target_name + "' [" + format_hex(base) + ", " +
+                                  format_hex(base + size) + ") overlaps '" + r.name + "' [" +
+                                  format_hex(r.base) + ", " + format_hex(r.base + r.size) + ")");
+    }
+  }
+  regions_.push_back(Region{port, base, size, target_name});
+}
+
+const Router::Region* Router::decode(uint64_t address) const {
+  for (const Region& r : regions_) {
+    if (address >= r.base && address - r.base < r.size) return &r;
+  }
+  return nullptr;
+}
+
+void Router::b_transport(int, tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) {
+  const uint64_t address = gp.get_address();
+  const Region* r = decode(address);
+  // The whole access must fall in one target.
+  if (!r || address + gp.get_data_length() - r->base > r->size) {
+    gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+    return;
+  }
+  gp.set_address(address - r->base);
+  initiator_socket[r->port]->b_transport(gp, delay);
+  gp.set_address(address);
+}
+
+unsigned Router::transport_dbg(int, tlm::tlm_generic_payload& gp) {
+  const uint64_t address = gp.get_address();
+  const Region* r = decode(address);
+  if (!r) {
+    gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+    return 0;
+  }
+  gp.set_address(address - r->base);
+  const unsigned n = initiator_socket[r->port]->transport_dbg(gp);
+  gp.set_address(address);
+  return n;
+}
+
+bool Router::get_direct_mem_ptr(int, tlm::tlm_generic_payload& gp, tlm::tlm_dmi& dmi) {
+  const uint64_t address = gp.get_address();
+  const Region* r = decode(address);
+  if (!r) {
+    dmi.set_start_address(0);
+    dmi.set_end_address(~sc_dt::uint64(0));
+    return false;
+  }
+  gp.set_address(address - r->base);
+  const bool granted = initiator_socket[r->port]->get_direct_mem_ptr(gp, dmi);
+  gp.set_address(address);
+  // Back to global addresses, clipped to the region.
+  const uint64_t end = std::min<uint64_t>(dmi.get_end_address(), r->size - 1);
+  dmi.set_start_address(dmi.get_start_address() + r->base);
+  dmi.set_end_address(end + r->base);
+  return granted;
+}
+
+void Router::invalidate_direct_mem_ptr(int port, sc_dt::uint64 start, sc_dt::uint64 end) {
+  for (const Region& r : regions_) {
+    if (static_cast<int>(r.port) != port) continue;
+    const uint64_t last = std::min<uint64_t>(end, r.size - 1);
+    for (unsigned i = 0; i < target_socket.size(); ++i) {
+      target_socket[i]->invalidate_direct_mem_ptr(start + r.base, last + r.base);
+    }
+  }
+}
+
+}  // namespace vp

@@ -1,0 +1,48 @@
+// Address decoder: routes each transaction from any initiator to the target
+// whose address range contains it, with the address made relative to that
+// target's base. An address no target claims gets TLM_ADDRESS_ERROR_RESPONSE
+// (the initiator reports it). Forwards b_transport, transport_dbg and DMI
+// (translating DMI ranges back to global addresses, and invalidations too).
+// It adds no time: bus timing belongs to the interconnect that wraps it.
+#pragma once
+
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/multi_passthrough_initiator_socket.h>
+#include <tlm_utils/multi_passthrough_target_socket.h>
+
+#include <string>
+#include <vector>
+
+namespace vp {
+
+class Router : public sc_core::sc_module {
+ public:
+  tlm_utils::multi_passthrough_target_socket<Router> target_socket;        // initiators bind here
+  tlm_utils::multi_passthrough_initiator_socket<Router> initiator_socket;  // targets bind here
+
+  explicit Router(sc_core::sc_module_name name);
+
+  // Declares that initiator_socket[port] serves [base, base + size). Ranges
+  // must not overlap (throws std::invalid_argument naming both).
+  void map(unsigned port, uint64_t base, uint64_t size, const std::string& target_name);
+
+  struct Region {
+    unsigned port;
+    uint64_t base;
+    uint64_t size;
+    std::string name;
+  };
+  const Region* decode(uint64_t address) const;
+  const std::vector<Region>& regions() const { return regions_; }
+
+ private:
+  void b_transport(int id, tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
+  unsigned transport_dbg(int id, tlm::tlm_generic_payload& gp);
+  bool get_direct_mem_ptr(int id, tlm::tlm_generic_payload& gp, tlm::tlm_dmi& dmi);
+  void invalidate_direct_mem_ptr(int port, sc_dt::uint64 start, sc_dt::uint64 end);
+
+  std::vector<Region> regions_;
+};
+
+}  // namespace vp

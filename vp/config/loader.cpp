@@ -1,0 +1,634 @@
+#include "loader.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "binder.h"
+#include "validate.h"
+
+namespace vp::config {
+
+ScenarioError::ScenarioError(std::vector<std::string> lines)
+    : std::runtime_error(lines.empty() ? std::string("invalid scenario") : lines.front()),
+      lines_(std::move(lines)) {}
+
+namespace {
+
+namespace fs = std::filesystem;
+
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diag = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string join(const std::vector<std::string>& items, const char* sep) {
+  std::string out;
+  for (size_t i = 0; i < items.size(); ++i) out += (i ? sep : "") + items[i];
+  return out;
+}
+
+// Shared state of one load: where things came from and what went wrong.
+struct LoadContext {
+  std::string file;                               // as given by the user
+  fs::path base_dir;                              // referenced files are relative to it
+  std::map<std::string, std::string> overrides;  // path -> "--set path=value"
+  SourceMap* source = nullptr;
+  std::vector<std::string> problems;
+
+  std::string override_origin(const std::string& path) const {
+    std::string p = path;
+    while (true) {
+      auto it = overrides.find(p);
+      if (it != overrides.end()) return it->second;
+      auto dot = p.rfind('.');
+      if (dot == std::string::npos) return {};
+      p.resize(dot);
+    }
+  }
+
+  std::string location(const std::string& path, const YAML::Mark& mark) const {
+    std::string origin = override_origin(path);
+    if (!origin.empty()) return origin;
+    if (mark.is_null()) return file;
+    return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+  }
+
+  void problem(const std::string& path, const YAML::Mark& mark, const std::string& what) {
+    problems.push_back(location(path, mark) + ": " + (path.empty() ? "(top level)" : path) + ": " + what);
+  }
+};
+
+std::string describe_node(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map: return "a mapping";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Null: return "nothing";
+    case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
+    default: return "an undefined value";
+  }
+}
+
+std::string format_limit(Kind kind, long double v) {
+  switch (kind) {
+    case Kind::Duration: return format_duration(Duration{static_cast<uint64_t>(v)});
+    case Kind::Frequency: return format_frequency(Frequency{static_cast<uint64_t>(v)});
+    case Kind::ByteSize: return format_byte_size(ByteSize{static_cast<uint64_t>(v)});
+    case Kind::Address: return format_hex(static_cast<uint64_t>(v));
+    case Kind::Real: return format_real(static_cast<double>(v));
+    default: {
+      std::ostringstream s;
+      s << static_cast<long long>(v);
+      return s.str();
+    }
+  }
+}
+
+class Loader : public Binder {
+ public:
+  // `node` is the mapping for `path` (may be undefined/null: every key takes its default).
+  Loader(LoadContext& ctx, const YAML::Node& node, std::string path, YAML::Mark where)
+      : ctx_(ctx), path_(std::move(path)), where_(where) {
+    if (!node.IsDefined() || node.IsNull()) return;
+    if (!node.IsMap()) {
+      ctx_.problem(path_, node.Mark(), "expected a mapping of keys, got " + describe_node(node));
+      return;
+    }
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      if (!it->first.IsScalar()) {
+        ctx_.problem(path_, it->first.Mark(), "keys must be plain names");
+        continue;
+      }
+      const std::string key = it->first.Scalar();
+      auto dup = std::find_if(entries_.begin(), entries_.end(),
+                              [&](const Entry& e) { return e.key == key; });
+      if (dup != entries_.end()) {
+        ctx_.problem(child(key.c_str()), it->first.Mark(),
+                     "duplicate key (first given at line " + std::to_string(dup->key_mark.line + 1) + ")");
+        continue;
+      }
+      entries_.push_back(Entry{key, it->first.Mark(), it->second, false});
+    }
+  }
+
+  // Unknown keys: everything in the mapping that no binding asked for.
+  void finish() {
+    for (const Entry& e : entries_) {
+      if (e.used) continue;
+      std::string what = "unknown key '" + e.key + "'";
+      std::string best;
+      size_t best_distance = 3;
+      for (const auto& k : known_) {
+        size_t d = edit_distance(e.key, k);
+        if (d < best_distance) best_distance = d, best = k;
+      }
+      if (!best.empty()) {
+        what += " (did you mean '" + best + "'?)";
+      } else {
+        what += " (known here: " + join(known_, ", ") + ")";
+      }
+      ctx_.problem(child(e.key.c_str()), e.key_mark, what);
+    }
+  }
+
+  void value(const FieldSpec& s) override {
+    known_.emplace_back(s.key);
+    Entry* e = take(s.key);
+    const std::string path = child(s.key);
+    if (!e) {
+      if (s.required) ctx_.problem(path, where_, "required key is missing");
+      if (s.kind == Kind::File && ctx_.source) resolve_default_file(s);
+      return;
+    }
+    ctx_.source->set(path, ctx_.location(path, e->value.Mark()));
+    const YAML::Node& n = e->value;
+    const YAML::Mark mark = n.Mark();
+
+    if (s.kind == Kind::ChoiceList) {
+      if (!n.IsSequence()) {
+        ctx_.problem(path, mark, "expected a list such as [" + join(s.choices, ", ") + "], got " +
+                                     describe_node(n));
+        return;
+      }
+      std::vector<std::string> out;
+      for (size_t i = 0; i < n.size(); ++i) {
+        if (!n[i].IsScalar() || !is_choice(s, n[i].Scalar())) {
+          ctx_.problem(path + "." + std::to_string(i), n[i].Mark(),
+                       "expected one of " + join(s.choices, ", ") + ", got " + describe_node(n[i]));
+          return;
+        }
+        out.push_back(n[i].Scalar());
+      }
+      *static_cast<std::vector<std::string>*>(s.target) = out;
+      return;
+    }
+    if (!n.IsScalar()) {
+      ctx_.problem(path, mark, "expected a " + std::string(kind_name(s.kind)) + ", got " + describe_node(n));
+      return;
+    }
+    const std::string& text = n.Scalar();
+    std::string why;
+    long double numeric = 0;
+    bool check_range = true;
+    switch (s.kind) {
+      case Kind::Uint:
+      case Kind::Address: {
+        auto v = parse_uint(text, &why);
+        if (!v) return ctx_.problem(path, mark, why);
+        numeric = static_cast<long double>(*v);
+        if (!in_range(s, numeric, path, mark)) return;
+        *static_cast<uint64_t*>(s.target) = *v;
+        return;
+      }
+      case Kind::Int: {
+        auto v = parse_int(text, &why);
+        if (!v) return ctx_.problem(path, mark, why);
+        numeric = static_cast<long double>(*v);
+        if (!in_range(s, numeric, path, mark)) return;
+        *static_cast<int64_t*>(s.target) = *v;
+        return;
+      }
+      case Kind::Real: {
+        auto v = parse_real(text, &why);
+        if (!v) return ctx_.problem(path, mark, why);
+        if (!in_range(s, *v, path, mark)) return;
+        *static_cast<double*>(s.target) = *v;
+        return;
+      }
+      case Kind::Bool: {
+        auto v = parse_bool(text, &why);
+        if (!v) return ctx_.problem(path, mark, why);
+        *static_cast<bool*>(s.target) = *v;
+        return;
+      }
+      case Kind::String:
+        if (text.empty()) return ctx_.problem(path, mark, "must not be empty");
+        *static_cast<std::string*>(s.target) = text;
+        return;
+      case Kind::Choice:
+        if (!is_choice(s, text)) {
+          return ctx_.problem(path, mark, "expected one of " + join(s.choices, ", ") + ", got '" + text + "'");
+        }
+        *static_cast<std::string*>(s.target) = text;
+        return;
+      case Kind::Duration: {
+        auto v = parse_duration(text, &why);
+        if (!v) return ctx_.problem(path, mark, why);
+        if (!in_range(s, static_cast<long double>(v->ps), path, mark)) return;
+        *static_cast<Duration*>(s.target) = *v;
+        return;
+      }
+      case Kind::Frequency: {
+        auto v = parse_frequency(text, &why);
+        if (!v) return ctx_.problem(path, mark, why);
+        if (!in_range(s, static_cast<long double>(v->hz), path, mark)) return;
+        *static_cast<Frequency*>(s.target) = *v;
+        return;
+      }
+      case Kind::ByteSize: {
+        auto v = parse_byte_size(text, &why);
+        if (!v) return ctx_.problem(path, mark, why);
+        if (!in_range(s, static_cast<long double>(v->bytes), path, mark)) return;
+        *static_cast<ByteSize*>(s.target) = *v;
+        return;
+      }
+      case Kind::File: {
+        if (text.empty()) return ctx_.problem(path, mark, "must name a file");
+        fs::path p = fs::path(text).is_absolute() ? fs::path(text) : ctx_.base_dir / text;
+        p = fs::absolute(p).lexically_normal();
+        std::error_code ec;
+        if (!fs::exists(p, ec)) {
+          return ctx_.problem(path, mark, "file '" + text + "' not found (looked for " + p.string() + ")");
+        }
+        if (!fs::is_regular_file(p, ec)) {
+          return ctx_.problem(path, mark, "'" + p.string() + "' is not a regular file");
+        }
+        *static_cast<std::string*>(s.target) = p.string();
+        return;
+      }
+      case Kind::ChoiceList: break;
+    }
+    (void)check_range;
+  }
+
+  void section(const char* key, const char*, const std::function<void(Binder&)>& body) override {
+    known_.emplace_back(key);
+    Entry* e = take(key);
+    const std::string path = child(key);
+    YAML::Node node = e ? e->value : YAML::Node();
+    if (e) ctx_.source->set(path, ctx_.location(path, e->value.Mark()));
+    Loader inner(ctx_, node, path, e ? e->value.Mark() : where_);
+    body(inner);
+    inner.finish();
+  }
+
+  void list(const char* key, const char*, const ListAccess& access) override {
+    known_.emplace_back(key);
+    Entry* e = take(key);
+    if (!e || e->value.IsNull()) return;
+    const std::string path = child(key);
+    const YAML::Node& n = e->value;
+    ctx_.source->set(path, ctx_.location(path, n.Mark()));
+    if (!n.IsSequence()) {
+      ctx_.problem(path, n.Mark(), "expected a list, got " + describe_node(n));
+      return;
+    }
+    access.resize(n.size());
+    for (size_t i = 0; i < n.size(); ++i) {
+      const std::string item_path = path + "." + std::to_string(i);
+      ctx_.source->set(item_path, ctx_.location(item_path, n[i].Mark()));
+      if (!n[i].IsMap()) {
+        ctx_.problem(item_path, n[i].Mark(), "expected a mapping of keys, got " + describe_node(n[i]));
+        continue;
+      }
+      Loader inner(ctx_, n[i], item_path, n[i].Mark());
+      access.bind_element(inner, i);
+      inner.finish();
+    }
+  }
+
+ private:
+  struct Entry {
+    std::string key;
+    YAML::Mark key_mark;
+    YAML::Node value;
+    bool used;
+  };
+
+  Entry* take(const char* key) {
+    for (Entry& e : entries_) {
+      if (e.key == key) {
+        e.used = true;
+        return &e;
+      }
+    }
+    return nullptr;
+  }
+
+  std::string child(const char* key) const { return path_.empty() ? key : path_ + "." + key; }
+
+  static bool is_choice(const FieldSpec& s, const std::string& v) {
+    return std::find(s.choices.begin(), s.choices.end(), v) != s.choices.end();
+  }
+
+  bool in_range(const FieldSpec& s, long double v, const std::string& path, const YAML::Mark& mark) {
+    if (s.has_min && v < s.min) {
+      ctx_.problem(path, mark, format_limit(s.kind, v) + " is below the minimum " + format_limit(s.kind, s.min));
+      return false;
+    }
+    if (s.has_max && v > s.max) {
+      ctx_.problem(path, mark, format_limit(s.kind, v) + " is above the maximum " + format_limit(s.kind, s.max));
+      return false;
+    }
+    return true;
+  }
+
+  // A default file name (none today) is resolved like a given one.
+  void resolve_default_file(const FieldSpec&) {}
+
+  LoadContext& ctx_;
+  std::string path_;
+  YAML::Mark where_;
+  std::vector<Entry> entries_;
+  std::vector<std::string> known_;
+};
+
+// Applies one "path.to.key=value" to the document; the value is parsed as YAML
+// so lists and mappings can be set too.
+void apply_override(YAML::Node& root, const std::string& assignment, LoadContext& ctx) {
+  const std::string origin = "--set " + assignment;
+  auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    ctx.problems.push_back(origin + ": expected path.to.key=value");
+    return;
+  }
+  const std::string path = assignment.substr(0, eq);
+  std::vector<std::string> segments;
+  std::stringstream ss(path);
+  for (std::string seg; std::getline(ss, seg, '.');) segments.push_back(seg);
+  if (path.back() == '.' ||
+      std::any_of(segments.begin(), segments.end(), [](const std::string& s) { return s.empty(); })) {
+    ctx.problems.push_back(origin + ": " + path + ": empty key in path");
+    return;
+  }
+  YAML::Node value;
+  try {
+    value = YAML::Load(assignment.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    ctx.problems.push_back(origin + ": " + path + ": malformed value: " + e.msg);
+    return;
+  }
+
+  if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  YAML::Node cur;
+  cur.reset(root);
+  std::string walked;
+  for (size_t i = 0; i < segments.size(); ++i) {
+    const std::string& seg = segments[i];
+    walked += (walked.empty() ? "" : ".") + seg;
+    const bool leaf = i + 1 == segments.size();
+    if (cur.IsSequence()) {
+      std::string why;
+      auto index = parse_uint(seg, &why);
+      if (!index || seg.rfind("0x", 0) == 0) {
+        ctx.problems.push_back(origin + ": " + walked + ": this is a list; expected an index, got '" + seg + "'");
+        return;
+      }
+      if (*index > cur.size()) {
+        ctx.problems.push_back(origin + ": " + walked + ": index " + seg + " is past the end of the list (" +
+                               std::to_string(cur.size()) + " items; " + std::to_string(cur.size()) +
+                               " appends)");
+        return;
+      }
+      if (*index == cur.size()) cur.push_back(leaf ? value : YAML::Node(YAML::NodeType::Map));
+      else if (leaf) cur[*index] = value;
+      if (!leaf) {
+        YAML::Node next = cur[*index];
+        if (next.IsNull()) cur[*index] = YAML::Node(YAML::NodeType::Map);
+        cur.reset(cur[*index]);
+      }
+    } else if (cur.IsMap()) {
+      const YAML::Node& const_cur = cur;
+      YAML::Node existing = const_cur[seg];
+      if (leaf) {
+        cur[seg] = value;
+      } else {
+        if (!existing.IsDefined() || existing.IsNull()) cur[seg] = YAML::Node(YAML::NodeType::Map);
+        YAML::Node next = cur[seg];
+        if (next.IsScalar()) {
+          ctx.problems.push_back(origin + ": " + walked + ": is a value, not a section");
+          return;
+        }
+        cur.reset(next);
+      }
+    } else {
+      ctx.problems.push_back(origin + ": " + walked + ": is a value, not a section");
+      return;
+    }
+  }
+  ctx.overrides[path] = origin;
+}
+
+// For a YAML syntax error, the key path that encloses the error line, worked
+// out from the indentation of the lines above it.
+std::string enclosing_key_path(const std::string& text, int error_line) {
+  std::vector<std::string> lines;
+  std::stringstream ss(text);
+  for (std::string l; std::getline(ss, l);) lines.push_back(l);
+  std::vector<std::string> keys;
+  int limit = 1 << 30;
+  for (int i = std::min(error_line, static_cast<int>(lines.size()) - 1); i >= 0; --i) {
+    const std::string& l = lines[i];
+    size_t indent = l.find_first_not_of(' ');
+    if (indent == std::string::npos || l[indent] == '#') continue;
+    size_t key_start = indent;
+    if (l[indent] == '-') key_start = l.find_first_not_of(' ', indent + 1);
+    if (key_start == std::string::npos) continue;
+    if (static_cast<int>(indent) >= limit) continue;
+    size_t colon = l.find(':', key_start);
+    if (colon == std::string::npos) {
+      if (static_cast<int>(indent) < limit && l[indent] != '-') limit = static_cast<int>(indent);
+      continue;
+    }
+    std::string key = l.substr(key_start, colon - key_start);
+    if (key.find_first_of(" {[\"'") != std::string::npos) continue;
+    keys.push_back(key);
+    limit = static_cast<int>(indent);
+    if (indent == 0) break;
+  }
+  std::reverse(keys.begin(), keys.end());
+  return join(keys, ".");
+}
+
+class Emitter : public Binder {
+ public:
+  explicit Emitter(YAML::Emitter& out) : out_(out) {}
+
+  void value(const FieldSpec& s) override {
+    out_ << YAML::Key << s.key << YAML::Value;
+    switch (s.kind) {
+      case Kind::Uint: out_ << *static_cast<uint64_t*>(s.target); break;
+      case Kind::Int: out_ << *static_cast<int64_t*>(s.target); break;
+      case Kind::Real: out_ << format_real(*static_cast<double*>(s.target)); break;
+      case Kind::Bool: out_ << (*static_cast<bool*>(s.target) ? "true" : "false"); break;
+      case Kind::String:
+      case Kind::Choice:
+      case Kind::File: {
+        const auto& v = *static_cast<std::string*>(s.target);
+        if (v.empty()) out_ << YAML::Null;
+        else out_ << YAML::DoubleQuoted << v;
+        break;
+      }
+      case Kind::ChoiceList: {
+        out_ << YAML::Flow << YAML::BeginSeq;
+        for (const auto& v : *static_cast<std::vector<std::string>*>(s.target)) out_ << v;
+        out_ << YAML::EndSeq;
+        break;
+      }
+      case Kind::Duration: out_ << format_duration(*static_cast<Duration*>(s.target)); break;
+      case Kind::Frequency: out_ << format_frequency(*static_cast<Frequency*>(s.target)); break;
+      case Kind::ByteSize: out_ << format_byte_size(*static_cast<ByteSize*>(s.target)); break;
+      case Kind::Address: out_ << format_hex(*static_cast<uint64_t*>(s.target)); break;
+    }
+    if (*s.doc) out_ << YAML::Comment(s.doc);
+  }
+
+  void section(const char* key, const char* doc, const std::function<void(Binder&)>& body) override {
+    out_ << YAML::Key << key;
+    if (*doc) out_ << YAML::Comment(doc);
+    out_ << YAML::Value << YAML::BeginMap;
+    body(*this);
+    out_ << YAML::EndMap;
+  }
+
+  void list(const char* key, const char* doc, const ListAccess& access) override {
+    out_ << YAML::Key << key;
+    if (access.size() == 0) {
+      out_ << YAML::Value << YAML::Flow << YAML::BeginSeq << YAML::EndSeq;
+      if (*doc) out_ << YAML::Comment(doc);
+      return;
+    }
+    if (*doc) out_ << YAML::Comment(doc);
+    out_ << YAML::Value;
+    out_ << YAML::BeginSeq;
+    for (size_t i = 0; i < access.size(); ++i) {
+      out_ << YAML::BeginMap;
+      access.bind_element(*this, i);
+      out_ << YAML::EndMap;
+    }
+    out_ << YAML::EndSeq;
+  }
+
+ private:
+  YAML::Emitter& out_;
+};
+
+// Walks the bindings of a default scenario and lists every key.
+class Reference : public Binder {
+ public:
+  explicit Reference(std::ostringstream& out, std::string prefix = {}) : out_(out), prefix_(std::move(prefix)) {}
+
+  void value(const FieldSpec& s) override {
+    YAML::Emitter e;
+    e << YAML::BeginMap;
+    FieldSpec quiet = s;
+    quiet.doc = "";
+    Emitter(e).value(quiet);
+    e << YAML::EndMap;
+    std::string shown = e.c_str();
+    shown = shown.substr(shown.find(':') + 1);
+    while (!shown.empty() && shown.front() == ' ') shown.erase(0, 1);
+    out_ << prefix_ << s.key << "  (" << kind_name(s.kind);
+    if (!s.choices.empty()) out_ << ": " << join(s.choices, "|");
+    if (s.has_min || s.has_max) {
+      out_ << ", " << (s.has_min ? format_limit(s.kind, s.min) : std::string("-")) << " .. "
+           << (s.has_max ? format_limit(s.kind, s.max) : std::string("-"));
+    }
+    out_ << ")  default: " << (s.required ? std::string("(required)") : shown) << "\n      " << s.doc
+         << "\n";
+  }
+
+  void section(const char* key, const char*, const std::function<void(Binder&)>& body) override {
+    Reference inner(out_, prefix_ + key + ".");
+    body(inner);
+  }
+
+  void list(const char* key, const char* doc, const ListAccess& access) override {
+    out_ << prefix_ << key << "  (list)  " << doc << "\n";
+    // Show the keys of one default element.
+    access.resize(1);
+    Reference inner(out_, prefix_ + key + ".N.");
+    access.bind_element(inner, 0);
+    access.resize(0);
+  }
+
+ private:
+  std::ostringstream& out_;
+  std::string prefix_;
+};
+
+}  // namespace
+
+Scenario load_scenario(const std::string& file, const std::vector<std::string>& overrides) {
+  Scenario scenario;
+  scenario.file = file;
+  scenario.name = fs::path(file).stem().string();
+  scenario.source.set_file(file);
+
+  LoadContext ctx;
+  ctx.file = file;
+  ctx.base_dir = fs::absolute(fs::path(file)).parent_path();
+  ctx.source = &scenario.source;
+
+  std::error_code ec;
+  if (!fs::exists(file, ec)) throw ScenarioError({file + ": scenario file not found"});
+  if (!fs::is_regular_file(file, ec)) throw ScenarioError({file + ": not a regular file"});
+
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  if (!in.good() && !in.eof()) throw ScenarioError({file + ": cannot read the scenario file"});
+  const std::string text = buffer.str();
+
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    std::string path = enclosing_key_path(text, e.mark.line);
+    throw ScenarioError({file + ":" + std::to_string(e.mark.line + 1) + ":" +
+                         std::to_string(e.mark.column + 1) + ": " + (path.empty() ? "(top level)" : path) +
+                         ": malformed YAML: " + e.msg});
+  }
+  if (root.IsDefined() && !root.IsNull() && !root.IsMap()) {
+    throw ScenarioError({file + ":" + std::to_string(root.Mark().line + 1) + ":" +
+                         std::to_string(root.Mark().column + 1) +
+                         ": (top level): a scenario is a mapping of sections (platform, camera, traffic, run)"});
+  }
+  for (const auto& assignment : overrides) apply_override(root, assignment, ctx);
+  if (!ctx.problems.empty()) throw ScenarioError(ctx.problems);
+
+  Loader loader(ctx, root, "", YAML::Mark());
+  bind(loader, scenario);
+  loader.finish();
+  if (!ctx.problems.empty()) throw ScenarioError(ctx.problems);
+
+  auto cross = validate(scenario);
+  if (!cross.empty()) throw ScenarioError(cross);
+  return scenario;
+}
+
+std::string resolved_yaml(const Scenario& scenario) {
+  Scenario copy = scenario;  // the binder interface takes mutable references
+  YAML::Emitter out;
+  out.SetIndent(2);
+  out << YAML::Comment("scenario '" + scenario.name + "' as run: every key, defaults filled in");
+  out << YAML::BeginMap;
+  Emitter emitter(out);
+  bind(emitter, copy);
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+std::string key_reference() {
+  Scenario defaults;
+  std::ostringstream out;
+  Reference ref(out);
+  bind(ref, defaults);
+  return out.str();
+}
+
+}  // namespace vp::config

@@ -1,0 +1,117 @@
+#include "validate.h"
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+namespace vp::config {
+
+namespace {
+
+class Problems {
+ public:
+  explicit Problems(const Scenario& s) : s_(s) {}
+  void add(const std::string& path, const std::string& what) {
+    lines_.push_back(s_.source.where(path) + ": " + path + ": " + what);
+  }
+  std::vector<std::string> take() { return std::move(lines_); }
+
+ private:
+  const Scenario& s_;
+  std::vector<std::string> lines_;
+};
+
+bool is_identifier(const std::string& name) {
+  if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) return false;
+  for (char c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<std::string> validate(const Scenario& s) {
+  Problems p(s);
+
+  // Run limits: something must end the run.
+  if (s.run.frames == 0 && s.run.sim_time.ps == 0) {
+    p.add("run.frames", "nothing would end the run: set run.frames or run.sim_time above 0");
+  }
+
+  // Video timing.
+  const CameraConfig& cam = s.camera;
+  if (cam.width > cam.h_total) {
+    p.add("camera.h_total", std::to_string(cam.h_total) + " is less than camera.width " +
+                                std::to_string(cam.width));
+  }
+  if (cam.height > cam.v_total) {
+    p.add("camera.v_total", std::to_string(cam.v_total) + " is less than camera.height " +
+                                std::to_string(cam.height));
+  }
+  if (cam.fps > 0) {
+    const long double frame_clocks = std::llround(static_cast<long double>(cam.pixel_clock.hz) / cam.fps);
+    const long double timing_clocks = static_cast<long double>(cam.h_total) * cam.v_total;
+    if (frame_clocks < timing_clocks) {
+      const double max_fps = static_cast<double>(static_cast<long double>(cam.pixel_clock.hz) / timing_clocks);
+      p.add("camera.fps", format_real(cam.fps) + " fps leaves " + std::to_string(static_cast<long long>(frame_clocks)) +
+                              " pixel clocks per frame, fewer than h_total x v_total = " +
+                              std::to_string(static_cast<long long>(timing_clocks)) + " (at most " +
+                              format_real(std::floor(max_fps * 1000) / 1000) + " fps)");
+    }
+  }
+
+  // The DDR lives in a 32-bit physical address space.
+  const DdrConfig& ddr = s.platform.ddr;
+  const uint64_t ddr_end = ddr.base + ddr.size.bytes;
+  if (ddr_end > (1ull << 32)) {
+    p.add("platform.ddr.size", "DDR from " + format_hex(ddr.base) + " of " + format_byte_size(ddr.size) +
+                                   " ends beyond the 32-bit address space");
+  }
+  if (ddr.width_bits % 8 != 0 || (ddr.width_bits & (ddr.width_bits - 1)) != 0) {
+    p.add("platform.ddr.width_bits", std::to_string(ddr.width_bits) + " is not a power of two of whole bytes");
+  }
+  for (size_t i = 0; i < ddr.preload.size(); ++i) {
+    const auto& pre = ddr.preload[i];
+    const std::string path = "platform.ddr.preload." + std::to_string(i);
+    if (pre.file.empty()) continue;  // already reported as missing
+    std::error_code ec;
+    const uint64_t bytes = std::filesystem::file_size(pre.file, ec);
+    if (ec) continue;
+    if (pre.address < ddr.base || pre.address + bytes > ddr_end) {
+      p.add(path + ".address", "the file's " + std::to_string(bytes) + " bytes at " + format_hex(pre.address) +
+                                   " do not fit in DDR [" + format_hex(ddr.base) + ", " + format_hex(ddr_end) + ")");
+    }
+  }
+
+  // Traffic generators.
+  std::set<std::string> names;
+  for (size_t i = 0; i < s.traffic.size(); ++i) {
+    const TrafficConfig& t = s.traffic[i];
+    const std::string path = "traffic." + std::to_string(i);
+    if (!t.name.empty()) {
+      if (!is_identifier(t.name)) {
+        p.add(path + ".name", "'" + t.name + "' is not a name of letters, digits and '_'");
+      } else if (!names.insert(t.name).second) {
+        p.add(path + ".name", "another generator is already named '" + t.name + "'");
+      }
+    }
+    if (t.burst_bytes.bytes > t.size.bytes) {
+      p.add(path + ".burst_bytes", format_byte_size(t.burst_bytes) + " is larger than the region size " +
+                                       format_byte_size(t.size));
+    }
+    if (t.pattern == "strided" && t.stride.bytes == 0) {
+      p.add(path + ".stride", "the strided pattern needs a stride above 0");
+    }
+    if (t.base < ddr.base || t.base + t.size.bytes > ddr_end) {
+      p.add(path + ".base", "region [" + format_hex(t.base) + ", " + format_hex(t.base + t.size.bytes) +
+                                ") is not inside DDR [" + format_hex(ddr.base) + ", " + format_hex(ddr_end) + ")");
+    }
+    if (t.stop.ps != 0 && t.stop.ps <= t.start.ps) {
+      p.add(path + ".stop", format_duration(t.stop) + " is not after start " + format_duration(t.start));
+    }
+  }
+  return p.take();
+}
+
+}  // namespace vp::config

@@ -1,0 +1,15 @@
+// Rules that involve more than one key (a traffic region must lie in DDR, a
+// frame rate must fit the video timing, ...). Each problem is a line in the
+// loader's format, located at the key that has to change.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "scenario.h"
+
+namespace vp::config {
+
+std::vector<std::string> validate(const Scenario& scenario);
+
+}  // namespace vp::config

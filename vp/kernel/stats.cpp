@@ -1,0 +1,103 @@
+#include "stats.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+namespace vp {
+
+void Histogram::sort() const {
+  if (!sorted_) {
+    std::sort(samples_.begin(), samples_.end());
+    sorted_ = true;
+  }
+}
+
+uint64_t Histogram::percentile(double p) const {
+  if (samples_.empty()) return 0;
+  sort();
+  const double n = static_cast<double>(samples_.size());
+  size_t rank = static_cast<size_t>(std::ceil(p / 100.0 * n));
+  rank = std::clamp<size_t>(rank, 1, samples_.size());
+  return samples_[rank - 1];
+}
+
+uint64_t Histogram::max() const {
+  if (samples_.empty()) return 0;
+  sort();
+  return samples_.back();
+}
+
+uint64_t Histogram::min() const {
+  if (samples_.empty()) return 0;
+  sort();
+  return samples_.front();
+}
+
+double Histogram::mean() const {
+  if (samples_.empty()) return 0.0;
+  long double sum = 0;
+  for (uint64_t s : samples_) sum += static_cast<long double>(s);
+  return static_cast<double>(sum / static_cast<long double>(samples_.size()));
+}
+
+void StatsRegistry::claim(const std::string& path) {
+  if (counters_.count(path) || histograms_.count(path) || values_.count(path)) {
+    throw std::logic_error("statistic '" + path + "' registered twice");
+  }
+}
+
+Counter& StatsRegistry::counter(const std::string& path) {
+  claim(path);
+  return *(counters_[path] = std::make_unique<Counter>());
+}
+
+Histogram& StatsRegistry::histogram(const std::string& path, double scale) {
+  claim(path);
+  auto& slot = histograms_[path];
+  slot = {std::make_unique<Histogram>(), scale};
+  return *slot.first;
+}
+
+void StatsRegistry::value(const std::string& path, std::function<nlohmann::json()> compute) {
+  claim(path);
+  values_[path] = std::move(compute);
+}
+
+namespace {
+nlohmann::json::json_pointer pointer(const std::string& dotted) {
+  std::string p = "/" + dotted;
+  std::replace(p.begin(), p.end(), '.', '/');
+  return nlohmann::json::json_pointer(p);
+}
+}  // namespace
+
+nlohmann::json StatsRegistry::to_json() const {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [path, c] : counters_) out[pointer(path)] = c->value();
+  for (const auto& [path, h] : histograms_) {
+    const Histogram& hist = *h.first;
+    const double scale = h.second;
+    nlohmann::json j;
+    j["count"] = hist.count();
+    if (hist.count() == 0) {
+      for (const char* k : {"mean", "min", "p50", "p99", "max"}) j[k] = nullptr;
+    } else {
+      j["mean"] = hist.mean() * scale;
+      j["min"] = static_cast<double>(hist.min()) * scale;
+      j["p50"] = static_cast<double>(hist.percentile(50)) * scale;
+      j["p99"] = static_cast<double>(hist.percentile(99)) * scale;
+      j["max"] = static_cast<double>(hist.max()) * scale;
+    }
+    out[pointer(path)] = j;
+  }
+  for (const auto& [path, fn] : values_) out[pointer(path)] = fn();
+  return out;
+}
+
+double megabytes_per_second(uint64_t bytes, double seconds) {
+  return seconds > 0 ? static_cast<double>(bytes) / seconds / 1e6 : 0.0;
+}
+
+}  // namespace vp

@@ -1,0 +1,38 @@
+// Per-window activity for counter tracks: busy time and bytes of intervals,
+// split exactly across fixed windows of simulated time. Windows are emitted
+// as counter events at the end (after the last interval is known), so the
+// order in which intervals arrive does not matter.
+#pragma once
+
+#include <systemc>
+
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include "trace.h"
+
+namespace vp {
+
+class WindowedActivity {
+ public:
+  explicit WindowedActivity(uint64_t window_ps) : window_ps_(window_ps) {}
+
+  // Activity over [start_ps, end_ps) moving `bytes`, spread evenly in time.
+  void add(uint64_t start_ps, uint64_t end_ps, uint64_t bytes);
+
+  // Emits, per window, "<name> bandwidth" (MB/s) and "<name> utilization"
+  // (busy fraction) counters at the window's start; zero after idle gaps.
+  void emit(Tracer& tracer, TraceCategory category, TraceTrack track, const std::string& name,
+            uint64_t end_ps) const;
+
+ private:
+  struct Window {
+    double busy_ps = 0;
+    double bytes = 0;
+  };
+  uint64_t window_ps_;
+  std::map<uint64_t, Window> windows_;
+};
+
+}  // namespace vp

@@ -1,0 +1,126 @@
+#include "fixed_latency_memory.h"
+
+#include <cstring>
+
+#include "vp/bus/transaction_timing.h"
+
+namespace vp {
+
+FixedLatencyMemory::FixedLatencyMemory(sc_core::sc_module_name name, const DdrConfig& config,
+                                       StatsRegistry& stats, const std::string& prefix, Tracer& tracer,
+                                       Duration counter_window)
+    : sc_module(name),
+      socket("socket"),
+      config_(config),
+      clock_(std::string(this->name()) + ".clock", config.clock),
+      storage_(config.size.bytes),
+      bytes_per_clock_(config.width_bits / 8 * config.transfers_per_clock),
+      bytes_(stats.counter(prefix + ".bytes")),
+      reads_(stats.counter(prefix + ".reads")),
+      writes_(stats.counter(prefix + ".writes")),
+      busy_cycles_(stats.counter(prefix + ".busy_cycles")),
+      errors_(stats.counter(prefix + ".errors")),
+      wait_(stats.histogram(prefix + ".queue_wait_ns", 1e-3)),
+      tracer_(tracer),
+      track_(tracer.track(basename(), "data bus")),
+      activity_(counter_window.ps) {
+  socket.register_b_transport(this, &FixedLatencyMemory::b_transport);
+  socket.register_transport_dbg(this, &FixedLatencyMemory::transport_dbg);
+  socket.register_get_direct_mem_ptr(this, &FixedLatencyMemory::get_direct_mem_ptr);
+
+  const double peak = static_cast<double>(bytes_per_clock_) * static_cast<double>(config.clock.hz) / 1e6;
+  stats.value(prefix + ".model", [] { return "fixed_latency"; });
+  stats.value(prefix + ".peak_MBps", [peak] { return peak; });
+  stats.value(prefix + ".transactions", [this] { return reads_.value() + writes_.value(); });
+  stats.value(prefix + ".bandwidth_MBps",
+              [this] { return megabytes_per_second(bytes_.value(), sc_core::sc_time_stamp().to_seconds()); });
+  stats.value(prefix + ".utilization", [this] {
+    const double now = sc_core::sc_time_stamp().to_seconds();
+    return now > 0 ? clock_.cycles(busy_cycles_.value()).to_seconds() / now : 0.0;
+  });
+  // Row buffers are not modelled by this model: the figure is null, not 0.
+  stats.value(prefix + ".row_hit_rate", [] { return nullptr; });
+}
+
+bool FixedLatencyMemory::access(tlm::tlm_generic_payload& gp) {
+  const uint64_t offset = gp.get_address();
+  const unsigned length = gp.get_data_length();
+  const unsigned width = gp.get_streaming_width() ? gp.get_streaming_width() : length;
+  if (!storage_.contains(offset, std::min(width, length))) return false;
+  uint8_t* mem = storage_.data() + offset;
+  uint8_t* data = gp.get_data_ptr();
+  const uint8_t* be = gp.get_byte_enable_ptr();
+  const unsigned be_len = gp.get_byte_enable_length();
+  for (unsigned i = 0; i < length; ++i) {
+    if (be && be_len && be[i % be_len] == TLM_BYTE_DISABLED) continue;
+    uint8_t* cell = mem + (i % width);  // a streaming width shorter than the data repeats the address range
+    if (gp.is_read()) data[i] = *cell;
+    else if (gp.is_write()) *cell = data[i];
+  }
+  return true;
+}
+
+void FixedLatencyMemory::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) {
+  if (!gp.is_read() && !gp.is_write()) {
+    gp.set_response_status(tlm::TLM_OK_RESPONSE);  // IGNORE commands are allowed and do nothing
+    return;
+  }
+  if (!access(gp)) {
+    errors_.add();
+    gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+    return;
+  }
+  const uint64_t length = gp.get_data_length();
+  const uint64_t latency = gp.is_read() ? config_.read_latency_cycles : config_.write_latency_cycles;
+  const uint64_t beats = (length + bytes_per_clock_ - 1) / bytes_per_clock_;
+
+  const sc_core::sc_time arrival = sc_core::sc_time_stamp() + delay;
+  const uint64_t accepted = clock_.edge_at_or_after(arrival);
+  const uint64_t ready = accepted + latency;             // data could start here
+  const uint64_t start = std::max(ready, data_bus_free_edge_);  // ...and starts here
+  const uint64_t end = start + beats;
+  data_bus_free_edge_ = end;
+
+  const sc_core::sc_time waited = clock_.edge(start) - clock_.edge(ready);
+  TransactionTiming::add_wait(gp, waited);
+  wait_.add(to_ps(waited));
+  busy_cycles_.add(beats);
+  bytes_.add(length);
+  (gp.is_read() ? reads_ : writes_).add();
+  activity_.add(to_ps(clock_.edge(start)), to_ps(clock_.edge(end)), length);
+
+  delay = clock_.edge(end) - sc_core::sc_time_stamp();
+  gp.set_dmi_allowed(true);
+  gp.set_response_status(tlm::TLM_OK_RESPONSE);
+}
+
+unsigned FixedLatencyMemory::transport_dbg(tlm::tlm_generic_payload& gp) {
+  const uint64_t offset = gp.get_address();
+  if (offset >= storage_.size()) {
+    gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+    return 0;
+  }
+  const unsigned n = static_cast<unsigned>(std::min<uint64_t>(gp.get_data_length(), storage_.size() - offset));
+  if (gp.is_read()) std::memcpy(gp.get_data_ptr(), storage_.data() + offset, n);
+  else if (gp.is_write()) std::memcpy(storage_.data() + offset, gp.get_data_ptr(), n);
+  gp.set_response_status(tlm::TLM_OK_RESPONSE);
+  return n;
+}
+
+bool FixedLatencyMemory::get_direct_mem_ptr(tlm::tlm_generic_payload&, tlm::tlm_dmi& dmi) {
+  // Plain memory: the whole range, read and write. DMI accesses bypass the
+  // data-bus model (no contention), at the unloaded latency.
+  dmi.allow_read_write();
+  dmi.set_dmi_ptr(storage_.data());
+  dmi.set_start_address(0);
+  dmi.set_end_address(storage_.size() - 1);
+  dmi.set_read_latency(clock_.cycles(config_.read_latency_cycles + 1));
+  dmi.set_write_latency(clock_.cycles(config_.write_latency_cycles + 1));
+  return true;
+}
+
+void FixedLatencyMemory::finish_trace(const sc_core::sc_time& end) {
+  activity_.emit(tracer_, TraceCategory::Memory, track_, "ddr", to_ps(end));
+}
+
+}  // namespace vp

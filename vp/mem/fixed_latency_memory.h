@@ -1,0 +1,65 @@
+// A memory with a fixed access latency and one shared data bus: the
+// `fixed_latency` model of platform.ddr. Each access is accepted on the
+// first controller clock edge at or after its arrival, waits its latency
+// (read or write, in controller clocks), then occupies the data bus for
+// ceil(bytes / bytes_per_clock) clocks, after any access already on it.
+// Time spent waiting for the data bus is the access's queueing wait. Row
+// buffers, banks and refresh belong to the detailed DDR3 model.
+#pragma once
+
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/simple_target_socket.h>
+
+#include <memory>
+
+#include "host_memory.h"
+#include "vp/config/scenario.h"
+#include "vp/kernel/clock.h"
+#include "vp/kernel/stats.h"
+#include "vp/kernel/trace.h"
+#include "vp/kernel/windowed.h"
+
+namespace vp {
+
+class FixedLatencyMemory : public sc_core::sc_module {
+ public:
+  tlm_utils::simple_target_socket<FixedLatencyMemory> socket;
+
+  // Registers its figures under `stats_prefix` ("ddr").
+  FixedLatencyMemory(sc_core::sc_module_name name, const DdrConfig& config, StatsRegistry& stats,
+                     const std::string& stats_prefix, Tracer& tracer, Duration counter_window);
+
+  HostMemory& storage() { return storage_; }
+  const ClockDomain& clock() const { return clock_; }
+  uint64_t bytes_per_clock() const { return bytes_per_clock_; }
+
+  // Writes the counter tracks; call once at the end of the run.
+  void finish_trace(const sc_core::sc_time& end);
+
+ private:
+  void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
+  unsigned transport_dbg(tlm::tlm_generic_payload& gp);
+  bool get_direct_mem_ptr(tlm::tlm_generic_payload& gp, tlm::tlm_dmi& dmi);
+  // Copies data for a read or write honouring byte enables; false if out of range.
+  bool access(tlm::tlm_generic_payload& gp);
+
+  DdrConfig config_;
+  ClockDomain clock_;
+  HostMemory storage_;
+  uint64_t bytes_per_clock_;
+  uint64_t data_bus_free_edge_ = 0;  // first clock edge at which the data bus is idle
+
+  Counter& bytes_;
+  Counter& reads_;
+  Counter& writes_;
+  Counter& busy_cycles_;
+  Counter& errors_;
+  Histogram& wait_;
+
+  Tracer& tracer_;
+  TraceTrack track_;
+  WindowedActivity activity_;
+};
+
+}  // namespace vp

@@ -1,0 +1,62 @@
+// The per-frame record behind frames.csv and metrics.json "frames": one row
+// per frame with its start time and the times components report for it
+// (readout end now; features, matches and pose as later IPs land). A frame
+// is *done* when every column marked `required_for_done` is set; its
+// latency is done - start. `on_done` lets the run stop after N frames.
+#pragma once
+
+#include <systemc>
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "vp/kernel/trace.h"
+
+namespace vp {
+
+class FrameTable {
+ public:
+  explicit FrameTable(Tracer& tracer);
+
+  // Adds a time column "<name>" (written in ns); returns its index.
+  int add_time_column(const std::string& name, bool required_for_done);
+
+  void start(uint64_t frame, const sc_core::sc_time& t);
+  void set_time(uint64_t frame, int column, const sc_core::sc_time& t);
+
+  std::function<void(uint64_t frame, const sc_core::sc_time& done)> on_done;
+
+  uint64_t done_count() const { return done_count_; }
+  // frames.csv: frame,t_start_ns,<columns...>,t_done_ns,latency_ns; times in
+  // ns with 3 decimals (exact to the ps); unknown cells empty.
+  std::string csv() const;
+  // metrics.json "frames": count (done frames), fps (done frames per second
+  // between the first and last done time; null with fewer than 2), latency_ms.
+  nlohmann::json summary() const;
+
+ private:
+  struct Row {
+    std::optional<uint64_t> start_ps;
+    std::vector<std::optional<uint64_t>> times_ps;
+    std::optional<uint64_t> done_ps;
+  };
+  struct Column {
+    std::string name;
+    bool required;
+  };
+  Row& row(uint64_t frame);
+  void check_done(uint64_t frame, Row& r);
+
+  Tracer& tracer_;
+  TraceTrack track_;
+  std::vector<Column> columns_;
+  std::map<uint64_t, Row> rows_;
+  uint64_t done_count_ = 0;
+};
+
+}  // namespace vp

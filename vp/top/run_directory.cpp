@@ -1,0 +1,65 @@
+#include "run_directory.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <regex>
+#include <stdexcept>
+
+namespace vp {
+
+namespace fs = std::filesystem;
+
+namespace {
+fs::path with_suffix(const fs::path& p, const char* suffix) { return fs::path(p.string() + suffix); }
+}  // namespace
+
+RunDirectory::RunDirectory(const std::string& requested, const std::string& scenario_name) {
+  if (!requested.empty()) {
+    final_ = fs::path(requested);
+    if (fs::exists(final_)) throw std::runtime_error(final_.string() + ": output directory already exists");
+    if (final_.has_parent_path()) fs::create_directories(final_.parent_path());
+    work_ = with_suffix(final_, ".partial");
+    fs::remove_all(work_);  // left over from an interrupted run into the same place
+    fs::create_directory(work_);
+    return;
+  }
+  const fs::path runs = "runs";
+  fs::create_directories(runs);
+  // Next counter after every existing run of this scenario, failed ones included.
+  const std::regex pattern("^" + std::regex_replace(scenario_name, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") +
+                           R"(-(\d+)(\.partial|\.failed)?$)");
+  unsigned long next = 1;
+  for (const auto& entry : fs::directory_iterator(runs)) {
+    std::smatch m;
+    const std::string n = entry.path().filename().string();
+    if (std::regex_match(n, m, pattern)) next = std::max(next, std::stoul(m[1].str()) + 1);
+  }
+  for (;; ++next) {
+    char name[32];
+    std::snprintf(name, sizeof name, "-%03lu", next);
+    final_ = runs / (scenario_name + name);
+    work_ = with_suffix(final_, ".partial");
+    // create_directory is atomic: two concurrent runs never share a directory.
+    if (!fs::exists(final_) && !fs::exists(with_suffix(final_, ".failed")) && fs::create_directory(work_)) return;
+  }
+}
+
+void RunDirectory::commit() { fs::rename(work_, final_); }
+
+fs::path RunDirectory::fail(const std::string& why) {
+  std::ofstream(work_ / "error.txt") << why << "\n";
+  const fs::path failed = with_suffix(final_, ".failed");
+  fs::remove_all(failed);
+  fs::rename(work_, failed);
+  return failed;
+}
+
+void write_text_file(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error(path.string() + ": cannot write: " + std::strerror(errno));
+}
+
+}  // namespace vp

@@ -1,0 +1,42 @@
+include(GoogleTest)
+
+# Scenario layer and units: plain GoogleTest, no SystemC.
+add_executable(slamvp_config_tests
+  unit/test_units.cpp
+  unit/test_scenario.cpp
+)
+target_link_libraries(slamvp_config_tests PRIVATE slamvp_config GTest::gtest_main slamvp_warnings)
+target_compile_definitions(slamvp_config_tests PRIVATE SLAMVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(slamvp_config_tests TEST_PREFIX "config." DISCOVERY_TIMEOUT 30)
+
+# Component models: libsystemc provides main() and calls sc_main, which runs
+# the tests. SystemC allows one elaboration per process, so every test runs
+# in a process of its own (gtest_discover_tests does that under ctest).
+add_executable(slamvp_model_tests
+  support/sc_main.cpp
+  unit/test_clock.cpp
+  unit/test_stats.cpp
+  unit/test_trace.cpp
+  unit/test_memory.cpp
+  unit/test_router.cpp
+  unit/test_traffic.cpp
+  unit/test_camera.cpp
+)
+target_link_libraries(slamvp_model_tests PRIVATE slamvp_core GTest::gtest slamvp_warnings)
+gtest_discover_tests(slamvp_model_tests TEST_PREFIX "model." DISCOVERY_TIMEOUT 30
+                     PROPERTIES ENVIRONMENT "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1")
+
+# The command line, run as a user runs it: exit codes, messages, run directories.
+add_executable(slamvp_cli_tests
+  support/process.cpp
+  integration/test_bad_scenarios.cpp
+  integration/test_run_outputs.cpp
+)
+target_link_libraries(slamvp_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json slamvp_warnings)
+target_include_directories(slamvp_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(slamvp_cli_tests PRIVATE
+  SLAMVP_BINARY="$<TARGET_FILE:slamvp>"
+  SLAMVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SLAMVP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+add_dependencies(slamvp_cli_tests slamvp)
+gtest_discover_tests(slamvp_cli_tests TEST_PREFIX "cli." DISCOVERY_TIMEOUT 30)

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -49,8 +50,30 @@ struct LoadContext {
   std::map<std::string, std::string> overrides;  // path -> "--set path=value"
   SourceMap* source = nullptr;
   std::vector<std::string> problems;
+  std::vector<std::pair<int, int>> positions;  // (line, column) of each problem; (-1, -1) for --set
+
+  void add(const std::string& text, int line = -1, int column = -1) {
+    problems.push_back(text);
+    positions.emplace_back(line, column);
+  }
+  // Problems in the order of the file (overrides first), each once.
+  std::vector<std::string> sorted() const {
+    std::vector<size_t> order(problems.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return positions[a] < positions[b]; });
+    std::vector<std::string> out;
+    for (size_t i : order) {
+      if (std::find(out.begin(), out.end(), problems[i]) == out.end()) out.push_back(problems[i]);
+    }
+    return out;
+  }
 
   std::string override_origin(const std::string& path) const {
+    // An override below this path (--set camera.width.x=1 makes camera.width a mapping).
+    auto below = overrides.lower_bound(path + ".");
+    if (below != overrides.end() && below->first.compare(0, path.size() + 1, path + ".") == 0) {
+      return below->second;
+    }
     std::string p = path;
     while (true) {
       auto it = overrides.find(p);
@@ -69,9 +92,15 @@ struct LoadContext {
   }
 
   void problem(const std::string& path, const YAML::Mark& mark, const std::string& what) {
-    problems.push_back(location(path, mark) + ": " + (path.empty() ? "(top level)" : path) + ": " + what);
+    const bool from_file = override_origin(path).empty() && !mark.is_null();
+    add(location(path, mark) + ": " + (path.empty() ? "(top level)" : path) + ": " + what,
+        from_file ? mark.line : -1, from_file ? mark.column : -1);
   }
 };
+
+std::string with_article(const std::string& noun) {
+  return (std::string("aeiou").find(noun[0]) != std::string::npos ? "an " : "a ") + noun;
+}
 
 std::string describe_node(const YAML::Node& n) {
   switch (n.Type()) {
@@ -177,7 +206,7 @@ class Loader : public Binder {
       return;
     }
     if (!n.IsScalar()) {
-      ctx_.problem(path, mark, "expected a " + std::string(kind_name(s.kind)) + ", got " + describe_node(n));
+      ctx_.problem(path, mark, "expected " + with_article(kind_name(s.kind)) + ", got " + describe_node(n));
       return;
     }
     const std::string& text = n.Scalar();
@@ -353,7 +382,7 @@ void apply_override(YAML::Node& root, const std::string& assignment, LoadContext
   const std::string origin = "--set " + assignment;
   auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
-    ctx.problems.push_back(origin + ": expected path.to.key=value");
+    ctx.add(origin + ": expected path.to.key=value");
     return;
   }
   const std::string path = assignment.substr(0, eq);
@@ -362,14 +391,14 @@ void apply_override(YAML::Node& root, const std::string& assignment, LoadContext
   for (std::string seg; std::getline(ss, seg, '.');) segments.push_back(seg);
   if (path.back() == '.' ||
       std::any_of(segments.begin(), segments.end(), [](const std::string& s) { return s.empty(); })) {
-    ctx.problems.push_back(origin + ": " + path + ": empty key in path");
+    ctx.add(origin + ": " + path + ": empty key in path");
     return;
   }
   YAML::Node value;
   try {
     value = YAML::Load(assignment.substr(eq + 1));
   } catch (const YAML::Exception& e) {
-    ctx.problems.push_back(origin + ": " + path + ": malformed value: " + e.msg);
+    ctx.add(origin + ": " + path + ": malformed value: " + e.msg);
     return;
   }
 
@@ -385,13 +414,13 @@ void apply_override(YAML::Node& root, const std::string& assignment, LoadContext
       std::string why;
       auto index = parse_uint(seg, &why);
       if (!index || seg.rfind("0x", 0) == 0) {
-        ctx.problems.push_back(origin + ": " + walked + ": this is a list; expected an index, got '" + seg + "'");
+        ctx.add(origin + ": " + walked + ": this is a list; expected an index, got '" + seg + "'");
         return;
       }
       if (*index > cur.size()) {
-        ctx.problems.push_back(origin + ": " + walked + ": index " + seg + " is past the end of the list (" +
-                               std::to_string(cur.size()) + " items; " + std::to_string(cur.size()) +
-                               " appends)");
+        ctx.add(origin + ": " + walked + ": index " + seg + " is past the end of the list (it has " +
+                               std::to_string(cur.size()) + " items; index " + std::to_string(cur.size()) +
+                               " adds one)");
         return;
       }
       if (*index == cur.size()) cur.push_back(leaf ? value : YAML::Node(YAML::NodeType::Map));
@@ -407,16 +436,21 @@ void apply_override(YAML::Node& root, const std::string& assignment, LoadContext
       if (leaf) {
         cur[seg] = value;
       } else {
-        if (!existing.IsDefined() || existing.IsNull()) cur[seg] = YAML::Node(YAML::NodeType::Map);
+        if (!existing.IsDefined() || existing.IsNull()) {
+          // A numeric next segment ("traffic.0.name") makes a new list, otherwise a section.
+          const std::string& next_seg = segments[i + 1];
+          const bool numeric = std::all_of(next_seg.begin(), next_seg.end(), ::isdigit);
+          cur[seg] = YAML::Node(numeric ? YAML::NodeType::Sequence : YAML::NodeType::Map);
+        }
         YAML::Node next = cur[seg];
         if (next.IsScalar()) {
-          ctx.problems.push_back(origin + ": " + walked + ": is a value, not a section");
+          ctx.add(origin + ": " + walked + ": is a value, not a section");
           return;
         }
         cur.reset(next);
       }
     } else {
-      ctx.problems.push_back(origin + ": " + walked + ": is a value, not a section");
+      ctx.add(origin + ": " + walked + ": is a value, not a section");
       return;
     }
   }
@@ -599,12 +633,11 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
                          ": (top level): a scenario is a mapping of sections (platform, camera, traffic, run)"});
   }
   for (const auto& assignment : overrides) apply_override(root, assignment, ctx);
-  if (!ctx.problems.empty()) throw ScenarioError(ctx.problems);
 
   Loader loader(ctx, root, "", YAML::Mark());
   bind(loader, scenario);
   loader.finish();
-  if (!ctx.problems.empty()) throw ScenarioError(ctx.problems);
+  if (!ctx.problems.empty()) throw ScenarioError(ctx.sorted());
 
   auto cross = validate(scenario);
   if (!cross.empty()) throw ScenarioError(cross);

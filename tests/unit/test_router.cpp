@@ -1,0 +1,78 @@
+#include <gtest/gtest.h>
+
+#include "model_fixtures.h"
+#include "vp/bus/router.h"
+#include "vp/mem/fixed_latency_memory.h"
+
+using vp::ps_time;
+
+namespace {
+struct RouterBench {
+  vp::Router router{"bus"};
+  test::RecordingTarget a{"a"};
+  test::RecordingTarget b{"b"};
+  test::TestInitiator cpu{"cpu"};
+  RouterBench() {
+    router.initiator_socket.bind(a.socket);
+    router.initiator_socket.bind(b.socket);
+    cpu.socket.bind(router.target_socket);
+    router.map(0, 0x10000000, 0x1000, "a");
+    router.map(1, 0x20000000, 0x100, "b");
+    sc_core::sc_start(sc_core::SC_ZERO_TIME);
+  }
+};
+}  // namespace
+
+TEST(Router, RoutesByAddressWithTargetRelativeOffsets) {
+  RouterBench r;
+  uint8_t data[4];
+  tlm::tlm_response_status status;
+  r.cpu.access(tlm::TLM_READ_COMMAND, 0x10000010, data, 4, &status);
+  EXPECT_EQ(status, tlm::TLM_OK_RESPONSE);
+  r.cpu.access(tlm::TLM_WRITE_COMMAND, 0x200000fc, data, 4, &status);
+  EXPECT_EQ(status, tlm::TLM_OK_RESPONSE);
+  EXPECT_EQ(r.a.addresses, std::vector<uint64_t>{0x10});
+  EXPECT_EQ(r.b.addresses, std::vector<uint64_t>{0xfc});
+}
+
+TEST(Router, UnmappedOrStraddlingAccessIsADecodeError) {
+  RouterBench r;
+  uint8_t data[8];
+  tlm::tlm_response_status status;
+  r.cpu.access(tlm::TLM_READ_COMMAND, 0x30000000, data, 4, &status);
+  EXPECT_EQ(status, tlm::TLM_ADDRESS_ERROR_RESPONSE);
+  r.cpu.access(tlm::TLM_READ_COMMAND, 0x200000fc, data, 8, &status);  // runs past b's end
+  EXPECT_EQ(status, tlm::TLM_ADDRESS_ERROR_RESPONSE);
+  EXPECT_TRUE(r.a.addresses.empty());
+  EXPECT_TRUE(r.b.addresses.empty());
+}
+
+TEST(Router, OverlappingRangesAreRejected) {
+  vp::Router router("bus");
+  router.map(0, 0x1000, 0x1000, "first");
+  EXPECT_THROW(router.map(1, 0x1800, 0x100, "second"), std::invalid_argument);
+  EXPECT_NO_THROW(router.map(1, 0x2000, 0x100, "third"));
+}
+
+TEST(Router, DmiRangesAreTranslatedToGlobalAddresses) {
+  vp::Router router("bus");
+  vp::StatsRegistry stats;
+  vp::Tracer tracer;
+  vp::DdrConfig c;
+  c.size = vp::ByteSize{0x10000};
+  vp::FixedLatencyMemory mem("ddr", c, stats, "ddr", tracer, vp::Duration::from_us(1));
+  test::TestInitiator cpu("cpu");
+  router.initiator_socket.bind(mem.socket);
+  cpu.socket.bind(router.target_socket);
+  router.map(0, 0x40000000, 0x10000, "ddr");
+  sc_core::sc_start(sc_core::SC_ZERO_TIME);
+
+  tlm::tlm_generic_payload gp;
+  gp.set_address(0x40000100);
+  tlm::tlm_dmi dmi;
+  ASSERT_TRUE(cpu.socket->get_direct_mem_ptr(gp, dmi));
+  EXPECT_EQ(dmi.get_start_address(), 0x40000000u);
+  EXPECT_EQ(dmi.get_end_address(), 0x4000ffffu);
+  EXPECT_EQ(dmi.get_dmi_ptr(), mem.storage().data());
+  EXPECT_EQ(gp.get_address(), 0x40000100u);  // restored for the initiator
+}

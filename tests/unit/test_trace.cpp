@@ -1,0 +1,109 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "vp/kernel/clock.h"
+#include "vp/kernel/trace.h"
+#include "vp/kernel/windowed.h"
+
+using vp::ps_time;
+using vp::TraceCategory;
+using vp::Tracer;
+
+namespace {
+std::string temp_file(const char* name) {
+  return (std::filesystem::temp_directory_path() / (std::string("slamvp-trace-") + name + ".json")).string();
+}
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+}  // namespace
+
+TEST(Tracer, WritesChromeTraceEventsWithNanosecondTimestamps) {
+  const std::string path = temp_file("basic");
+  Tracer t;
+  t.open(path, static_cast<uint32_t>(TraceCategory::Bus) | static_cast<uint32_t>(TraceCategory::Memory));
+  const auto track = t.track("traffic", "gen \"0\"");
+  t.complete(TraceCategory::Bus, track, "read", ps_time(1'234'567), ps_time(2'000'999), {{"bytes", 64}});
+  t.instant(TraceCategory::Bus, track, "irq", ps_time(5'000'000));
+  t.counter(TraceCategory::Memory, track, "ddr bandwidth", ps_time(10'000'000), {{"MBps", 12.5}});
+  t.complete(TraceCategory::Camera, track, "filtered out", ps_time(0), ps_time(1));
+  t.close();
+  t.close();  // idempotent
+
+  const nlohmann::json j = read_json(path);
+  const auto& ev = j.at("traceEvents");
+  ASSERT_EQ(ev.size(), 4u + 3u);  // 4 metadata + 3 events
+  EXPECT_EQ(ev[0]["ph"], "M");
+  EXPECT_EQ(ev[0]["name"], "process_name");
+  EXPECT_EQ(ev[0]["args"]["name"], "traffic");
+  EXPECT_EQ(ev[2]["name"], "thread_name");
+  EXPECT_EQ(ev[2]["args"]["name"], "gen \"0\"");
+  const auto& x = ev[4];
+  EXPECT_EQ(x["ph"], "X");
+  EXPECT_EQ(x["cat"], "bus");
+  EXPECT_DOUBLE_EQ(x["ts"].get<double>(), 1.234);  // 1234.567 ns truncated to 1234 ns
+  EXPECT_DOUBLE_EQ(x["dur"].get<double>(), 0.766);  // 2000 ns - 1234 ns
+  EXPECT_EQ(x["args"]["bytes"], 64);
+  EXPECT_EQ(ev[5]["ph"], "i");
+  EXPECT_EQ(ev[6]["ph"], "C");
+  EXPECT_DOUBLE_EQ(ev[6]["args"]["MBps"].get<double>(), 12.5);
+}
+
+TEST(Tracer, CategoriesOffWriteNothingButMetadata) {
+  const std::string path = temp_file("off");
+  Tracer t;
+  t.open(path, 0);
+  const auto track = t.track("p", "t");
+  EXPECT_FALSE(t.on(TraceCategory::Bus));
+  t.complete(TraceCategory::Bus, track, "x", ps_time(0), ps_time(1000));
+  t.close();
+  EXPECT_EQ(read_json(path).at("traceEvents").size(), 4u);
+}
+
+TEST(Tracer, TracksAreNumberedInCreationOrder) {
+  Tracer t;
+  const auto a = t.track("ddr", "data bus");
+  const auto b = t.track("traffic", "g0");
+  const auto c = t.track("traffic", "g1");
+  const auto again = t.track("traffic", "g0");
+  EXPECT_EQ(a.pid, 1);
+  EXPECT_EQ(b.pid, 2);
+  EXPECT_EQ(c.pid, 2);
+  EXPECT_EQ(b.tid, 1);
+  EXPECT_EQ(c.tid, 2);
+  EXPECT_EQ(again.tid, b.tid);
+}
+
+TEST(WindowedActivity, SplitsIntervalsExactlyAcrossWindows) {
+  const std::string path = temp_file("windows");
+  Tracer t;
+  t.open(path, static_cast<uint32_t>(TraceCategory::Memory));
+  vp::WindowedActivity w(1'000'000);  // 1 us windows
+  // 500 ns in window 0 and 250 ns in window 1, 300 bytes spread evenly.
+  w.add(500'000, 1'250'000, 300);
+  // window 3 fully busy with 1000 bytes
+  w.add(3'000'000, 4'000'000, 1000);
+  w.emit(t, TraceCategory::Memory, t.track("ddr", "data bus"), "ddr", 10'000'000);
+  t.close();
+  const auto ev = read_json(path).at("traceEvents");
+  std::vector<std::tuple<double, std::string, double>> counters;
+  for (const auto& e : ev) {
+    if (e["ph"] != "C") continue;
+    const double v = e["args"].contains("MBps") ? e["args"]["MBps"].get<double>() : e["args"]["busy"].get<double>();
+    counters.emplace_back(e["ts"].get<double>(), e["name"].get<std::string>(), v);
+  }
+  ASSERT_EQ(counters.size(), 10u);
+  EXPECT_EQ(counters[0], std::make_tuple(0.0, std::string("ddr bandwidth"), 200.0));  // 200 B in 1 us
+  EXPECT_EQ(counters[1], std::make_tuple(0.0, std::string("ddr utilization"), 0.5));
+  EXPECT_EQ(counters[2], std::make_tuple(1.0, std::string("ddr bandwidth"), 100.0));
+  EXPECT_EQ(counters[3], std::make_tuple(1.0, std::string("ddr utilization"), 0.25));
+  EXPECT_EQ(counters[4], std::make_tuple(2.0, std::string("ddr bandwidth"), 0.0));  // idle gap
+  EXPECT_EQ(counters[6], std::make_tuple(3.0, std::string("ddr bandwidth"), 1000.0));
+  EXPECT_EQ(counters[7], std::make_tuple(3.0, std::string("ddr utilization"), 1.0));
+  EXPECT_EQ(counters[8], std::make_tuple(4.0, std::string("ddr bandwidth"), 0.0));  // back to idle
+}

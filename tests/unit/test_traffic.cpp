@@ -1,0 +1,159 @@
+// Traffic generators: schedule, address patterns, and figures measured
+// against a memory whose timing is worked out by hand.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "vp/bus/router.h"
+#include "vp/mem/fixed_latency_memory.h"
+#include "vp/traffic/traffic_generator.h"
+
+using vp::ps_time;
+
+namespace {
+
+vp::TrafficConfig generator(const std::string& name) {
+  vp::TrafficConfig t;
+  t.name = name;
+  t.base = 0x1000;
+  t.size = vp::ByteSize{256};
+  t.burst_bytes = vp::ByteSize{64};
+  return t;
+}
+
+// 500 MHz (2 ns clock), 8 bytes per clock, read latency 10, write latency 5.
+vp::DdrConfig simple_memory() {
+  vp::DdrConfig c;
+  c.size = vp::ByteSize{1 << 20};
+  c.clock = vp::Frequency{500'000'000};
+  c.read_latency_cycles = 10;
+  c.write_latency_cycles = 5;
+  return c;
+}
+
+}  // namespace
+
+TEST(TrafficGenerator, ScheduleFollowsTheTargetBandwidthFromStart) {
+  vp::StatsRegistry stats;
+  vp::Tracer tracer;
+  vp::TrafficConfig t = generator("g");
+  t.bandwidth_MBps = 100;  // 64 B every 640 ns
+  t.start = vp::Duration::from_us(1);
+  vp::TrafficGenerator g("g", t, 1, stats, tracer);
+  EXPECT_EQ(g.scheduled_time(0), ps_time(1'000'000));
+  EXPECT_EQ(g.scheduled_time(3), ps_time(1'000'000 + 3 * 640'000));
+  EXPECT_EQ(g.scheduled_time(1'000'000), ps_time(1'000'000 + 640'000'000'000ull));
+}
+
+TEST(TrafficGenerator, SequentialAndStridedPatternsWrapInsideTheRegion) {
+  vp::StatsRegistry stats;
+  vp::Tracer tracer;
+  vp::TrafficGenerator seq("seq", generator("seq"), 1, stats, tracer);
+  std::vector<uint64_t> got;
+  for (uint64_t k = 0; k < 6; ++k) got.push_back(seq.address_of(k));
+  EXPECT_EQ(got, (std::vector<uint64_t>{0x1000, 0x1040, 0x1080, 0x10c0, 0x1000, 0x1040}));
+
+  vp::TrafficConfig s = generator("strided");
+  s.pattern = "strided";
+  s.stride = vp::ByteSize{96};  // offsets 0, 96, 192 fit a 64-byte burst in 256 bytes
+  vp::TrafficGenerator strided("strided", s, 1, stats, tracer);
+  got.clear();
+  for (uint64_t k = 0; k < 4; ++k) got.push_back(strided.address_of(k));
+  EXPECT_EQ(got, (std::vector<uint64_t>{0x1000, 0x1060, 0x10c0, 0x1000}));
+}
+
+TEST(TrafficGenerator, RandomAddressesAreAlignedInRangeAndSeeded) {
+  vp::StatsRegistry stats;
+  vp::Tracer tracer;
+  vp::TrafficConfig r = generator("r");
+  r.pattern = "random";
+  r.size = vp::ByteSize{64 * 1024};
+  vp::TrafficGenerator a("a", r, 7, stats, tracer);
+  // Same name and seed in another platform (its own registry): the same stream.
+  vp::StatsRegistry other_stats;
+  vp::TrafficGenerator same_seed("same", r, 7, other_stats, tracer);
+  vp::TrafficConfig r2 = r;
+  r2.name = "r2";
+  vp::TrafficGenerator other_name("other", r2, 7, stats, tracer);
+  std::set<uint64_t> distinct;
+  bool differs = false;
+  for (uint64_t k = 0; k < 1000; ++k) {
+    const uint64_t addr = a.address_of(k);
+    EXPECT_EQ(addr % 64, 0u);
+    EXPECT_GE(addr, 0x1000u);
+    EXPECT_LE(addr + 64, 0x1000u + 64 * 1024);
+    EXPECT_EQ(addr, same_seed.address_of(k));
+    differs |= addr != other_name.address_of(k);
+    distinct.insert(addr);
+  }
+  EXPECT_TRUE(differs);
+  EXPECT_GT(distinct.size(), 500u);  // 1024 positions: a spread, not a constant
+}
+
+TEST(TrafficGenerator, RateLimitedWritesHaveTheUnloadedLatency) {
+  vp::StatsRegistry stats;
+  vp::Tracer tracer;
+  vp::FixedLatencyMemory mem("ddr", simple_memory(), stats, "ddr", tracer, vp::Duration::from_us(1));
+  vp::TrafficConfig t = generator("w");
+  t.read_fraction = 0;
+  t.bandwidth_MBps = 320;                  // 64 B every 200 ns = 100 clocks
+  t.stop = vp::Duration::from_ns(1000);    // issues at 0, 200, ..., 800 ns
+  vp::TrafficGenerator g("w", t, 1, stats, tracer);
+  g.socket.bind(mem.socket);
+  sc_core::sc_start(sc_core::sc_time(2, sc_core::SC_US));
+
+  const nlohmann::json j = stats.to_json()["bus"]["masters"]["w"];
+  EXPECT_EQ(j["transactions"], 5);
+  EXPECT_EQ(j["writes"], 5);
+  EXPECT_EQ(j["bytes"], 320);
+  // 5 clocks of latency + 64/8 = 8 beats = 13 clocks = 26 ns, every time.
+  EXPECT_DOUBLE_EQ(j["latency_ns"]["min"].get<double>(), 26.0);
+  EXPECT_DOUBLE_EQ(j["latency_ns"]["max"].get<double>(), 26.0);
+  EXPECT_DOUBLE_EQ(j["wait_ns"].get<double>(), 0.0);
+  // The data written is the low byte of each address, at the wrapped addresses.
+  EXPECT_EQ(mem.storage().data()[0x1000], 0x00);
+  EXPECT_EQ(mem.storage().data()[0x1041], 0x41);
+  EXPECT_EQ(mem.storage().data()[0x10ff], 0xff);
+}
+
+TEST(TrafficGenerator, TwoBackToBackReadersContendForTheDataBus) {
+  vp::StatsRegistry stats;
+  vp::Tracer tracer;
+  vp::FixedLatencyMemory mem("ddr", simple_memory(), stats, "ddr", tracer, vp::Duration::from_us(1));
+  vp::Router bus("bus");
+  bus.initiator_socket.bind(mem.socket);
+  bus.map(0, 0, 1 << 20, "ddr");
+  vp::TrafficConfig a = generator("a"), b = generator("b");
+  a.stop = b.stop = vp::Duration::from_ns(1);  // one transaction each, both at t = 0
+  vp::TrafficGenerator ga("a", a, 1, stats, tracer), gb("b", b, 1, stats, tracer);
+  ga.socket.bind(bus.target_socket);
+  gb.socket.bind(bus.target_socket);
+  sc_core::sc_start(sc_core::sc_time(1, sc_core::SC_US));
+
+  const nlohmann::json m = stats.to_json()["bus"]["masters"];
+  const double la = m["a"]["latency_ns"]["max"], lb = m["b"]["latency_ns"]["max"];
+  const double wa = m["a"]["wait_ns"], wb = m["b"]["wait_ns"];
+  // The first served: 10 clocks latency + 8 beats = 36 ns. The second's data
+  // is ready at clock 10 but the bus is busy until clock 18: 16 ns of wait,
+  // done at clock 26 = 52 ns.
+  EXPECT_DOUBLE_EQ(std::min(la, lb), 36.0);
+  EXPECT_DOUBLE_EQ(std::max(la, lb), 52.0);
+  EXPECT_DOUBLE_EQ(std::min(wa, wb), 0.0);
+  EXPECT_DOUBLE_EQ(std::max(wa, wb), 16.0);
+  EXPECT_EQ(stats.to_json()["ddr"]["busy_cycles"], 16);
+}
+
+TEST(TrafficGenerator, StopsAtItsFirstErrorResponse) {
+  vp::StatsRegistry stats;
+  vp::Tracer tracer;
+  vp::Router bus("bus");  // no targets mapped: every address is a decode error
+  vp::FixedLatencyMemory mem("ddr", simple_memory(), stats, "ddr", tracer, vp::Duration::from_us(1));
+  bus.initiator_socket.bind(mem.socket);
+  bus.map(0, 0x100000, 0x1000, "ddr");
+  vp::TrafficGenerator g("g", generator("g"), 1, stats, tracer);  // region 0x1000 is unmapped
+  g.socket.bind(bus.target_socket);
+  sc_core::sc_start(sc_core::sc_time(1, sc_core::SC_US));
+  const nlohmann::json j = stats.to_json()["bus"]["masters"]["g"];
+  EXPECT_EQ(j["errors"], 1);
+  EXPECT_EQ(j["transactions"], 0);
+}

@@ -3,7 +3,6 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
-#include <regex>
 #include <stdexcept>
 
 namespace vp {
@@ -26,14 +25,20 @@ RunDirectory::RunDirectory(const std::string& requested, const std::string& scen
   }
   const fs::path runs = "runs";
   fs::create_directories(runs);
-  // Next counter after every existing run of this scenario, failed ones included.
-  const std::regex pattern("^" + std::regex_replace(scenario_name, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") +
-                           R"(-(\d+)(\.partial|\.failed)?$)");
+  // Next counter after every existing run of this scenario, failed ones included:
+  // names "<scenario>-<digits>" optionally followed by ".partial" or ".failed".
   unsigned long next = 1;
+  const std::string prefix = scenario_name + "-";
   for (const auto& entry : fs::directory_iterator(runs)) {
-    std::smatch m;
-    const std::string n = entry.path().filename().string();
-    if (std::regex_match(n, m, pattern)) next = std::max(next, std::stoul(m[1].str()) + 1);
+    std::string n = entry.path().filename().string();
+    if (n.compare(0, prefix.size(), prefix) != 0) continue;
+    n.erase(0, prefix.size());
+    for (const char* suffix : {".partial", ".failed"}) {
+      const std::string sfx(suffix);
+      if (n.size() > sfx.size() && n.compare(n.size() - sfx.size(), sfx.size(), sfx) == 0) n.resize(n.size() - sfx.size());
+    }
+    if (n.empty() || n.size() > 9 || n.find_first_not_of("0123456789") != std::string::npos) continue;
+    next = std::max(next, std::stoul(n) + 1);
   }
   for (;; ++next) {
     char name[32];

@@ -55,9 +55,8 @@ sc_core::sc_time TrafficGenerator::scheduled_time(uint64_t k) const {
 
 void TrafficGenerator::run() {
   const sc_core::sc_time stop = config_.stop.ps ? ps_time(config_.stop.ps) : sc_core::SC_ZERO_TIME;
-  tlm::tlm_generic_payload gp;
-  TransactionTiming timing;
-  gp.set_extension(&timing);
+  tlm::tlm_generic_payload& gp = payload_;
+  TransactionTiming& timing = timing_;
 
   for (uint64_t k = 0;; ++k) {
     const sc_core::sc_time due = scheduled_time(k);
@@ -85,7 +84,10 @@ void TrafficGenerator::run() {
     timing.wait = sc_core::SC_ZERO_TIME;
 
     sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
+    // Attached only while in flight: a payload frees its extensions when destroyed.
+    gp.set_extension(&timing);
     socket->b_transport(gp, delay);
+    gp.clear_extension(&timing);
     wait(delay);
 
     if (gp.is_response_error()) {
@@ -109,7 +111,6 @@ void TrafficGenerator::run() {
                         {"wait_ns", static_cast<double>(to_ps(timing.wait)) * 1e-3}});
     }
   }
-  gp.clear_extension(&timing);
 }
 
 }  // namespace vp

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "vp/bus/transaction_timing.h"
 #include "vp/config/scenario.h"
 #include "vp/kernel/random.h"
 #include "vp/kernel/stats.h"
@@ -42,6 +43,10 @@ class TrafficGenerator : public sc_core::sc_module {
   Random command_random_;
   uint64_t positions_;  // distinct transaction start offsets in the region
   std::vector<uint8_t> buffer_;
+  // Members, not locals of run(): a thread still waiting when the simulation
+  // ends is never unwound, and the payload owns its extension array.
+  tlm::tlm_generic_payload payload_;
+  TransactionTiming timing_;
 
   Counter& bytes_;
   Counter& reads_;

@@ -44,3 +44,5 @@ add_subdirectory(vp)
 
 enable_testing()
 add_subdirectory(tests)
+
+add_subdirectory(bench)

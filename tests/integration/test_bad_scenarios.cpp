@@ -11,17 +11,19 @@ namespace {
 
 struct BadCase {
   const char* name;
-  const char* yaml;                 // scenario file text
-  std::vector<std::string> sets;    // --set arguments
-  const char* location;             // "L:C" in the file, or "--set ..." for an override
-  const char* key_path;             // the key the message must name
-  const char* message;              // a fragment of what is wrong
+  const char* yaml;               // scenario file text
+  std::vector<std::string> sets;  // --set arguments
+  const char* location;           // "L:C" in the file, or "--set ..." for an override
+  const char* key_path;           // the key the message must name
+  const char* message;            // a fragment of what is wrong
 };
 
 // Enough to run: every case breaks exactly one thing on top of this.
 const char* kHeader = "run:\n  frames: 1\n";
 
-std::ostream& operator<<(std::ostream& os, const BadCase& c) { return os << c.name; }
+std::ostream& operator<<(std::ostream& os, const BadCase& c) {
+  return os << c.name;
+}
 
 class BadScenario : public ::testing::TestWithParam<BadCase> {};
 
@@ -37,11 +39,14 @@ TEST_P(BadScenario, ExitsWithTwoNamingFileLineAndKey) {
   }
   const test::ProcessResult r = test::run_process(argv, dir);
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  const std::string origin = std::string(c.location).rfind("--set", 0) == 0 ? std::string(c.location)
-                                                                           : file + ":" + c.location;
+  const std::string origin = std::string(c.location).rfind("--set", 0) == 0
+                                 ? std::string(c.location)
+                                 : file + ":" + c.location;
   const std::string expected = origin + ": " + (*c.key_path ? std::string(c.key_path) + ": " : "");
-  EXPECT_NE(r.err.find(expected), std::string::npos) << "expected '" << expected << "' in:\n" << r.err;
-  EXPECT_NE(r.err.find(c.message), std::string::npos) << "expected '" << c.message << "' in:\n" << r.err;
+  EXPECT_NE(r.err.find(expected), std::string::npos) << "expected '" << expected << "' in:\n"
+                                                     << r.err;
+  EXPECT_NE(r.err.find(c.message), std::string::npos) << "expected '" << c.message << "' in:\n"
+                                                      << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;
   // Nothing was simulated, so nothing was written.
   EXPECT_FALSE(std::filesystem::exists(dir + "/run"));
@@ -50,75 +55,206 @@ TEST_P(BadScenario, ExitsWithTwoNamingFileLineAndKey) {
 }
 
 const BadCase kCases[] = {
-    {"unknown_top_level_key", "run:\n  frames: 1\ncameras:\n  width: 640\n", {}, "3:1", "cameras",
+    {"unknown_top_level_key",
+     "run:\n  frames: 1\ncameras:\n  width: 640\n",
+     {},
+     "3:1",
+     "cameras",
      "unknown key 'cameras' (did you mean 'camera'?)"},
-    {"unknown_key_depth_2", "run:\n  frames: 1\n  framez: 2\n", {}, "3:3", "run.framez", "unknown key 'framez'"},
-    {"unknown_key_depth_3", "run:\n  frames: 1\n  trace:\n    categorys: [bus]\n", {}, "4:5",
-     "run.trace.categorys", "did you mean 'categories'?"},
-    {"unknown_key_depth_3_platform", "run:\n  frames: 1\nplatform:\n  ddr:\n    latency: 3\n", {}, "5:5",
-     "platform.ddr.latency", "unknown key 'latency'"},
-    {"unknown_key_in_list_item", "run:\n  frames: 1\ntraffic:\n  - name: a\n    colour: red\n", {}, "5:5",
-     "traffic.0.colour", "known here: name, read_fraction"},
-    {"wrong_type_integer", "run:\n  frames: ten\n", {}, "2:11", "run.frames",
+    {"unknown_key_depth_2",
+     "run:\n  frames: 1\n  framez: 2\n",
+     {},
+     "3:3",
+     "run.framez",
+     "unknown key 'framez'"},
+    {"unknown_key_depth_3",
+     "run:\n  frames: 1\n  trace:\n    categorys: [bus]\n",
+     {},
+     "4:5",
+     "run.trace.categorys",
+     "did you mean 'categories'?"},
+    {"unknown_key_depth_3_platform",
+     "run:\n  frames: 1\nplatform:\n  ddr:\n    latency: 3\n",
+     {},
+     "5:5",
+     "platform.ddr.latency",
+     "unknown key 'latency'"},
+    {"unknown_key_in_list_item",
+     "run:\n  frames: 1\ntraffic:\n  - name: a\n    colour: red\n",
+     {},
+     "5:5",
+     "traffic.0.colour",
+     "known here: name, read_fraction"},
+    {"wrong_type_integer",
+     "run:\n  frames: ten\n",
+     {},
+     "2:11",
+     "run.frames",
      "expected a non-negative integer, got 'ten'"},
-    {"wrong_type_negative", "run:\n  frames: -3\n", {}, "2:11", "run.frames", "expected a non-negative integer"},
-    {"wrong_type_section_is_scalar", "run:\n  frames: 1\ncamera: 5\n", {}, "3:9", "camera",
+    {"wrong_type_negative",
+     "run:\n  frames: -3\n",
+     {},
+     "2:11",
+     "run.frames",
+     "expected a non-negative integer"},
+    {"wrong_type_section_is_scalar",
+     "run:\n  frames: 1\ncamera: 5\n",
+     {},
+     "3:9",
+     "camera",
      "expected a mapping of keys, got '5'"},
-    {"wrong_type_list_is_mapping", "run:\n  frames: 1\ntraffic:\n  name: a\n", {}, "4:3", "traffic",
+    {"wrong_type_list_is_mapping",
+     "run:\n  frames: 1\ntraffic:\n  name: a\n",
+     {},
+     "4:3",
+     "traffic",
      "expected a list, got a mapping"},
-    {"wrong_type_duration_without_unit", "run:\n  frames: 1\n  sim_time: 10\n", {}, "3:13", "run.sim_time",
+    {"wrong_type_duration_without_unit",
+     "run:\n  frames: 1\n  sim_time: 10\n",
+     {},
+     "3:13",
+     "run.sim_time",
      "expected a duration such as '10 ms'"},
-    {"wrong_type_frequency_unit", "run:\n  frames: 1\ncamera:\n  pixel_clock: 25 MHZ\n", {}, "4:16",
-     "camera.pixel_clock", "expected a frequency"},
-    {"wrong_choice", "run:\n  frames: 1\ntraffic:\n  - name: a\n    pattern: zigzag\n", {}, "5:14",
-     "traffic.0.pattern", "expected one of sequential, strided, random, got 'zigzag'"},
-    {"wrong_choice_in_list", "run:\n  frames: 1\n  trace:\n    categories: [bus, gpu]\n", {}, "4:23",
-     "run.trace.categories.1", "expected one of all, bus"},
-    {"out_of_range_below", "run:\n  frames: 1\ncamera:\n  width: 10\n", {}, "4:10", "camera.width",
+    {"wrong_type_frequency_unit",
+     "run:\n  frames: 1\ncamera:\n  pixel_clock: 25 MHZ\n",
+     {},
+     "4:16",
+     "camera.pixel_clock",
+     "expected a frequency"},
+    {"wrong_choice",
+     "run:\n  frames: 1\ntraffic:\n  - name: a\n    pattern: zigzag\n",
+     {},
+     "5:14",
+     "traffic.0.pattern",
+     "expected one of sequential, strided, random, got 'zigzag'"},
+    {"wrong_choice_in_list",
+     "run:\n  frames: 1\n  trace:\n    categories: [bus, gpu]\n",
+     {},
+     "4:23",
+     "run.trace.categories.1",
+     "expected one of all, bus"},
+    {"out_of_range_below",
+     "run:\n  frames: 1\ncamera:\n  width: 10\n",
+     {},
+     "4:10",
+     "camera.width",
      "10 is below the minimum 16"},
-    {"out_of_range_above", "run:\n  frames: 1\ntraffic:\n  - name: a\n    read_fraction: 1.5\n", {}, "5:20",
-     "traffic.0.read_fraction", "1.5 is above the maximum 1"},
-    {"out_of_range_size", "run:\n  frames: 1\ntraffic:\n  - name: a\n    burst_bytes: 8 KiB\n", {}, "5:18",
-     "traffic.0.burst_bytes", "8 KiB is above the maximum 4 KiB"},
-    {"out_of_range_frame_rate", "run:\n  frames: 1\ncamera:\n  fps: 90\n", {}, "4:8", "camera.fps",
+    {"out_of_range_above",
+     "run:\n  frames: 1\ntraffic:\n  - name: a\n    read_fraction: 1.5\n",
+     {},
+     "5:20",
+     "traffic.0.read_fraction",
+     "1.5 is above the maximum 1"},
+    {"out_of_range_size",
+     "run:\n  frames: 1\ntraffic:\n  - name: a\n    burst_bytes: 8 KiB\n",
+     {},
+     "5:18",
+     "traffic.0.burst_bytes",
+     "8 KiB is above the maximum 4 KiB"},
+    {"out_of_range_frame_rate",
+     "run:\n  frames: 1\ncamera:\n  fps: 90\n",
+     {},
+     "4:8",
+     "camera.fps",
      "fewer than h_total x v_total = 420000"},
-    {"region_outside_memory", "run:\n  frames: 1\ntraffic:\n  - name: a\n    base: 0x30000000\n", {}, "5:11",
-     "traffic.0.base", "is not inside DDR [0x00000000, 0x20000000)"},
-    {"duplicate_generator_name", "run:\n  frames: 1\ntraffic:\n  - name: a\n  - name: a\n", {}, "5:11",
-     "traffic.1.name", "another generator is already named 'a'"},
-    {"required_key_missing", "run:\n  frames: 1\ntraffic:\n  - pattern: random\n", {}, "4:5", "traffic.0.name",
+    {"region_outside_memory",
+     "run:\n  frames: 1\ntraffic:\n  - name: a\n    base: 0x30000000\n",
+     {},
+     "5:11",
+     "traffic.0.base",
+     "is not inside DDR [0x00000000, 0x20000000)"},
+    {"duplicate_generator_name",
+     "run:\n  frames: 1\ntraffic:\n  - name: a\n  - name: a\n",
+     {},
+     "5:11",
+     "traffic.1.name",
+     "another generator is already named 'a'"},
+    {"required_key_missing",
+     "run:\n  frames: 1\ntraffic:\n  - pattern: random\n",
+     {},
+     "4:5",
+     "traffic.0.name",
      "required key is missing"},
-    {"nothing_ends_the_run", "run:\n  frames: 0\n", {}, "2:11", "run.frames", "nothing would end the run"},
+    {"nothing_ends_the_run",
+     "run:\n  frames: 0\n",
+     {},
+     "2:11",
+     "run.frames",
+     "nothing would end the run"},
     {"missing_referenced_file",
-     "run:\n  frames: 1\nplatform:\n  ddr:\n    preload:\n      - file: no-such.bin\n        address: 0\n", {},
-     "6:15", "platform.ddr.preload.0.file", "file 'no-such.bin' not found"},
+     "run:\n  frames: 1\nplatform:\n  ddr:\n    preload:\n      - file: no-such.bin\n        "
+     "address: 0\n",
+     {},
+     "6:15",
+     "platform.ddr.preload.0.file",
+     "file 'no-such.bin' not found"},
     {"duplicate_key", "run:\n  frames: 1\n  frames: 2\n", {}, "3:3", "run.frames", "duplicate key"},
-    {"malformed_yaml_flow", "run:\n  frames: 1\n  trace:\n    categories: [bus, mem\n", {}, "5:1",
-     "run.trace.categories", "malformed YAML: end of sequence flow not found"},
-    {"malformed_yaml_indentation", "run:\n  frames: 1\n   seed: 2\n", {}, "3:8", "run.frames.seed",
+    {"malformed_yaml_flow",
+     "run:\n  frames: 1\n  trace:\n    categories: [bus, mem\n",
+     {},
+     "5:1",
+     "run.trace.categories",
+     "malformed YAML: end of sequence flow not found"},
+    {"malformed_yaml_indentation",
+     "run:\n  frames: 1\n   seed: 2\n",
+     {},
+     "3:8",
+     "run.frames.seed",
      "malformed YAML: illegal map value"},
-    {"set_unknown_path", kHeader, {"run.frams=3"}, "--set run.frams=3", "run.frams",
+    {"set_unknown_path",
+     kHeader,
+     {"run.frams=3"},
+     "--set run.frams=3",
+     "run.frams",
      "unknown key 'frams' (did you mean 'frames'?)"},
-    {"set_unknown_section", kHeader, {"platform.dram.size=1GiB"}, "--set platform.dram.size=1GiB",
-     "platform.dram", "unknown key 'dram'"},
-    {"set_wrong_type", kHeader, {"run.seed=abc"}, "--set run.seed=abc", "run.seed",
+    {"set_unknown_section",
+     kHeader,
+     {"platform.dram.size=1GiB"},
+     "--set platform.dram.size=1GiB",
+     "platform.dram",
+     "unknown key 'dram'"},
+    {"set_wrong_type",
+     kHeader,
+     {"run.seed=abc"},
+     "--set run.seed=abc",
+     "run.seed",
      "expected a non-negative integer, got 'abc'"},
-    {"set_out_of_range", kHeader, {"camera.height=100000"}, "--set camera.height=100000", "camera.height",
+    {"set_out_of_range",
+     kHeader,
+     {"camera.height=100000"},
+     "--set camera.height=100000",
+     "camera.height",
      "is above the maximum 8192"},
-    {"set_through_a_value", kHeader, {"run.frames.x=1"}, "--set run.frames.x=1", "run.frames",
+    {"set_through_a_value",
+     kHeader,
+     {"run.frames.x=1"},
+     "--set run.frames.x=1",
+     "run.frames",
      "is a value, not a section"},
-    {"set_index_past_end", kHeader, {"traffic.4.name=g"}, "--set traffic.4.name=g", "traffic.4",
+    {"set_index_past_end",
+     kHeader,
+     {"traffic.4.name=g"},
+     "--set traffic.4.name=g",
+     "traffic.4",
      "past the end of the list"},
-    {"set_without_value", kHeader, {"run.frames"}, "--set run.frames", "", "expected path.to.key=value"},
+    {"set_without_value",
+     kHeader,
+     {"run.frames"},
+     "--set run.frames",
+     "",
+     "expected path.to.key=value"},
 };
 
-std::string case_name(const ::testing::TestParamInfo<BadCase>& info) { return info.param.name; }
+std::string case_name(const ::testing::TestParamInfo<BadCase>& info) {
+  return info.param.name;
+}
 
 INSTANTIATE_TEST_SUITE_P(Cli, BadScenario, ::testing::ValuesIn(kCases), case_name);
 
 TEST(BadScenarioFile, MissingScenarioFileIsBadInput) {
   const std::string dir = test::fresh_directory("bad-missing-file");
-  const auto r = test::run_process({SLAMVP_BINARY, "run", dir + "/nope.yaml", "--out", dir + "/run"});
+  const auto r =
+      test::run_process({SLAMVP_BINARY, "run", dir + "/nope.yaml", "--out", dir + "/run"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find(dir + "/nope.yaml: scenario file not found"), std::string::npos) << r.err;
 }

@@ -1,9 +1,9 @@
 // `slamvp run` end to end: the run directory contract of DESIGN.md, the
 // trace structure, determinism, and what failed or interrupted runs leave.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -20,7 +20,8 @@ using nlohmann::json;
 namespace {
 
 const std::string kDefault = std::string(SLAMVP_SOURCE_DIR) + "/scenarios/default.yaml";
-const char* kRunFiles[] = {"metrics.json", "frames.csv", "trace.json", "console.log", "scenario.resolved.yaml"};
+const char* kRunFiles[] = {"metrics.json", "frames.csv", "trace.json", "console.log",
+                           "scenario.resolved.yaml"};
 
 test::ProcessResult run_default(const std::string& out, std::vector<std::string> extra = {}) {
   std::vector<std::string> argv{SLAMVP_BINARY, "run", kDefault, "--out", out};
@@ -28,7 +29,9 @@ test::ProcessResult run_default(const std::string& out, std::vector<std::string>
   return test::run_process(argv);
 }
 
-json read_json(const std::string& path) { return json::parse(test::read_file(path)); }
+json read_json(const std::string& path) {
+  return json::parse(test::read_file(path));
+}
 
 }  // namespace
 
@@ -44,8 +47,10 @@ TEST(RunOutputs, DefaultRunWritesEveryFileAndPrintsItsDirectory) {
 
 TEST(RunOutputs, WithoutOutANewNumberedDirectoryUnderRuns) {
   const std::string dir = test::fresh_directory("run-numbered");
-  const auto first = test::run_process({SLAMVP_BINARY, "run", kDefault, "--set", "run.frames=1"}, dir);
-  const auto second = test::run_process({SLAMVP_BINARY, "run", kDefault, "--set", "run.frames=1"}, dir);
+  const auto first =
+      test::run_process({SLAMVP_BINARY, "run", kDefault, "--set", "run.frames=1"}, dir);
+  const auto second =
+      test::run_process({SLAMVP_BINARY, "run", kDefault, "--set", "run.frames=1"}, dir);
   ASSERT_EQ(first.exit_code, 0) << first.err;
   ASSERT_EQ(second.exit_code, 0) << second.err;
   EXPECT_EQ(first.out, "run directory: runs/default-001\n");
@@ -65,27 +70,33 @@ TEST(RunOutputs, MetricsFollowTheContract) {
   // Three VGA frames: done when frame 2 is read out at pixel-clock edge
   // 2 * 420000 + 383840 = 1223840, i.e. round(1223840e12 / 25175000) ps.
   EXPECT_DOUBLE_EQ(m["sim_time_s"].get<double>(), 48'613'306'852e-12);
-  for (const char* k : {"mean", "p50", "p99", "max"}) EXPECT_TRUE(m["frames"]["latency_ms"][k].is_number()) << k;
+  for (const char* k : {"mean", "p50", "p99", "max"})
+    EXPECT_TRUE(m["frames"]["latency_ms"][k].is_number()) << k;
   for (const char* master : {"video_writer", "cpu_reader"}) {
     const json& b = m["bus"]["masters"][master];
-    for (const char* k : {"bytes", "transactions", "bandwidth_MBps", "wait_ns"}) EXPECT_TRUE(b[k].is_number()) << k;
+    for (const char* k : {"bytes", "transactions", "bandwidth_MBps", "wait_ns"})
+      EXPECT_TRUE(b[k].is_number()) << k;
     for (const char* k : {"p50", "p99", "max"}) EXPECT_TRUE(b["latency_ns"][k].is_number()) << k;
     EXPECT_GT(b["transactions"].get<int>(), 1000);
   }
   // The writer hits its target: 36.9 MB/s.
   EXPECT_NEAR(m["bus"]["masters"]["video_writer"]["bandwidth_MBps"].get<double>(), 36.9, 0.05);
-  for (const char* k : {"bytes", "bandwidth_MBps", "utilization"}) EXPECT_TRUE(m["ddr"][k].is_number()) << k;
+  for (const char* k : {"bytes", "bandwidth_MBps", "utilization"})
+    EXPECT_TRUE(m["ddr"][k].is_number()) << k;
   EXPECT_TRUE(m["ddr"].contains("row_hit_rate"));
   EXPECT_EQ(m["ddr"]["bytes"].get<uint64_t>(),
             m["bus"]["masters"]["video_writer"]["bytes"].get<uint64_t>() +
                 m["bus"]["masters"]["cpu_reader"]["bytes"].get<uint64_t>());
 
   // Host-dependent figures live under "host" and nowhere else.
-  for (const char* k : {"wall_time_s", "realtime_factor", "host_mips"}) EXPECT_TRUE(m["host"].contains(k)) << k;
-  std::function<void(const json&, const std::string&)> no_host_keys = [&](const json& j, const std::string& at) {
+  for (const char* k : {"wall_time_s", "realtime_factor", "host_mips"})
+    EXPECT_TRUE(m["host"].contains(k)) << k;
+  std::function<void(const json&, const std::string&)> no_host_keys = [&](const json& j,
+                                                                          const std::string& at) {
     for (auto it = j.begin(); it != j.end(); ++it) {
       if (at.empty() && it.key() == "host") continue;
-      for (const char* k : {"wall_time_s", "realtime_factor", "host_mips"}) EXPECT_NE(it.key(), k) << at;
+      for (const char* k : {"wall_time_s", "realtime_factor", "host_mips"})
+        EXPECT_NE(it.key(), k) << at;
       if (it->is_object()) no_host_keys(*it, at + "." + it.key());
     }
   };
@@ -143,8 +154,10 @@ TEST(RunOutputs, TraceIsChromeTraceEventJsonWithMetadataSlicesAndCounters) {
   }
   EXPECT_GT(slices, 1000u);
   EXPECT_GT(counters, 10u);
-  for (const char* p : {"camera", "ddr", "traffic", "frames"}) EXPECT_TRUE(process_names.count(p)) << p;
-  for (const char* th : {"video_writer", "cpu_reader", "data bus"}) EXPECT_TRUE(thread_names.count(th)) << th;
+  for (const char* p : {"camera", "ddr", "traffic", "frames"})
+    EXPECT_TRUE(process_names.count(p)) << p;
+  for (const char* th : {"video_writer", "cpu_reader", "data bus"})
+    EXPECT_TRUE(thread_names.count(th)) << th;
   EXPECT_EQ(categories, (std::set<std::string>{"bus", "mem", "camera", "frames"}));
 }
 
@@ -152,7 +165,8 @@ TEST(RunOutputs, TraceCategoriesSelectWhatIsRecorded) {
   const std::string dir = test::fresh_directory("run-trace-off");
   ASSERT_EQ(run_default(dir + "/none", {"--set", "run.trace.categories=[]"}).exit_code, 0);
   ASSERT_EQ(run_default(dir + "/camera", {"--set", "run.trace.categories=[camera]"}).exit_code, 0);
-  const json none = read_json(dir + "/none/trace.json"), camera = read_json(dir + "/camera/trace.json");
+  const json none = read_json(dir + "/none/trace.json"),
+             camera = read_json(dir + "/camera/trace.json");
   EXPECT_FALSE(none["traceEvents"].empty());
   for (const json& e : none["traceEvents"]) EXPECT_EQ(e["ph"], "M");
   size_t camera_slices = 0;
@@ -186,15 +200,18 @@ TEST(RunOutputs, SameScenarioAndSeedGiveByteIdenticalRuns) {
 
 TEST(RunOutputs, SimTimeEndsTheRun) {
   const std::string dir = test::fresh_directory("run-simtime");
-  ASSERT_EQ(run_default(dir + "/run", {"--set", "run.frames=0", "--set", "run.sim_time=20ms"}).exit_code, 0);
+  ASSERT_EQ(
+      run_default(dir + "/run", {"--set", "run.frames=0", "--set", "run.sim_time=20ms"}).exit_code,
+      0);
   const json m = read_json(dir + "/run/metrics.json");
   EXPECT_EQ(m["end_reason"], "sim_time");
   EXPECT_DOUBLE_EQ(m["sim_time_s"].get<double>(), 0.02);
-  EXPECT_EQ(m["frames"]["count"], 1);    // frame 1 starts at 16.68 ms, ends at 31.93 ms
+  EXPECT_EQ(m["frames"]["count"], 1);  // frame 1 starts at 16.68 ms, ends at 31.93 ms
   EXPECT_EQ(m["frames"]["started"], 2);
   EXPECT_TRUE(m["frames"]["fps"].is_null());
   // The unfinished frame's row is there with empty cells.
-  EXPECT_NE(test::read_file(dir + "/run/frames.csv").find("\n1,16683217.478,,,\n"), std::string::npos);
+  EXPECT_NE(test::read_file(dir + "/run/frames.csv").find("\n1,16683217.478,,,\n"),
+            std::string::npos);
 }
 
 TEST(RunOutputs, ExistingOutputDirectoryIsRefused) {
@@ -228,8 +245,8 @@ TEST(RunOutputs, InterruptedRunLeavesOnlyAFailedDirectory) {
     const int null_fd = ::open("/dev/null", O_WRONLY);
     ::dup2(null_fd, 1);
     ::dup2(null_fd, 2);
-    ::execl(SLAMVP_BINARY, SLAMVP_BINARY, "run", kDefault.c_str(), "--out", out.c_str(), "--set", "run.frames=100000",
-            "--set", "run.trace.categories=[]", static_cast<char*>(nullptr));
+    ::execl(SLAMVP_BINARY, SLAMVP_BINARY, "run", kDefault.c_str(), "--out", out.c_str(), "--set",
+            "run.frames=100000", "--set", "run.trace.categories=[]", static_cast<char*>(nullptr));
     ::_exit(127);
   }
   // Wait until it is simulating (its trace file exists), then interrupt it.
@@ -245,7 +262,8 @@ TEST(RunOutputs, InterruptedRunLeavesOnlyAFailedDirectory) {
   EXPECT_FALSE(fs::exists(out));
   EXPECT_FALSE(fs::exists(out + ".partial"));
   ASSERT_TRUE(fs::exists(out + ".failed/error.txt"));
-  EXPECT_NE(test::read_file(out + ".failed/error.txt").find("interrupted by signal 2"), std::string::npos);
+  EXPECT_NE(test::read_file(out + ".failed/error.txt").find("interrupted by signal 2"),
+            std::string::npos);
   const json m = read_json(out + ".failed/metrics.json");
   EXPECT_EQ(m["status"], "failed");
   // The trace of a failed run is still a complete JSON document.

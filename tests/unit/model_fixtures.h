@@ -2,11 +2,11 @@
 // directly, and a recording target.
 #pragma once
 
-#include <systemc>
-#include <tlm>
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/simple_target_socket.h>
 
+#include <systemc>
+#include <tlm>
 #include <vector>
 
 #include "vp/bus/transaction_timing.h"
@@ -19,7 +19,8 @@ struct TestInitiator : sc_core::sc_module {
 
   // One blocking access; returns the annotated delay.
   sc_core::sc_time access(tlm::tlm_command cmd, uint64_t address, uint8_t* data, unsigned length,
-                          tlm::tlm_response_status* status = nullptr, sc_core::sc_time delay = sc_core::SC_ZERO_TIME,
+                          tlm::tlm_response_status* status = nullptr,
+                          sc_core::sc_time delay = sc_core::SC_ZERO_TIME,
                           vp::TransactionTiming* ext = nullptr) {
     tlm::tlm_generic_payload gp;
     gp.set_command(cmd);

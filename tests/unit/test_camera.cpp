@@ -12,7 +12,8 @@ struct CameraBench {
   vp::StatsRegistry stats;
   vp::FrameTable frames{tracer};
   vp::Camera camera;
-  explicit CameraBench(const vp::CameraConfig& c = {}) : camera("camera", c, frames, stats, tracer) {}
+  explicit CameraBench(const vp::CameraConfig& c = {})
+      : camera("camera", c, frames, stats, tracer) {}
 };
 }  // namespace
 
@@ -40,8 +41,8 @@ TEST(Camera, FramesStartAndEndOnPixelClockEdges) {
   EXPECT_EQ(b.frames.done_count(), 2u);
   EXPECT_EQ(b.frames.csv(),
             "frame,t_start_ns,t_end_ns,t_done_ns,latency_ns\n"
-            "0,0.000,15246871.897,15246871.897,15246871.897\n"              // edge 383840
-            "1,16683217.478,31930089.374,31930089.374,15246871.896\n"      // edges 420000, 803840
+            "0,0.000,15246871.897,15246871.897,15246871.897\n"         // edge 383840
+            "1,16683217.478,31930089.374,31930089.374,15246871.896\n"  // edges 420000, 803840
             "2,33366434.955,,,\n");
 }
 
@@ -69,7 +70,7 @@ TEST(FrameTable, SummaryCountsDoneFramesAndTheirLatency) {
   t.set_time(0, end, ps_time(4'000'000'000));  // 4 ms
   t.start(1, ps_time(10'000'000'000));
   t.set_time(1, extra, ps_time(11'000'000'000));
-  EXPECT_EQ(done, std::vector<uint64_t>{0});  // frame 1 still misses its required column
+  EXPECT_EQ(done, std::vector<uint64_t>{0});    // frame 1 still misses its required column
   t.set_time(1, end, ps_time(16'000'000'000));  // 6 ms latency
   EXPECT_EQ(done, (std::vector<uint64_t>{0, 1}));
   const nlohmann::json s = t.summary();

@@ -24,7 +24,8 @@ struct MemoryBench {
 
   explicit MemoryBench(vp::DdrConfig c = {}) : config(c) {
     config.size = vp::ByteSize{1 << 20};
-    memory = std::make_unique<vp::FixedLatencyMemory>("ddr", config, stats, "ddr", tracer, vp::Duration::from_us(1));
+    memory = std::make_unique<vp::FixedLatencyMemory>("ddr", config, stats, "ddr", tracer,
+                                                      vp::Duration::from_us(1));
     cpu = std::make_unique<test::TestInitiator>("cpu");
     cpu->socket.bind(memory->socket);
     sc_core::sc_start(sc_core::SC_ZERO_TIME);  // elaborate
@@ -50,8 +51,9 @@ TEST(FixedLatencyMemory, SecondAccessWaitsForTheDataBus) {
   vp::TransactionTiming first, second, third;
   b.cpu->access(tlm::TLM_READ_COMMAND, 0, data, 32, nullptr, sc_core::SC_ZERO_TIME, &first);
   // Same arrival: data ready at edge 14 but the bus is busy until edge 18.
-  EXPECT_EQ(b.cpu->access(tlm::TLM_READ_COMMAND, 64, data, 32, nullptr, sc_core::SC_ZERO_TIME, &second),
-            ps_time(22 * 1875));
+  EXPECT_EQ(
+      b.cpu->access(tlm::TLM_READ_COMMAND, 64, data, 32, nullptr, sc_core::SC_ZERO_TIME, &second),
+      ps_time(22 * 1875));
   EXPECT_EQ(first.wait, sc_core::SC_ZERO_TIME);
   EXPECT_EQ(second.wait, ps_time(4 * 1875));
   // A write arriving at 1 ns is accepted at edge 1, ready at 1 + 13 = 14,

@@ -21,7 +21,8 @@ std::string write_scenario(const std::string& name, const std::string& text) {
   return path;
 }
 
-std::vector<std::string> problems_of(const std::string& file, const std::vector<std::string>& sets = {}) {
+std::vector<std::string> problems_of(const std::string& file,
+                                     const std::vector<std::string>& sets = {}) {
   try {
     load_scenario(file, sets);
   } catch (const ScenarioError& e) {
@@ -64,9 +65,11 @@ traffic:
 }
 
 TEST(Scenario, OverridesReplaceCreateAndAppend) {
-  const std::string file = write_scenario("overrides", "run:\n  frames: 2\ntraffic:\n  - {name: a}\n");
-  const Scenario s = load_scenario(file, {"run.frames=7", "camera.fps=25", "traffic.0.burst_bytes=256",
-                                          "traffic.1.name=b", "run.trace.categories=[camera]"});
+  const std::string file =
+      write_scenario("overrides", "run:\n  frames: 2\ntraffic:\n  - {name: a}\n");
+  const Scenario s =
+      load_scenario(file, {"run.frames=7", "camera.fps=25", "traffic.0.burst_bytes=256",
+                           "traffic.1.name=b", "run.trace.categories=[camera]"});
   EXPECT_EQ(s.run.frames, 7u);
   EXPECT_EQ(s.camera.fps, 25.0);
   ASSERT_EQ(s.traffic.size(), 2u);
@@ -88,7 +91,8 @@ TEST(Scenario, ResolvedYamlLoadsBackToTheSameScenario) {
 }
 
 TEST(Scenario, EveryProblemIsReportedInFileOrder) {
-  const std::string file = write_scenario("many", "run:\n  frames: x\n  seeds: 3\ncamera:\n  width: 1\n");
+  const std::string file =
+      write_scenario("many", "run:\n  frames: x\n  seeds: 3\ncamera:\n  width: 1\n");
   const auto lines = problems_of(file);
   ASSERT_EQ(lines.size(), 3u);
   EXPECT_EQ(lines[0], file + ":2:11: run.frames: expected a non-negative integer, got 'x'");
@@ -112,8 +116,8 @@ TEST(Scenario, CrossKeyProblemsPointAtTheKeyToChange) {
 
 TEST(Scenario, KeyReferenceListsEveryKey) {
   const std::string ref = vp::config::key_reference();
-  for (const char* key : {"platform.ddr.clock", "camera.pixel_clock", "traffic.N.bandwidth_MBps", "run.frames",
-                          "run.sim_time", "run.seed", "run.trace.categories"}) {
+  for (const char* key : {"platform.ddr.clock", "camera.pixel_clock", "traffic.N.bandwidth_MBps",
+                          "run.frames", "run.sim_time", "run.seed", "run.trace.categories"}) {
     EXPECT_NE(ref.find(key), std::string::npos) << key;
   }
 }

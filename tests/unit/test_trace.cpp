@@ -15,7 +15,8 @@ using vp::Tracer;
 
 namespace {
 std::string temp_file(const char* name) {
-  return (std::filesystem::temp_directory_path() / (std::string("slamvp-trace-") + name + ".json")).string();
+  return (std::filesystem::temp_directory_path() / (std::string("slamvp-trace-") + name + ".json"))
+      .string();
 }
 nlohmann::json read_json(const std::string& path) {
   std::ifstream in(path);
@@ -26,9 +27,11 @@ nlohmann::json read_json(const std::string& path) {
 TEST(Tracer, WritesChromeTraceEventsWithNanosecondTimestamps) {
   const std::string path = temp_file("basic");
   Tracer t;
-  t.open(path, static_cast<uint32_t>(TraceCategory::Bus) | static_cast<uint32_t>(TraceCategory::Memory));
+  t.open(path,
+         static_cast<uint32_t>(TraceCategory::Bus) | static_cast<uint32_t>(TraceCategory::Memory));
   const auto track = t.track("traffic", "gen \"0\"");
-  t.complete(TraceCategory::Bus, track, "read", ps_time(1'234'567), ps_time(2'000'999), {{"bytes", 64}});
+  t.complete(TraceCategory::Bus, track, "read", ps_time(1'234'567), ps_time(2'000'999),
+             {{"bytes", 64}});
   t.instant(TraceCategory::Bus, track, "irq", ps_time(5'000'000));
   t.counter(TraceCategory::Memory, track, "ddr bandwidth", ps_time(10'000'000), {{"MBps", 12.5}});
   t.complete(TraceCategory::Camera, track, "filtered out", ps_time(0), ps_time(1));
@@ -46,7 +49,7 @@ TEST(Tracer, WritesChromeTraceEventsWithNanosecondTimestamps) {
   const auto& x = ev[4];
   EXPECT_EQ(x["ph"], "X");
   EXPECT_EQ(x["cat"], "bus");
-  EXPECT_DOUBLE_EQ(x["ts"].get<double>(), 1.234);  // 1234.567 ns truncated to 1234 ns
+  EXPECT_DOUBLE_EQ(x["ts"].get<double>(), 1.234);   // 1234.567 ns truncated to 1234 ns
   EXPECT_DOUBLE_EQ(x["dur"].get<double>(), 0.766);  // 2000 ns - 1234 ns
   EXPECT_EQ(x["args"]["bytes"], 64);
   EXPECT_EQ(ev[5]["ph"], "i");
@@ -94,11 +97,13 @@ TEST(WindowedActivity, SplitsIntervalsExactlyAcrossWindows) {
   std::vector<std::tuple<double, std::string, double>> counters;
   for (const auto& e : ev) {
     if (e["ph"] != "C") continue;
-    const double v = e["args"].contains("MBps") ? e["args"]["MBps"].get<double>() : e["args"]["busy"].get<double>();
+    const double v = e["args"].contains("MBps") ? e["args"]["MBps"].get<double>()
+                                                : e["args"]["busy"].get<double>();
     counters.emplace_back(e["ts"].get<double>(), e["name"].get<std::string>(), v);
   }
   ASSERT_EQ(counters.size(), 10u);
-  EXPECT_EQ(counters[0], std::make_tuple(0.0, std::string("ddr bandwidth"), 200.0));  // 200 B in 1 us
+  EXPECT_EQ(counters[0],
+            std::make_tuple(0.0, std::string("ddr bandwidth"), 200.0));  // 200 B in 1 us
   EXPECT_EQ(counters[1], std::make_tuple(0.0, std::string("ddr utilization"), 0.5));
   EXPECT_EQ(counters[2], std::make_tuple(1.0, std::string("ddr bandwidth"), 100.0));
   EXPECT_EQ(counters[3], std::make_tuple(1.0, std::string("ddr utilization"), 0.25));

@@ -93,11 +93,12 @@ TEST(TrafficGenerator, RandomAddressesAreAlignedInRangeAndSeeded) {
 TEST(TrafficGenerator, RateLimitedWritesHaveTheUnloadedLatency) {
   vp::StatsRegistry stats;
   vp::Tracer tracer;
-  vp::FixedLatencyMemory mem("ddr", simple_memory(), stats, "ddr", tracer, vp::Duration::from_us(1));
+  vp::FixedLatencyMemory mem("ddr", simple_memory(), stats, "ddr", tracer,
+                             vp::Duration::from_us(1));
   vp::TrafficConfig t = generator("w");
   t.read_fraction = 0;
-  t.bandwidth_MBps = 320;                  // 64 B every 200 ns = 100 clocks
-  t.stop = vp::Duration::from_ns(1000);    // issues at 0, 200, ..., 800 ns
+  t.bandwidth_MBps = 320;                // 64 B every 200 ns = 100 clocks
+  t.stop = vp::Duration::from_ns(1000);  // issues at 0, 200, ..., 800 ns
   vp::TrafficGenerator g("w", t, 1, stats, tracer);
   g.socket.bind(mem.socket);
   sc_core::sc_start(sc_core::sc_time(2, sc_core::SC_US));
@@ -119,7 +120,8 @@ TEST(TrafficGenerator, RateLimitedWritesHaveTheUnloadedLatency) {
 TEST(TrafficGenerator, TwoBackToBackReadersContendForTheDataBus) {
   vp::StatsRegistry stats;
   vp::Tracer tracer;
-  vp::FixedLatencyMemory mem("ddr", simple_memory(), stats, "ddr", tracer, vp::Duration::from_us(1));
+  vp::FixedLatencyMemory mem("ddr", simple_memory(), stats, "ddr", tracer,
+                             vp::Duration::from_us(1));
   vp::Router bus("bus");
   bus.initiator_socket.bind(mem.socket);
   bus.map(0, 0, 1 << 20, "ddr");
@@ -147,7 +149,8 @@ TEST(TrafficGenerator, StopsAtItsFirstErrorResponse) {
   vp::StatsRegistry stats;
   vp::Tracer tracer;
   vp::Router bus("bus");  // no targets mapped: every address is a decode error
-  vp::FixedLatencyMemory mem("ddr", simple_memory(), stats, "ddr", tracer, vp::Duration::from_us(1));
+  vp::FixedLatencyMemory mem("ddr", simple_memory(), stats, "ddr", tracer,
+                             vp::Duration::from_us(1));
   bus.initiator_socket.bind(mem.socket);
   bus.map(0, 0x100000, 0x1000, "ddr");
   vp::TrafficGenerator g("g", generator("g"), 1, stats, tracer);  // region 0x1000 is unmapped

@@ -17,8 +17,8 @@ Router::Router(sc_core::sc_module_name name)
 void Router::map(unsigned port, uint64_t base, uint64_t size, const std::string& target_name) {
   for (const Region& r : regions_) {
     if (base < r.base + r.size && r.base < base + size) {
-      throw std::invalid_argument("address range of '" + target_name + "' [" + format_hex(base) + ", " +
-                                  format_hex(base + size) + ") overlaps '" + r.name + "' [" +
+      throw std::invalid_argument("address range of '" + target_name + "' [" + format_hex(base) +
+                                  ", " + format_hex(base + size) + ") overlaps '" + r.name + "' [" +
                                   format_hex(r.base) + ", " + format_hex(r.base + r.size) + ")");
     }
   }

@@ -6,12 +6,12 @@
 // It adds no time: bus timing belongs to the interconnect that wraps it.
 #pragma once
 
-#include <systemc>
-#include <tlm>
 #include <tlm_utils/multi_passthrough_initiator_socket.h>
 #include <tlm_utils/multi_passthrough_target_socket.h>
 
 #include <string>
+#include <systemc>
+#include <tlm>
 #include <vector>
 
 namespace vp {

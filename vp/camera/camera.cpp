@@ -6,7 +6,8 @@ Camera::Camera(sc_core::sc_module_name name, const CameraConfig& config, FrameTa
                StatsRegistry& stats, Tracer& tracer)
     : sc_module(name),
       timing_(VideoTiming::from(config)),
-      pixel_clock_(std::string(this->name()) + ".pixel_clock", config.pixel_clock, to_sc_time(config.start)),
+      pixel_clock_(std::string(this->name()) + ".pixel_clock", config.pixel_clock,
+                   to_sc_time(config.start)),
       frames_(frames),
       readout_column_(frames.add_time_column("t_end_ns", true)),
       tracer_(tracer),

@@ -20,8 +20,8 @@ class Camera : public sc_core::sc_module {
   sc_core::sc_event frame_started;
   sc_core::sc_event frame_read_out;
 
-  Camera(sc_core::sc_module_name name, const CameraConfig& config, FrameTable& frames, StatsRegistry& stats,
-         Tracer& tracer);
+  Camera(sc_core::sc_module_name name, const CameraConfig& config, FrameTable& frames,
+         StatsRegistry& stats, Tracer& tracer);
 
   const VideoTiming& timing() const { return timing_; }
   const ClockDomain& pixel_clock() const { return pixel_clock_; }

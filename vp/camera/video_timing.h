@@ -25,7 +25,9 @@ struct VideoTiming {
   }
   // Edge at which the last active pixel of frame n has been clocked out.
   uint64_t readout_end_edge(uint64_t frame) const { return pixel_edge(frame, height - 1, width); }
-  double frame_rate() const { return static_cast<double>(pixel_clock_hz) / static_cast<double>(frame_clocks); }
+  double frame_rate() const {
+    return static_cast<double>(pixel_clock_hz) / static_cast<double>(frame_clocks);
+  }
 };
 
 }  // namespace vp

@@ -2,13 +2,13 @@
 //   slamvp run SCENARIO [--set k=v ...] [--out DIR] [--quiet]
 //   slamvp check SCENARIO [--set k=v ...]
 //   slamvp keys
-#include <systemc>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <systemc>
 
 #include "vp/config/loader.h"
 #include "vp/top/run.h"
@@ -28,7 +28,8 @@ int load(const std::string& file, const std::vector<std::string>& overrides, vp:
 }  // namespace
 
 int sc_main(int argc, char* argv[]) {
-  CLI::App app{"slamvp: SystemC/TLM virtual platform of an embedded visual-SLAM system on a Zynq-7020"};
+  CLI::App app{
+      "slamvp: SystemC/TLM virtual platform of an embedded visual-SLAM system on a Zynq-7020"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "slamvp 0.1.0");
 
@@ -40,15 +41,18 @@ int sc_main(int argc, char* argv[]) {
   run->add_option("SCENARIO", scenario_file, "scenario YAML file")->required();
   run->add_option("--set", overrides, "override a scenario key: path.to.key=value (repeatable)")
       ->type_name("KEY=VALUE");
-  run->add_option("--out", out_dir, "run directory to create (must not exist); default runs/<scenario>-NNN");
+  run->add_option("--out", out_dir,
+                  "run directory to create (must not exist); default runs/<scenario>-NNN");
   run->add_flag("-q,--quiet", quiet, "no progress line and no warnings on stderr");
 
-  auto* check = app.add_subcommand("check", "validate a scenario and print it resolved, defaults filled in");
+  auto* check =
+      app.add_subcommand("check", "validate a scenario and print it resolved, defaults filled in");
   check->add_option("SCENARIO", scenario_file, "scenario YAML file")->required();
   check->add_option("--set", overrides, "override a scenario key: path.to.key=value (repeatable)")
       ->type_name("KEY=VALUE");
 
-  auto* keys = app.add_subcommand("keys", "list every scenario key with its type, default, range and meaning");
+  auto* keys = app.add_subcommand(
+      "keys", "list every scenario key with its type, default, range and meaning");
 
   try {
     app.parse(argc, argv);

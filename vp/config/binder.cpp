@@ -4,18 +4,30 @@ namespace vp::config {
 
 const char* kind_name(Kind kind) {
   switch (kind) {
-    case Kind::Uint: return "unsigned integer";
-    case Kind::Int: return "integer";
-    case Kind::Real: return "number";
-    case Kind::Bool: return "boolean";
-    case Kind::String: return "string";
-    case Kind::Choice: return "choice";
-    case Kind::ChoiceList: return "list of choices";
-    case Kind::Duration: return "duration";
-    case Kind::Frequency: return "frequency";
-    case Kind::ByteSize: return "size";
-    case Kind::Address: return "address";
-    case Kind::File: return "file";
+    case Kind::Uint:
+      return "unsigned integer";
+    case Kind::Int:
+      return "integer";
+    case Kind::Real:
+      return "number";
+    case Kind::Bool:
+      return "boolean";
+    case Kind::String:
+      return "string";
+    case Kind::Choice:
+      return "choice";
+    case Kind::ChoiceList:
+      return "list of choices";
+    case Kind::Duration:
+      return "duration";
+    case Kind::Frequency:
+      return "frequency";
+    case Kind::ByteSize:
+      return "size";
+    case Kind::Address:
+      return "address";
+    case Kind::File:
+      return "file";
   }
   return "?";
 }
@@ -31,10 +43,18 @@ FieldSpec make(const char* key, Kind kind, void* target, const char* doc) {
 }
 }  // namespace
 
-FieldSpec field(const char* key, uint64_t& v, const char* doc) { return make(key, Kind::Uint, &v, doc); }
-FieldSpec field(const char* key, int64_t& v, const char* doc) { return make(key, Kind::Int, &v, doc); }
-FieldSpec field(const char* key, double& v, const char* doc) { return make(key, Kind::Real, &v, doc); }
-FieldSpec field(const char* key, bool& v, const char* doc) { return make(key, Kind::Bool, &v, doc); }
+FieldSpec field(const char* key, uint64_t& v, const char* doc) {
+  return make(key, Kind::Uint, &v, doc);
+}
+FieldSpec field(const char* key, int64_t& v, const char* doc) {
+  return make(key, Kind::Int, &v, doc);
+}
+FieldSpec field(const char* key, double& v, const char* doc) {
+  return make(key, Kind::Real, &v, doc);
+}
+FieldSpec field(const char* key, bool& v, const char* doc) {
+  return make(key, Kind::Bool, &v, doc);
+}
 FieldSpec field(const char* key, std::string& v, const char* doc) {
   return make(key, Kind::String, &v, doc);
 }
@@ -50,14 +70,17 @@ FieldSpec field(const char* key, ByteSize& v, const char* doc) {
 FieldSpec address(const char* key, uint64_t& v, const char* doc) {
   return make(key, Kind::Address, &v, doc);
 }
-FieldSpec file(const char* key, std::string& v, const char* doc) { return make(key, Kind::File, &v, doc); }
-FieldSpec choice(const char* key, std::string& v, std::vector<std::string> choices, const char* doc) {
+FieldSpec file(const char* key, std::string& v, const char* doc) {
+  return make(key, Kind::File, &v, doc);
+}
+FieldSpec choice(const char* key, std::string& v, std::vector<std::string> choices,
+                 const char* doc) {
   FieldSpec s = make(key, Kind::Choice, &v, doc);
   s.choices = std::move(choices);
   return s;
 }
-FieldSpec choice_list(const char* key, std::vector<std::string>& v, std::vector<std::string> choices,
-                      const char* doc) {
+FieldSpec choice_list(const char* key, std::vector<std::string>& v,
+                      std::vector<std::string> choices, const char* doc) {
   FieldSpec s = make(key, Kind::ChoiceList, &v, doc);
   s.choices = std::move(choices);
   return s;

@@ -15,18 +15,18 @@
 namespace vp::config {
 
 enum class Kind {
-  Uint,       // uint64_t
-  Int,        // int64_t
-  Real,       // double
-  Bool,       // bool
-  String,     // std::string
-  Choice,     // std::string restricted to `choices`
-  ChoiceList, // std::vector<std::string>, each restricted to `choices`
-  Duration,   // vp::Duration
-  Frequency,  // vp::Frequency
-  ByteSize,   // vp::ByteSize
-  Address,    // uint64_t shown in hex
-  File,       // std::string naming a file that must exist (relative to the scenario file)
+  Uint,        // uint64_t
+  Int,         // int64_t
+  Real,        // double
+  Bool,        // bool
+  String,      // std::string
+  Choice,      // std::string restricted to `choices`
+  ChoiceList,  // std::vector<std::string>, each restricted to `choices`
+  Duration,    // vp::Duration
+  Frequency,   // vp::Frequency
+  ByteSize,    // vp::ByteSize
+  Address,     // uint64_t shown in hex
+  File,        // std::string naming a file that must exist (relative to the scenario file)
 };
 
 const char* kind_name(Kind kind);
@@ -42,10 +42,21 @@ struct FieldSpec {
   std::vector<std::string> choices;
   bool required = false;  // must be given (no meaningful default)
 
-  FieldSpec& at_least(long double v) { has_min = true; min = v; return *this; }
-  FieldSpec& at_most(long double v) { has_max = true; max = v; return *this; }
+  FieldSpec& at_least(long double v) {
+    has_min = true;
+    min = v;
+    return *this;
+  }
+  FieldSpec& at_most(long double v) {
+    has_max = true;
+    max = v;
+    return *this;
+  }
   FieldSpec& range(long double lo, long double hi) { return at_least(lo).at_most(hi); }
-  FieldSpec& must_be_given() { required = true; return *this; }
+  FieldSpec& must_be_given() {
+    required = true;
+    return *this;
+  }
 };
 
 // Typed constructors: the C++ type of the target picks the kind.
@@ -59,9 +70,10 @@ FieldSpec field(const char* key, Frequency& v, const char* doc);
 FieldSpec field(const char* key, ByteSize& v, const char* doc);
 FieldSpec address(const char* key, uint64_t& v, const char* doc);
 FieldSpec file(const char* key, std::string& v, const char* doc);
-FieldSpec choice(const char* key, std::string& v, std::vector<std::string> choices, const char* doc);
-FieldSpec choice_list(const char* key, std::vector<std::string>& v, std::vector<std::string> choices,
-                      const char* doc);
+FieldSpec choice(const char* key, std::string& v, std::vector<std::string> choices,
+                 const char* doc);
+FieldSpec choice_list(const char* key, std::vector<std::string>& v,
+                      std::vector<std::string> choices, const char* doc);
 
 // Element access for a list of sections, independent of the element type.
 struct ListAccess {
@@ -74,7 +86,8 @@ class Binder {
  public:
   virtual ~Binder() = default;
   virtual void value(const FieldSpec& spec) = 0;
-  virtual void section(const char* key, const char* doc, const std::function<void(Binder&)>& body) = 0;
+  virtual void section(const char* key, const char* doc,
+                       const std::function<void(Binder&)>& body) = 0;
   virtual void list(const char* key, const char* doc, const ListAccess& access) = 0;
 };
 

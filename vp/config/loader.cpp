@@ -45,8 +45,8 @@ std::string join(const std::vector<std::string>& items, const char* sep) {
 
 // Shared state of one load: where things came from and what went wrong.
 struct LoadContext {
-  std::string file;                               // as given by the user
-  fs::path base_dir;                              // referenced files are relative to it
+  std::string file;                              // as given by the user
+  fs::path base_dir;                             // referenced files are relative to it
   std::map<std::string, std::string> overrides;  // path -> "--set path=value"
   SourceMap* source = nullptr;
   std::vector<std::string> problems;
@@ -60,7 +60,8 @@ struct LoadContext {
   std::vector<std::string> sorted() const {
     std::vector<size_t> order(problems.size());
     for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return positions[a] < positions[b]; });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t a, size_t b) { return positions[a] < positions[b]; });
     std::vector<std::string> out;
     for (size_t i : order) {
       if (std::find(out.begin(), out.end(), problems[i]) == out.end()) out.push_back(problems[i]);
@@ -104,21 +105,31 @@ std::string with_article(const std::string& noun) {
 
 std::string describe_node(const YAML::Node& n) {
   switch (n.Type()) {
-    case YAML::NodeType::Map: return "a mapping";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Null: return "nothing";
-    case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
-    default: return "an undefined value";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Null:
+      return "nothing";
+    case YAML::NodeType::Scalar:
+      return "'" + n.Scalar() + "'";
+    default:
+      return "an undefined value";
   }
 }
 
 std::string format_limit(Kind kind, long double v) {
   switch (kind) {
-    case Kind::Duration: return format_duration(Duration{static_cast<uint64_t>(v)});
-    case Kind::Frequency: return format_frequency(Frequency{static_cast<uint64_t>(v)});
-    case Kind::ByteSize: return format_byte_size(ByteSize{static_cast<uint64_t>(v)});
-    case Kind::Address: return format_hex(static_cast<uint64_t>(v));
-    case Kind::Real: return format_real(static_cast<double>(v));
+    case Kind::Duration:
+      return format_duration(Duration{static_cast<uint64_t>(v)});
+    case Kind::Frequency:
+      return format_frequency(Frequency{static_cast<uint64_t>(v)});
+    case Kind::ByteSize:
+      return format_byte_size(ByteSize{static_cast<uint64_t>(v)});
+    case Kind::Address:
+      return format_hex(static_cast<uint64_t>(v));
+    case Kind::Real:
+      return format_real(static_cast<double>(v));
     default: {
       std::ostringstream s;
       s << static_cast<long long>(v);
@@ -146,8 +157,9 @@ class Loader : public Binder {
       auto dup = std::find_if(entries_.begin(), entries_.end(),
                               [&](const Entry& e) { return e.key == key; });
       if (dup != entries_.end()) {
-        ctx_.problem(child(key.c_str()), it->first.Mark(),
-                     "duplicate key (first given at line " + std::to_string(dup->key_mark.line + 1) + ")");
+        ctx_.problem(
+            child(key.c_str()), it->first.Mark(),
+            "duplicate key (first given at line " + std::to_string(dup->key_mark.line + 1) + ")");
         continue;
       }
       entries_.push_back(Entry{key, it->first.Mark(), it->second, false});
@@ -189,8 +201,9 @@ class Loader : public Binder {
 
     if (s.kind == Kind::ChoiceList) {
       if (!n.IsSequence()) {
-        ctx_.problem(path, mark, "expected a list such as [" + join(s.choices, ", ") + "], got " +
-                                     describe_node(n));
+        ctx_.problem(
+            path, mark,
+            "expected a list such as [" + join(s.choices, ", ") + "], got " + describe_node(n));
         return;
       }
       std::vector<std::string> out;
@@ -206,7 +219,8 @@ class Loader : public Binder {
       return;
     }
     if (!n.IsScalar()) {
-      ctx_.problem(path, mark, "expected " + with_article(kind_name(s.kind)) + ", got " + describe_node(n));
+      ctx_.problem(path, mark,
+                   "expected " + with_article(kind_name(s.kind)) + ", got " + describe_node(n));
       return;
     }
     const std::string& text = n.Scalar();
@@ -250,7 +264,8 @@ class Loader : public Binder {
         return;
       case Kind::Choice:
         if (!is_choice(s, text)) {
-          return ctx_.problem(path, mark, "expected one of " + join(s.choices, ", ") + ", got '" + text + "'");
+          return ctx_.problem(path, mark,
+                              "expected one of " + join(s.choices, ", ") + ", got '" + text + "'");
         }
         *static_cast<std::string*>(s.target) = text;
         return;
@@ -281,7 +296,8 @@ class Loader : public Binder {
         p = fs::absolute(p).lexically_normal();
         std::error_code ec;
         if (!fs::exists(p, ec)) {
-          return ctx_.problem(path, mark, "file '" + text + "' not found (looked for " + p.string() + ")");
+          return ctx_.problem(path, mark,
+                              "file '" + text + "' not found (looked for " + p.string() + ")");
         }
         if (!fs::is_regular_file(p, ec)) {
           return ctx_.problem(path, mark, "'" + p.string() + "' is not a regular file");
@@ -289,7 +305,8 @@ class Loader : public Binder {
         *static_cast<std::string*>(s.target) = p.string();
         return;
       }
-      case Kind::ChoiceList: break;
+      case Kind::ChoiceList:
+        break;
     }
     (void)check_range;
   }
@@ -321,7 +338,8 @@ class Loader : public Binder {
       const std::string item_path = path + "." + std::to_string(i);
       ctx_.source->set(item_path, ctx_.location(item_path, n[i].Mark()));
       if (!n[i].IsMap()) {
-        ctx_.problem(item_path, n[i].Mark(), "expected a mapping of keys, got " + describe_node(n[i]));
+        ctx_.problem(item_path, n[i].Mark(),
+                     "expected a mapping of keys, got " + describe_node(n[i]));
         continue;
       }
       Loader inner(ctx_, n[i], item_path, n[i].Mark());
@@ -354,13 +372,18 @@ class Loader : public Binder {
     return std::find(s.choices.begin(), s.choices.end(), v) != s.choices.end();
   }
 
-  bool in_range(const FieldSpec& s, long double v, const std::string& path, const YAML::Mark& mark) {
+  bool in_range(const FieldSpec& s, long double v, const std::string& path,
+                const YAML::Mark& mark) {
     if (s.has_min && v < s.min) {
-      ctx_.problem(path, mark, format_limit(s.kind, v) + " is below the minimum " + format_limit(s.kind, s.min));
+      ctx_.problem(
+          path, mark,
+          format_limit(s.kind, v) + " is below the minimum " + format_limit(s.kind, s.min));
       return false;
     }
     if (s.has_max && v > s.max) {
-      ctx_.problem(path, mark, format_limit(s.kind, v) + " is above the maximum " + format_limit(s.kind, s.max));
+      ctx_.problem(
+          path, mark,
+          format_limit(s.kind, v) + " is above the maximum " + format_limit(s.kind, s.max));
       return false;
     }
     return true;
@@ -389,8 +412,8 @@ void apply_override(YAML::Node& root, const std::string& assignment, LoadContext
   std::vector<std::string> segments;
   std::stringstream ss(path);
   for (std::string seg; std::getline(ss, seg, '.');) segments.push_back(seg);
-  if (path.back() == '.' ||
-      std::any_of(segments.begin(), segments.end(), [](const std::string& s) { return s.empty(); })) {
+  if (path.back() == '.' || std::any_of(segments.begin(), segments.end(),
+                                        [](const std::string& s) { return s.empty(); })) {
     ctx.add(origin + ": " + path + ": empty key in path");
     return;
   }
@@ -418,13 +441,15 @@ void apply_override(YAML::Node& root, const std::string& assignment, LoadContext
         return;
       }
       if (*index > cur.size()) {
-        ctx.add(origin + ": " + walked + ": index " + seg + " is past the end of the list (it has " +
-                               std::to_string(cur.size()) + " items; index " + std::to_string(cur.size()) +
-                               " adds one)");
+        ctx.add(origin + ": " + walked + ": index " + seg +
+                " is past the end of the list (it has " + std::to_string(cur.size()) +
+                " items; index " + std::to_string(cur.size()) + " adds one)");
         return;
       }
-      if (*index == cur.size()) cur.push_back(leaf ? value : YAML::Node(YAML::NodeType::Map));
-      else if (leaf) cur[*index] = value;
+      if (*index == cur.size())
+        cur.push_back(leaf ? value : YAML::Node(YAML::NodeType::Map));
+      else if (leaf)
+        cur[*index] = value;
       if (!leaf) {
         YAML::Node next = cur[*index];
         if (next.IsNull()) cur[*index] = YAML::Node(YAML::NodeType::Map);
@@ -495,16 +520,26 @@ class Emitter : public Binder {
   void value(const FieldSpec& s) override {
     out_ << YAML::Key << s.key << YAML::Value;
     switch (s.kind) {
-      case Kind::Uint: out_ << *static_cast<uint64_t*>(s.target); break;
-      case Kind::Int: out_ << *static_cast<int64_t*>(s.target); break;
-      case Kind::Real: out_ << format_real(*static_cast<double*>(s.target)); break;
-      case Kind::Bool: out_ << (*static_cast<bool*>(s.target) ? "true" : "false"); break;
+      case Kind::Uint:
+        out_ << *static_cast<uint64_t*>(s.target);
+        break;
+      case Kind::Int:
+        out_ << *static_cast<int64_t*>(s.target);
+        break;
+      case Kind::Real:
+        out_ << format_real(*static_cast<double*>(s.target));
+        break;
+      case Kind::Bool:
+        out_ << (*static_cast<bool*>(s.target) ? "true" : "false");
+        break;
       case Kind::String:
       case Kind::Choice:
       case Kind::File: {
         const auto& v = *static_cast<std::string*>(s.target);
-        if (v.empty()) out_ << YAML::Null;
-        else out_ << YAML::DoubleQuoted << v;
+        if (v.empty())
+          out_ << YAML::Null;
+        else
+          out_ << YAML::DoubleQuoted << v;
         break;
       }
       case Kind::ChoiceList: {
@@ -513,15 +548,24 @@ class Emitter : public Binder {
         out_ << YAML::EndSeq;
         break;
       }
-      case Kind::Duration: out_ << format_duration(*static_cast<Duration*>(s.target)); break;
-      case Kind::Frequency: out_ << format_frequency(*static_cast<Frequency*>(s.target)); break;
-      case Kind::ByteSize: out_ << format_byte_size(*static_cast<ByteSize*>(s.target)); break;
-      case Kind::Address: out_ << format_hex(*static_cast<uint64_t*>(s.target)); break;
+      case Kind::Duration:
+        out_ << format_duration(*static_cast<Duration*>(s.target));
+        break;
+      case Kind::Frequency:
+        out_ << format_frequency(*static_cast<Frequency*>(s.target));
+        break;
+      case Kind::ByteSize:
+        out_ << format_byte_size(*static_cast<ByteSize*>(s.target));
+        break;
+      case Kind::Address:
+        out_ << format_hex(*static_cast<uint64_t*>(s.target));
+        break;
     }
     if (*s.doc) out_ << YAML::Comment(s.doc);
   }
 
-  void section(const char* key, const char* doc, const std::function<void(Binder&)>& body) override {
+  void section(const char* key, const char* doc,
+               const std::function<void(Binder&)>& body) override {
     out_ << YAML::Key << key;
     if (*doc) out_ << YAML::Comment(doc);
     out_ << YAML::Value << YAML::BeginMap;
@@ -554,7 +598,8 @@ class Emitter : public Binder {
 // Walks the bindings of a default scenario and lists every key.
 class Reference : public Binder {
  public:
-  explicit Reference(std::ostringstream& out, std::string prefix = {}) : out_(out), prefix_(std::move(prefix)) {}
+  explicit Reference(std::ostringstream& out, std::string prefix = {})
+      : out_(out), prefix_(std::move(prefix)) {}
 
   void value(const FieldSpec& s) override {
     YAML::Emitter e;
@@ -572,8 +617,8 @@ class Reference : public Binder {
       out_ << ", " << (s.has_min ? format_limit(s.kind, s.min) : std::string("-")) << " .. "
            << (s.has_max ? format_limit(s.kind, s.max) : std::string("-"));
     }
-    out_ << ")  default: " << (s.required ? std::string("(required)") : shown) << "\n      " << s.doc
-         << "\n";
+    out_ << ")  default: " << (s.required ? std::string("(required)") : shown) << "\n      "
+         << s.doc << "\n";
   }
 
   void section(const char* key, const char*, const std::function<void(Binder&)>& body) override {
@@ -624,13 +669,14 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
   } catch (const YAML::ParserException& e) {
     std::string path = enclosing_key_path(text, e.mark.line);
     throw ScenarioError({file + ":" + std::to_string(e.mark.line + 1) + ":" +
-                         std::to_string(e.mark.column + 1) + ": " + (path.empty() ? "(top level)" : path) +
-                         ": malformed YAML: " + e.msg});
+                         std::to_string(e.mark.column + 1) + ": " +
+                         (path.empty() ? "(top level)" : path) + ": malformed YAML: " + e.msg});
   }
   if (root.IsDefined() && !root.IsNull() && !root.IsMap()) {
-    throw ScenarioError({file + ":" + std::to_string(root.Mark().line + 1) + ":" +
-                         std::to_string(root.Mark().column + 1) +
-                         ": (top level): a scenario is a mapping of sections (platform, camera, traffic, run)"});
+    throw ScenarioError(
+        {file + ":" + std::to_string(root.Mark().line + 1) + ":" +
+         std::to_string(root.Mark().column + 1) +
+         ": (top level): a scenario is a mapping of sections (platform, camera, traffic, run)"});
   }
   for (const auto& assignment : overrides) apply_override(root, assignment, ctx);
 

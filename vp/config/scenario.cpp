@@ -20,8 +20,9 @@ std::string SourceMap::where(const std::string& path) const {
 namespace config {
 
 void bind(Binder& b, TraceConfig& c) {
-  b.value(choice_list("categories", c.categories, trace_category_choices(),
-                      "trace categories written to trace.json; [] traces nothing, [all] everything"));
+  b.value(
+      choice_list("categories", c.categories, trace_category_choices(),
+                  "trace categories written to trace.json; [] traces nothing, [all] everything"));
   b.value(field("counter_window", c.counter_window,
                 "window over which counter tracks (bandwidth, utilisation) are averaged")
               .at_least(1000));
@@ -38,7 +39,8 @@ void bind(Binder& b, RunConfig& c) {
 
 void bind(Binder& b, MemoryPreload& c) {
   b.value(file("file", c.file, "raw binary file copied into memory before time 0").must_be_given());
-  b.value(address("address", c.address, "physical address of the file's first byte").must_be_given());
+  b.value(
+      address("address", c.address, "physical address of the file's first byte").must_be_given());
 }
 
 void bind(Binder& b, DdrConfig& c) {
@@ -48,8 +50,9 @@ void bind(Binder& b, DdrConfig& c) {
   b.value(field("size", c.size, "DDR capacity").range(4096, 4.0L * (1ull << 30)));
   b.value(field("clock", c.clock, "DDR clock (tCK = 1 / clock)").range(1e6, 2e9));
   b.value(field("width_bits", c.width_bits, "data bus width of the DDR interface").range(8, 512));
-  b.value(field("transfers_per_clock", c.transfers_per_clock, "data transfers per clock (2 for DDR)")
-              .range(1, 2));
+  b.value(
+      field("transfers_per_clock", c.transfers_per_clock, "data transfers per clock (2 for DDR)")
+          .range(1, 2));
   b.value(field("read_latency_cycles", c.read_latency_cycles,
                 "clocks from accepting a read to its first data beat")
               .at_most(10000));
@@ -59,14 +62,17 @@ void bind(Binder& b, DdrConfig& c) {
   bind_list(b, "preload", "files copied into DDR before the run starts", c.preload);
 }
 
-void bind(Binder& b, PlatformConfig& c) { bind_section(b, "ddr", "external DDR memory", c.ddr); }
+void bind(Binder& b, PlatformConfig& c) {
+  bind_section(b, "ddr", "external DDR memory", c.ddr);
+}
 
 void bind(Binder& b, CameraConfig& c) {
   b.value(field("width", c.width, "active pixels per line").range(16, 8192));
   b.value(field("height", c.height, "active lines per frame").range(16, 8192));
   b.value(field("h_total", c.h_total, "pixel clocks per line, active + horizontal blanking")
               .range(16, 16384));
-  b.value(field("v_total", c.v_total, "lines per frame, active + vertical blanking").range(16, 16384));
+  b.value(
+      field("v_total", c.v_total, "lines per frame, active + vertical blanking").range(16, 16384));
   b.value(field("pixel_clock", c.pixel_clock, "pixel clock").range(1e5, 1e9));
   b.value(field("fps", c.fps,
                 "frame rate; 0 = free-running at pixel_clock / (h_total * v_total); otherwise "
@@ -76,7 +82,8 @@ void bind(Binder& b, CameraConfig& c) {
 }
 
 void bind(Binder& b, TrafficConfig& c) {
-  b.value(field("name", c.name, "master name, used in metrics.json and trace.json").must_be_given());
+  b.value(
+      field("name", c.name, "master name, used in metrics.json and trace.json").must_be_given());
   b.value(field("read_fraction", c.read_fraction, "fraction of transactions that are reads")
               .range(0, 1));
   b.value(choice("pattern", c.pattern, {"sequential", "strided", "random"},
@@ -89,7 +96,8 @@ void bind(Binder& b, TrafficConfig& c) {
                 "target bandwidth in MB/s (10^6 bytes/s); 0 = back-to-back")
               .range(0, 1e6));
   b.value(field("start", c.start, "time of the first transaction"));
-  b.value(field("stop", c.stop, "no transaction is issued at or after this time; 0 s = never stop"));
+  b.value(
+      field("stop", c.stop, "no transaction is issued at or after this time; 0 s = never stop"));
 }
 
 void bind(Binder& b, Scenario& c) {

@@ -94,11 +94,12 @@ std::optional<uint64_t> scale_decimal(Decimal d, int scale10) {
 // Splits "10 ms" / "10ms" into number and unit.
 std::pair<std::string_view, std::string_view> split_unit(std::string_view s) {
   size_t i = 0;
-  while (i < s.size() && (std::isdigit(static_cast<unsigned char>(s[i])) || s[i] == '.' ||
-                          ((s[i] == 'e' || s[i] == 'E') && i + 1 < s.size() &&
-                           (std::isdigit(static_cast<unsigned char>(s[i + 1])) || s[i + 1] == '-' ||
-                            s[i + 1] == '+')) ||
-                          ((s[i] == '-' || s[i] == '+') && i > 0 && (s[i - 1] == 'e' || s[i - 1] == 'E')))) {
+  while (i < s.size() &&
+         (std::isdigit(static_cast<unsigned char>(s[i])) || s[i] == '.' ||
+          ((s[i] == 'e' || s[i] == 'E') && i + 1 < s.size() &&
+           (std::isdigit(static_cast<unsigned char>(s[i + 1])) || s[i + 1] == '-' ||
+            s[i + 1] == '+')) ||
+          ((s[i] == '-' || s[i] == '+') && i > 0 && (s[i - 1] == 'e' || s[i - 1] == 'E')))) {
     ++i;
   }
   return {s.substr(0, i), trim(s.substr(i))};
@@ -180,7 +181,8 @@ std::optional<Duration> parse_duration(std::string_view text, std::string* why) 
   } units[] = {{"s", 12}, {"ms", 9}, {"us", 6}, {"ns", 3}, {"ps", 0}};
   auto decimal = parse_decimal(number);
   const std::string expected =
-      "expected a duration such as '10 ms' (units s, ms, us, ns, ps), got '" + std::string(text) + "'";
+      "expected a duration such as '10 ms' (units s, ms, us, ns, ps), got '" + std::string(text) +
+      "'";
   if (!decimal) {
     set_why(why, expected);
     return std::nullopt;
@@ -231,9 +233,8 @@ std::optional<ByteSize> parse_byte_size(std::string_view text, std::string* why)
   static const struct {
     std::string_view name;
     uint64_t factor;
-  } units[] = {{"B", 1},           {"KiB", 1ull << 10}, {"MiB", 1ull << 20},
-               {"GiB", 1ull << 30}, {"kB", 1000},       {"MB", 1000000},
-               {"GB", 1000000000}};
+  } units[] = {{"B", 1},     {"KiB", 1ull << 10}, {"MiB", 1ull << 20}, {"GiB", 1ull << 30},
+               {"kB", 1000}, {"MB", 1000000},     {"GB", 1000000000}};
   auto value = parse_uint(number, nullptr);
   for (const auto& u : units) {
     if (value && unit == u.name) {
@@ -274,7 +275,8 @@ std::string format_byte_size(ByteSize s) {
     uint64_t factor;
   } units[] = {{"GiB", 1ull << 30}, {"MiB", 1ull << 20}, {"KiB", 1ull << 10}};
   for (const auto& u : units) {
-    if (s.bytes != 0 && s.bytes % u.factor == 0) return std::to_string(s.bytes / u.factor) + " " + u.name;
+    if (s.bytes != 0 && s.bytes % u.factor == 0)
+      return std::to_string(s.bytes / u.factor) + " " + u.name;
   }
   return std::to_string(s.bytes) + " B";
 }

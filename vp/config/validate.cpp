@@ -42,19 +42,22 @@ std::vector<std::string> validate(const Scenario& s) {
   // Video timing.
   const CameraConfig& cam = s.camera;
   if (cam.width > cam.h_total) {
-    p.add("camera.h_total", std::to_string(cam.h_total) + " is less than camera.width " +
-                                std::to_string(cam.width));
+    p.add("camera.h_total",
+          std::to_string(cam.h_total) + " is less than camera.width " + std::to_string(cam.width));
   }
   if (cam.height > cam.v_total) {
     p.add("camera.v_total", std::to_string(cam.v_total) + " is less than camera.height " +
                                 std::to_string(cam.height));
   }
   if (cam.fps > 0) {
-    const long double frame_clocks = std::llround(static_cast<long double>(cam.pixel_clock.hz) / cam.fps);
+    const long double frame_clocks =
+        std::llround(static_cast<long double>(cam.pixel_clock.hz) / cam.fps);
     const long double timing_clocks = static_cast<long double>(cam.h_total) * cam.v_total;
     if (frame_clocks < timing_clocks) {
-      const double max_fps = static_cast<double>(static_cast<long double>(cam.pixel_clock.hz) / timing_clocks);
-      p.add("camera.fps", format_real(cam.fps) + " fps leaves " + std::to_string(static_cast<long long>(frame_clocks)) +
+      const double max_fps =
+          static_cast<double>(static_cast<long double>(cam.pixel_clock.hz) / timing_clocks);
+      p.add("camera.fps", format_real(cam.fps) + " fps leaves " +
+                              std::to_string(static_cast<long long>(frame_clocks)) +
                               " pixel clocks per frame, fewer than h_total x v_total = " +
                               std::to_string(static_cast<long long>(timing_clocks)) + " (at most " +
                               format_real(std::floor(max_fps * 1000) / 1000) + " fps)");
@@ -65,11 +68,13 @@ std::vector<std::string> validate(const Scenario& s) {
   const DdrConfig& ddr = s.platform.ddr;
   const uint64_t ddr_end = ddr.base + ddr.size.bytes;
   if (ddr_end > (1ull << 32)) {
-    p.add("platform.ddr.size", "DDR from " + format_hex(ddr.base) + " of " + format_byte_size(ddr.size) +
+    p.add("platform.ddr.size", "DDR from " + format_hex(ddr.base) + " of " +
+                                   format_byte_size(ddr.size) +
                                    " ends beyond the 32-bit address space");
   }
   if (ddr.width_bits % 8 != 0 || (ddr.width_bits & (ddr.width_bits - 1)) != 0) {
-    p.add("platform.ddr.width_bits", std::to_string(ddr.width_bits) + " is not a power of two of whole bytes");
+    p.add("platform.ddr.width_bits",
+          std::to_string(ddr.width_bits) + " is not a power of two of whole bytes");
   }
   for (size_t i = 0; i < ddr.preload.size(); ++i) {
     const auto& pre = ddr.preload[i];
@@ -79,8 +84,9 @@ std::vector<std::string> validate(const Scenario& s) {
     const uint64_t bytes = std::filesystem::file_size(pre.file, ec);
     if (ec) continue;
     if (pre.address < ddr.base || pre.address + bytes > ddr_end) {
-      p.add(path + ".address", "the file's " + std::to_string(bytes) + " bytes at " + format_hex(pre.address) +
-                                   " do not fit in DDR [" + format_hex(ddr.base) + ", " + format_hex(ddr_end) + ")");
+      p.add(path + ".address", "the file's " + std::to_string(bytes) + " bytes at " +
+                                   format_hex(pre.address) + " do not fit in DDR [" +
+                                   format_hex(ddr.base) + ", " + format_hex(ddr_end) + ")");
     }
   }
 
@@ -97,18 +103,21 @@ std::vector<std::string> validate(const Scenario& s) {
       }
     }
     if (t.burst_bytes.bytes > t.size.bytes) {
-      p.add(path + ".burst_bytes", format_byte_size(t.burst_bytes) + " is larger than the region size " +
+      p.add(path + ".burst_bytes", format_byte_size(t.burst_bytes) +
+                                       " is larger than the region size " +
                                        format_byte_size(t.size));
     }
     if (t.pattern == "strided" && t.stride.bytes == 0) {
       p.add(path + ".stride", "the strided pattern needs a stride above 0");
     }
     if (t.base < ddr.base || t.base + t.size.bytes > ddr_end) {
-      p.add(path + ".base", "region [" + format_hex(t.base) + ", " + format_hex(t.base + t.size.bytes) +
-                                ") is not inside DDR [" + format_hex(ddr.base) + ", " + format_hex(ddr_end) + ")");
+      p.add(path + ".base", "region [" + format_hex(t.base) + ", " +
+                                format_hex(t.base + t.size.bytes) + ") is not inside DDR [" +
+                                format_hex(ddr.base) + ", " + format_hex(ddr_end) + ")");
     }
     if (t.stop.ps != 0 && t.stop.ps <= t.start.ps) {
-      p.add(path + ".stop", format_duration(t.stop) + " is not after start " + format_duration(t.start));
+      p.add(path + ".stop",
+            format_duration(t.stop) + " is not after start " + format_duration(t.start));
     }
   }
   return p.take();

@@ -9,7 +9,8 @@ constexpr uint64_t kPsPerSecond = 1000000000000ull;
 
 ClockDomain::ClockDomain(std::string name, Frequency frequency, sc_core::sc_time origin)
     : name_(std::move(name)), hz_(frequency.hz), origin_ps_(to_ps(origin)) {
-  if (hz_ == 0) SC_REPORT_FATAL("slamvp/clock", ("clock domain '" + name_ + "' has frequency 0").c_str());
+  if (hz_ == 0)
+    SC_REPORT_FATAL("slamvp/clock", ("clock domain '" + name_ + "' has frequency 0").c_str());
 }
 
 uint64_t ClockDomain::edge_ps(uint64_t n) const {
@@ -18,9 +19,13 @@ uint64_t ClockDomain::edge_ps(uint64_t n) const {
   return static_cast<uint64_t>((num + hz_ / 2) / hz_);
 }
 
-sc_core::sc_time ClockDomain::edge(uint64_t n) const { return ps_time(origin_ps_ + edge_ps(n)); }
+sc_core::sc_time ClockDomain::edge(uint64_t n) const {
+  return ps_time(origin_ps_ + edge_ps(n));
+}
 
-sc_core::sc_time ClockDomain::cycles(uint64_t n) const { return ps_time(edge_ps(n)); }
+sc_core::sc_time ClockDomain::cycles(uint64_t n) const {
+  return ps_time(edge_ps(n));
+}
 
 uint64_t ClockDomain::edge_at_or_after(const sc_core::sc_time& t) const {
   const uint64_t ps = to_ps(t);

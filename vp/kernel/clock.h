@@ -4,9 +4,8 @@
 // derived by hand from the frequency.
 #pragma once
 
-#include <systemc>
-
 #include <string>
+#include <systemc>
 
 #include "vp/config/units.h"
 
@@ -14,7 +13,8 @@ namespace vp {
 
 class ClockDomain {
  public:
-  ClockDomain(std::string name, Frequency frequency, sc_core::sc_time origin = sc_core::SC_ZERO_TIME);
+  ClockDomain(std::string name, Frequency frequency,
+              sc_core::sc_time origin = sc_core::SC_ZERO_TIME);
 
   const std::string& name() const { return name_; }
   uint64_t hz() const { return hz_; }
@@ -39,8 +39,14 @@ class ClockDomain {
 
 // sc_time from whole picoseconds. The platform runs at SystemC's default
 // 1 ps resolution, which run setup checks, so this is exact.
-inline sc_core::sc_time ps_time(uint64_t ps) { return sc_core::sc_time::from_value(ps); }
-inline sc_core::sc_time to_sc_time(Duration d) { return ps_time(d.ps); }
-inline uint64_t to_ps(const sc_core::sc_time& t) { return t.value(); }
+inline sc_core::sc_time ps_time(uint64_t ps) {
+  return sc_core::sc_time::from_value(ps);
+}
+inline sc_core::sc_time to_sc_time(Duration d) {
+  return ps_time(d.ps);
+}
+inline uint64_t to_ps(const sc_core::sc_time& t) {
+  return t.value();
+}
 
 }  // namespace vp

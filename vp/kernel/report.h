@@ -5,9 +5,8 @@
 // catches, so a fault ends the run with its cause and a non-zero exit.
 #pragma once
 
-#include <systemc>
-
 #include <string>
+#include <systemc>
 
 namespace vp {
 

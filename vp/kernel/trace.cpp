@@ -9,18 +9,22 @@
 
 namespace vp {
 
-Tracer::~Tracer() { close(); }
+Tracer::~Tracer() {
+  close();
+}
 
 void Tracer::open(const std::string& path, uint32_t mask) {
   close();
   file_ = std::fopen(path.c_str(), "w");
-  if (!file_) throw std::runtime_error(path + ": cannot create trace file: " + std::strerror(errno));
+  if (!file_)
+    throw std::runtime_error(path + ": cannot create trace file: " + std::strerror(errno));
   path_ = path;
   mask_ = mask;
   events_ = 0;
-  std::fputs("{\"displayTimeUnit\":\"ns\",\"otherData\":{\"timestamps\":\"simulated microseconds\"},\n"
-             "\"traceEvents\":[\n",
-             file_);
+  std::fputs(
+      "{\"displayTimeUnit\":\"ns\",\"otherData\":{\"timestamps\":\"simulated microseconds\"},\n"
+      "\"traceEvents\":[\n",
+      file_);
 }
 
 void Tracer::close() {
@@ -70,9 +74,15 @@ void Tracer::write_args(std::initializer_list<TraceArg> args) {
     write_string(a.key);
     std::fputc(':', file_);
     switch (a.type) {
-      case TraceArg::Type::Uint: std::fprintf(file_, "%llu", static_cast<unsigned long long>(a.u)); break;
-      case TraceArg::Type::Real: std::fputs(format_real(a.d).c_str(), file_); break;
-      case TraceArg::Type::Text: write_string(a.s); break;
+      case TraceArg::Type::Uint:
+        std::fprintf(file_, "%llu", static_cast<unsigned long long>(a.u));
+        break;
+      case TraceArg::Type::Real:
+        std::fputs(format_real(a.d).c_str(), file_);
+        break;
+      case TraceArg::Type::Text:
+        write_string(a.s);
+        break;
     }
   }
   std::fputc('}', file_);
@@ -87,7 +97,9 @@ const char* Tracer::category_name(TraceCategory c) const {
 
 void Tracer::metadata(const char* what, int pid, int tid, std::string_view name, int sort_index) {
   begin_event();
-  std::fprintf(file_, "{\"ph\":\"M\",\"name\":\"%s\",\"pid\":%d,\"tid\":%d,\"args\":{\"name\":", what, pid, tid);
+  std::fprintf(file_,
+               "{\"ph\":\"M\",\"name\":\"%s\",\"pid\":%d,\"tid\":%d,\"args\":{\"name\":", what, pid,
+               tid);
   write_string(name);
   std::fputs("}}", file_);
   begin_event();
@@ -117,8 +129,9 @@ TraceTrack Tracer::track(const std::string& process, const std::string& thread) 
   return t;
 }
 
-void Tracer::complete(TraceCategory c, TraceTrack t, std::string_view name, const sc_core::sc_time& start,
-                      const sc_core::sc_time& end, std::initializer_list<TraceArg> args) {
+void Tracer::complete(TraceCategory c, TraceTrack t, std::string_view name,
+                      const sc_core::sc_time& start, const sc_core::sc_time& end,
+                      std::initializer_list<TraceArg> args) {
   if (!on(c) || !file_) return;
   begin_event();
   std::fputs("{\"ph\":\"X\",\"cat\":", file_);
@@ -134,8 +147,8 @@ void Tracer::complete(TraceCategory c, TraceTrack t, std::string_view name, cons
   std::fputc('}', file_);
 }
 
-void Tracer::instant(TraceCategory c, TraceTrack t, std::string_view name, const sc_core::sc_time& at,
-                     std::initializer_list<TraceArg> args) {
+void Tracer::instant(TraceCategory c, TraceTrack t, std::string_view name,
+                     const sc_core::sc_time& at, std::initializer_list<TraceArg> args) {
   if (!on(c) || !file_) return;
   begin_event();
   std::fputs("{\"ph\":\"i\",\"s\":\"t\",\"cat\":", file_);
@@ -148,8 +161,8 @@ void Tracer::instant(TraceCategory c, TraceTrack t, std::string_view name, const
   std::fputc('}', file_);
 }
 
-void Tracer::counter(TraceCategory c, TraceTrack t, std::string_view name, const sc_core::sc_time& at,
-                     std::initializer_list<TraceArg> series) {
+void Tracer::counter(TraceCategory c, TraceTrack t, std::string_view name,
+                     const sc_core::sc_time& at, std::initializer_list<TraceArg> series) {
   if (!on(c) || !file_) return;
   begin_event();
   std::fputs("{\"ph\":\"C\",\"cat\":", file_);

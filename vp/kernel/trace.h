@@ -6,13 +6,12 @@
 // `on()` is one AND and nothing is formatted.
 #pragma once
 
-#include <systemc>
-
 #include <cstdio>
 #include <initializer_list>
 #include <map>
 #include <string>
 #include <string_view>
+#include <systemc>
 #include <vector>
 
 #include "trace_categories.h"

@@ -19,8 +19,8 @@ void WindowedActivity::add(uint64_t start_ps, uint64_t end_ps, uint64_t bytes) {
   }
 }
 
-void WindowedActivity::emit(Tracer& tracer, TraceCategory category, TraceTrack track, const std::string& name,
-                            uint64_t end_ps) const {
+void WindowedActivity::emit(Tracer& tracer, TraceCategory category, TraceTrack track,
+                            const std::string& name, uint64_t end_ps) const {
   if (!tracer.on(category)) return;
   const std::string bw = name + " bandwidth", util = name + " utilization";
   const double window_s = static_cast<double>(window_ps_) * 1e-12;

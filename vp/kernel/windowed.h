@@ -4,11 +4,10 @@
 // order in which intervals arrive does not matter.
 #pragma once
 
-#include <systemc>
-
 #include <cstdint>
 #include <map>
 #include <string>
+#include <systemc>
 
 #include "trace.h"
 

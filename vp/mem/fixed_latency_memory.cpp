@@ -7,8 +7,8 @@
 namespace vp {
 
 FixedLatencyMemory::FixedLatencyMemory(sc_core::sc_module_name name, const DdrConfig& config,
-                                       StatsRegistry& stats, const std::string& prefix, Tracer& tracer,
-                                       Duration counter_window)
+                                       StatsRegistry& stats, const std::string& prefix,
+                                       Tracer& tracer, Duration counter_window)
     : sc_module(name),
       socket("socket"),
       config_(config),
@@ -28,12 +28,14 @@ FixedLatencyMemory::FixedLatencyMemory(sc_core::sc_module_name name, const DdrCo
   socket.register_transport_dbg(this, &FixedLatencyMemory::transport_dbg);
   socket.register_get_direct_mem_ptr(this, &FixedLatencyMemory::get_direct_mem_ptr);
 
-  const double peak = static_cast<double>(bytes_per_clock_) * static_cast<double>(config.clock.hz) / 1e6;
+  const double peak =
+      static_cast<double>(bytes_per_clock_) * static_cast<double>(config.clock.hz) / 1e6;
   stats.value(prefix + ".model", [] { return "fixed_latency"; });
   stats.value(prefix + ".peak_MBps", [peak] { return peak; });
   stats.value(prefix + ".transactions", [this] { return reads_.value() + writes_.value(); });
-  stats.value(prefix + ".bandwidth_MBps",
-              [this] { return megabytes_per_second(bytes_.value(), sc_core::sc_time_stamp().to_seconds()); });
+  stats.value(prefix + ".bandwidth_MBps", [this] {
+    return megabytes_per_second(bytes_.value(), sc_core::sc_time_stamp().to_seconds());
+  });
   stats.value(prefix + ".utilization", [this] {
     const double now = sc_core::sc_time_stamp().to_seconds();
     return now > 0 ? clock_.cycles(busy_cycles_.value()).to_seconds() / now : 0.0;
@@ -53,9 +55,12 @@ bool FixedLatencyMemory::access(tlm::tlm_generic_payload& gp) {
   const unsigned be_len = gp.get_byte_enable_length();
   for (unsigned i = 0; i < length; ++i) {
     if (be && be_len && be[i % be_len] == TLM_BYTE_DISABLED) continue;
-    uint8_t* cell = mem + (i % width);  // a streaming width shorter than the data repeats the address range
-    if (gp.is_read()) data[i] = *cell;
-    else if (gp.is_write()) *cell = data[i];
+    uint8_t* cell =
+        mem + (i % width);  // a streaming width shorter than the data repeats the address range
+    if (gp.is_read())
+      data[i] = *cell;
+    else if (gp.is_write())
+      *cell = data[i];
   }
   return true;
 }
@@ -71,12 +76,13 @@ void FixedLatencyMemory::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_t
     return;
   }
   const uint64_t length = gp.get_data_length();
-  const uint64_t latency = gp.is_read() ? config_.read_latency_cycles : config_.write_latency_cycles;
+  const uint64_t latency =
+      gp.is_read() ? config_.read_latency_cycles : config_.write_latency_cycles;
   const uint64_t beats = (length + bytes_per_clock_ - 1) / bytes_per_clock_;
 
   const sc_core::sc_time arrival = sc_core::sc_time_stamp() + delay;
   const uint64_t accepted = clock_.edge_at_or_after(arrival);
-  const uint64_t ready = accepted + latency;             // data could start here
+  const uint64_t ready = accepted + latency;                    // data could start here
   const uint64_t start = std::max(ready, data_bus_free_edge_);  // ...and starts here
   const uint64_t end = start + beats;
   data_bus_free_edge_ = end;
@@ -100,9 +106,12 @@ unsigned FixedLatencyMemory::transport_dbg(tlm::tlm_generic_payload& gp) {
     gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
     return 0;
   }
-  const unsigned n = static_cast<unsigned>(std::min<uint64_t>(gp.get_data_length(), storage_.size() - offset));
-  if (gp.is_read()) std::memcpy(gp.get_data_ptr(), storage_.data() + offset, n);
-  else if (gp.is_write()) std::memcpy(storage_.data() + offset, gp.get_data_ptr(), n);
+  const unsigned n =
+      static_cast<unsigned>(std::min<uint64_t>(gp.get_data_length(), storage_.size() - offset));
+  if (gp.is_read())
+    std::memcpy(gp.get_data_ptr(), storage_.data() + offset, n);
+  else if (gp.is_write())
+    std::memcpy(storage_.data() + offset, gp.get_data_ptr(), n);
   gp.set_response_status(tlm::TLM_OK_RESPONSE);
   return n;
 }

@@ -7,11 +7,11 @@
 // buffers, banks and refresh belong to the detailed DDR3 model.
 #pragma once
 
-#include <systemc>
-#include <tlm>
 #include <tlm_utils/simple_target_socket.h>
 
 #include <memory>
+#include <systemc>
+#include <tlm>
 
 #include "host_memory.h"
 #include "vp/config/scenario.h"

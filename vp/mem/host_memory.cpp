@@ -10,15 +10,18 @@
 namespace vp {
 
 HostMemory::HostMemory(uint64_t size) : size_(size), data_(nullptr) {
-  void* p = ::mmap(nullptr, size, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+  void* p = ::mmap(nullptr, size, PROT_READ | PROT_WRITE,
+                   MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
   if (p == MAP_FAILED) {
-    throw std::runtime_error("cannot reserve " + std::to_string(size) + " bytes of host memory: " +
-                             std::strerror(errno));
+    throw std::runtime_error("cannot reserve " + std::to_string(size) +
+                             " bytes of host memory: " + std::strerror(errno));
   }
   data_ = static_cast<uint8_t*>(p);
 }
 
-HostMemory::~HostMemory() { ::munmap(data_, size_); }
+HostMemory::~HostMemory() {
+  ::munmap(data_, size_);
+}
 
 void HostMemory::read(uint64_t offset, void* dst, size_t length) const {
   if (!contains(offset, length)) throw std::out_of_range("HostMemory::read out of range");

@@ -17,7 +17,8 @@ std::string ns_text(uint64_t ps) {
 }
 }  // namespace
 
-FrameTable::FrameTable(Tracer& tracer) : tracer_(tracer), track_(tracer.track("frames", "pipeline")) {}
+FrameTable::FrameTable(Tracer& tracer)
+    : tracer_(tracer), track_(tracer.track("frames", "pipeline")) {}
 
 int FrameTable::add_time_column(const std::string& name, bool required_for_done) {
   columns_.push_back(Column{name, required_for_done});
@@ -53,8 +54,8 @@ void FrameTable::check_done(uint64_t frame, Row& r) {
   }
   r.done_ps = done;
   ++done_count_;
-  tracer_.complete(TraceCategory::Frames, track_, "frame " + std::to_string(frame), ps_time(*r.start_ps),
-                   ps_time(done), {{"frame", frame}});
+  tracer_.complete(TraceCategory::Frames, track_, "frame " + std::to_string(frame),
+                   ps_time(*r.start_ps), ps_time(done), {{"frame", frame}});
   if (on_done) on_done(frame, ps_time(done));
 }
 
@@ -85,7 +86,8 @@ nlohmann::json FrameTable::summary() const {
   j["count"] = done_count_;
   j["started"] = rows_.size();
   if (done_count_ >= 2 && *last_done > *first_done) {
-    j["fps"] = static_cast<double>(done_count_ - 1) / (static_cast<double>(*last_done - *first_done) * 1e-12);
+    j["fps"] = static_cast<double>(done_count_ - 1) /
+               (static_cast<double>(*last_done - *first_done) * 1e-12);
   } else {
     j["fps"] = nullptr;
   }

@@ -5,15 +5,13 @@
 // latency is done - start. `on_done` lets the run stop after N frames.
 #pragma once
 
-#include <systemc>
-
 #include <functional>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <systemc>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "vp/kernel/trace.h"
 

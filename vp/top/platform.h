@@ -3,9 +3,8 @@
 // blocks here (interconnect, CPU, DMA, vision IPs) from its scenario section.
 #pragma once
 
-#include <systemc>
-
 #include <memory>
+#include <systemc>
 #include <vector>
 
 #include "frame_table.h"
@@ -21,8 +20,8 @@ namespace vp {
 
 class Platform : public sc_core::sc_module {
  public:
-  Platform(sc_core::sc_module_name name, const Scenario& scenario, StatsRegistry& stats, Tracer& tracer,
-           FrameTable& frames);
+  Platform(sc_core::sc_module_name name, const Scenario& scenario, StatsRegistry& stats,
+           Tracer& tracer, FrameTable& frames);
 
   // End-of-run bookkeeping (counter tracks) at simulated time `end`.
   void finish(const sc_core::sc_time& end);

@@ -23,12 +23,16 @@ namespace vp {
 namespace {
 
 std::atomic<int> g_signal{0};
-extern "C" void on_signal(int sig) { g_signal = sig; }
+extern "C" void on_signal(int sig) {
+  g_signal = sig;
+}
 
 // Simulated time between checks for progress and interruption.
 // (A function, not a global: an sc_time built during static initialisation
 // would start the SystemC kernel before sc_main.)
-sc_core::sc_time slice_length() { return sc_core::sc_time(100, sc_core::SC_US); }
+sc_core::sc_time slice_length() {
+  return sc_core::sc_time(100, sc_core::SC_US);
+}
 
 struct Interrupted : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -37,14 +41,16 @@ struct Interrupted : std::runtime_error {
 class ProgressLine {
  public:
   explicit ProgressLine(bool enabled) : enabled_(enabled) {}
-  void update(double sim_s, uint64_t frames, uint64_t frame_limit, double wall_s, bool force = false) {
+  void update(double sim_s, uint64_t frames, uint64_t frame_limit, double wall_s,
+              bool force = false) {
     if (!enabled_) return;
     if (!force && wall_s - last_ < 0.25) return;
     last_ = wall_s;
     char buf[160];
-    std::snprintf(buf, sizeof buf, "\r\033[K[slamvp] sim %.3f ms  frames %llu%s%s  real-time factor %.3g",
-                  sim_s * 1e3, static_cast<unsigned long long>(frames), frame_limit ? "/" : "",
-                  frame_limit ? std::to_string(frame_limit).c_str() : "", wall_s > 0 ? sim_s / wall_s : 0.0);
+    std::snprintf(
+        buf, sizeof buf, "\r\033[K[slamvp] sim %.3f ms  frames %llu%s%s  real-time factor %.3g",
+        sim_s * 1e3, static_cast<unsigned long long>(frames), frame_limit ? "/" : "",
+        frame_limit ? std::to_string(frame_limit).c_str() : "", wall_s > 0 ? sim_s / wall_s : 0.0);
     std::fputs(buf, stderr);
     shown_ = true;
   }
@@ -59,7 +65,9 @@ class ProgressLine {
   double last_ = -1;
 };
 
-std::string error_text(const sc_core::sc_report& r) { return std::string(r.get_msg_type()) + ": " + r.get_msg(); }
+std::string error_text(const sc_core::sc_report& r) {
+  return std::string(r.get_msg_type()) + ": " + r.get_msg();
+}
 
 }  // namespace
 
@@ -107,17 +115,20 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
     if (frames) m["frames"] = frames->summary();
     const double wall = wall_seconds();
     m["host"] = {{"wall_time_s", wall},
-                 {"realtime_factor", wall > 0 ? nlohmann::json(now.to_seconds() / wall) : nlohmann::json(nullptr)},
+                 {"realtime_factor",
+                  wall > 0 ? nlohmann::json(now.to_seconds() / wall) : nlohmann::json(nullptr)},
                  {"host_mips", nullptr}};
     write_text_file(dir->file("metrics.json"), m.dump(2) + "\n");
-    write_text_file(dir->file("frames.csv"), frames ? frames->csv() : "frame,t_start_ns,t_end_ns\n");
+    write_text_file(dir->file("frames.csv"),
+                    frames ? frames->csv() : "frame,t_start_ns,t_end_ns\n");
     // The firmware's UART output; there is no CPU in the platform yet.
     write_text_file(dir->file("console.log"), "");
   };
 
   try {
     write_text_file(dir->file("scenario.resolved.yaml"), config::resolved_yaml(scenario));
-    tracer.open(dir->file("trace.json").string(), trace_category_mask(scenario.run.trace.categories));
+    tracer.open(dir->file("trace.json").string(),
+                trace_category_mask(scenario.run.trace.categories));
     frames = std::make_unique<FrameTable>(tracer);
     platform = std::make_unique<Platform>("top", scenario, stats, tracer, *frames);
 
@@ -141,9 +152,11 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
       sc_core::sc_time slice = slice_length();
       if (time_limited && limit - now < slice) slice = limit - now;
       sc_core::sc_start(slice);
-      if (g_signal) throw Interrupted("interrupted by signal " + std::to_string(g_signal.load()) + " " +
-                                      time_text(sc_core::sc_time_stamp()));
-      progress.update(sc_core::sc_time_stamp().to_seconds(), frames->done_count(), frame_limit, wall_seconds());
+      if (g_signal)
+        throw Interrupted("interrupted by signal " + std::to_string(g_signal.load()) + " " +
+                          time_text(sc_core::sc_time_stamp()));
+      progress.update(sc_core::sc_time_stamp().to_seconds(), frames->done_count(), frame_limit,
+                      wall_seconds());
     }
     progress.clear();
     write_outputs("ok");
@@ -159,7 +172,8 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
       // The failure being reported matters more than the partial outputs.
     }
     const auto failed = dir->fail(why);
-    std::fprintf(stderr, "slamvp: error: %s\nslamvp: partial outputs in %s\n", why.c_str(), failed.c_str());
+    std::fprintf(stderr, "slamvp: error: %s\nslamvp: partial outputs in %s\n", why.c_str(),
+                 failed.c_str());
     return kExitRunFailed;
   }
   std::signal(SIGINT, SIG_DFL);

@@ -10,13 +10,16 @@ namespace vp {
 namespace fs = std::filesystem;
 
 namespace {
-fs::path with_suffix(const fs::path& p, const char* suffix) { return fs::path(p.string() + suffix); }
+fs::path with_suffix(const fs::path& p, const char* suffix) {
+  return fs::path(p.string() + suffix);
+}
 }  // namespace
 
 RunDirectory::RunDirectory(const std::string& requested, const std::string& scenario_name) {
   if (!requested.empty()) {
     final_ = fs::path(requested);
-    if (fs::exists(final_)) throw std::runtime_error(final_.string() + ": output directory already exists");
+    if (fs::exists(final_))
+      throw std::runtime_error(final_.string() + ": output directory already exists");
     if (final_.has_parent_path()) fs::create_directories(final_.parent_path());
     work_ = with_suffix(final_, ".partial");
     fs::remove_all(work_);  // left over from an interrupted run into the same place
@@ -35,9 +38,11 @@ RunDirectory::RunDirectory(const std::string& requested, const std::string& scen
     n.erase(0, prefix.size());
     for (const char* suffix : {".partial", ".failed"}) {
       const std::string sfx(suffix);
-      if (n.size() > sfx.size() && n.compare(n.size() - sfx.size(), sfx.size(), sfx) == 0) n.resize(n.size() - sfx.size());
+      if (n.size() > sfx.size() && n.compare(n.size() - sfx.size(), sfx.size(), sfx) == 0)
+        n.resize(n.size() - sfx.size());
     }
-    if (n.empty() || n.size() > 9 || n.find_first_not_of("0123456789") != std::string::npos) continue;
+    if (n.empty() || n.size() > 9 || n.find_first_not_of("0123456789") != std::string::npos)
+      continue;
     next = std::max(next, std::stoul(n) + 1);
   }
   for (;; ++next) {
@@ -46,11 +51,15 @@ RunDirectory::RunDirectory(const std::string& requested, const std::string& scen
     final_ = runs / (scenario_name + name);
     work_ = with_suffix(final_, ".partial");
     // create_directory is atomic: two concurrent runs never share a directory.
-    if (!fs::exists(final_) && !fs::exists(with_suffix(final_, ".failed")) && fs::create_directory(work_)) return;
+    if (!fs::exists(final_) && !fs::exists(with_suffix(final_, ".failed")) &&
+        fs::create_directory(work_))
+      return;
   }
 }
 
-void RunDirectory::commit() { fs::rename(work_, final_); }
+void RunDirectory::commit() {
+  fs::rename(work_, final_);
+}
 
 fs::path RunDirectory::fail(const std::string& why) {
   std::ofstream(work_ / "error.txt") << why << "\n";

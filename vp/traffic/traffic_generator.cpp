@@ -8,8 +8,8 @@
 
 namespace vp {
 
-TrafficGenerator::TrafficGenerator(sc_core::sc_module_name name, const TrafficConfig& config, uint64_t seed,
-                                   StatsRegistry& stats, Tracer& tracer)
+TrafficGenerator::TrafficGenerator(sc_core::sc_module_name name, const TrafficConfig& config,
+                                   uint64_t seed, StatsRegistry& stats, Tracer& tracer)
     : sc_module(name),
       socket("socket"),
       config_(config),
@@ -30,8 +30,9 @@ TrafficGenerator::TrafficGenerator(sc_core::sc_module_name name, const TrafficCo
 
   const std::string p = "bus.masters." + config.name;
   stats.value(p + ".transactions", [this] { return reads_.value() + writes_.value(); });
-  stats.value(p + ".bandwidth_MBps",
-              [this] { return megabytes_per_second(bytes_.value(), sc_core::sc_time_stamp().to_seconds()); });
+  stats.value(p + ".bandwidth_MBps", [this] {
+    return megabytes_per_second(bytes_.value(), sc_core::sc_time_stamp().to_seconds());
+  });
   stats.value(p + ".wait_ns", [this] { return static_cast<double>(wait_ps_) * 1e-3; });
   SC_HAS_PROCESS(TrafficGenerator);
   SC_THREAD(run);
@@ -48,8 +49,9 @@ sc_core::sc_time TrafficGenerator::scheduled_time(uint64_t k) const {
   const uint64_t start = config_.start.ps;
   if (config_.bandwidth_MBps <= 0) return ps_time(start);
   // k * bytes / (MBps * 10^6 B/s) in ps = k * bytes * 10^6 / MBps.
-  const long double ps = static_cast<long double>(k) * static_cast<long double>(config_.burst_bytes.bytes) *
-                         1e6L / static_cast<long double>(config_.bandwidth_MBps);
+  const long double ps = static_cast<long double>(k) *
+                         static_cast<long double>(config_.burst_bytes.bytes) * 1e6L /
+                         static_cast<long double>(config_.bandwidth_MBps);
   return ps_time(start + static_cast<uint64_t>(std::llround(ps)));
 }
 
@@ -64,9 +66,10 @@ void TrafficGenerator::run() {
     const sc_core::sc_time issued = sc_core::sc_time_stamp();
     if (stop != sc_core::SC_ZERO_TIME && issued >= stop) break;
 
-    const bool is_read = config_.read_fraction >= 1.0   ? true
-                         : config_.read_fraction <= 0.0 ? false
-                                                        : command_random_.uniform() < config_.read_fraction;
+    const bool is_read = config_.read_fraction >= 1.0 ? true
+                         : config_.read_fraction <= 0.0
+                             ? false
+                             : command_random_.uniform() < config_.read_fraction;
     const uint64_t address = address_of(k);
     if (!is_read) {
       // Deterministic, recognisable write data: the low bytes of the address.
@@ -95,8 +98,9 @@ void TrafficGenerator::run() {
       // repeat the fault (and, with no delay, never advance time).
       errors_.add();
       report_warning(kMsgTraffic, std::string(name()) + ": " + gp.get_response_string() + " for " +
-                                      (is_read ? "read" : "write") + " of " + std::to_string(buffer_.size()) +
-                                      " bytes at " + format_hex(address) + " " + time_text(issued) +
+                                      (is_read ? "read" : "write") + " of " +
+                                      std::to_string(buffer_.size()) + " bytes at " +
+                                      format_hex(address) + " " + time_text(issued) +
                                       "; generator stopped");
       break;
     }
@@ -107,7 +111,8 @@ void TrafficGenerator::run() {
     wait_ps_ += to_ps(timing.wait);
     if (tracer_.on(TraceCategory::Bus)) {
       tracer_.complete(TraceCategory::Bus, track_, is_read ? "read" : "write", issued, done,
-                       {{"addr", format_hex(address)}, {"bytes", static_cast<uint64_t>(buffer_.size())},
+                       {{"addr", format_hex(address)},
+                        {"bytes", static_cast<uint64_t>(buffer_.size())},
                         {"wait_ns", static_cast<double>(to_ps(timing.wait)) * 1e-3}});
     }
   }

@@ -7,11 +7,11 @@
 // latency (issue to response) and the time spent waiting in queues.
 #pragma once
 
-#include <systemc>
-#include <tlm>
 #include <tlm_utils/simple_initiator_socket.h>
 
 #include <string>
+#include <systemc>
+#include <tlm>
 #include <vector>
 
 #include "vp/bus/transaction_timing.h"

@@ -1,0 +1,5 @@
+find_package(benchmark REQUIRED)
+add_executable(slamvp_bench bench_platform.cpp)
+target_link_libraries(slamvp_bench PRIVATE slamvp_core benchmark::benchmark slamvp_warnings)
+target_compile_definitions(slamvp_bench PRIVATE SLAMVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(slamvp_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

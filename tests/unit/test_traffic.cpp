@@ -145,18 +145,25 @@ TEST(TrafficGenerator, TwoBackToBackReadersContendForTheDataBus) {
   EXPECT_EQ(stats.to_json()["ddr"]["busy_cycles"], 16);
 }
 
-TEST(TrafficGenerator, StopsAtItsFirstErrorResponse) {
+TEST(TrafficGenerator, ErrorResponseEndsTheRunNamingMasterAndAddress) {
   vp::StatsRegistry stats;
   vp::Tracer tracer;
-  vp::Router bus("bus");  // no targets mapped: every address is a decode error
-  vp::FixedLatencyMemory mem("ddr", simple_memory(), stats, "ddr", tracer,
-                             vp::Duration::from_us(1));
+  vp::Router bus("bus");
+  vp::FixedLatencyMemory mem("ddr", simple_memory(), stats, "ddr", tracer, vp::Duration::from_us(1));
   bus.initiator_socket.bind(mem.socket);
   bus.map(0, 0x100000, 0x1000, "ddr");
-  vp::TrafficGenerator g("g", generator("g"), 1, stats, tracer);  // region 0x1000 is unmapped
+  vp::TrafficConfig t = generator("g");  // region 0x1000.. is not mapped: a decode error
+  t.start = vp::Duration::from_ns(30);
+  vp::TrafficGenerator g("g", t, 1, stats, tracer);
   g.socket.bind(bus.target_socket);
-  sc_core::sc_start(sc_core::sc_time(1, sc_core::SC_US));
-  const nlohmann::json j = stats.to_json()["bus"]["masters"]["g"];
-  EXPECT_EQ(j["errors"], 1);
-  EXPECT_EQ(j["transactions"], 0);
+  try {
+    sc_core::sc_start(sc_core::sc_time(1, sc_core::SC_US));
+    FAIL() << "the simulation should have stopped with an error";
+  } catch (const sc_core::sc_report& r) {
+    EXPECT_EQ(std::string(r.get_msg_type()), "slamvp/traffic");
+    EXPECT_EQ(std::string(r.get_msg()),
+              "master 'g': TLM_ADDRESS_ERROR_RESPONSE for read of 64 bytes at 0x00001000 at 30 ns");
+  }
+  EXPECT_EQ(stats.to_json()["bus"]["masters"]["g"]["errors"], 1);
+  EXPECT_EQ(stats.to_json()["bus"]["masters"]["g"]["transactions"], 0);
 }

@@ -94,15 +94,12 @@ void TrafficGenerator::run() {
     wait(delay);
 
     if (gp.is_response_error()) {
-      // A master that gets an error response stops: its pattern would only
-      // repeat the fault (and, with no delay, never advance time).
+      // An error response is a fault of the platform as configured: the run
+      // ends with one line naming the master, the access and the time.
       errors_.add();
-      report_warning(kMsgTraffic, std::string(name()) + ": " + gp.get_response_string() + " for " +
-                                      (is_read ? "read" : "write") + " of " +
-                                      std::to_string(buffer_.size()) + " bytes at " +
-                                      format_hex(address) + " " + time_text(issued) +
-                                      "; generator stopped");
-      break;
+      report_error(kMsgTraffic, "master '" + config_.name + "': " + gp.get_response_string() + " for " +
+                                    (is_read ? "read" : "write") + " of " + std::to_string(buffer_.size()) +
+                                    " bytes at " + format_hex(address) + " " + time_text(issued));
     }
     const sc_core::sc_time done = sc_core::sc_time_stamp();
     bytes_.add(buffer_.size());

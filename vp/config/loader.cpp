@@ -225,39 +225,33 @@ class Loader : public Binder {
     }
     const std::string& text = n.Scalar();
     std::string why;
-    long double numeric = 0;
-    bool check_range = true;
+    // Parse, check the limits (in the field's own unit), store.
+    auto assign = [&](auto parsed, auto numeric_of) {
+      using T = typename decltype(parsed)::value_type;
+      if (!parsed) return ctx_.problem(path, mark, why);
+      if (!in_range(s, numeric_of(*parsed), path, mark)) return;
+      *static_cast<T*>(s.target) = *parsed;
+    };
+    auto plain = [](auto v) { return static_cast<long double>(v); };
     switch (s.kind) {
       case Kind::Uint:
-      case Kind::Address: {
-        auto v = parse_uint(text, &why);
-        if (!v) return ctx_.problem(path, mark, why);
-        numeric = static_cast<long double>(*v);
-        if (!in_range(s, numeric, path, mark)) return;
-        *static_cast<uint64_t*>(s.target) = *v;
-        return;
-      }
-      case Kind::Int: {
-        auto v = parse_int(text, &why);
-        if (!v) return ctx_.problem(path, mark, why);
-        numeric = static_cast<long double>(*v);
-        if (!in_range(s, numeric, path, mark)) return;
-        *static_cast<int64_t*>(s.target) = *v;
-        return;
-      }
-      case Kind::Real: {
-        auto v = parse_real(text, &why);
-        if (!v) return ctx_.problem(path, mark, why);
-        if (!in_range(s, *v, path, mark)) return;
-        *static_cast<double*>(s.target) = *v;
-        return;
-      }
-      case Kind::Bool: {
-        auto v = parse_bool(text, &why);
-        if (!v) return ctx_.problem(path, mark, why);
-        *static_cast<bool*>(s.target) = *v;
-        return;
-      }
+      case Kind::Address:
+        return assign(parse_uint(text, &why), plain);
+      case Kind::Int:
+        return assign(parse_int(text, &why), plain);
+      case Kind::Real:
+        return assign(parse_real(text, &why), plain);
+      case Kind::Bool:
+        return assign(parse_bool(text, &why), [](bool) { return 0.0L; });
+      case Kind::Duration:
+        return assign(parse_duration(text, &why),
+                      [](Duration d) { return static_cast<long double>(d.ps); });
+      case Kind::Frequency:
+        return assign(parse_frequency(text, &why),
+                      [](Frequency f) { return static_cast<long double>(f.hz); });
+      case Kind::ByteSize:
+        return assign(parse_byte_size(text, &why),
+                      [](ByteSize b) { return static_cast<long double>(b.bytes); });
       case Kind::String:
         if (text.empty()) return ctx_.problem(path, mark, "must not be empty");
         *static_cast<std::string*>(s.target) = text;
@@ -269,27 +263,6 @@ class Loader : public Binder {
         }
         *static_cast<std::string*>(s.target) = text;
         return;
-      case Kind::Duration: {
-        auto v = parse_duration(text, &why);
-        if (!v) return ctx_.problem(path, mark, why);
-        if (!in_range(s, static_cast<long double>(v->ps), path, mark)) return;
-        *static_cast<Duration*>(s.target) = *v;
-        return;
-      }
-      case Kind::Frequency: {
-        auto v = parse_frequency(text, &why);
-        if (!v) return ctx_.problem(path, mark, why);
-        if (!in_range(s, static_cast<long double>(v->hz), path, mark)) return;
-        *static_cast<Frequency*>(s.target) = *v;
-        return;
-      }
-      case Kind::ByteSize: {
-        auto v = parse_byte_size(text, &why);
-        if (!v) return ctx_.problem(path, mark, why);
-        if (!in_range(s, static_cast<long double>(v->bytes), path, mark)) return;
-        *static_cast<ByteSize*>(s.target) = *v;
-        return;
-      }
       case Kind::File: {
         if (text.empty()) return ctx_.problem(path, mark, "must name a file");
         fs::path p = fs::path(text).is_absolute() ? fs::path(text) : ctx_.base_dir / text;
@@ -308,7 +281,6 @@ class Loader : public Binder {
       case Kind::ChoiceList:
         break;
     }
-    (void)check_range;
   }
 
   void section(const char* key, const char*, const std::function<void(Binder&)>& body) override {

@@ -123,35 +123,32 @@ std::string fixed_point(uint64_t value, int digits) {
 
 }  // namespace
 
+namespace {
+// Whole-text integer parse; `what` names the expected form in the message.
+template <class Int>
+std::optional<Int> parse_integer(std::string_view text, std::string_view digits, int base,
+                                 const char* what, std::string* why) {
+  Int value = 0;
+  auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value, base);
+  if (!digits.empty() && ec == std::errc() && ptr == digits.data() + digits.size()) return value;
+  if (ec == std::errc::result_out_of_range) {
+    set_why(why, "value '" + std::string(text) + "' is too large");
+  } else {
+    set_why(why, std::string("expected ") + what + ", got '" + std::string(text) + "'");
+  }
+  return std::nullopt;
+}
+}  // namespace
+
 std::optional<uint64_t> parse_uint(std::string_view text, std::string* why) {
   std::string_view s = trim(text);
-  uint64_t value = 0;
-  int base = 10;
-  if (s.size() > 2 && s[0] == '0' && (s[1] == 'x' || s[1] == 'X')) {
-    base = 16;
-    s.remove_prefix(2);
-  }
-  auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), value, base);
-  if (s.empty() || ec != std::errc() || ptr != s.data() + s.size()) {
-    if (ec == std::errc::result_out_of_range) {
-      set_why(why, "value '" + std::string(text) + "' is too large");
-    } else {
-      set_why(why, "expected a non-negative integer, got '" + std::string(text) + "'");
-    }
-    return std::nullopt;
-  }
-  return value;
+  const bool hex = s.size() > 2 && s[0] == '0' && (s[1] == 'x' || s[1] == 'X');
+  return parse_integer<uint64_t>(text, hex ? s.substr(2) : s, hex ? 16 : 10,
+                                 "a non-negative integer", why);
 }
 
 std::optional<int64_t> parse_int(std::string_view text, std::string* why) {
-  std::string_view s = trim(text);
-  int64_t value = 0;
-  auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), value, 10);
-  if (s.empty() || ec != std::errc() || ptr != s.data() + s.size()) {
-    set_why(why, "expected an integer, got '" + std::string(text) + "'");
-    return std::nullopt;
-  }
-  return value;
+  return parse_integer<int64_t>(text, trim(text), 10, "an integer", why);
 }
 
 std::optional<double> parse_real(std::string_view text, std::string* why) {

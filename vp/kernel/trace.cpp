@@ -129,50 +129,50 @@ TraceTrack Tracer::track(const std::string& process, const std::string& thread) 
   return t;
 }
 
+void Tracer::event_head(const char* phase, TraceCategory c, std::string_view name, TraceTrack t,
+                        bool on_thread) {
+  begin_event();
+  std::fprintf(file_, "{\"ph\":%s,\"cat\":", phase);
+  write_string(category_name(c));
+  std::fputs(",\"name\":", file_);
+  write_string(name);
+  if (on_thread)
+    std::fprintf(file_, ",\"pid\":%d,\"tid\":%d", t.pid, t.tid);
+  else
+    std::fprintf(file_, ",\"pid\":%d", t.pid);  // counters belong to the process
+}
+
+void Tracer::event_tail(std::initializer_list<TraceArg> args) {
+  write_args(args);
+  std::fputc('}', file_);
+}
+
 void Tracer::complete(TraceCategory c, TraceTrack t, std::string_view name,
                       const sc_core::sc_time& start, const sc_core::sc_time& end,
                       std::initializer_list<TraceArg> args) {
   if (!on(c) || !file_) return;
-  begin_event();
-  std::fputs("{\"ph\":\"X\",\"cat\":", file_);
-  write_string(category_name(c));
-  std::fputs(",\"name\":", file_);
-  write_string(name);
-  std::fprintf(file_, ",\"pid\":%d,\"tid\":%d", t.pid, t.tid);
+  event_head("\"X\"", c, name, t, true);
   // Duration from the truncated endpoints, so the slice ends exactly where printed.
   const uint64_t start_ns = to_ps(start) / 1000, end_ns = to_ps(end) / 1000;
   write_time("ts", start_ns * 1000);
   write_time("dur", (end_ns - start_ns) * 1000);
-  write_args(args);
-  std::fputc('}', file_);
+  event_tail(args);
 }
 
 void Tracer::instant(TraceCategory c, TraceTrack t, std::string_view name,
                      const sc_core::sc_time& at, std::initializer_list<TraceArg> args) {
   if (!on(c) || !file_) return;
-  begin_event();
-  std::fputs("{\"ph\":\"i\",\"s\":\"t\",\"cat\":", file_);
-  write_string(category_name(c));
-  std::fputs(",\"name\":", file_);
-  write_string(name);
-  std::fprintf(file_, ",\"pid\":%d,\"tid\":%d", t.pid, t.tid);
+  event_head("\"i\",\"s\":\"t\"", c, name, t, true);
   write_time("ts", to_ps(at));
-  write_args(args);
-  std::fputc('}', file_);
+  event_tail(args);
 }
 
 void Tracer::counter(TraceCategory c, TraceTrack t, std::string_view name,
                      const sc_core::sc_time& at, std::initializer_list<TraceArg> series) {
   if (!on(c) || !file_) return;
-  begin_event();
-  std::fputs("{\"ph\":\"C\",\"cat\":", file_);
-  write_string(category_name(c));
-  std::fputs(",\"name\":", file_);
-  write_string(name);
-  std::fprintf(file_, ",\"pid\":%d", t.pid);
+  event_head("\"C\"", c, name, t, false);
   write_time("ts", to_ps(at));
-  write_args(series);
-  std::fputc('}', file_);
+  event_tail(series);
 }
 
 }  // namespace vp

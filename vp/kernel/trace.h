@@ -69,6 +69,9 @@ class Tracer {
 
  private:
   void begin_event();
+  void event_head(const char* phase, TraceCategory c, std::string_view name, TraceTrack t,
+                  bool on_thread);
+  void event_tail(std::initializer_list<TraceArg> args);
   void write_string(std::string_view s);
   void write_args(std::initializer_list<TraceArg> args);
   void write_time(const char* key, uint64_t ps);

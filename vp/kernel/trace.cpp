@@ -1,6 +1,8 @@
 #include "trace.h"
 
 #include <cerrno>
+#include <charconv>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
@@ -13,6 +15,17 @@ Tracer::~Tracer() {
   close();
 }
 
+namespace {
+constexpr size_t kFlushBytes = 1 << 20;
+
+void append_uint(std::string& out, uint64_t v) {
+  char buf[24];
+  auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  (void)ec;
+  out.append(buf, ptr);
+}
+}  // namespace
+
 void Tracer::open(const std::string& path, uint32_t mask) {
   close();
   file_ = std::fopen(path.c_str(), "w");
@@ -21,71 +34,90 @@ void Tracer::open(const std::string& path, uint32_t mask) {
   path_ = path;
   mask_ = mask;
   events_ = 0;
-  std::fputs(
+  out_.clear();
+  out_.reserve(kFlushBytes + 4096);
+  out_ +=
       "{\"displayTimeUnit\":\"ns\",\"otherData\":{\"timestamps\":\"simulated microseconds\"},\n"
-      "\"traceEvents\":[\n",
-      file_);
+      "\"traceEvents\":[\n";
+}
+
+void Tracer::flush() {
+  if (!out_.empty() && std::fwrite(out_.data(), 1, out_.size(), file_) != out_.size())
+    write_failed_ = true;
+  out_.clear();
 }
 
 void Tracer::close() {
   if (!file_) return;
-  std::fputs("\n]}\n", file_);
-  const bool failed = std::ferror(file_) != 0;
+  out_ += "\n]}\n";
+  flush();
+  const bool failed = write_failed_ || std::ferror(file_) != 0;
   std::fclose(file_);
   file_ = nullptr;
   mask_ = 0;
+  write_failed_ = false;
   if (failed) throw std::runtime_error(path_ + ": error writing the trace");
 }
 
 void Tracer::begin_event() {
-  if (events_++ > 0) std::fputs(",\n", file_);
+  if (out_.size() >= kFlushBytes) flush();
+  if (events_++ > 0) out_ += ",\n";
 }
 
 void Tracer::write_string(std::string_view s) {
-  std::fputc('"', file_);
+  out_ += '"';
   for (char ch : s) {
     const auto c = static_cast<unsigned char>(ch);
     if (c == '"' || c == '\\') {
-      std::fputc('\\', file_);
-      std::fputc(ch, file_);
+      out_ += '\\';
+      out_ += ch;
     } else if (c < 0x20) {
-      std::fprintf(file_, "\\u%04x", c);
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out_ += buf;
     } else {
-      std::fputc(ch, file_);
+      out_ += ch;
     }
   }
-  std::fputc('"', file_);
+  out_ += '"';
 }
 
 void Tracer::write_time(const char* key, uint64_t ps) {
   // Microseconds with three decimals: nanosecond precision, exact text.
   const uint64_t ns = ps / 1000;
-  std::fprintf(file_, ",\"%s\":%llu.%03llu", key, static_cast<unsigned long long>(ns / 1000),
-               static_cast<unsigned long long>(ns % 1000));
+  out_ += ",\"";
+  out_ += key;
+  out_ += "\":";
+  append_uint(out_, ns / 1000);
+  const unsigned frac = static_cast<unsigned>(ns % 1000);
+  out_ += '.';
+  out_ += static_cast<char>('0' + frac / 100);
+  out_ += static_cast<char>('0' + frac / 10 % 10);
+  out_ += static_cast<char>('0' + frac % 10);
 }
 
 void Tracer::write_args(std::initializer_list<TraceArg> args) {
   if (args.size() == 0) return;
-  std::fputs(",\"args\":{", file_);
+  out_ += ",\"args\":{";
   bool first = true;
   for (const TraceArg& a : args) {
-    if (!first) std::fputc(',', file_);
+    if (!first) out_ += ',';
     first = false;
     write_string(a.key);
-    std::fputc(':', file_);
+    out_ += ':';
     switch (a.type) {
       case TraceArg::Type::Uint:
-        std::fprintf(file_, "%llu", static_cast<unsigned long long>(a.u));
+        append_uint(out_, a.u);
         break;
       case TraceArg::Type::Real:
-        std::fputs(format_real(a.d).c_str(), file_);
+        out_ += format_real(a.d);
         break;
       case TraceArg::Type::Text:
         write_string(a.s);
         break;
     }
   }
-  std::fputc('}', file_);
+  out_ += '}';
 }
 
 const char* Tracer::category_name(TraceCategory c) const {
@@ -96,17 +128,24 @@ const char* Tracer::category_name(TraceCategory c) const {
 }
 
 void Tracer::metadata(const char* what, int pid, int tid, std::string_view name, int sort_index) {
-  begin_event();
-  std::fprintf(file_,
-               "{\"ph\":\"M\",\"name\":\"%s\",\"pid\":%d,\"tid\":%d,\"args\":{\"name\":", what, pid,
-               tid);
-  write_string(name);
-  std::fputs("}}", file_);
-  begin_event();
   const bool process = std::strcmp(what, "process_name") == 0;
-  std::fprintf(file_,
-               "{\"ph\":\"M\",\"name\":\"%s\",\"pid\":%d,\"tid\":%d,\"args\":{\"sort_index\":%d}}",
-               process ? "process_sort_index" : "thread_sort_index", pid, tid, sort_index);
+  auto head = [&](const char* event) {
+    begin_event();
+    out_ += "{\"ph\":\"M\",\"name\":\"";
+    out_ += event;
+    out_ += "\",\"pid\":";
+    append_uint(out_, static_cast<uint64_t>(pid));
+    out_ += ",\"tid\":";
+    append_uint(out_, static_cast<uint64_t>(tid));
+  };
+  head(what);
+  out_ += ",\"args\":{\"name\":";
+  write_string(name);
+  out_ += "}}";
+  head(process ? "process_sort_index" : "thread_sort_index");
+  out_ += ",\"args\":{\"sort_index\":";
+  append_uint(out_, static_cast<uint64_t>(sort_index));
+  out_ += "}}";
 }
 
 TraceTrack Tracer::track(const std::string& process, const std::string& thread) {
@@ -132,19 +171,23 @@ TraceTrack Tracer::track(const std::string& process, const std::string& thread) 
 void Tracer::event_head(const char* phase, TraceCategory c, std::string_view name, TraceTrack t,
                         bool on_thread) {
   begin_event();
-  std::fprintf(file_, "{\"ph\":%s,\"cat\":", phase);
+  out_ += "{\"ph\":";
+  out_ += phase;
+  out_ += ",\"cat\":";
   write_string(category_name(c));
-  std::fputs(",\"name\":", file_);
+  out_ += ",\"name\":";
   write_string(name);
-  if (on_thread)
-    std::fprintf(file_, ",\"pid\":%d,\"tid\":%d", t.pid, t.tid);
-  else
-    std::fprintf(file_, ",\"pid\":%d", t.pid);  // counters belong to the process
+  out_ += ",\"pid\":";
+  append_uint(out_, static_cast<uint64_t>(t.pid));
+  if (on_thread) {  // counters belong to the process
+    out_ += ",\"tid\":";
+    append_uint(out_, static_cast<uint64_t>(t.tid));
+  }
 }
 
 void Tracer::event_tail(std::initializer_list<TraceArg> args) {
   write_args(args);
-  std::fputc('}', file_);
+  out_ += '}';
 }
 
 void Tracer::complete(TraceCategory c, TraceTrack t, std::string_view name,

@@ -78,7 +78,11 @@ class Tracer {
   void metadata(const char* what, int pid, int tid, std::string_view name, int sort_index);
   const char* category_name(TraceCategory c) const;
 
+  void flush();
+
   std::FILE* file_ = nullptr;
+  std::string out_;  // events are formatted here and written in large blocks
+  bool write_failed_ = false;
   std::string path_;
   uint32_t mask_ = 0;
   uint64_t events_ = 0;

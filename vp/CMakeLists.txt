@@ -20,6 +20,7 @@ add_library(slamvp_core STATIC
   bus/router.cpp
   mem/host_memory.cpp
   mem/fixed_latency_memory.cpp
+  mem/ddr3_timing.cpp
   traffic/traffic_generator.cpp
   camera/video_timing.cpp
   camera/camera.cpp

@@ -1,7 +1,8 @@
 # The default scenario: the platform as it stands, on the ZedBoard's memory
-# map. A VGA camera at its natural 59.94 fps; two bus masters load the DDR:
-# a frame writer at the bandwidth of a 16-bit VGA stream, and a CPU-like
-# random reader of 32-byte cache lines. Runs in a few seconds.
+# map. A VGA camera at its natural 59.94 fps; two bus masters load the DDR3
+# through the AXI interconnect: a frame writer on HP0 at the bandwidth of a
+# 16-bit VGA stream, and a CPU-like random reader of 32-byte cache lines on
+# the CPU port. Runs in well under a second.
 platform:
   ddr:
     base: 0x00000000
@@ -12,6 +13,7 @@ camera:
   pixel_clock: 25.175 MHz
 traffic:
   - name: video_writer
+    port: hp0
     read_fraction: 0.0
     pattern: sequential
     base: 0x01000000
@@ -19,6 +21,7 @@ traffic:
     burst_bytes: 128
     bandwidth_MBps: 36.9   # 640 * 480 * 2 B * 60 fps
   - name: cpu_reader
+    port: cpu
     read_fraction: 1.0
     pattern: random
     base: 0x00100000

@@ -21,6 +21,9 @@ add_library(slamvp_core STATIC
   mem/host_memory.cpp
   mem/fixed_latency_memory.cpp
   mem/ddr3_timing.cpp
+  mem/ddr3_controller.cpp
+  bus/axi.cpp
+  bus/interconnect.cpp
   traffic/traffic_generator.cpp
   camera/video_timing.cpp
   camera/camera.cpp

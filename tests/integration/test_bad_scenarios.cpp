@@ -84,7 +84,7 @@ const BadCase kCases[] = {
      {},
      "5:5",
      "traffic.0.colour",
-     "known here: name, read_fraction"},
+     "known here: name, port, read_fraction"},
     {"wrong_type_integer",
      "run:\n  frames: ten\n",
      {},

@@ -12,7 +12,9 @@ using vp::Ddr3Params;
 using Kind = vp::Ddr3Schedule::Kind;
 
 namespace {
-Ddr3Location at(uint64_t bank, uint64_t row) { return Ddr3Location{bank, row, 0}; }
+Ddr3Location at(uint64_t bank, uint64_t row) {
+  return Ddr3Location{bank, row, 0};
+}
 }  // namespace
 
 TEST(Ddr3Map, RowBankColumnOrder) {
@@ -85,7 +87,8 @@ TEST(Ddr3Device, ReadWriteTurnarounds) {
 TEST(Ddr3Device, ActivatesRespectTrrdAndTfaw) {
   Ddr3Device d{Ddr3Params{}};
   std::vector<uint64_t> acts;
-  for (uint64_t bank = 0; bank < 5; ++bank) acts.push_back(d.access(0, at(bank, 0), 1, false).activate);
+  for (uint64_t bank = 0; bank < 5; ++bank)
+    acts.push_back(d.access(0, at(bank, 0), 1, false).activate);
   // tRRD = 6 apart; the fifth ACT also waits for tFAW = 27 after the first.
   EXPECT_EQ(acts, (std::vector<uint64_t>{0, 6, 12, 18, 27}));
 }

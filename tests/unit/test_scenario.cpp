@@ -67,9 +67,9 @@ traffic:
 TEST(Scenario, OverridesReplaceCreateAndAppend) {
   const std::string file =
       write_scenario("overrides", "run:\n  frames: 2\ntraffic:\n  - {name: a}\n");
-  const Scenario s =
-      load_scenario(file, {"run.frames=7", "camera.fps=25", "traffic.0.burst_bytes=256",
-                           "traffic.1.name=b", "run.trace.categories=[camera]"});
+  const Scenario s = load_scenario(
+      file, {"run.frames=7", "camera.fps=25", "traffic.0.burst_bytes=256", "traffic.1.name=b",
+             "traffic.1.port=hp1", "run.trace.categories=[camera]"});
   EXPECT_EQ(s.run.frames, 7u);
   EXPECT_EQ(s.camera.fps, 25.0);
   ASSERT_EQ(s.traffic.size(), 2u);

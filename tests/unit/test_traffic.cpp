@@ -4,7 +4,7 @@
 
 #include <set>
 
-#include "vp/bus/router.h"
+#include "vp/bus/interconnect.h"
 #include "vp/mem/fixed_latency_memory.h"
 #include "vp/traffic/traffic_generator.h"
 
@@ -122,14 +122,11 @@ TEST(TrafficGenerator, TwoBackToBackReadersContendForTheDataBus) {
   vp::Tracer tracer;
   vp::FixedLatencyMemory mem("ddr", simple_memory(), stats, "ddr", tracer,
                              vp::Duration::from_us(1));
-  vp::Router bus("bus");
-  bus.initiator_socket.bind(mem.socket);
-  bus.map(0, 0, 1 << 20, "ddr");
   vp::TrafficConfig a = generator("a"), b = generator("b");
   a.stop = b.stop = vp::Duration::from_ns(1);  // one transaction each, both at t = 0
   vp::TrafficGenerator ga("a", a, 1, stats, tracer), gb("b", b, 1, stats, tracer);
-  ga.socket.bind(bus.target_socket);
-  gb.socket.bind(bus.target_socket);
+  ga.socket.bind(mem.socket);
+  gb.socket.bind(mem.socket);
   sc_core::sc_start(sc_core::sc_time(1, sc_core::SC_US));
 
   const nlohmann::json m = stats.to_json()["bus"]["masters"];
@@ -145,24 +142,66 @@ TEST(TrafficGenerator, TwoBackToBackReadersContendForTheDataBus) {
   EXPECT_EQ(stats.to_json()["ddr"]["busy_cycles"], 16);
 }
 
-TEST(TrafficGenerator, ErrorResponseEndsTheRunNamingMasterAndAddress) {
+TEST(TrafficGenerator, KeepsUpToItsOutstandingLimitInFlight) {
   vp::StatsRegistry stats;
   vp::Tracer tracer;
-  vp::Router bus("bus");
-  vp::FixedLatencyMemory mem("ddr", simple_memory(), stats, "ddr", tracer, vp::Duration::from_us(1));
-  bus.initiator_socket.bind(mem.socket);
-  bus.map(0, 0x100000, 0x1000, "ddr");
-  vp::TrafficConfig t = generator("g");  // region 0x1000.. is not mapped: a decode error
+  vp::FixedLatencyMemory mem("ddr", simple_memory(), stats, "ddr", tracer,
+                             vp::Duration::from_us(1));
+  vp::TrafficConfig t = generator("g");
+  t.outstanding = 4;
+  t.stop = vp::Duration::from_ns(1);  // everything that issues at t = 0
+  vp::TrafficGenerator g("g", t, 1, stats, tracer);
+  g.socket.bind(mem.socket);
+  sc_core::sc_start(sc_core::sc_time(1, sc_core::SC_US));
+  // Four reads issued at 0 (the memory takes each request at once), served
+  // one after another on the data bus: done at clocks 18, 26, 34, 42.
+  const nlohmann::json j = stats.to_json()["bus"]["masters"]["g"];
+  EXPECT_EQ(j["transactions"], 4);
+  EXPECT_DOUBLE_EQ(j["latency_ns"]["min"].get<double>(), 36.0);
+  EXPECT_DOUBLE_EQ(j["latency_ns"]["max"].get<double>(), 84.0);
+  EXPECT_DOUBLE_EQ(j["wait_ns"].get<double>(), 16.0 + 32.0 + 48.0);
+}
+
+TEST(TrafficGenerator, OnOffPeriodsPauseIssuing) {
+  vp::StatsRegistry stats;
+  vp::Tracer tracer;
+  vp::TrafficConfig t = generator("g");
+  t.bandwidth_MBps = 64;  // one every 1 us
+  t.on = vp::Duration::from_us(3);
+  t.off = vp::Duration::from_us(2);
+  vp::TrafficGenerator g("g", t, 1, stats, tracer);
+  // Periods of 5 us: on for [0, 3), off for [3, 5). Due at 0, 1, 2 us; 3
+  // and 4 us fall in the off part and move to 5 us; 8 us moves to 10 us.
+  EXPECT_EQ(g.due_time(2), ps_time(2'000'000));
+  EXPECT_EQ(g.due_time(3), ps_time(5'000'000));
+  EXPECT_EQ(g.due_time(4), ps_time(5'000'000));
+  EXPECT_EQ(g.due_time(5), ps_time(5'000'000));
+  EXPECT_EQ(g.due_time(7), ps_time(7'000'000));
+  EXPECT_EQ(g.due_time(8), ps_time(10'000'000));
+}
+
+TEST(TrafficGenerator, DecodeErrorFromTheInterconnectEndsTheRun) {
+  vp::StatsRegistry stats;
+  vp::Tracer tracer;
+  vp::Scenario s;
+  s.platform.ddr.size = vp::ByteSize{1 << 20};
+  vp::Interconnect bus("bus", s.platform.bus, s.platform.ddr, stats, tracer,
+                       vp::Duration::from_us(1));
+  vp::FixedLatencyMemory mem("ddr", simple_memory(), stats, "ddr", tracer,
+                             vp::Duration::from_us(1));
+  for (auto& socket : bus.ddr_sockets) socket->bind(mem.socket);
+  vp::TrafficConfig t = generator("g");
+  t.base = 0x40000000;  // beyond the 1 MiB DDR: DECERR
   t.start = vp::Duration::from_ns(30);
   vp::TrafficGenerator g("g", t, 1, stats, tracer);
-  g.socket.bind(bus.target_socket);
+  bus.attach(g.socket, "hp0");
   try {
     sc_core::sc_start(sc_core::sc_time(1, sc_core::SC_US));
     FAIL() << "the simulation should have stopped with an error";
   } catch (const sc_core::sc_report& r) {
     EXPECT_EQ(std::string(r.get_msg_type()), "slamvp/traffic");
     EXPECT_EQ(std::string(r.get_msg()),
-              "master 'g': TLM_ADDRESS_ERROR_RESPONSE for read of 64 bytes at 0x00001000 at 30 ns");
+              "master 'g': TLM_ADDRESS_ERROR_RESPONSE for read of 64 bytes at 0x40000000 at 30 ns");
   }
   EXPECT_EQ(stats.to_json()["bus"]["masters"]["g"]["errors"], 1);
   EXPECT_EQ(stats.to_json()["bus"]["masters"]["g"]["transactions"], 0);

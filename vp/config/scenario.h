@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "units.h"
+#include "vp/mem/ddr3_timing.h"
 
 namespace vp::config {
 class Binder;
@@ -33,21 +34,70 @@ struct MemoryPreload {
   uint64_t address = 0;
 };
 
+// A port of the DDR controller, with its own request queue. Zynq-7020: port
+// 0 serves the CPU (L2), 1 the HP0/HP1 pair, 2 the HP2/HP3 pair, 3 the
+// central interconnect (GP ports, DMA).
+struct DdrPortConfig {
+  std::string name;
+  uint64_t queue_depth = 8;
+  uint64_t priority = 0;  // fixed_priority: higher wins
+};
+
 // DDR timing defaults are those of a DDR3-1066 7-7-7 part (tCK 1.875 ns) on the
 // Zynq-7020's 32-bit interface; see vp/mem/README.md for their derivation.
 struct DdrConfig {
-  std::string model = "fixed_latency";
+  std::string model = "ddr3";
   uint64_t base = 0x00000000;
   ByteSize size{512ull << 20};
   Frequency clock{533333333};
   uint64_t width_bits = 32;
   uint64_t transfers_per_clock = 2;
+  // fixed_latency model
   uint64_t read_latency_cycles = 14;   // tRCD + CL = 7 + 7
   uint64_t write_latency_cycles = 13;  // tRCD + CWL = 7 + 6
+  // ddr3 model
+  Ddr3Params timing;
+  std::vector<DdrPortConfig> ports{{"cpu", 8, 0}, {"hp01", 8, 0}, {"hp23", 8, 0}, {"other", 8, 0}};
+  std::string port_arbitration = "round_robin";
+  std::string scheduler = "fr_fcfs";
+  uint64_t queue_depth = 16;
   std::vector<MemoryPreload> preload;
 };
 
+// A port of the AXI interconnect where one master attaches. Zynq-7020
+// defaults: HP0-HP3 are 64-bit at 150 MHz into DDR ports hp01 / hp23; GP0
+// is 32-bit at 100 MHz through the central interconnect (DDR port other);
+// cpu is the L2 cache's 64-bit master at CPU_2x (333 MHz) into DDR port cpu.
+struct BusPortConfig {
+  std::string name;
+  Frequency clock{150000000};
+  uint64_t width_bits = 64;
+  std::string ddr_port = "hp01";
+  uint64_t read_outstanding = 8;
+  uint64_t write_outstanding = 8;
+  uint64_t request_latency_cycles = 1;   // one register slice towards the DDR
+  uint64_t response_latency_cycles = 1;  // one register slice back
+  uint64_t priority = 0;                 // fixed_priority: higher wins
+};
+
+struct BusConfig {
+  // The switch in front of the DDR ports runs in Zynq's DDR_2x domain: 2/3
+  // of DDR_3x (533.333 MHz) for DDR3-1066.
+  Frequency clock{355555555};
+  std::string arbitration = "round_robin";
+  uint64_t max_burst_beats = 16;  // AXI3
+  std::vector<BusPortConfig> ports{
+      {"hp0", Frequency{150000000}, 64, "hp01", 8, 8, 1, 1, 0},
+      {"hp1", Frequency{150000000}, 64, "hp01", 8, 8, 1, 1, 0},
+      {"hp2", Frequency{150000000}, 64, "hp23", 8, 8, 1, 1, 0},
+      {"hp3", Frequency{150000000}, 64, "hp23", 8, 8, 1, 1, 0},
+      {"gp0", Frequency{100000000}, 32, "other", 8, 8, 1, 1, 0},
+      {"cpu", Frequency{333333333}, 64, "cpu", 8, 8, 1, 1, 0},
+  };
+};
+
 struct PlatformConfig {
+  BusConfig bus;
   DdrConfig ddr;
 };
 
@@ -65,6 +115,7 @@ struct CameraConfig {
 
 struct TrafficConfig {
   std::string name;
+  std::string port = "hp0";  // platform.bus.ports name the generator drives
   double read_fraction = 1.0;
   std::string pattern = "sequential";
   uint64_t base = 0x10000000;
@@ -72,6 +123,10 @@ struct TrafficConfig {
   ByteSize stride{0};
   ByteSize burst_bytes{64};
   double bandwidth_MBps = 0.0;  // 0: back-to-back
+  uint64_t outstanding = 1;     // transactions in flight at most
+  uint64_t qos = 0;             // AxQOS
+  Duration on{0};               // bursty: issue for `on`, then pause for `off`; 0 = always on
+  Duration off{0};
   Duration start{0};
   Duration stop{0};  // 0: until the end of the run
 };
@@ -102,10 +157,14 @@ struct Scenario {
 };
 
 namespace config {
+void bind(Binder& b, Ddr3Params& c);
 void bind(Binder& b, TraceConfig& c);
 void bind(Binder& b, RunConfig& c);
 void bind(Binder& b, MemoryPreload& c);
+void bind(Binder& b, DdrPortConfig& c);
 void bind(Binder& b, DdrConfig& c);
+void bind(Binder& b, BusPortConfig& c);
+void bind(Binder& b, BusConfig& c);
 void bind(Binder& b, PlatformConfig& c);
 void bind(Binder& b, CameraConfig& c);
 void bind(Binder& b, TrafficConfig& c);

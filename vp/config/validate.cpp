@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <set>
 
 namespace vp::config {
@@ -90,8 +91,39 @@ std::vector<std::string> validate(const Scenario& s) {
     }
   }
 
+  // DDR controller ports and bus ports.
+  std::set<std::string> ddr_ports;
+  for (size_t i = 0; i < ddr.ports.size(); ++i) {
+    if (!ddr.ports[i].name.empty() && !ddr_ports.insert(ddr.ports[i].name).second) {
+      p.add("platform.ddr.ports." + std::to_string(i) + ".name",
+            "another DDR port is already named '" + ddr.ports[i].name + "'");
+    }
+  }
+  if (ddr.model == "ddr3" && ddr.ports.empty())
+    p.add("platform.ddr.ports", "the ddr3 model needs at least one port");
+  if (ddr.timing.burst_length % 2 != 0) {
+    p.add("platform.ddr.timing.burst_length", "must be even (two transfers per clock)");
+  }
+  std::set<std::string> bus_ports;
+  const BusConfig& bus = s.platform.bus;
+  for (size_t i = 0; i < bus.ports.size(); ++i) {
+    const BusPortConfig& bp = bus.ports[i];
+    const std::string path = "platform.bus.ports." + std::to_string(i);
+    if (!bp.name.empty() && !bus_ports.insert(bp.name).second) {
+      p.add(path + ".name", "another bus port is already named '" + bp.name + "'");
+    }
+    if (bp.width_bits % 8 != 0 || (bp.width_bits & (bp.width_bits - 1)) != 0) {
+      p.add(path + ".width_bits",
+            std::to_string(bp.width_bits) + " is not a power of two of whole bytes");
+    }
+    if (ddr.model == "ddr3" && !ddr_ports.count(bp.ddr_port)) {
+      p.add(path + ".ddr_port", "no DDR port is named '" + bp.ddr_port + "'");
+    }
+  }
+
   // Traffic generators.
   std::set<std::string> names;
+  std::map<std::string, std::string> port_user;
   for (size_t i = 0; i < s.traffic.size(); ++i) {
     const TrafficConfig& t = s.traffic[i];
     const std::string path = "traffic." + std::to_string(i);
@@ -102,6 +134,16 @@ std::vector<std::string> validate(const Scenario& s) {
         p.add(path + ".name", "another generator is already named '" + t.name + "'");
       }
     }
+    if (!bus_ports.count(t.port)) {
+      p.add(path + ".port", "no bus port is named '" + t.port + "'");
+    } else if (port_user.count(t.port)) {
+      p.add(path + ".port", "bus port '" + t.port + "' already has a master ('" +
+                                port_user[t.port] + "'): one master per port");
+    } else {
+      port_user[t.port] = t.name;
+    }
+    if (t.on.ps != 0 && t.off.ps == 0)
+      p.add(path + ".off", "bursty traffic needs both on and off above 0 s");
     if (t.burst_bytes.bytes > t.size.bytes) {
       p.add(path + ".burst_bytes", format_byte_size(t.burst_bytes) +
                                        " is larger than the region size " +

@@ -43,3 +43,44 @@ void WindowedActivity::emit(Tracer& tracer, TraceCategory category, TraceTrack t
 }
 
 }  // namespace vp
+
+namespace vp {
+
+void WindowedLevel::accumulate(uint64_t until_ps) {
+  if (until_ps <= last_ps_) return;
+  if (level_ != 0) {
+    for (uint64_t w = last_ps_ / window_ps_; w * window_ps_ < until_ps; ++w) {
+      const uint64_t lo = std::max(last_ps_, w * window_ps_);
+      const uint64_t hi = std::min(until_ps, (w + 1) * window_ps_);
+      area_[w] += level_ * static_cast<double>(hi - lo);
+    }
+  }
+  last_ps_ = until_ps;
+}
+
+void WindowedLevel::set(uint64_t at_ps, double level) {
+  accumulate(at_ps);
+  level_ = level;
+}
+
+void WindowedLevel::emit(Tracer& tracer, TraceCategory category, TraceTrack track,
+                         const std::string& name, const char* series, uint64_t end_ps) {
+  accumulate(end_ps);
+  if (!tracer.on(category)) return;
+  bool have_previous = false;
+  uint64_t previous = 0;
+  for (const auto& [w, area] : area_) {
+    if (have_previous && w != previous + 1) {
+      tracer.counter(category, track, name, ps_time((previous + 1) * window_ps_), {{series, 0.0}});
+    }
+    tracer.counter(category, track, name, ps_time(w * window_ps_),
+                   {{series, area / static_cast<double>(window_ps_)}});
+    have_previous = true;
+    previous = w;
+  }
+  if (have_previous && (previous + 1) * window_ps_ <= end_ps) {
+    tracer.counter(category, track, name, ps_time((previous + 1) * window_ps_), {{series, 0.0}});
+  }
+}
+
+}  // namespace vp

@@ -35,3 +35,26 @@ class WindowedActivity {
 };
 
 }  // namespace vp
+
+namespace vp {
+
+// A level (queue depth, outstanding count) averaged over fixed windows of
+// simulated time: the integral of the level over each window / its length.
+class WindowedLevel {
+ public:
+  explicit WindowedLevel(uint64_t window_ps) : window_ps_(window_ps) {}
+  // The level becomes `level` at `at_ps` (calls in non-decreasing time).
+  void set(uint64_t at_ps, double level);
+  // Emits "<name>" counters (series `series`) at each window's start.
+  void emit(Tracer& tracer, TraceCategory category, TraceTrack track, const std::string& name,
+            const char* series, uint64_t end_ps);
+
+ private:
+  void accumulate(uint64_t until_ps);
+  uint64_t window_ps_;
+  uint64_t last_ps_ = 0;
+  double level_ = 0;
+  std::map<uint64_t, double> area_;  // window -> integral of level over ps
+};
+
+}  // namespace vp

@@ -18,7 +18,8 @@ Ddr3Device::Ddr3Device(const Ddr3Params& params)
 
 uint64_t Ddr3Device::command_at(uint64_t earliest) {
   uint64_t c = earliest;
-  for (auto it = booked_commands_.lower_bound(c); it != booked_commands_.end() && *it == c; ++it) ++c;
+  for (auto it = booked_commands_.lower_bound(c); it != booked_commands_.end() && *it == c; ++it)
+    ++c;
   booked_commands_.insert(c);
   return c;
 }
@@ -68,7 +69,8 @@ bool Ddr3Device::is_row_hit(const Ddr3Location& where) const {
   return b.open && b.row == where.row;
 }
 
-Ddr3Schedule Ddr3Device::access(uint64_t now, const Ddr3Location& where, uint64_t bursts, bool write) {
+Ddr3Schedule Ddr3Device::access(uint64_t now, const Ddr3Location& where, uint64_t bursts,
+                                bool write) {
   refresh_until(now);
   // Nothing can be placed before `now` any more: forget those cycles.
   booked_commands_.erase(booked_commands_.begin(), booked_commands_.lower_bound(now));
@@ -97,7 +99,8 @@ Ddr3Schedule Ddr3Device::access(uint64_t now, const Ddr3Location& where, uint64_
   const uint64_t latency = write ? p_.cwl : p_.cl;
   const uint64_t bl2 = p_.burst_clocks();
   for (uint64_t i = 0; i < bursts; ++i) {
-    const uint64_t cas = command_at(std::max(cas_earliest, write ? next_write_cas_ : next_read_cas_));
+    const uint64_t cas =
+        command_at(std::max(cas_earliest, write ? next_write_cas_ : next_read_cas_));
     if (i == 0) s.first_cas = cas;
     s.last_cas = cas;
     cas_earliest = cas + p_.t_ccd;

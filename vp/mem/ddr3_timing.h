@@ -34,16 +34,16 @@ struct Ddr3Params {
   // MT41K128M16, the ZedBoard's DDR3) on a 32-bit bus; see vp/mem/README.md.
   uint64_t cl = 7;
   uint64_t cwl = 6;
-  uint64_t t_rcd = 7;    // 13.125 ns
-  uint64_t t_rp = 7;     // 13.125 ns
-  uint64_t t_ras = 20;   // 37.5 ns
-  uint64_t t_wr = 8;     // 15 ns
-  uint64_t t_wtr = 4;    // max(4 nCK, 7.5 ns)
-  uint64_t t_rtp = 4;    // max(4 nCK, 7.5 ns)
-  uint64_t t_ccd = 4;    // 4 nCK
-  uint64_t t_rrd = 6;    // max(4 nCK, 10 ns), 2 KB page
-  uint64_t t_faw = 27;   // 50 ns, 2 KB page
-  uint64_t t_rfc = 86;   // 160 ns for a 2 Gb part
+  uint64_t t_rcd = 7;      // 13.125 ns
+  uint64_t t_rp = 7;       // 13.125 ns
+  uint64_t t_ras = 20;     // 37.5 ns
+  uint64_t t_wr = 8;       // 15 ns
+  uint64_t t_wtr = 4;      // max(4 nCK, 7.5 ns)
+  uint64_t t_rtp = 4;      // max(4 nCK, 7.5 ns)
+  uint64_t t_ccd = 4;      // 4 nCK
+  uint64_t t_rrd = 6;      // max(4 nCK, 10 ns), 2 KB page
+  uint64_t t_faw = 27;     // 50 ns, 2 KB page
+  uint64_t t_rfc = 86;     // 160 ns for a 2 Gb part
   uint64_t t_refi = 4160;  // 7.8 us
   uint64_t burst_length = 8;
   uint64_t banks = 8;
@@ -74,7 +74,7 @@ struct Ddr3Schedule {
   uint64_t first_cas = 0;  // cycle of the first RD/WR
   uint64_t last_cas = 0;   // cycle of the last RD/WR
   uint64_t data_start = 0;
-  uint64_t data_end = 0;   // cycle after the last data beat
+  uint64_t data_end = 0;  // cycle after the last data beat
 };
 
 class Ddr3Device {
@@ -102,16 +102,16 @@ class Ddr3Device {
     uint64_t pre_ready = 0;  // earliest PRE
     uint64_t cas_ready = 0;  // earliest RD/WR
   };
-  uint64_t command_at(uint64_t earliest);  // next free command-bus cycle >= earliest
+  uint64_t command_at(uint64_t earliest);   // next free command-bus cycle >= earliest
   uint64_t activate_at(uint64_t earliest);  // also respects tRRD and tFAW
   void do_refresh(uint64_t due);
 
   Ddr3Params p_;
   std::vector<Bank> banks_;
   std::set<uint64_t> booked_commands_;  // command-bus cycles in use, from the oldest `now` on
-  uint64_t next_read_cas_ = 0;   // earliest RD given earlier CAS commands
-  uint64_t next_write_cas_ = 0;  // earliest WR given earlier CAS commands
-  std::deque<uint64_t> recent_acts_;  // for tFAW
+  uint64_t next_read_cas_ = 0;          // earliest RD given earlier CAS commands
+  uint64_t next_write_cas_ = 0;         // earliest WR given earlier CAS commands
+  std::deque<uint64_t> recent_acts_;    // for tFAW
   uint64_t last_act_ = 0;
   bool any_act_ = false;
   uint64_t next_refresh_;

@@ -21,10 +21,12 @@ FixedLatencyMemory::FixedLatencyMemory(sc_core::sc_module_name name, const DdrCo
       busy_cycles_(stats.counter(prefix + ".busy_cycles")),
       errors_(stats.counter(prefix + ".errors")),
       wait_(stats.histogram(prefix + ".queue_wait_ns", 1e-3)),
+      responses_("responses"),
       tracer_(tracer),
       track_(tracer.track(basename(), "data bus")),
       activity_(counter_window.ps) {
   socket.register_b_transport(this, &FixedLatencyMemory::b_transport);
+  socket.register_nb_transport_fw(this, &FixedLatencyMemory::nb_transport_fw);
   socket.register_transport_dbg(this, &FixedLatencyMemory::transport_dbg);
   socket.register_get_direct_mem_ptr(this, &FixedLatencyMemory::get_direct_mem_ptr);
 
@@ -42,6 +44,8 @@ FixedLatencyMemory::FixedLatencyMemory(sc_core::sc_module_name name, const DdrCo
   });
   // Row buffers are not modelled by this model: the figure is null, not 0.
   stats.value(prefix + ".row_hit_rate", [] { return nullptr; });
+  SC_HAS_PROCESS(FixedLatencyMemory);
+  SC_THREAD(response_thread);
 }
 
 bool FixedLatencyMemory::access(tlm::tlm_generic_payload& gp) {
@@ -65,15 +69,16 @@ bool FixedLatencyMemory::access(tlm::tlm_generic_payload& gp) {
   return true;
 }
 
-void FixedLatencyMemory::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) {
+sc_core::sc_time FixedLatencyMemory::serve(tlm::tlm_generic_payload& gp,
+                                           const sc_core::sc_time& delay) {
   if (!gp.is_read() && !gp.is_write()) {
     gp.set_response_status(tlm::TLM_OK_RESPONSE);  // IGNORE commands are allowed and do nothing
-    return;
+    return delay;
   }
   if (!access(gp)) {
     errors_.add();
     gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
-    return;
+    return delay;
   }
   const uint64_t length = gp.get_data_length();
   const uint64_t latency =
@@ -94,13 +99,48 @@ void FixedLatencyMemory::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_t
   bytes_.add(length);
   (gp.is_read() ? reads_ : writes_).add();
   activity_.add(to_ps(clock_.edge(start)), to_ps(clock_.edge(end)), length);
-
-  delay = clock_.edge(end) - sc_core::sc_time_stamp();
   gp.set_dmi_allowed(true);
   gp.set_response_status(tlm::TLM_OK_RESPONSE);
+  return clock_.edge(end) - sc_core::sc_time_stamp();
 }
 
-unsigned FixedLatencyMemory::transport_dbg(tlm::tlm_generic_payload& gp) {
+void FixedLatencyMemory::b_transport(int, tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) {
+  delay = serve(gp, delay);
+}
+
+tlm::tlm_sync_enum FixedLatencyMemory::nb_transport_fw(int id, tlm::tlm_generic_payload& gp,
+                                                       tlm::tlm_phase& phase,
+                                                       sc_core::sc_time& delay) {
+  if (phase == tlm::BEGIN_REQ) {
+    // The request is taken at once; the response goes back at the end of the data.
+    if (gp.has_mm()) gp.acquire();
+    binding_of_[&gp] = id;
+    responses_.notify(gp, serve(gp, delay));
+    phase = tlm::END_REQ;
+    return tlm::TLM_UPDATED;
+  }
+  if (phase == tlm::END_RESP) {
+    end_resp_[id].notify(delay);
+    return tlm::TLM_COMPLETED;
+  }
+  return tlm::TLM_ACCEPTED;
+}
+
+void FixedLatencyMemory::response_thread() {
+  while (true) {
+    wait(responses_.get_event());
+    while (tlm::tlm_generic_payload* gp = responses_.get_next_transaction()) {
+      const int id = binding_of_.at(gp);
+      binding_of_.erase(gp);
+      tlm::tlm_phase phase = tlm::BEGIN_RESP;
+      sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
+      if (socket[id]->nb_transport_bw(*gp, phase, delay) == tlm::TLM_ACCEPTED) wait(end_resp_[id]);
+      if (gp->has_mm()) gp->release();
+    }
+  }
+}
+
+unsigned FixedLatencyMemory::transport_dbg(int, tlm::tlm_generic_payload& gp) {
   const uint64_t offset = gp.get_address();
   if (offset >= storage_.size()) {
     gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
@@ -116,7 +156,7 @@ unsigned FixedLatencyMemory::transport_dbg(tlm::tlm_generic_payload& gp) {
   return n;
 }
 
-bool FixedLatencyMemory::get_direct_mem_ptr(tlm::tlm_generic_payload&, tlm::tlm_dmi& dmi) {
+bool FixedLatencyMemory::get_direct_mem_ptr(int, tlm::tlm_generic_payload&, tlm::tlm_dmi& dmi) {
   // Plain memory: the whole range, read and write. DMI accesses bypass the
   // data-bus model (no contention), at the unloaded latency.
   dmi.allow_read_write();

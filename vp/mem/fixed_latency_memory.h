@@ -7,8 +7,10 @@
 // buffers, banks and refresh belong to the detailed DDR3 model.
 #pragma once
 
-#include <tlm_utils/simple_target_socket.h>
+#include <tlm_utils/multi_passthrough_target_socket.h>
+#include <tlm_utils/peq_with_get.h>
 
+#include <map>
 #include <memory>
 #include <systemc>
 #include <tlm>
@@ -24,7 +26,11 @@ namespace vp {
 
 class FixedLatencyMemory : public sc_core::sc_module {
  public:
-  tlm_utils::simple_target_socket<FixedLatencyMemory> socket;
+  // Any number of initiators; AT (BEGIN_REQ accepted at once, BEGIN_RESP at
+  // the end of the data) or b_transport.
+  tlm_utils::multi_passthrough_target_socket<FixedLatencyMemory, 32, tlm::tlm_base_protocol_types,
+                                             0, sc_core::SC_ZERO_OR_MORE_BOUND>
+      socket;
 
   // Registers its figures under `stats_prefix` ("ddr").
   FixedLatencyMemory(sc_core::sc_module_name name, const DdrConfig& config, StatsRegistry& stats,
@@ -38,9 +44,15 @@ class FixedLatencyMemory : public sc_core::sc_module {
   void finish_trace(const sc_core::sc_time& end);
 
  private:
-  void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
-  unsigned transport_dbg(tlm::tlm_generic_payload& gp);
-  bool get_direct_mem_ptr(tlm::tlm_generic_payload& gp, tlm::tlm_dmi& dmi);
+  void b_transport(int id, tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
+  tlm::tlm_sync_enum nb_transport_fw(int id, tlm::tlm_generic_payload& gp, tlm::tlm_phase& phase,
+                                     sc_core::sc_time& delay);
+  unsigned transport_dbg(int id, tlm::tlm_generic_payload& gp);
+  bool get_direct_mem_ptr(int id, tlm::tlm_generic_payload& gp, tlm::tlm_dmi& dmi);
+  void response_thread();
+  // The timing of one access arriving `delay` from now; returns the time
+  // from now to its response.
+  sc_core::sc_time serve(tlm::tlm_generic_payload& gp, const sc_core::sc_time& delay);
   // Copies data for a read or write honouring byte enables; false if out of range.
   bool access(tlm::tlm_generic_payload& gp);
 
@@ -56,6 +68,10 @@ class FixedLatencyMemory : public sc_core::sc_module {
   Counter& busy_cycles_;
   Counter& errors_;
   Histogram& wait_;
+
+  tlm_utils::peq_with_get<tlm::tlm_generic_payload> responses_;
+  std::map<tlm::tlm_generic_payload*, int> binding_of_;
+  std::map<int, sc_core::sc_event> end_resp_;
 
   Tracer& tracer_;
   TraceTrack track_;

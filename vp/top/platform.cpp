@@ -7,17 +7,22 @@ namespace vp {
 Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistry& stats,
                    Tracer& tracer, FrameTable& frames)
     : sc_module(name),
-      router("bus"),
-      ddr("ddr", s.platform.ddr, stats, "ddr", tracer, s.run.trace.counter_window),
+      bus("bus", s.platform.bus, s.platform.ddr, stats, tracer, s.run.trace.counter_window),
       camera("camera", s.camera, frames, stats, tracer) {
   const DdrConfig& d = s.platform.ddr;
-  router.initiator_socket.bind(ddr.socket);
-  router.map(0, d.base, d.size.bytes, "ddr");
+  if (d.model == "ddr3") {
+    ddr3 = std::make_unique<Ddr3Controller>("ddr", d, stats, tracer, s.run.trace.counter_window);
+    for (auto& socket : bus.ddr_sockets) socket->bind(ddr3->socket);
+  } else {
+    fixed_ddr = std::make_unique<FixedLatencyMemory>("ddr", d, stats, "ddr", tracer,
+                                                     s.run.trace.counter_window);
+    for (auto& socket : bus.ddr_sockets) socket->bind(fixed_ddr->socket);
+  }
 
   for (size_t i = 0; i < d.preload.size(); ++i) {
     const MemoryPreload& p = d.preload[i];
     try {
-      ddr.storage().load_file(p.file, p.address - d.base);
+      ddr_storage().load_file(p.file, p.address - d.base);
     } catch (const std::exception& e) {
       throw std::runtime_error(
           s.source.where("platform.ddr.preload." + std::to_string(i) + ".file") +
@@ -26,14 +31,21 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
   }
 
   for (const TrafficConfig& t : s.traffic) {
-    traffic.push_back(
-        std::make_unique<TrafficGenerator>(t.name.c_str(), t, s.run.seed, stats, tracer));
-    traffic.back()->socket.bind(router.target_socket);
+    const int port = bus.port_index(t.port);
+    traffic.push_back(std::make_unique<TrafficGenerator>(t.name.c_str(), t, s.run.seed, stats,
+                                                         tracer, bus.port_bytes(port)));
+    bus.attach(traffic.back()->socket, t.port);
   }
 }
 
+HostMemory& Platform::ddr_storage() {
+  return ddr3 ? ddr3->storage() : fixed_ddr->storage();
+}
+
 void Platform::finish(const sc_core::sc_time& end) {
-  ddr.finish_trace(end);
+  if (ddr3) ddr3->finish(end);
+  if (fixed_ddr) fixed_ddr->finish_trace(end);
+  bus.finish(end);
 }
 
 }  // namespace vp

@@ -1,6 +1,7 @@
-// The platform as the scenario describes it: today the DDR behind an address
-// decoder, the camera and the traffic generators. Each later issue adds its
-// blocks here (interconnect, CPU, DMA, vision IPs) from its scenario section.
+// The platform as the scenario describes it: the AXI interconnect in front of
+// the DDR (the ddr3 controller or the fixed-latency model), the camera and the
+// traffic generators. Each later issue adds its blocks here (CPU, DMA, vision
+// IPs) from its scenario section.
 #pragma once
 
 #include <memory>
@@ -8,11 +9,12 @@
 #include <vector>
 
 #include "frame_table.h"
-#include "vp/bus/router.h"
+#include "vp/bus/interconnect.h"
 #include "vp/camera/camera.h"
 #include "vp/config/scenario.h"
 #include "vp/kernel/stats.h"
 #include "vp/kernel/trace.h"
+#include "vp/mem/ddr3_controller.h"
 #include "vp/mem/fixed_latency_memory.h"
 #include "vp/traffic/traffic_generator.h"
 
@@ -23,11 +25,14 @@ class Platform : public sc_core::sc_module {
   Platform(sc_core::sc_module_name name, const Scenario& scenario, StatsRegistry& stats,
            Tracer& tracer, FrameTable& frames);
 
-  // End-of-run bookkeeping (counter tracks) at simulated time `end`.
+  // End-of-run bookkeeping (refresh, counter tracks) at simulated time `end`.
   void finish(const sc_core::sc_time& end);
 
-  Router router;
-  FixedLatencyMemory ddr;
+  HostMemory& ddr_storage();
+
+  Interconnect bus;
+  std::unique_ptr<Ddr3Controller> ddr3;
+  std::unique_ptr<FixedLatencyMemory> fixed_ddr;
   Camera camera;
   std::vector<std::unique_ptr<TrafficGenerator>> traffic;
 };

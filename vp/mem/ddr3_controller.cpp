@@ -1,0 +1,394 @@
+// sc_spawn (one response process per port) needs the dynamic-process API.
+#define SC_INCLUDE_DYNAMIC_PROCESSES
+#include "ddr3_controller.h"
+
+#include <cstring>
+
+#include "vp/bus/transaction_timing.h"
+#include "vp/kernel/report.h"
+
+namespace vp {
+
+namespace {
+// Row segments of an access: pieces that stay within one DRAM row.
+struct Segment {
+  uint64_t offset;
+  uint64_t bytes;
+};
+std::vector<Segment> row_segments(const Ddr3Params& p, uint64_t offset, uint64_t bytes) {
+  std::vector<Segment> out;
+  const uint64_t row = p.row_bytes();
+  for (uint64_t at = offset, end = offset + bytes; at < end;) {
+    const uint64_t next = std::min(end, (at / row + 1) * row);
+    out.push_back(Segment{at, next - at});
+    at = next;
+  }
+  return out;
+}
+}  // namespace
+
+Ddr3Controller::Ddr3Controller(sc_core::sc_module_name name, const DdrConfig& config,
+                               StatsRegistry& stats, Tracer& tracer, Duration counter_window)
+    : sc_module(name),
+      socket("socket"),
+      config_(config),
+      clock_(std::string(this->name()) + ".clock", config.clock),
+      storage_(config.size.bytes),
+      device_([&] {
+        Ddr3Params p = config.timing;
+        p.bus_bytes = config.width_bits / 8;
+        return p;
+      }()),
+      arrivals_("arrivals"),
+      releases_("releases"),
+      bytes_(stats.counter("ddr.bytes")),
+      reads_(stats.counter("ddr.reads")),
+      writes_(stats.counter("ddr.writes")),
+      row_hits_(stats.counter("ddr.row_hits")),
+      row_misses_(stats.counter("ddr.row_misses")),
+      row_closed_(stats.counter("ddr.row_closed")),
+      tracer_(tracer),
+      track_(tracer.track(basename(), "data bus")),
+      activity_(counter_window.ps),
+      queue_level_(counter_window.ps) {
+  socket.register_nb_transport_fw(this, &Ddr3Controller::nb_transport_fw);
+  socket.register_b_transport(this, &Ddr3Controller::b_transport);
+  socket.register_transport_dbg(this, &Ddr3Controller::transport_dbg);
+  socket.register_get_direct_mem_ptr(this, &Ddr3Controller::get_direct_mem_ptr);
+
+  // Each configured port has a read queue (binding 2i) and a write queue (2i + 1).
+  for (size_t i = 0; i < 2 * config.ports.size(); ++i) {
+    ports_.push_back(std::make_unique<Port>());
+    Port& port = *ports_[i];
+    port.config = config.ports[i / 2];
+    port.config.name += i % 2 ? ".write" : ".read";
+    const std::string id = config.ports[i / 2].name + (i % 2 ? "_write" : "_read");
+    port.responses = std::make_unique<tlm_utils::peq_with_get<tlm::tlm_generic_payload>>(
+        ("responses_" + id).c_str());
+    const std::string p = "ddr.ports." + port.config.name;
+    port.bytes = &stats.counter(p + ".bytes");
+    port.transactions = &stats.counter(p + ".transactions");
+    port.queue_wait = &stats.histogram(p + ".queue_wait_ns", 1e-3);
+    sc_core::sc_spawn_options opts;
+    sc_core::sc_spawn([this, i] { response_thread(static_cast<int>(i)); },
+                      ("respond_" + id).c_str(), &opts);
+  }
+
+  const double peak = static_cast<double>(config.width_bits / 8 * config.transfers_per_clock) *
+                      static_cast<double>(config.clock.hz) / 1e6;
+  stats.value("ddr.model", [] { return "ddr3"; });
+  stats.value("ddr.peak_MBps", [peak] { return peak; });
+  stats.value("ddr.transactions", [this] { return reads_.value() + writes_.value(); });
+  stats.value("ddr.bandwidth_MBps", [this] {
+    return megabytes_per_second(bytes_.value(), sc_core::sc_time_stamp().to_seconds());
+  });
+  stats.value("ddr.utilization", [this] {
+    const double now = sc_core::sc_time_stamp().to_seconds();
+    return now > 0 ? clock_.cycles(device_.data_busy_clocks()).to_seconds() / now : 0.0;
+  });
+  stats.value("ddr.row_hit_rate", [this]() -> nlohmann::json {
+    const uint64_t all = row_hits_.value() + row_misses_.value() + row_closed_.value();
+    if (all == 0) return nullptr;
+    return static_cast<double>(row_hits_.value()) / static_cast<double>(all);
+  });
+  stats.value("ddr.refreshes", [this] { return device_.refreshes(); });
+
+  SC_HAS_PROCESS(Ddr3Controller);
+  SC_THREAD(arrival_thread);
+  SC_THREAD(arbiter_thread);
+  SC_THREAD(scheduler_thread);
+  SC_THREAD(release_thread);
+}
+
+Ddr3Controller::~Ddr3Controller() = default;
+
+void Ddr3Controller::wait_until_cycle(uint64_t cycle) {
+  const sc_core::sc_time t = clock_.edge(cycle);
+  if (t > sc_core::sc_time_stamp()) wait(t - sc_core::sc_time_stamp());
+}
+
+// --- transport -----------------------------------------------------------------------------
+
+tlm::tlm_sync_enum Ddr3Controller::nb_transport_fw(int port, tlm::tlm_generic_payload& gp,
+                                                   tlm::tlm_phase& phase, sc_core::sc_time& delay) {
+  if (phase == tlm::BEGIN_REQ) {
+    if (gp.has_mm()) gp.acquire();
+    port_of_[&gp] = port;
+    arrivals_.notify(gp, delay);
+    return tlm::TLM_ACCEPTED;
+  }
+  if (phase == tlm::END_RESP) {
+    ports_.at(static_cast<size_t>(port))->end_resp.notify(delay);
+    return tlm::TLM_COMPLETED;
+  }
+  report_error(kMsgMemory, std::string(name()) + ": unexpected phase " +
+                               std::string(phase.get_name()) + " on port " + std::to_string(port));
+}
+
+void Ddr3Controller::b_transport(int port, tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) {
+  // An LT initiator: synchronise, queue like any request, wait for the response.
+  wait(delay);
+  delay = sc_core::SC_ZERO_TIME;
+  sc_core::sc_event done;
+  port_of_[&gp] = port;
+  blocking_done_[&gp] = &done;
+  arrivals_.notify(gp);
+  wait(done);
+}
+
+void Ddr3Controller::arrival_thread() {
+  while (true) {
+    wait(arrivals_.get_event());
+    while (tlm::tlm_generic_payload* gp = arrivals_.get_next_transaction()) {
+      Request r{gp, port_of_.at(gp), next_sequence_++, sc_core::sc_time_stamp(), nullptr};
+      auto b = blocking_done_.find(gp);
+      if (b != blocking_done_.end()) r.done = b->second;
+      admit(r);
+    }
+  }
+}
+
+void Ddr3Controller::admit(Request r) {
+  Port& port = *ports_.at(static_cast<size_t>(r.port));
+  if (port.queue.size() < port.config.queue_depth && port.waiting.empty()) {
+    port.queue.push_back(r);
+    if (!r.done) {
+      tlm::tlm_phase phase = tlm::END_REQ;
+      sc_core::sc_time zero = sc_core::SC_ZERO_TIME;
+      socket[r.port]->nb_transport_bw(*r.gp, phase, zero);
+    }
+    arbiter_wake_.notify(sc_core::SC_ZERO_TIME);
+  } else {
+    port.waiting.push_back(r);  // END_REQ is held back: the initiator may not send more
+  }
+}
+
+// --- port arbitration ----------------------------------------------------------------------
+
+int Ddr3Controller::pick_port() {
+  const int n = static_cast<int>(ports_.size());
+  int best = -1;
+  for (int k = 1; k <= n; ++k) {
+    const int i = (last_port_ + k) % n;  // round-robin order starting after the last winner
+    if (ports_[static_cast<size_t>(i)]->queue.empty()) continue;
+    if (config_.port_arbitration == "round_robin") return i;
+    if (best < 0 || ports_[static_cast<size_t>(i)]->config.priority >
+                        ports_[static_cast<size_t>(best)]->config.priority) {
+      best = i;
+    }
+  }
+  return best;
+}
+
+void Ddr3Controller::arbiter_thread() {
+  while (true) {
+    const int p = queue_.size() + in_banks_ < config_.queue_depth ? pick_port() : -1;
+    if (p < 0) {
+      wait(arbiter_wake_ | space_freed_);
+      continue;
+    }
+    // One transfer per DDR clock, on a clock edge.
+    wait_until_cycle(clock_.edge_at_or_after(sc_core::sc_time_stamp()));
+    Port& port = *ports_[static_cast<size_t>(p)];
+    queue_.push_back(port.queue.front());
+    port.queue.pop_front();
+    last_port_ = p;
+    set_queue_level();
+    if (!port.waiting.empty()) {
+      Request next = port.waiting.front();
+      port.waiting.pop_front();
+      admit(next);
+    }
+    scheduler_wake_.notify(sc_core::SC_ZERO_TIME);
+    wait(clock_.edge(clock_.edge_at_or_after(sc_core::sc_time_stamp()) + 1) -
+         sc_core::sc_time_stamp());
+  }
+}
+
+// --- scheduling ----------------------------------------------------------------------------
+
+bool Ddr3Controller::conflicts_with_older(size_t index) const {
+  const auto& r = *queue_[index].gp;
+  const uint64_t lo = r.get_address(), hi = lo + r.get_data_length();
+  for (size_t i = 0; i < index; ++i) {
+    const auto& o = *queue_[i].gp;
+    if (!r.is_write() && !o.is_write()) continue;  // reads may pass reads
+    if (o.get_address() < hi && lo < o.get_address() + o.get_data_length()) return true;
+  }
+  return false;
+}
+
+size_t Ddr3Controller::pick_request() {
+  // The queue is in arrival order at the controller: index 0 is the oldest.
+  if (config_.scheduler == "fr_fcfs") {
+    for (size_t i = 0; i < queue_.size(); ++i) {
+      const Ddr3Location where = ddr3_map(device_.params(), queue_[i].gp->get_address());
+      if (device_.is_row_hit(where) && !conflicts_with_older(i)) return i;
+    }
+  }
+  return 0;
+}
+
+void Ddr3Controller::execute(const Request& r, uint64_t now, uint64_t* first_command,
+                             uint64_t* last_cas, uint64_t* data_end) {
+  tlm::tlm_generic_payload& gp = *r.gp;
+  const uint64_t offset = gp.get_address();
+  const unsigned length = gp.get_data_length();
+  if (!storage_.contains(offset, length)) {
+    gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+    *first_command = *last_cas = *data_end = now;
+    return;
+  }
+  // Functional access in scheduling order (hazards kept in order by conflicts_with_older).
+  uint8_t* mem = storage_.data() + offset;
+  const uint8_t* be = gp.get_byte_enable_ptr();
+  const unsigned be_len = gp.get_byte_enable_length();
+  for (unsigned i = 0; i < length; ++i) {
+    if (be && be_len && be[i % be_len] == TLM_BYTE_DISABLED) continue;
+    if (gp.is_read())
+      gp.get_data_ptr()[i] = mem[i];
+    else
+      mem[i] = gp.get_data_ptr()[i];
+  }
+  gp.set_response_status(tlm::TLM_OK_RESPONSE);
+
+  const Ddr3Params& p = device_.params();
+  bool first = true;
+  for (const Segment& s : row_segments(p, offset, length)) {
+    const uint64_t bursts =
+        (s.offset + s.bytes - 1) / p.burst_bytes() - s.offset / p.burst_bytes() + 1;
+    const Ddr3Schedule d = device_.access(now, ddr3_map(p, s.offset), bursts, gp.is_write());
+    switch (d.kind) {
+      case Ddr3Schedule::Kind::Hit:
+        row_hits_.add();
+        break;
+      case Ddr3Schedule::Kind::Miss:
+        row_misses_.add();
+        break;
+      case Ddr3Schedule::Kind::Closed:
+        row_closed_.add();
+        break;
+    }
+    const uint64_t cmd = d.kind == Ddr3Schedule::Kind::Hit    ? d.first_cas
+                         : d.kind == Ddr3Schedule::Kind::Miss ? d.precharge
+                                                              : d.activate;
+    if (first) *first_command = cmd;
+    first = false;
+    *last_cas = d.last_cas;
+    *data_end = d.data_end;
+    activity_.add(to_ps(clock_.edge(d.data_start)), to_ps(clock_.edge(d.data_end)), s.bytes);
+  }
+}
+
+void Ddr3Controller::scheduler_thread() {
+  while (true) {
+    if (queue_.empty()) {
+      wait(scheduler_wake_);
+      continue;
+    }
+    const uint64_t now = clock_.edge_at_or_after(sc_core::sc_time_stamp());
+    wait_until_cycle(now);
+    const size_t index = pick_request();
+    const Request r = queue_[index];
+    queue_.erase(queue_.begin() + static_cast<std::ptrdiff_t>(index));
+    ++in_banks_;
+
+    uint64_t first_command = now, last_cas = now, data_end = now;
+    execute(r, now, &first_command, &last_cas, &data_end);
+    const sc_core::sc_time queued = clock_.edge(first_command) - r.arrival;
+    TransactionTiming::add_wait(*r.gp, queued);
+    Port& port = *ports_[static_cast<size_t>(r.port)];
+    port.queue_wait->add(to_ps(queued));
+    if (r.gp->is_response_ok()) {
+      port.bytes->add(r.gp->get_data_length());
+      port.transactions->add();
+      bytes_.add(r.gp->get_data_length());
+      (r.gp->is_read() ? reads_ : writes_).add();
+    }
+    // The entry is free at the last column command; the response follows the data.
+    releases_.notify(*r.gp, clock_.edge(last_cas) - sc_core::sc_time_stamp());
+    if (r.done) {
+      blocking_done_.erase(r.gp);
+      port_of_.erase(r.gp);
+      r.done->notify(clock_.edge(data_end) - sc_core::sc_time_stamp());
+    } else {
+      port.responses->notify(*r.gp, clock_.edge(data_end) - sc_core::sc_time_stamp());
+    }
+    // The next request can issue its first command one clock after this one's.
+    wait_until_cycle(std::max(now, first_command) + 1);
+  }
+}
+
+void Ddr3Controller::release_thread() {
+  while (true) {
+    wait(releases_.get_event());
+    while (releases_.get_next_transaction()) {
+      --in_banks_;
+      set_queue_level();
+      space_freed_.notify(sc_core::SC_ZERO_TIME);
+    }
+  }
+}
+
+void Ddr3Controller::set_queue_level() {
+  queue_level_.set(to_ps(sc_core::sc_time_stamp()), static_cast<double>(queue_.size() + in_banks_));
+}
+
+void Ddr3Controller::response_thread(int index) {
+  Port& port = *ports_[static_cast<size_t>(index)];
+  while (true) {
+    wait(port.responses->get_event());
+    while (tlm::tlm_generic_payload* gp = port.responses->get_next_transaction()) {
+      port_of_.erase(gp);
+      tlm::tlm_phase phase = tlm::BEGIN_RESP;
+      sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
+      const tlm::tlm_sync_enum status = socket[index]->nb_transport_bw(*gp, phase, delay);
+      // Response exclusion: the next BEGIN_RESP on this port waits for END_RESP.
+      if (status == tlm::TLM_ACCEPTED)
+        wait(port.end_resp);
+      else if (status == tlm::TLM_UPDATED && phase == tlm::END_RESP &&
+               delay > sc_core::SC_ZERO_TIME)
+        wait(delay);
+      if (gp->has_mm()) gp->release();
+    }
+  }
+}
+
+// --- direct access -------------------------------------------------------------------------
+
+unsigned Ddr3Controller::transport_dbg(int, tlm::tlm_generic_payload& gp) {
+  const uint64_t offset = gp.get_address();
+  if (offset >= storage_.size()) {
+    gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+    return 0;
+  }
+  const unsigned n =
+      static_cast<unsigned>(std::min<uint64_t>(gp.get_data_length(), storage_.size() - offset));
+  if (gp.is_read())
+    std::memcpy(gp.get_data_ptr(), storage_.data() + offset, n);
+  else if (gp.is_write())
+    std::memcpy(storage_.data() + offset, gp.get_data_ptr(), n);
+  gp.set_response_status(tlm::TLM_OK_RESPONSE);
+  return n;
+}
+
+bool Ddr3Controller::get_direct_mem_ptr(int, tlm::tlm_generic_payload&, tlm::tlm_dmi& dmi) {
+  // DMI bypasses the controller's queues and the DRAM timing: the unloaded
+  // row-hit read latency is what DMI users are told.
+  dmi.allow_read_write();
+  dmi.set_dmi_ptr(storage_.data());
+  dmi.set_start_address(0);
+  dmi.set_end_address(storage_.size() - 1);
+  dmi.set_read_latency(clock_.cycles(device_.params().cl + device_.params().burst_clocks()));
+  dmi.set_write_latency(clock_.cycles(device_.params().cwl + device_.params().burst_clocks()));
+  return true;
+}
+
+void Ddr3Controller::finish(const sc_core::sc_time& end) {
+  device_.refresh_until(clock_.edge_at_or_before(end));
+  activity_.emit(tracer_, TraceCategory::Memory, track_, "ddr", to_ps(end));
+  queue_level_.emit(tracer_, TraceCategory::Memory, track_, "ddr queue depth", "requests",
+                    to_ps(end));
+}
+
+}  // namespace vp

@@ -40,8 +40,9 @@ struct Interconnect::Port {
 struct Interconnect::Channel {
   std::string name;
   std::vector<Piece*> pending;
-  bool busy = false;        // BEGIN_REQ sent, END_REQ not yet received
-  uint64_t next_grant = 0;  // switch-clock cycle
+  bool busy = false;                               // BEGIN_REQ sent, END_REQ not yet received
+  tlm::tlm_generic_payload* in_request = nullptr;  // ...for this payload
+  uint64_t next_grant = 0;                         // switch-clock cycle
   int last_port = -1;
   sc_core::sc_event wake;
   WindowedLevel depth;
@@ -359,18 +360,16 @@ void Interconnect::channel_thread(size_t index) {
     piece->parent->waited += at - piece->ready;
 
     c.busy = true;
+    c.in_request = piece->gp;
     tlm::tlm_phase phase = tlm::BEGIN_REQ;
     sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
     const tlm::tlm_sync_enum status =
         (*ddr_sockets[index])->nb_transport_fw(*piece->gp, phase, delay);
-    if (status == tlm::TLM_UPDATED && phase == tlm::END_REQ) {
+    if (status != tlm::TLM_ACCEPTED) {
       c.busy = false;
-    } else if (status == tlm::TLM_UPDATED && phase == tlm::BEGIN_RESP) {
-      c.busy = false;
-      piece_done(piece, sc_core::sc_time_stamp() + delay);
-    } else if (status == tlm::TLM_COMPLETED) {
-      c.busy = false;
-      piece_done(piece, sc_core::sc_time_stamp() + delay);
+      c.in_request = nullptr;
+      if (phase == tlm::BEGIN_RESP || status == tlm::TLM_COMPLETED)
+        piece_done(piece, sc_core::sc_time_stamp() + delay);
     }
   }
 }
@@ -380,12 +379,14 @@ tlm::tlm_sync_enum Interconnect::nb_transport_bw(int socket, tlm::tlm_generic_pa
   Channel& c = *channels_[static_cast<size_t>(socket)];
   if (phase == tlm::END_REQ) {
     c.busy = false;
+    c.in_request = nullptr;
     c.wake.notify(delay);
     return tlm::TLM_ACCEPTED;
   }
   if (phase == tlm::BEGIN_RESP) {
-    if (c.busy) {  // BEGIN_RESP implies END_REQ
+    if (c.busy && c.in_request == &gp) {  // BEGIN_RESP implies END_REQ, for this request only
       c.busy = false;
+      c.in_request = nullptr;
       c.wake.notify(delay);
     }
     piece_done(pieces_.at(&gp), sc_core::sc_time_stamp() + delay);

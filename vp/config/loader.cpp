@@ -48,6 +48,7 @@ struct LoadContext {
   std::string file;                              // as given by the user
   fs::path base_dir;                             // referenced files are relative to it
   std::map<std::string, std::string> overrides;  // path -> "--set path=value"
+  YAML::Node defaults;                           // the default scenario, when an override needs it
   SourceMap* source = nullptr;
   std::vector<std::string> problems;
   std::vector<std::pair<int, int>> positions;  // (line, column) of each problem; (-1, -1) for --set
@@ -305,6 +306,9 @@ class Loader : public Binder {
       ctx_.problem(path, n.Mark(), "expected a list, got " + describe_node(n));
       return;
     }
+    // A list in the file replaces the default list: every item starts from
+    // the element defaults, not from the default list's items.
+    access.resize(0);
     access.resize(n.size());
     for (size_t i = 0; i < n.size(); ++i) {
       const std::string item_path = path + "." + std::to_string(i);
@@ -371,6 +375,26 @@ class Loader : public Binder {
   std::vector<std::string> known_;
 };
 
+// The node at dotted `path` in the default scenario written as YAML (undefined if none).
+YAML::Node default_node(LoadContext& ctx, const std::string& path) {
+  if (ctx.defaults.IsNull()) {
+    const Scenario defaults;
+    ctx.defaults = YAML::Load(resolved_yaml(defaults));
+  }
+  YAML::Node cur;
+  cur.reset(ctx.defaults);
+  std::stringstream ss(path);
+  for (std::string seg; std::getline(ss, seg, '.');) {
+    const YAML::Node& c = cur;
+    YAML::Node next = c.IsSequence() && std::all_of(seg.begin(), seg.end(), ::isdigit)
+                          ? c[std::stoul(seg)]
+                          : (c.IsMap() ? c[seg] : YAML::Node());
+    if (!next.IsDefined()) return YAML::Node();
+    cur.reset(next);
+  }
+  return cur;
+}
+
 // Applies one "path.to.key=value" to the document; the value is parsed as YAML
 // so lists and mappings can be set too.
 void apply_override(YAML::Node& root, const std::string& assignment, LoadContext& ctx) {
@@ -434,10 +458,16 @@ void apply_override(YAML::Node& root, const std::string& assignment, LoadContext
         cur[seg] = value;
       } else {
         if (!existing.IsDefined() || existing.IsNull()) {
-          // A numeric next segment ("traffic.0.name") makes a new list, otherwise a section.
+          // A numeric next segment ("traffic.0.name") goes into a list: the
+          // default list when there is one (so --set platform.bus.ports.0.priority=1
+          // changes one default port), else a new one. Otherwise a section.
           const std::string& next_seg = segments[i + 1];
           const bool numeric = std::all_of(next_seg.begin(), next_seg.end(), ::isdigit);
-          cur[seg] = YAML::Node(numeric ? YAML::NodeType::Sequence : YAML::NodeType::Map);
+          YAML::Node fallback = default_node(ctx, walked);
+          if (numeric && fallback.IsSequence())
+            cur[seg] = YAML::Clone(fallback);
+          else
+            cur[seg] = YAML::Node(numeric ? YAML::NodeType::Sequence : YAML::NodeType::Map);
         }
         YAML::Node next = cur[seg];
         if (next.IsScalar()) {

@@ -151,16 +151,20 @@ void Ddr3Controller::arrival_thread() {
 void Ddr3Controller::admit(Request r) {
   Port& port = *ports_.at(static_cast<size_t>(r.port));
   if (port.queue.size() < port.config.queue_depth && port.waiting.empty()) {
-    port.queue.push_back(r);
-    if (!r.done) {
-      tlm::tlm_phase phase = tlm::END_REQ;
-      sc_core::sc_time zero = sc_core::SC_ZERO_TIME;
-      socket[r.port]->nb_transport_bw(*r.gp, phase, zero);
-    }
-    arbiter_wake_.notify(sc_core::SC_ZERO_TIME);
+    enqueue(r);
   } else {
     port.waiting.push_back(r);  // END_REQ is held back: the initiator may not send more
   }
+}
+
+void Ddr3Controller::enqueue(const Request& r) {
+  ports_.at(static_cast<size_t>(r.port))->queue.push_back(r);
+  if (!r.done) {
+    tlm::tlm_phase phase = tlm::END_REQ;
+    sc_core::sc_time zero = sc_core::SC_ZERO_TIME;
+    socket[r.port]->nb_transport_bw(*r.gp, phase, zero);
+  }
+  arbiter_wake_.notify(sc_core::SC_ZERO_TIME);
 }
 
 // --- port arbitration ----------------------------------------------------------------------
@@ -194,10 +198,11 @@ void Ddr3Controller::arbiter_thread() {
     port.queue.pop_front();
     last_port_ = p;
     set_queue_level();
-    if (!port.waiting.empty()) {
+    // Requests held back while the port queue was full enter it in order.
+    while (!port.waiting.empty() && port.queue.size() < port.config.queue_depth) {
       Request next = port.waiting.front();
       port.waiting.pop_front();
-      admit(next);
+      enqueue(next);
     }
     scheduler_wake_.notify(sc_core::SC_ZERO_TIME);
     wait(clock_.edge(clock_.edge_at_or_after(sc_core::sc_time_stamp()) + 1) -

@@ -82,9 +82,10 @@ class Ddr3Controller : public sc_core::sc_module {
   void release_thread();
   void response_thread(int port);
 
-  void admit(Request r);  // into its port queue, or waiting
-  int pick_port();        // port arbitration
-  size_t pick_request();  // scheduling policy, index into queue_
+  void admit(Request r);           // into its port queue, or waiting
+  void enqueue(const Request& r);  // into its port queue, with END_REQ
+  int pick_port();                 // port arbitration
+  size_t pick_request();           // scheduling policy, index into queue_
   bool conflicts_with_older(size_t index) const;
   void execute(const Request& r, uint64_t now_cycle, uint64_t* first_command, uint64_t* last_cas,
                uint64_t* data_end);

@@ -41,3 +41,19 @@ target_compile_definitions(slamvp_cli_tests PRIVATE
   SLAMVP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 add_dependencies(slamvp_cli_tests slamvp)
 gtest_discover_tests(slamvp_cli_tests TEST_PREFIX "cli." DISCOVERY_TIMEOUT 30)
+
+# Issue 3's acceptance: the named scenarios run through the CLI, expected
+# figures derived from their parameters (needs the kernel's clock domains).
+add_executable(slamvp_contention_tests
+  support/sc_main.cpp
+  support/process.cpp
+  integration/test_contention.cpp
+)
+target_link_libraries(slamvp_contention_tests PRIVATE slamvp_core GTest::gtest slamvp_warnings)
+target_include_directories(slamvp_contention_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(slamvp_contention_tests PRIVATE
+  SLAMVP_BINARY="$<TARGET_FILE:slamvp>"
+  SLAMVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SLAMVP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+add_dependencies(slamvp_contention_tests slamvp)
+gtest_discover_tests(slamvp_contention_tests TEST_PREFIX "contention." DISCOVERY_TIMEOUT 30)

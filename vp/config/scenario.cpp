@@ -97,6 +97,9 @@ void bind(Binder& b, DdrConfig& c) {
   b.value(choice(
       "scheduler", c.scheduler, {"fr_fcfs", "fcfs"},
       "ddr3: request queue order: fr_fcfs = oldest row hit first, then oldest; fcfs = oldest"));
+  b.value(field(
+      "qos_first", c.qos_first,
+      "ddr3: requests with a higher AxQOS are scheduled first (the policy orders each level)"));
   b.value(field("queue_depth", c.queue_depth,
                 "ddr3: request queue entries (a request holds one until its last column command)")
               .range(1, 1024));

@@ -60,6 +60,7 @@ struct DdrConfig {
   std::vector<DdrPortConfig> ports{{"cpu", 8, 0}, {"hp01", 8, 0}, {"hp23", 8, 0}, {"other", 8, 0}};
   std::string port_arbitration = "round_robin";
   std::string scheduler = "fr_fcfs";
+  bool qos_first = true;  // the scheduler serves higher AxQOS first, then its policy
   uint64_t queue_depth = 16;
   std::vector<MemoryPreload> preload;
 };

@@ -4,6 +4,7 @@
 
 #include <cstring>
 
+#include "vp/bus/axi.h"
 #include "vp/bus/transaction_timing.h"
 #include "vp/kernel/report.h"
 
@@ -225,13 +226,27 @@ bool Ddr3Controller::conflicts_with_older(size_t index) const {
 
 size_t Ddr3Controller::pick_request() {
   // The queue is in arrival order at the controller: index 0 is the oldest.
+  // With qos_first only the highest AxQOS present competes.
+  auto qos_of = [](const Request& r) -> unsigned {
+    const auto* axi = r.gp->get_extension<AxiExtension>();
+    return axi ? axi->qos : 0;
+  };
+  unsigned level = 0;
+  if (config_.qos_first) {
+    for (const Request& r : queue_) level = std::max(level, qos_of(r));
+  }
+  auto eligible = [&](size_t i) { return !config_.qos_first || qos_of(queue_[i]) == level; };
   if (config_.scheduler == "fr_fcfs") {
     for (size_t i = 0; i < queue_.size(); ++i) {
+      if (!eligible(i)) continue;
       const Ddr3Location where = ddr3_map(device_.params(), queue_[i].gp->get_address());
       if (device_.is_row_hit(where) && !conflicts_with_older(i)) return i;
     }
   }
-  return 0;
+  for (size_t i = 0; i < queue_.size(); ++i) {
+    if (eligible(i) && !conflicts_with_older(i)) return i;
+  }
+  return 0;  // the oldest always may go
 }
 
 void Ddr3Controller::execute(const Request& r, uint64_t now, uint64_t* first_command,

@@ -1,0 +1,171 @@
+// Issue 3's acceptance: the interconnect and DDR3 figures of the named
+// scenarios against values derived in the test from the scenarios' own
+// parameters (loaded with the same loader the simulator uses), following the
+// path documented in vp/bus/interconnect.h and vp/mem/ddr3_controller.h.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "tests/support/process.h"
+#include "vp/config/loader.h"
+#include "vp/kernel/clock.h"
+
+using nlohmann::json;
+using vp::ClockDomain;
+
+namespace {
+
+const std::string kScenarios = std::string(SLAMVP_SOURCE_DIR) + "/scenarios/";
+
+json run(const std::string& scenario, const std::string& out,
+         const std::vector<std::string>& sets = {}) {
+  std::vector<std::string> argv{SLAMVP_BINARY, "run", kScenarios + scenario,
+                                "--out",       out,   "--quiet"};
+  for (const auto& s : sets) {
+    argv.push_back("--set");
+    argv.push_back(s);
+  }
+  const auto r = test::run_process(argv);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return json::parse(test::read_file(out + "/metrics.json"));
+}
+
+const vp::BusPortConfig& bus_port(const vp::Scenario& s, const std::string& name) {
+  for (const auto& p : s.platform.bus.ports) {
+    if (p.name == name) return p;
+  }
+  throw std::runtime_error("no bus port " + name);
+}
+
+enum class Row { Hit, Closed, Miss };
+
+// One read of `bytes` issued at t = 0 on `port`, alone in the system:
+//   AR beat on the port clock, request_latency_cycles, the next switch edge,
+//   the next DDR edge (port queue -> request queue -> scheduler on that edge),
+//   [PRE, tRP] [ACT, tRCD] RD (+ tCCD per further burst), CL, BL/2 clocks of data,
+//   the next port edge + response_latency_cycles, ceil(bytes / width) beats.
+double unloaded_read_ns(const vp::Scenario& s, const std::string& port_name, Row row,
+                        unsigned bytes) {
+  const vp::BusPortConfig& p = bus_port(s, port_name);
+  const ClockDomain port("port", p.clock), sw("switch", s.platform.bus.clock),
+      ddr("ddr", s.platform.ddr.clock);
+  const vp::Ddr3Params& t = s.platform.ddr.timing;
+  const uint64_t at_switch_edge = sw.edge_at_or_after(port.edge(0 + 1 + p.request_latency_cycles));
+  const uint64_t c = ddr.edge_at_or_after(sw.edge(at_switch_edge));
+  const uint64_t first_cas = c + (row == Row::Hit      ? 0
+                                  : row == Row::Closed ? t.t_rcd
+                                                       : t.t_rp + t.t_rcd);
+  const uint64_t burst_bytes = t.burst_length * (s.platform.ddr.width_bits / 8);
+  const uint64_t bursts = (bytes + burst_bytes - 1) / burst_bytes;
+  const uint64_t data_end = first_cas + (bursts - 1) * t.t_ccd + t.cl + t.burst_length / 2;
+  const uint64_t back = port.edge_at_or_after(ddr.edge(data_end)) + p.response_latency_cycles;
+  const uint64_t beats = (bytes + p.width_bits / 8 - 1) / (p.width_bits / 8);
+  return port.edge(back + beats).to_seconds() * 1e9;
+}
+
+double mbps(const json& m, const char* master) {
+  return m["bus"]["masters"][master]["bandwidth_MBps"];
+}
+
+}  // namespace
+
+TEST(Contention, SingleReadLatencyIsTheSumOfTheDocumentedLatencies) {
+  const std::string dir = test::fresh_directory("contention-single");
+  const vp::Scenario s = vp::config::load_scenario(kScenarios + "ddr_rowhit.yaml");
+  const json m =
+      run("ddr_rowhit.yaml", dir + "/run", {"traffic.0.burst_bytes=128", "traffic.0.stop=1ns"});
+  ASSERT_EQ(m["bus"]["masters"]["tg0"]["transactions"], 1);
+  // The first access finds its bank closed: ACT, tRCD, then 4 BL8 bursts.
+  EXPECT_NEAR(m["bus"]["masters"]["tg0"]["latency_ns"]["max"].get<double>(),
+              unloaded_read_ns(s, "hp0", Row::Closed, 128), 0.0005);
+}
+
+TEST(Contention, SequentialSixteenBeatReadsReachThePathLimit) {
+  const std::string dir = test::fresh_directory("contention-bandwidth");
+  const vp::Scenario s = vp::config::load_scenario(kScenarios + "ddr_rowhit.yaml");
+  const unsigned bytes = 16 * 8;  // 16 beats of the 64-bit port
+  const json m = run("ddr_rowhit.yaml", dir + "/run",
+                     {"traffic.0.burst_bytes=128", "traffic.0.outstanding=8"});
+  const vp::BusPortConfig& p = bus_port(s, "hp0");
+  // The path limit: the port's read-data channel, the DDR's data bus, or
+  // what 8 outstanding reads of the unloaded latency can carry.
+  const double port_limit =
+      static_cast<double>(p.width_bits / 8) * static_cast<double>(p.clock.hz) / 1e6;
+  const double ddr_limit =
+      static_cast<double>(s.platform.ddr.width_bits / 8 * s.platform.ddr.transfers_per_clock) *
+      static_cast<double>(s.platform.ddr.clock.hz) / 1e6;
+  const double outstanding_limit = 8.0 * bytes / unloaded_read_ns(s, "hp0", Row::Hit, bytes) * 1e3;
+  const double limit = std::min({port_limit, ddr_limit, outstanding_limit});
+  EXPECT_NEAR(mbps(m, "tg0"), limit, 0.02 * limit);
+  EXPECT_NEAR(m["bus"]["ports"]["hp0"]["utilization"].get<double>(), 1.0, 0.02);
+}
+
+TEST(Contention, RoundRobinSplitsASaturatedDdrPortEvenly) {
+  const std::string dir = test::fresh_directory("contention-rr");
+  const vp::Scenario s = vp::config::load_scenario(kScenarios + "contention_rr.yaml");
+  const json m = run("contention_rr.yaml", dir + "/run");
+  const double a = mbps(m, "tg0"), b = mbps(m, "tg1"), total = a + b;
+  EXPECT_NEAR(a / total, 0.5, 0.02);
+  EXPECT_NEAR(b / total, 0.5, 0.02);
+  // It is contention: each master gets well below what its own port could carry.
+  const vp::BusPortConfig& p = bus_port(s, "hp0");
+  const double port_limit =
+      static_cast<double>(p.width_bits / 8) * static_cast<double>(p.clock.hz) / 1e6;
+  EXPECT_LT(a, 0.8 * port_limit);
+}
+
+TEST(Contention, FixedPriorityGivesTheHighMasterItsBandwidthAndTheOtherTheRest) {
+  const std::string dir = test::fresh_directory("contention-priority");
+  const vp::Scenario s = vp::config::load_scenario(kScenarios + "contention_priority.yaml");
+  const double requested = s.traffic.at(0).bandwidth_MBps;
+  const json prio = run("contention_priority.yaml", dir + "/prio");
+  const json rr = run("contention_rr.yaml", dir + "/rr");
+  const double capacity = mbps(rr, "tg0") + mbps(rr, "tg1");  // what the saturated path delivers
+  EXPECT_NEAR(mbps(prio, "tg0"), requested, 0.02 * requested);
+  EXPECT_NEAR(mbps(prio, "tg1"), capacity - requested, 0.02 * (capacity - requested));
+}
+
+TEST(Contention, HigherQosHasLowerP99LatencyUnderSaturation) {
+  const std::string dir = test::fresh_directory("contention-qos");
+  const json m =
+      run("contention_rr.yaml", dir + "/run", {"platform.bus.arbitration=qos", "traffic.0.qos=8"});
+  const double hi = m["bus"]["masters"]["tg0"]["latency_ns"]["p99"],
+               lo = m["bus"]["masters"]["tg1"]["latency_ns"]["p99"];
+  EXPECT_LT(hi, lo);
+  EXPECT_GT(mbps(m, "tg0"), mbps(m, "tg1"));
+}
+
+TEST(Contention, LatencyGrowsWithOfferedLoad) {
+  const std::string dir = test::fresh_directory("contention-sweep");
+  std::vector<double> latency;
+  for (int load : {100, 400, 550, 650, 750, 850}) {
+    const std::string bw = std::to_string(load);
+    const json m = run(
+        "contention_rr.yaml", dir + "/" + bw,
+        {"traffic.0.bandwidth_MBps=" + bw, "traffic.1.bandwidth_MBps=" + bw, "run.sim_time=300us"});
+    latency.push_back(m["bus"]["masters"]["tg0"]["latency_ns"]["mean"]);
+  }
+  for (size_t i = 1; i < latency.size(); ++i)
+    EXPECT_GE(latency[i], latency[i - 1]) << "point " << i;
+  EXPECT_GT(latency.back(), 1.5 * latency.front());
+}
+
+TEST(Contention, SequentialOverRandomBandwidthIsTheRowMissOverRowHitLatency) {
+  const std::string dir = test::fresh_directory("contention-rowhit");
+  const vp::Scenario s = vp::config::load_scenario(kScenarios + "ddr_rowhit.yaml");
+  const json seq = run("ddr_rowhit.yaml", dir + "/seq");
+  const json rnd = run("ddr_random.yaml", dir + "/rnd");
+  // One read in flight: bandwidth = bytes / latency, so the ratio is the
+  // latency ratio of a row miss (PRE + ACT first) to a row hit.
+  const unsigned bytes = static_cast<unsigned>(s.traffic.at(0).burst_bytes.bytes);
+  const double expected =
+      unloaded_read_ns(s, "hp0", Row::Miss, bytes) / unloaded_read_ns(s, "hp0", Row::Hit, bytes);
+  EXPECT_NEAR(mbps(seq, "tg0") / mbps(rnd, "tg0"), expected, 0.05 * expected);
+  EXPECT_GT(seq["ddr"]["row_hit_rate"].get<double>(), 0.9);
+  EXPECT_LT(rnd["ddr"]["row_hit_rate"].get<double>(), 0.1);
+  // Refresh shows: one REF per tREFI of simulated time.
+  const ClockDomain ddr("ddr", s.platform.ddr.clock);
+  const uint64_t cycles = ddr.edge_at_or_before(vp::to_sc_time(s.run.sim_time));
+  EXPECT_EQ(seq["ddr"]["refreshes"].get<uint64_t>(), cycles / s.platform.ddr.timing.t_refi);
+}

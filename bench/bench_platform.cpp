@@ -10,51 +10,40 @@
 #include <cstdlib>
 #include <memory>
 
-#include "vp/bus/router.h"
 #include "vp/config/loader.h"
 #include "vp/kernel/report.h"
 #include "vp/kernel/trace.h"
-#include "vp/mem/fixed_latency_memory.h"
-#include "vp/traffic/traffic_generator.h"
+#include "vp/top/platform.h"
 
 namespace {
 
-// Two back-to-back 64-byte masters contending for the fixed-latency DDR
-// through the address decoder: blocking b_transport plus a wait per access.
-struct ContendedDdr {
+// The saturated two-master run of scenarios/contention_rr.yaml, built as
+// `slamvp run` builds it: two AT masters with 8 reads in flight each, the
+// AXI interconnect, the DDR3 controller with its queues, banks and refresh.
+struct SaturatedPlatform {
+  vp::Scenario scenario = vp::config::load_scenario(std::string(SLAMVP_SOURCE_DIR) + "/scenarios/contention_rr.yaml",
+                                                    {"run.trace.categories=[]"});
   vp::StatsRegistry stats;
   vp::Tracer tracer;
-  vp::Router bus{"bus"};
-  vp::FixedLatencyMemory ddr;
-  std::unique_ptr<vp::TrafficGenerator> a, b;
-  ContendedDdr() : ddr("ddr", vp::DdrConfig{}, stats, "ddr", tracer, vp::Duration::from_us(10)) {
-    bus.initiator_socket.bind(ddr.socket);
-    bus.map(0, 0, vp::DdrConfig{}.size.bytes, "ddr");
-    vp::TrafficConfig t;
-    t.size = vp::ByteSize{1 << 20};
-    t.name = "a";
-    t.read_fraction = 0.5;
-    a = std::make_unique<vp::TrafficGenerator>("a", t, 1, stats, tracer);
-    t.name = "b";
-    t.pattern = "random";
-    b = std::make_unique<vp::TrafficGenerator>("b", t, 1, stats, tracer);
-    a->socket.bind(bus.target_socket);
-    b->socket.bind(bus.target_socket);
-  }
+  vp::FrameTable frames{tracer};
+  vp::Platform platform{"top", scenario, stats, tracer, frames};
   uint64_t transactions() {
     const auto j = stats.to_json()["bus"]["masters"];
-    return j["a"]["transactions"].get<uint64_t>() + j["b"]["transactions"].get<uint64_t>();
+    return j["tg0"]["transactions"].get<uint64_t>() + j["tg1"]["transactions"].get<uint64_t>();
   }
 };
 
-void BM_ContendedDdrTransactions(benchmark::State& state) {
-  static ContendedDdr platform;
-  const uint64_t before = platform.transactions();
+void BM_SaturatedTwoMasterRun(benchmark::State& state) {
+  static SaturatedPlatform p;
+  const uint64_t before = p.transactions();
+  const double sim_before = sc_core::sc_time_stamp().to_seconds();
   for (auto _ : state) sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_US));
-  state.counters["transactions/s"] =
-      benchmark::Counter(static_cast<double>(platform.transactions() - before), benchmark::Counter::kIsRate);
+  const double simulated = static_cast<double>(p.transactions() - before);
+  state.counters["sim_transactions/s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+  state.counters["realtime_factor"] =
+      benchmark::Counter(sc_core::sc_time_stamp().to_seconds() - sim_before, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_ContendedDdrTransactions)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SaturatedTwoMasterRun)->Unit(benchmark::kMillisecond);
 
 void BM_TraceCompleteEvents(benchmark::State& state) {
   vp::Tracer tracer;

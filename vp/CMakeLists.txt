@@ -24,6 +24,7 @@ add_library(slamvp_core STATIC
   mem/ddr3_controller.cpp
   bus/axi.cpp
   bus/interconnect.cpp
+  bus/protocol_checker.cpp
   traffic/traffic_generator.cpp
   camera/video_timing.cpp
   camera/camera.cpp

@@ -121,8 +121,9 @@ Interconnect::Interconnect(sc_core::sc_module_name name, const BusConfig& bus, c
 }
 
 Interconnect::~Interconnect() {
-  for (auto& [gp, t] : arriving_) delete t;
-  for (auto& [gp, p] : pieces_) delete p;
+  // Transactions still in flight when the simulation ends.
+  for (Transaction* t : live_transactions_) delete t;
+  for (Piece* p : live_pieces_) delete p;
 }
 
 void Interconnect::set_binding(int port, int binding) {
@@ -133,6 +134,25 @@ void Interconnect::set_binding(int port, int binding) {
     report_error(kMsgBus,
                  std::string(name()) + ": port " + p.config.name + " already has a master");
   p.binding = binding;
+}
+
+Interconnect::Transaction* Interconnect::new_transaction() {
+  auto* t = new Transaction{};
+  live_transactions_.insert(t);
+  return t;
+}
+void Interconnect::delete_transaction(Transaction* t) {
+  live_transactions_.erase(t);
+  delete t;
+}
+Interconnect::Piece* Interconnect::new_piece(const Piece& p) {
+  auto* piece = new Piece(p);
+  live_pieces_.insert(piece);
+  return piece;
+}
+void Interconnect::delete_piece(Piece* p) {
+  live_pieces_.erase(p);
+  delete p;
 }
 
 int Interconnect::port_index(const std::string& name) const {
@@ -160,7 +180,7 @@ tlm::tlm_sync_enum Interconnect::nb_transport_fw(int binding, tlm::tlm_generic_p
   const int port = port_of_binding_.at(static_cast<size_t>(binding));
   if (phase == tlm::BEGIN_REQ) {
     if (gp.has_mm()) gp.acquire();
-    auto* t = new Transaction{};
+    Transaction* t = new_transaction();
     t->gp = &gp;
     t->port = port;
     t->write = gp.is_write();
@@ -181,7 +201,7 @@ void Interconnect::b_transport(int binding, tlm::tlm_generic_payload& gp, sc_cor
   wait(delay);
   delay = sc_core::SC_ZERO_TIME;
   sc_core::sc_event done;
-  auto* t = new Transaction{};
+  Transaction* t = new_transaction();
   t->gp = &gp;
   t->port = port_of_binding_.at(static_cast<size_t>(binding));
   t->write = gp.is_write();
@@ -279,6 +299,7 @@ void Interconnect::accept(Transaction* t) {
       child->set_byte_enable_length(gp.get_byte_enable_length());
     }
     child->set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+    child->set_dmi_allowed(false);
     AxiExtension* cax = child->get_extension<AxiExtension>();
     *cax = axi;
     cax->len = static_cast<uint16_t>(data_beats(bp.address, bp.bytes, port.bytes) - 1);
@@ -286,8 +307,9 @@ void Interconnect::accept(Transaction* t) {
     // A write burst moves on once its own data is in; reads once the address is.
     const uint64_t in = t->write ? beat + data_beats(bp.address, bp.bytes, port.bytes) : data_in;
     beat = in;
-    auto* piece = new Piece{t, child, port.clock.edge(in + port.config.request_latency_cycles),
-                            next_sequence_++, axi.qos};
+    Piece* piece =
+        new_piece(Piece{t, child, port.clock.edge(in + port.config.request_latency_cycles),
+                        next_sequence_++, axi.qos});
     pieces_[child] = piece;
     child->acquire();
     ready_pieces_.notify(*child, piece->ready - now);
@@ -423,7 +445,7 @@ void Interconnect::piece_done(Piece* piece, const sc_core::sc_time& at) {
   }
   t->finished = std::max(t->finished, finished);
   pieces_.erase(&gp);
-  delete piece;
+  delete_piece(piece);
   gp.release();
   if (--t->pieces_left == 0) {
     if (!t->error) t->gp->set_response_status(tlm::TLM_OK_RESPONSE);
@@ -444,10 +466,10 @@ void Interconnect::response_thread(int index) {
       transaction_done(t);
       if (t->done) {
         t->done->notify();
-        delete t;
+        delete_transaction(t);
         continue;
       }
-      delete t;
+      delete_transaction(t);
       tlm::tlm_phase phase = tlm::BEGIN_RESP;
       sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
       const tlm::tlm_sync_enum status =

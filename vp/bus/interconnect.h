@@ -31,6 +31,7 @@
 #include <deque>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <systemc>
 #include <tlm>
@@ -109,6 +110,10 @@ class Interconnect : public sc_core::sc_module, public tlm::tlm_mm_interface {
   void invalidate_direct_mem_ptr(int socket, sc_dt::uint64 start, sc_dt::uint64 end);
 
   void set_binding(int port, int binding);
+  Transaction* new_transaction();
+  void delete_transaction(Transaction* t);
+  Piece* new_piece(const Piece& p);
+  void delete_piece(Piece* p);
   void arrival_thread();
   void piece_thread();
   void channel_thread(size_t channel);
@@ -132,6 +137,8 @@ class Interconnect : public sc_core::sc_module, public tlm::tlm_mm_interface {
 
   std::map<tlm::tlm_generic_payload*, Transaction*> arriving_;
   std::map<tlm::tlm_generic_payload*, Piece*> pieces_;
+  std::set<Transaction*> live_transactions_;  // owned; freed when done or at destruction
+  std::set<Piece*> live_pieces_;
   tlm_utils::peq_with_get<tlm::tlm_generic_payload> arrivals_;
   tlm_utils::peq_with_get<tlm::tlm_generic_payload> ready_pieces_;
   std::vector<std::unique_ptr<tlm::tlm_generic_payload>> piece_pool_;

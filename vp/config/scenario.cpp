@@ -34,6 +34,8 @@ void bind(Binder& b, RunConfig& c) {
   b.value(field("sim_time", c.sim_time, "stop at this simulated time; 0 s = no time limit")
               .at_most(3600.0L * 1e12L));
   b.value(field("seed", c.seed, "seed of every random choice in the run"));
+  b.value(field("protocol_checks", c.protocol_checks,
+                "check TLM-2.0 base-protocol and AXI rules on every bus socket; a violation ends the run"));
   bind_section(b, "trace", "what trace.json records", c.trace);
 }
 

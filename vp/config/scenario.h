@@ -26,6 +26,7 @@ struct RunConfig {
   uint64_t frames = 10;
   Duration sim_time{0};
   uint64_t seed = 1;
+  bool protocol_checks = true;  // a ProtocolChecker on every socket pair of the bus
   TraceConfig trace;
 };
 

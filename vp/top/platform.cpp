@@ -10,13 +10,30 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
       bus("bus", s.platform.bus, s.platform.ddr, stats, tracer, s.run.trace.counter_window),
       camera("camera", s.camera, frames, stats, tracer) {
   const DdrConfig& d = s.platform.ddr;
+  const bool check = s.run.protocol_checks;
+  const unsigned max_beats = static_cast<unsigned>(s.platform.bus.max_burst_beats);
   if (d.model == "ddr3") {
     ddr3 = std::make_unique<Ddr3Controller>("ddr", d, stats, tracer, s.run.trace.counter_window);
-    for (auto& socket : bus.ddr_sockets) socket->bind(ddr3->socket);
   } else {
     fixed_ddr = std::make_unique<FixedLatencyMemory>("ddr", d, stats, "ddr", tracer,
                                                      s.run.trace.counter_window);
-    for (auto& socket : bus.ddr_sockets) socket->bind(fixed_ddr->socket);
+  }
+  auto bind_to_ddr = [this](auto& initiator) {
+    if (ddr3)
+      initiator.bind(ddr3->socket);
+    else
+      initiator.bind(fixed_ddr->socket);
+  };
+  for (size_t i = 0; i < bus.ddr_sockets.size(); ++i) {
+    if (check) {
+      // The DDR ports are 64 bits wide on the Zynq-7020; bursts here must be legal AXI bursts.
+      checkers.push_back(std::make_unique<ProtocolChecker>(
+          ("check_ddr_" + std::to_string(i)).c_str(), 8, max_beats));
+      bus.ddr_sockets[i]->bind(checkers.back()->target_socket);
+      bind_to_ddr(checkers.back()->initiator_socket);
+    } else {
+      bind_to_ddr(*bus.ddr_sockets[i]);
+    }
   }
 
   for (size_t i = 0; i < d.preload.size(); ++i) {
@@ -34,7 +51,16 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
     const int port = bus.port_index(t.port);
     traffic.push_back(std::make_unique<TrafficGenerator>(t.name.c_str(), t, s.run.seed, stats,
                                                          tracer, bus.port_bytes(port)));
-    bus.attach(traffic.back()->socket, t.port);
+    if (check) {
+      // The master's side: the interconnect splits long transactions into legal bursts.
+      checkers.push_back(std::make_unique<ProtocolChecker>(("check_" + t.name).c_str(),
+                                                           bus.port_bytes(port), max_beats,
+                                                           ProtocolChecker::Mode::Report, false));
+      traffic.back()->socket.bind(checkers.back()->target_socket);
+      bus.attach(checkers.back()->initiator_socket, t.port);
+    } else {
+      bus.attach(traffic.back()->socket, t.port);
+    }
   }
 }
 

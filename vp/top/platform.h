@@ -10,6 +10,7 @@
 
 #include "frame_table.h"
 #include "vp/bus/interconnect.h"
+#include "vp/bus/protocol_checker.h"
 #include "vp/camera/camera.h"
 #include "vp/config/scenario.h"
 #include "vp/kernel/stats.h"
@@ -35,6 +36,7 @@ class Platform : public sc_core::sc_module {
   std::unique_ptr<FixedLatencyMemory> fixed_ddr;
   Camera camera;
   std::vector<std::unique_ptr<TrafficGenerator>> traffic;
+  std::vector<std::unique_ptr<ProtocolChecker>> checkers;  // with run.protocol_checks
 };
 
 }  // namespace vp

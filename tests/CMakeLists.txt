@@ -23,6 +23,7 @@ add_executable(slamvp_model_tests
   unit/test_camera.cpp
   unit/test_ddr3_timing.cpp
   unit/test_protocol_checker.cpp
+  unit/test_interconnect.cpp
 )
 target_link_libraries(slamvp_model_tests PRIVATE slamvp_core GTest::gtest slamvp_warnings)
 gtest_discover_tests(slamvp_model_tests TEST_PREFIX "model." DISCOVERY_TIMEOUT 30

@@ -82,6 +82,7 @@ struct Bench {
     gp->acquire();
     return gp;
   }
+  // The payload owns the extension from here on (it frees it when destroyed).
   void axi(tlm::tlm_generic_payload& gp, vp::AxiBurst burst, unsigned beats, unsigned size_log2,
            vp::AxiLock lock = vp::AxiLock::Normal) {
     auto* ext = new vp::AxiExtension;
@@ -215,10 +216,6 @@ TEST(ProtocolChecker, CatchesEachRuleABrokenInitiatorBreaks) {
   std::set<std::string> rules;
   for (const auto& v : b.checker.violations()) rules.insert(v.rule);
   EXPECT_GE(rules.size(), 15u);
-  for (const auto& g : keep) {
-    g->clear_extension<vp::AxiExtension>();
-    delete g->get_extension<vp::AxiExtension>();
-  }
 }
 
 TEST(ProtocolChecker, InReportModeAViolationEndsTheRunNamingRuleAndClause) {
@@ -246,8 +243,6 @@ TEST(ProtocolChecker, AWellBehavedExchangePassesEveryRule) {
     b.initiator.send(*gp, tlm::BEGIN_REQ);
     b.target.respond(*gp);  // BEGIN_RESP implies END_REQ
     b.initiator.send(*gp, tlm::END_RESP);
-    delete gp->get_extension<vp::AxiExtension>();
-    gp->clear_extension<vp::AxiExtension>();
   }
   EXPECT_TRUE(b.checker.violations().empty()) << b.checker.violations().front().rule;
   EXPECT_EQ(b.checker.checked_transactions(), 4u);

@@ -169,3 +169,20 @@ TEST(Contention, SequentialOverRandomBandwidthIsTheRowMissOverRowHitLatency) {
   const uint64_t cycles = ddr.edge_at_or_before(vp::to_sc_time(s.run.sim_time));
   EXPECT_EQ(seq["ddr"]["refreshes"].get<uint64_t>(), cycles / s.platform.ddr.timing.t_refi);
 }
+
+TEST(Contention, FrFcfsTurnsTwoStreamsConflictingInOneBankIntoRowHits) {
+  // Two sequential streams whose rows share banks: in arrival order every
+  // access closes the other stream's row; FR-FCFS serves open-row hits first.
+  const std::string dir = test::fresh_directory("contention-frfcfs");
+  const std::vector<std::string> sequential{"traffic.0.pattern=sequential", "traffic.1.pattern=sequential",
+                                            "run.sim_time=200us"};
+  auto with = [&](const char* scheduler) {
+    auto sets = sequential;
+    sets.push_back(std::string("platform.ddr.scheduler=") + scheduler);
+    return run("contention_rr.yaml", dir + "/" + scheduler, sets);
+  };
+  const json fr = with("fr_fcfs"), fc = with("fcfs");
+  EXPECT_GT(fr["ddr"]["row_hit_rate"].get<double>(), 0.5);
+  EXPECT_LT(fc["ddr"]["row_hit_rate"].get<double>(), 0.1);
+  EXPECT_GT(fr["ddr"]["bandwidth_MBps"].get<double>(), 2.0 * fc["ddr"]["bandwidth_MBps"].get<double>());
+}

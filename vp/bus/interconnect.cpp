@@ -88,17 +88,23 @@ Interconnect::Interconnect(sc_core::sc_module_name name, const BusConfig& bus, c
     port->read_bytes = &stats.counter(p + ".read_bytes");
     port->write_bytes = &stats.counter(p + ".write_bytes");
     Port* raw = port.get();
-    auto utilization = [raw](uint64_t busy) {
-      const double now = sc_core::sc_time_stamp().to_seconds();
-      return now > 0 ? raw->clock.cycles(busy).to_seconds() / now : 0.0;
+    // Busy data-channel time up to now: beats already reserved beyond the
+    // end of the run do not count.
+    auto utilization = [raw](uint64_t busy, uint64_t channel_free) {
+      const sc_core::sc_time now = sc_core::sc_time_stamp();
+      if (now == sc_core::SC_ZERO_TIME) return 0.0;
+      const uint64_t at = raw->clock.edge_at_or_before(now);
+      const uint64_t ahead = channel_free > at ? channel_free - at : 0;
+      return raw->clock.cycles(busy > ahead ? busy - ahead : 0).to_seconds() / now.to_seconds();
     };
     stats.value(p + ".read_utilization",
-                [raw, utilization] { return utilization(raw->read_busy); });
+                [raw, utilization] { return utilization(raw->read_busy, raw->r_free); });
     stats.value(p + ".write_utilization",
-                [raw, utilization] { return utilization(raw->write_busy); });
+                [raw, utilization] { return utilization(raw->write_busy, raw->w_free); });
     // The busier of the two data channels: 1.0 means the port is saturated.
     stats.value(p + ".utilization", [raw, utilization] {
-      return utilization(std::max(raw->read_busy, raw->write_busy));
+      return std::max(utilization(raw->read_busy, raw->r_free),
+                      utilization(raw->write_busy, raw->w_free));
     });
     stats.value(p + ".bandwidth_MBps", [raw] {
       return megabytes_per_second(raw->read_bytes->value() + raw->write_bytes->value(),

@@ -19,6 +19,7 @@ add_library(slamvp_core STATIC
   kernel/report.cpp
   bus/router.cpp
   mem/host_memory.cpp
+  mem/payload_access.cpp
   mem/fixed_latency_memory.cpp
   mem/ddr3_timing.cpp
   mem/ddr3_controller.cpp

@@ -4,6 +4,7 @@
 
 #include <cstring>
 
+#include "payload_access.h"
 #include "vp/bus/axi.h"
 #include "vp/bus/transaction_timing.h"
 #include "vp/kernel/report.h"
@@ -260,16 +261,7 @@ void Ddr3Controller::execute(const Request& r, uint64_t now, uint64_t* first_com
     return;
   }
   // Functional access in scheduling order (hazards kept in order by conflicts_with_older).
-  uint8_t* mem = storage_.data() + offset;
-  const uint8_t* be = gp.get_byte_enable_ptr();
-  const unsigned be_len = gp.get_byte_enable_length();
-  for (unsigned i = 0; i < length; ++i) {
-    if (be && be_len && be[i % be_len] == TLM_BYTE_DISABLED) continue;
-    if (gp.is_read())
-      gp.get_data_ptr()[i] = mem[i];
-    else
-      mem[i] = gp.get_data_ptr()[i];
-  }
+  apply_payload(storage_, gp);
   gp.set_response_status(tlm::TLM_OK_RESPONSE);
 
   const Ddr3Params& p = device_.params();
@@ -377,19 +369,7 @@ void Ddr3Controller::response_thread(int index) {
 // --- direct access -------------------------------------------------------------------------
 
 unsigned Ddr3Controller::transport_dbg(int, tlm::tlm_generic_payload& gp) {
-  const uint64_t offset = gp.get_address();
-  if (offset >= storage_.size()) {
-    gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
-    return 0;
-  }
-  const unsigned n =
-      static_cast<unsigned>(std::min<uint64_t>(gp.get_data_length(), storage_.size() - offset));
-  if (gp.is_read())
-    std::memcpy(gp.get_data_ptr(), storage_.data() + offset, n);
-  else if (gp.is_write())
-    std::memcpy(storage_.data() + offset, gp.get_data_ptr(), n);
-  gp.set_response_status(tlm::TLM_OK_RESPONSE);
-  return n;
+  return debug_transport(storage_, gp);
 }
 
 bool Ddr3Controller::get_direct_mem_ptr(int, tlm::tlm_generic_payload&, tlm::tlm_dmi& dmi) {

@@ -2,6 +2,7 @@
 
 #include <cstring>
 
+#include "payload_access.h"
 #include "vp/bus/transaction_timing.h"
 
 namespace vp {
@@ -48,34 +49,13 @@ FixedLatencyMemory::FixedLatencyMemory(sc_core::sc_module_name name, const DdrCo
   SC_THREAD(response_thread);
 }
 
-bool FixedLatencyMemory::access(tlm::tlm_generic_payload& gp) {
-  const uint64_t offset = gp.get_address();
-  const unsigned length = gp.get_data_length();
-  const unsigned width = gp.get_streaming_width() ? gp.get_streaming_width() : length;
-  if (!storage_.contains(offset, std::min(width, length))) return false;
-  uint8_t* mem = storage_.data() + offset;
-  uint8_t* data = gp.get_data_ptr();
-  const uint8_t* be = gp.get_byte_enable_ptr();
-  const unsigned be_len = gp.get_byte_enable_length();
-  for (unsigned i = 0; i < length; ++i) {
-    if (be && be_len && be[i % be_len] == TLM_BYTE_DISABLED) continue;
-    uint8_t* cell =
-        mem + (i % width);  // a streaming width shorter than the data repeats the address range
-    if (gp.is_read())
-      data[i] = *cell;
-    else if (gp.is_write())
-      *cell = data[i];
-  }
-  return true;
-}
-
 sc_core::sc_time FixedLatencyMemory::serve(tlm::tlm_generic_payload& gp,
                                            const sc_core::sc_time& delay) {
   if (!gp.is_read() && !gp.is_write()) {
     gp.set_response_status(tlm::TLM_OK_RESPONSE);  // IGNORE commands are allowed and do nothing
     return delay;
   }
-  if (!access(gp)) {
+  if (!apply_payload(storage_, gp)) {
     errors_.add();
     gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
     return delay;
@@ -141,19 +121,7 @@ void FixedLatencyMemory::response_thread() {
 }
 
 unsigned FixedLatencyMemory::transport_dbg(int, tlm::tlm_generic_payload& gp) {
-  const uint64_t offset = gp.get_address();
-  if (offset >= storage_.size()) {
-    gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
-    return 0;
-  }
-  const unsigned n =
-      static_cast<unsigned>(std::min<uint64_t>(gp.get_data_length(), storage_.size() - offset));
-  if (gp.is_read())
-    std::memcpy(gp.get_data_ptr(), storage_.data() + offset, n);
-  else if (gp.is_write())
-    std::memcpy(storage_.data() + offset, gp.get_data_ptr(), n);
-  gp.set_response_status(tlm::TLM_OK_RESPONSE);
-  return n;
+  return debug_transport(storage_, gp);
 }
 
 bool FixedLatencyMemory::get_direct_mem_ptr(int, tlm::tlm_generic_payload&, tlm::tlm_dmi& dmi) {

@@ -53,8 +53,6 @@ class FixedLatencyMemory : public sc_core::sc_module {
   // The timing of one access arriving `delay` from now; returns the time
   // from now to its response.
   sc_core::sc_time serve(tlm::tlm_generic_payload& gp, const sc_core::sc_time& delay);
-  // Copies data for a read or write honouring byte enables; false if out of range.
-  bool access(tlm::tlm_generic_payload& gp);
 
   DdrConfig config_;
   ClockDomain clock_;

@@ -40,6 +40,23 @@ add_library(slamvp_systemc INTERFACE)
 target_link_libraries(slamvp_systemc INTERFACE PkgConfig::SystemC)
 target_include_directories(slamvp_systemc SYSTEM INTERFACE ${SystemC_INCLUDE_DIRS} ${TLM_INCLUDE_DIRS})
 
+# The firmware: an ExternalProject with the arm-none-eabi toolchain, so one
+# build makes the host platform and the ELFs scenarios run (build/firmware/).
+find_program(SLAMVP_ARM_GCC arm-none-eabi-gcc)
+if(NOT SLAMVP_ARM_GCC)
+  message(FATAL_ERROR "arm-none-eabi-gcc not found: run scripts/setup.sh (installs gcc-arm-none-eabi)")
+endif()
+set(SLAMVP_FIRMWARE_DIR ${PROJECT_BINARY_DIR}/firmware)
+include(ExternalProject)
+ExternalProject_Add(firmware
+  SOURCE_DIR ${PROJECT_SOURCE_DIR}/sw
+  BINARY_DIR ${PROJECT_BINARY_DIR}/sw-build
+  CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/sw/cmake/arm-none-eabi.cmake
+             -DCMAKE_BUILD_TYPE=Release
+             -DSLAMVP_FIRMWARE_DIR=${SLAMVP_FIRMWARE_DIR}
+  BUILD_ALWAYS ON
+  INSTALL_COMMAND "")
+
 add_subdirectory(vp)
 
 enable_testing()

@@ -16,6 +16,9 @@ PACKAGES="
   libgtest-dev
   libgmock-dev
   libbenchmark-dev
+  libunicorn-dev
+  gcc-arm-none-eabi
+  libnewlib-arm-none-eabi
   python3
 "
 

@@ -24,8 +24,13 @@ add_executable(slamvp_model_tests
   unit/test_ddr3_timing.cpp
   unit/test_protocol_checker.cpp
   unit/test_interconnect.cpp
+  unit/test_elf_image.cpp
 )
 target_link_libraries(slamvp_model_tests PRIVATE slamvp_core GTest::gtest slamvp_warnings)
+target_compile_definitions(slamvp_model_tests PRIVATE
+  SLAMVP_FIRMWARE_DIR="${SLAMVP_FIRMWARE_DIR}"
+  SLAMVP_BINARY="$<TARGET_FILE:slamvp>")
+add_dependencies(slamvp_model_tests firmware slamvp)
 gtest_discover_tests(slamvp_model_tests TEST_PREFIX "model." DISCOVERY_TIMEOUT 30
                      PROPERTIES ENVIRONMENT "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1")
 

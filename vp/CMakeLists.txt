@@ -28,6 +28,7 @@ add_library(slamvp_core STATIC
   bus/protocol_checker.cpp
   traffic/traffic_generator.cpp
   camera/video_timing.cpp
+  cpu/elf_image.cpp
   camera/camera.cpp
   top/frame_table.cpp
   top/platform.cpp

@@ -1,0 +1,23 @@
+# The firmware, built with sw/cmake/arm-none-eabi.cmake as an ExternalProject
+# of the top-level build. Each app becomes <app>.elf in the firmware output
+# directory, where scenarios find it by name (software.firmware: hello).
+cmake_minimum_required(VERSION 3.22)
+project(slamvp_firmware C ASM)
+
+set(CMAKE_C_STANDARD 11)
+add_compile_options(-Wall -Wextra -O2 -g)
+
+set(SLAMVP_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/..)
+add_library(bsp STATIC bsp/startup.S bsp/uart.c bsp/syscalls.c)
+target_include_directories(bsp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bsp ${SLAMVP_ROOT}/vp/periph)
+
+function(slamvp_app name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE bsp)
+  # Startup first, so the vectors lead the image; the BSP's syscalls resolve newlib.
+  target_link_options(${name} PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/bsp/link.ld -Wl,--whole-archive
+                      $<TARGET_FILE:bsp> -Wl,--no-whole-archive)
+  set_target_properties(${name} PROPERTIES SUFFIX ".elf" RUNTIME_OUTPUT_DIRECTORY ${SLAMVP_FIRMWARE_DIR})
+endfunction()
+
+slamvp_app(hello apps/hello/main.c)

@@ -1,0 +1,73 @@
+// The firmware loader: the real hello.elf loads where its linker script puts
+// it; anything that is not a 32-bit little-endian ARM executable inside RAM
+// is refused with the file and the reason.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "vp/cpu/elf_image.h"
+#include "vp/periph/memory_map.h"
+
+namespace {
+const std::string kHello = std::string(SLAMVP_FIRMWARE_DIR) + "/hello.elf";
+
+std::string temp(const std::string& name, const std::string& bytes) {
+  const auto p = (std::filesystem::temp_directory_path() / ("slamvp-elf-" + name)).string();
+  std::ofstream(p, std::ios::binary) << bytes;
+  return p;
+}
+
+std::string error_of(const std::string& path, uint64_t base = 0, uint64_t size = 512u << 20) {
+  try {
+    vp::load_elf(path, base, size);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+}  // namespace
+
+TEST(ElfImage, LoadsTheHelloFirmwareAtItsLinkAddress) {
+  const vp::ElfImage image = vp::load_elf(kHello, SLAMVP_DDR_BASE, 512u << 20);
+  EXPECT_GE(image.entry, SLAMVP_FIRMWARE_BASE);
+  EXPECT_LT(image.entry, SLAMVP_FIRMWARE_BASE + SLAMVP_FIRMWARE_SIZE);
+  ASSERT_FALSE(image.segments.empty());
+  EXPECT_EQ(image.segments.front().address, SLAMVP_FIRMWARE_BASE);  // vectors first
+  EXPECT_TRUE(image.segments.front().executable);
+  // The first vector is "ldr pc, [pc, #offset]" (ARM, 0xE59FF0xx).
+  const auto& b = image.segments.front().bytes;
+  ASSERT_GE(b.size(), 4u);
+  EXPECT_EQ(b[3], 0xE5);
+  EXPECT_EQ(b[2], 0x9F);
+  EXPECT_EQ(b[1] & 0xF0, 0xF0);
+}
+
+TEST(ElfImage, RefusesWhatIsNotAnArmExecutableInRam) {
+  EXPECT_EQ(error_of("/no/such/firmware.elf"),
+            "/no/such/firmware.elf: cannot open the firmware file");
+  const std::string junk = temp("junk", "this is not an ELF file at all");
+  EXPECT_EQ(error_of(junk), junk + ": not an ELF file");
+  // The host's own executable: a 64-bit x86 ELF.
+  EXPECT_EQ(error_of(SLAMVP_BINARY),
+            std::string(SLAMVP_BINARY) + ": not a 32-bit ELF (ELFCLASS32) file");
+  // hello.elf cut short inside its segments.
+  const std::string whole = file_bytes(kHello);
+  const std::string cut = temp("cut", whole.substr(0, 600));
+  EXPECT_NE(error_of(cut).find("beyond the end of the file"), std::string::npos) << error_of(cut);
+  // A RAM window that does not hold the image.
+  EXPECT_NE(error_of(kHello, 0x10000000, 0x1000).find("is outside RAM [0x10000000, 0x10001000)"),
+            std::string::npos)
+      << error_of(kHello, 0x10000000, 0x1000);
+  // ELF32 but another machine (patch e_machine to 3, x86).
+  std::string other = whole;
+  other[18] = 3;
+  other[19] = 0;
+  EXPECT_EQ(error_of(temp("x86", other)),
+            temp("x86", other) + ": not an ARM executable (e_machine 3)");
+}

@@ -1,0 +1,74 @@
+#include "elf_image.h"
+
+#include <elf.h>
+
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "vp/config/units.h"
+
+namespace vp {
+
+ElfImage load_elf(const std::string& path, uint64_t ram_base, uint64_t ram_size) {
+  auto fail = [&](const std::string& what) -> void {
+    throw std::runtime_error(path + ": " + what);
+  };
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail("cannot open the firmware file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string file = buffer.str();
+
+  if (file.size() < EI_NIDENT || std::memcmp(file.data(), ELFMAG, SELFMAG) != 0)
+    fail("not an ELF file");
+  if (static_cast<unsigned char>(file[EI_CLASS]) != ELFCLASS32)
+    fail("not a 32-bit ELF (ELFCLASS32) file");
+  if (static_cast<unsigned char>(file[EI_DATA]) != ELFDATA2LSB)
+    fail("not a little-endian ELF file");
+  if (file.size() < sizeof(Elf32_Ehdr)) fail("truncated ELF header");
+  Elf32_Ehdr eh;
+  std::memcpy(&eh, file.data(), sizeof eh);
+  if (eh.e_machine != EM_ARM)
+    fail("not an ARM executable (e_machine " + std::to_string(eh.e_machine) + ")");
+  if (eh.e_type != ET_EXEC) fail("not an executable (e_type " + std::to_string(eh.e_type) + ")");
+  if (eh.e_phentsize != sizeof(Elf32_Phdr)) fail("unexpected program header size");
+  if (static_cast<uint64_t>(eh.e_phoff) + static_cast<uint64_t>(eh.e_phnum) * sizeof(Elf32_Phdr) >
+      file.size()) {
+    fail("program headers beyond the end of the file");
+  }
+
+  ElfImage image;
+  image.entry = eh.e_entry;
+  bool entry_inside = false;
+  for (unsigned i = 0; i < eh.e_phnum; ++i) {
+    Elf32_Phdr ph;
+    std::memcpy(&ph, file.data() + eh.e_phoff + i * sizeof(Elf32_Phdr), sizeof ph);
+    if (ph.p_type != PT_LOAD || ph.p_memsz == 0) continue;
+    const std::string which = "segment " + std::to_string(i) + " at " + format_hex(ph.p_paddr);
+    if (ph.p_filesz > ph.p_memsz) fail(which + ": file size larger than memory size");
+    if (static_cast<uint64_t>(ph.p_offset) + ph.p_filesz > file.size())
+      fail(which + ": data beyond the end of the file");
+    if (ph.p_paddr < ram_base ||
+        static_cast<uint64_t>(ph.p_paddr) + ph.p_memsz > ram_base + ram_size) {
+      fail(which + " (" + std::to_string(ph.p_memsz) + " bytes) is outside RAM [" +
+           format_hex(ram_base) + ", " + format_hex(ram_base + ram_size) + ")");
+    }
+    ElfSegment seg;
+    seg.address = ph.p_paddr;
+    seg.memory_size = ph.p_memsz;
+    seg.executable = (ph.p_flags & PF_X) != 0;
+    seg.bytes.assign(file.begin() + ph.p_offset, file.begin() + ph.p_offset + ph.p_filesz);
+    const uint32_t entry = image.entry & ~1u;
+    if (seg.executable && entry >= seg.address && entry < seg.address + seg.memory_size)
+      entry_inside = true;
+    image.segments.push_back(std::move(seg));
+  }
+  if (image.segments.empty()) fail("no loadable segments");
+  if (!entry_inside)
+    fail("entry point " + format_hex(image.entry) + " is not in an executable segment");
+  return image;
+}
+
+}  // namespace vp

@@ -1,0 +1,14 @@
+/* The platform's physical memory map, shared by the models and the firmware
+ * (plain C). DDR and the Zynq-7020 peripherals sit where the Zynq puts them;
+ * the simulation-only devices (sim control) use a range the Zynq leaves free. */
+#ifndef SLAMVP_MEMORY_MAP_H
+#define SLAMVP_MEMORY_MAP_H
+
+#define SLAMVP_DDR_BASE 0x00000000u
+#define SLAMVP_FIRMWARE_BASE 0x00100000u /* firmware image, vectors first */
+#define SLAMVP_FIRMWARE_SIZE 0x01F00000u /* 31 MiB: code, data, heap, stacks */
+
+#define SLAMVP_UART1_BASE 0xE0001000u   /* Zynq UART1 (the ZedBoard's USB-UART) */
+#define SLAMVP_SIMCTRL_BASE 0xE00F0000u /* simulation control: exit code */
+
+#endif

@@ -1,0 +1,8 @@
+/* Simulation control: how firmware ends the run. Writing EXIT ends the
+ * simulation with the written value as the firmware's exit code. */
+#ifndef SLAMVP_SIMCTRL_REGS_H
+#define SLAMVP_SIMCTRL_REGS_H
+
+#define SIMCTRL_EXIT 0x00u  /* write: end the run with this exit code */
+
+#endif

@@ -21,3 +21,4 @@ function(slamvp_app name)
 endfunction()
 
 slamvp_app(hello apps/hello/main.c)
+slamvp_app(fault_unmapped apps/fault_unmapped/main.c)

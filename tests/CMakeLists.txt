@@ -39,6 +39,7 @@ add_executable(slamvp_cli_tests
   support/process.cpp
   integration/test_bad_scenarios.cpp
   integration/test_run_outputs.cpp
+  integration/test_cpu.cpp
 )
 target_link_libraries(slamvp_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json slamvp_warnings)
 target_include_directories(slamvp_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
@@ -46,7 +47,7 @@ target_compile_definitions(slamvp_cli_tests PRIVATE
   SLAMVP_BINARY="$<TARGET_FILE:slamvp>"
   SLAMVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SLAMVP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
-add_dependencies(slamvp_cli_tests slamvp)
+add_dependencies(slamvp_cli_tests slamvp firmware)
 gtest_discover_tests(slamvp_cli_tests TEST_PREFIX "cli." DISCOVERY_TIMEOUT 30)
 
 # Issue 3's acceptance: the named scenarios run through the CLI, expected

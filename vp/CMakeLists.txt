@@ -9,6 +9,8 @@ add_library(slamvp_config STATIC
 )
 target_include_directories(slamvp_config PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slamvp_config PUBLIC yaml-cpp PRIVATE slamvp_warnings)
+# Where `software.firmware: NAME` finds NAME.elf.
+target_compile_definitions(slamvp_config PUBLIC SLAMVP_FIRMWARE_DIR="${SLAMVP_FIRMWARE_DIR}")
 
 # The platform: kernel helpers and component models (SystemC/TLM).
 add_library(slamvp_core STATIC
@@ -29,13 +31,17 @@ add_library(slamvp_core STATIC
   traffic/traffic_generator.cpp
   camera/video_timing.cpp
   cpu/elf_image.cpp
+  cpu/cortex_a9.cpp
+  periph/uart/uart.cpp
+  periph/simctrl/simctrl.cpp
   camera/camera.cpp
   top/frame_table.cpp
   top/platform.cpp
   top/run_directory.cpp
   top/run.cpp
 )
-target_link_libraries(slamvp_core PUBLIC slamvp_config slamvp_systemc nlohmann_json::nlohmann_json
+pkg_check_modules(Unicorn REQUIRED IMPORTED_TARGET unicorn)
+target_link_libraries(slamvp_core PUBLIC slamvp_config slamvp_systemc nlohmann_json::nlohmann_json PkgConfig::Unicorn
                                   PRIVATE slamvp_warnings)
 
 add_executable(slamvp cli/main.cpp)

@@ -189,6 +189,8 @@ const BadCase kCases[] = {
      "platform.ddr.preload.0.file",
      "file 'no-such.bin' not found"},
     {"duplicate_key", "run:\n  frames: 1\n  frames: 2\n", {}, "3:3", "run.frames", "duplicate key"},
+    {"firmware_not_found", "run:\n  frames: 1\nsoftware:\n  firmware: no_such_app\n", {}, "4:13",
+     "software.firmware", "firmware 'no_such_app' not found"},
     {"malformed_yaml_flow",
      "run:\n  frames: 1\n  trace:\n    categories: [bus, mem\n",
      {},

@@ -219,6 +219,10 @@ class Loader : public Binder {
       *static_cast<std::vector<std::string>*>(s.target) = out;
       return;
     }
+    if (n.IsNull() && s.kind == Kind::String && !s.required) {
+      *static_cast<std::string*>(s.target) = "";  // an optional string left unset (how resolved YAML shows it)
+      return;
+    }
     if (!n.IsScalar()) {
       ctx_.problem(path, mark,
                    "expected " + with_article(kind_name(s.kind)) + ", got " + describe_node(n));

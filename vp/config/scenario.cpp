@@ -144,7 +144,24 @@ void bind(Binder& b, BusConfig& c) {
   bind_list(b, "ports", "AXI ports where masters attach, one master each", c.ports);
 }
 
+void bind(Binder& b, CpuConfig& c) {
+  b.value(field("clock", c.clock, "CPU clock").range(1e6, 5e9));
+  b.value(field("cpi", c.cpi, "cycles per instruction: simulated time = instructions x cpi / clock")
+              .range(0.1, 100));
+  b.value(field("quantum_instructions", c.quantum_instructions,
+                "instructions the ISS runs ahead of SystemC time before it synchronises")
+              .range(100, 100000000));
+  b.value(choice("memory_model", c.memory_model, {"dmi"},
+                 "dmi: the CPU reads and writes DDR directly (no bus traffic, fastest)"));
+}
+
+void bind(Binder& b, SoftwareConfig& c) {
+  b.value(field("firmware", c.firmware,
+                "the firmware the CPU runs: an app name (hello) or a path to an ELF; unset: no CPU"));
+}
+
 void bind(Binder& b, PlatformConfig& c) {
+  bind_section(b, "cpu", "the Cortex-A9 instruction-set simulator (used when software.firmware is set)", c.cpu);
   bind_section(b, "bus", "the AXI interconnect in front of the DDR", c.bus);
   bind_section(b, "ddr", "external DDR memory", c.ddr);
 }
@@ -194,6 +211,7 @@ void bind(Binder& b, Scenario& c) {
   bind_section(b, "platform", "processor, bus and memory", c.platform);
   bind_section(b, "camera", "the camera's video timing", c.camera);
   bind_list(b, "traffic", "traffic generators: AXI masters that load the bus", c.traffic);
+  bind_section(b, "software", "what the CPU runs", c.software);
   bind_section(b, "run", "how long to run, the seed and the trace", c.run);
 }
 

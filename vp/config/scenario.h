@@ -98,9 +98,22 @@ struct BusConfig {
   };
 };
 
+// The Cortex-A9 (an instruction-set simulator), present when a firmware is set.
+struct CpuConfig {
+  Frequency clock{666666687};  // Zynq-7020 -1: 666.67 MHz
+  double cpi = 1.0;            // cycles per instruction (the A9 issues up to two)
+  uint64_t quantum_instructions = 10000;
+  std::string memory_model = "dmi";
+};
+
 struct PlatformConfig {
+  CpuConfig cpu;
   BusConfig bus;
   DdrConfig ddr;
+};
+
+struct SoftwareConfig {
+  std::string firmware;  // an app name from sw/apps (build/firmware/NAME.elf) or an ELF path; empty: no CPU
 };
 
 // Video timing of the camera. Defaults: VGA 640x480 in an 800x525 total at
@@ -154,6 +167,7 @@ struct Scenario {
   PlatformConfig platform;
   CameraConfig camera;
   std::vector<TrafficConfig> traffic;
+  SoftwareConfig software;
   RunConfig run;
   SourceMap source;
 };
@@ -167,7 +181,9 @@ void bind(Binder& b, DdrPortConfig& c);
 void bind(Binder& b, DdrConfig& c);
 void bind(Binder& b, BusPortConfig& c);
 void bind(Binder& b, BusConfig& c);
+void bind(Binder& b, CpuConfig& c);
 void bind(Binder& b, PlatformConfig& c);
+void bind(Binder& b, SoftwareConfig& c);
 void bind(Binder& b, CameraConfig& c);
 void bind(Binder& b, TrafficConfig& c);
 void bind(Binder& b, Scenario& c);

@@ -32,8 +32,26 @@ bool is_identifier(const std::string& name) {
 
 }  // namespace
 
+std::string firmware_path(const Scenario& s) {
+  const std::string& f = s.software.firmware;
+  if (f.empty()) return {};
+  namespace fs = std::filesystem;
+  const bool is_path = f.find('/') != std::string::npos || (f.size() > 4 && f.compare(f.size() - 4, 4, ".elf") == 0);
+  if (!is_path) return (fs::path(SLAMVP_FIRMWARE_DIR) / (f + ".elf")).string();
+  const fs::path p(f);
+  return (p.is_absolute() ? p : fs::absolute(fs::path(s.file)).parent_path() / p).lexically_normal().string();
+}
+
 std::vector<std::string> validate(const Scenario& s) {
   Problems p(s);
+
+  if (!s.software.firmware.empty()) {
+    const std::string path = firmware_path(s);
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) {
+      p.add("software.firmware", "firmware '" + s.software.firmware + "' not found (looked for " + path + ")");
+    }
+  }
 
   // Run limits: something must end the run.
   if (s.run.frames == 0 && s.run.sim_time.ps == 0) {

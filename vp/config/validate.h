@@ -12,4 +12,9 @@ namespace vp::config {
 
 std::vector<std::string> validate(const Scenario& scenario);
 
+// software.firmware as a file: an app name is SLAMVP_FIRMWARE_DIR/NAME.elf,
+// anything with a '/' or ending in .elf a path relative to the scenario file.
+// Empty when no firmware is set.
+std::string firmware_path(const Scenario& scenario);
+
 }  // namespace vp::config

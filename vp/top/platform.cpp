@@ -2,6 +2,9 @@
 
 #include <stdexcept>
 
+#include "vp/config/validate.h"
+#include "vp/periph/memory_map.h"
+
 namespace vp {
 
 Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistry& stats,
@@ -47,6 +50,30 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
     }
   }
 
+  if (!s.software.firmware.empty()) {
+    // CPU -> decoder -> {DDR through the interconnect's cpu port, UART, sim control}.
+    cpu = std::make_unique<CortexA9>("cpu", s.platform.cpu,
+                                     load_elf(config::firmware_path(s), d.base, d.size.bytes), stats, tracer);
+    cpu_bus = std::make_unique<Router>("cpu_bus");
+    uart = std::make_unique<Uart>("uart1", stats, false);
+    simctrl = std::make_unique<SimControl>("simctrl");
+    simctrl->on_exit = [this](int code) { cpu->halt(code); };
+    cpu->socket.bind(cpu_bus->target_socket);
+    if (check) {
+      checkers.push_back(std::make_unique<ProtocolChecker>("check_cpu", 8, max_beats, ProtocolChecker::Mode::Report,
+                                                           false));
+      cpu_bus->initiator_socket.bind(checkers.back()->target_socket);
+      bus.attach(checkers.back()->initiator_socket, "cpu");
+    } else {
+      bus.attach(cpu_bus->initiator_socket, "cpu");
+    }
+    cpu_bus->initiator_socket.bind(uart->socket);
+    cpu_bus->initiator_socket.bind(simctrl->socket);
+    cpu_bus->map(0, d.base, d.size.bytes, "ddr");
+    cpu_bus->map(1, SLAMVP_UART1_BASE, 0x1000, "uart1");
+    cpu_bus->map(2, SLAMVP_SIMCTRL_BASE, 0x1000, "simctrl");
+  }
+
   for (const TrafficConfig& t : s.traffic) {
     const int port = bus.port_index(t.port);
     traffic.push_back(std::make_unique<TrafficGenerator>(t.name.c_str(), t, s.run.seed, stats,
@@ -63,6 +90,8 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
     }
   }
 }
+
+std::string Platform::stop_reason() const { return cpu && cpu->halted() ? "firmware_exit" : ""; }
 
 HostMemory& Platform::ddr_storage() {
   return ddr3 ? ddr3->storage() : fixed_ddr->storage();

@@ -11,7 +11,11 @@
 #include "frame_table.h"
 #include "vp/bus/interconnect.h"
 #include "vp/bus/protocol_checker.h"
+#include "vp/bus/router.h"
 #include "vp/camera/camera.h"
+#include "vp/cpu/cortex_a9.h"
+#include "vp/periph/simctrl/simctrl.h"
+#include "vp/periph/uart/uart.h"
 #include "vp/config/scenario.h"
 #include "vp/kernel/stats.h"
 #include "vp/kernel/trace.h"
@@ -30,6 +34,9 @@ class Platform : public sc_core::sc_module {
   void finish(const sc_core::sc_time& end);
 
   HostMemory& ddr_storage();
+  // Why the simulation stopped, if a component stopped it ("firmware_exit").
+  std::string stop_reason() const;
+  std::string console_text() const { return uart ? uart->text() : std::string(); }
 
   Interconnect bus;
   std::unique_ptr<Ddr3Controller> ddr3;
@@ -37,6 +44,11 @@ class Platform : public sc_core::sc_module {
   Camera camera;
   std::vector<std::unique_ptr<TrafficGenerator>> traffic;
   std::vector<std::unique_ptr<ProtocolChecker>> checkers;  // with run.protocol_checks
+  // With software.firmware: the CPU, its address decoder and the peripherals.
+  std::unique_ptr<CortexA9> cpu;
+  std::unique_ptr<Router> cpu_bus;
+  std::unique_ptr<Uart> uart;
+  std::unique_ptr<SimControl> simctrl;
 };
 
 }  // namespace vp

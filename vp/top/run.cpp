@@ -121,8 +121,8 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
     write_text_file(dir->file("metrics.json"), m.dump(2) + "\n");
     write_text_file(dir->file("frames.csv"),
                     frames ? frames->csv() : "frame,t_start_ns,t_end_ns\n");
-    // The firmware's UART output; there is no CPU in the platform yet.
-    write_text_file(dir->file("console.log"), "");
+    // The firmware's UART output (empty without a CPU).
+    write_text_file(dir->file("console.log"), platform ? platform->console_text() : "");
   };
 
   try {
@@ -159,6 +159,11 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
                       wall_seconds());
     }
     progress.clear();
+    if (end_reason.empty()) end_reason = platform->stop_reason();
+    if (end_reason == "sim_time" && platform->cpu && !platform->cpu->halted()) {
+      throw std::runtime_error("slamvp/cpu: the firmware did not exit before run.sim_time (" +
+                               format_duration(scenario.run.sim_time) + "); PC " + format_hex(platform->cpu->pc()));
+    }
     write_outputs("ok");
     dir->commit();
   } catch (const std::exception& e) {

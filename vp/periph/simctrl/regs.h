@@ -3,6 +3,6 @@
 #ifndef SLAMVP_SIMCTRL_REGS_H
 #define SLAMVP_SIMCTRL_REGS_H
 
-#define SIMCTRL_EXIT 0x00u  /* write: end the run with this exit code */
+#define SIMCTRL_EXIT 0x00u /* write: end the run with this exit code */
 
 #endif

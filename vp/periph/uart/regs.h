@@ -3,10 +3,10 @@
 #ifndef SLAMVP_UART_REGS_H
 #define SLAMVP_UART_REGS_H
 
-#define UART_CR 0x00u     /* control: TXEN bit 4, RXEN bit 2 */
-#define UART_MR 0x04u     /* mode (accepted, no effect in the model) */
-#define UART_SR 0x2Cu     /* channel status */
-#define UART_FIFO 0x30u   /* TX/RX FIFO: a write sends one byte */
+#define UART_CR 0x00u   /* control: TXEN bit 4, RXEN bit 2 */
+#define UART_MR 0x04u   /* mode (accepted, no effect in the model) */
+#define UART_SR 0x2Cu   /* channel status */
+#define UART_FIFO 0x30u /* TX/RX FIFO: a write sends one byte */
 
 #define UART_CR_TXEN (1u << 4)
 #define UART_SR_TXEMPTY (1u << 3)

@@ -1,0 +1,43 @@
+// Firmware on the Cortex-A9 ISS, run as a user runs it.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "tests/support/process.h"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+const std::string kScenarios = std::string(SLAMVP_SOURCE_DIR) + "/scenarios/";
+}
+
+TEST(Cpu, HelloPrintsOnTheUartAndItsExitEndsTheRun) {
+  const std::string dir = test::fresh_directory("cpu-hello");
+  const auto r = test::run_process(
+      {SLAMVP_BINARY, "run", kScenarios + "cpu_hello.yaml", "--out", dir + "/run"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(test::read_file(dir + "/run/console.log"), "hello from the Cortex-A9\n");
+  const json m = json::parse(test::read_file(dir + "/run/metrics.json"));
+  EXPECT_EQ(m["end_reason"], "firmware_exit");
+  EXPECT_EQ(m["cpu"]["exit_code"], 0);
+  EXPECT_GT(m["cpu"]["instructions"].get<uint64_t>(), 1000u);
+  // Simulated time is the instructions' cycles at the CPU clock (CPI 1, 666.666687 MHz).
+  EXPECT_NEAR(m["sim_time_s"].get<double>(), m["cpu"]["cycles"].get<double>() / 666666687.0, 1e-9);
+}
+
+TEST(Cpu, AnUnmappedReadFailsTheRunNamingPcAddressAndInstruction) {
+  const std::string dir = test::fresh_directory("cpu-fault");
+  const auto r = test::run_process(
+      {SLAMVP_BINARY, "run", kScenarios + "cpu_fault.yaml", "--out", dir + "/run"});
+  EXPECT_EQ(r.exit_code, 1);
+  // One line: the fault, the PC of the load, the address, the instruction word (an ARM LDR).
+  const std::string line = r.err.substr(0, r.err.find('\n'));
+  EXPECT_NE(line.find("read from unmapped memory at PC 0x001"), std::string::npos) << line;
+  EXPECT_NE(line.find("address 0x40000000"), std::string::npos) << line;
+  EXPECT_NE(line.find("instruction 0xe59"), std::string::npos) << line;
+  EXPECT_FALSE(fs::exists(dir + "/run"));
+  EXPECT_EQ(json::parse(test::read_file(dir + "/run.failed/metrics.json"))["status"], "failed");
+  EXPECT_EQ(test::read_file(dir + "/run.failed/console.log"), "reading 40000000\n");
+}

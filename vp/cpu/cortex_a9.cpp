@@ -1,0 +1,229 @@
+#include "cortex_a9.h"
+
+#include <sstream>
+
+#include "vp/config/units.h"
+#include "vp/kernel/report.h"
+
+namespace vp {
+
+namespace {
+constexpr uint64_t kMmioBase = 0xE0000000ull;  // peripherals: the Zynq's IOP and private-bus range
+constexpr uint64_t kMmioSize = 0x20000000ull;
+const char* kMsgCpu = "slamvp/cpu";
+
+void check(uc_err err, const char* what) {
+  if (err != UC_ERR_OK) report_error(kMsgCpu, std::string(what) + ": " + uc_strerror(err));
+}
+}  // namespace
+
+CortexA9::CortexA9(sc_core::sc_module_name name, const CpuConfig& config, ElfImage image,
+                   StatsRegistry& stats, Tracer& tracer)
+    : sc_module(name),
+      socket("socket"),
+      config_(config),
+      image_(std::move(image)),
+      clock_(std::string(this->name()) + ".clock", config.clock),
+      tracer_(tracer),
+      track_(tracer.track(basename(), "firmware")) {
+  check(uc_open(UC_ARCH_ARM, UC_MODE_ARM, &uc_), "uc_open");
+  check(uc_ctl_set_cpu_model(uc_, UC_CPU_ARM_CORTEX_A9), "select the Cortex-A9 model");
+  const double cpi = config.cpi;
+  stats.value("cpu.instructions", [this] { return instructions_; });
+  stats.value("cpu.cycles", [this, cpi] {
+    return static_cast<uint64_t>(static_cast<double>(instructions_) * cpi + 0.5);
+  });
+  stats.value("cpu.exit_code", [this]() -> nlohmann::json {
+    if (!halted_) return nullptr;
+    return exit_code_;
+  });
+  SC_HAS_PROCESS(CortexA9);
+  SC_THREAD(run);
+}
+
+CortexA9::~CortexA9() {
+  if (uc_) uc_close(uc_);
+}
+
+void CortexA9::halt(int exit_code) {
+  halted_ = true;
+  exit_code_ = exit_code;
+}
+
+void CortexA9::map_memory() {
+  // RAM through DMI: the DDR's storage, at its global address.
+  tlm::tlm_generic_payload gp;
+  gp.set_address(image_.segments.front().address);
+  gp.set_command(tlm::TLM_READ_COMMAND);
+  tlm::tlm_dmi dmi;
+  if (!socket->get_direct_mem_ptr(gp, dmi) || !dmi.is_read_write_allowed()) {
+    report_error(kMsgCpu, std::string(name()) +
+                              ": the bus grants no DMI to the firmware's RAM at " +
+                              format_hex(gp.get_address()));
+  }
+  ram_ = dmi.get_dmi_ptr();
+  ram_base_ = dmi.get_start_address();
+  ram_size_ = dmi.get_end_address() - dmi.get_start_address() + 1;
+  check(uc_mem_map_ptr(uc_, ram_base_, ram_size_, UC_PROT_ALL, ram_), "map RAM");
+  check(uc_mmio_map(uc_, kMmioBase, kMmioSize, &CortexA9::on_mmio_read, this,
+                    &CortexA9::on_mmio_write, this),
+        "map the peripheral window");
+  for (const ElfSegment& s : image_.segments) {
+    if (s.address < ram_base_ || s.address + s.memory_size > ram_base_ + ram_size_) {
+      report_error(kMsgCpu,
+                   "firmware segment at " + format_hex(s.address) + " is outside the DMI region");
+    }
+    std::copy(s.bytes.begin(), s.bytes.end(), ram_ + (s.address - ram_base_));
+    // The rest of memory_size is .bss and the heap: the storage starts zeroed.
+  }
+  uc_hook block, unmapped;
+  check(uc_hook_add(uc_, &block, UC_HOOK_BLOCK, reinterpret_cast<void*>(&CortexA9::on_block), this,
+                    1, 0),
+        "add the block hook");
+  check(uc_hook_add(uc_, &unmapped, UC_HOOK_MEM_UNMAPPED,
+                    reinterpret_cast<void*>(&CortexA9::on_unmapped), this, 1, 0),
+        "add the unmapped-access hook");
+}
+
+uint32_t CortexA9::pc() const {
+  uint32_t value = 0;
+  uc_reg_read(uc_, UC_ARM_REG_PC, &value);
+  return value;
+}
+
+uint32_t CortexA9::instruction_word(uint32_t pc) {
+  uint32_t word = 0;
+  uc_mem_read(uc_, pc, &word, sizeof word);
+  return word;
+}
+
+void CortexA9::fault(const std::string& what, uint64_t address) {
+  uint32_t pc = fault_pc_;
+  if (pc == kNoPc) uc_reg_read(uc_, UC_ARM_REG_PC, &pc);
+  pc &= ~1u;
+  std::ostringstream msg;
+  msg << name() << ": " << what << " at PC " << format_hex(pc) << ", address "
+      << format_hex(address) << ", instruction " << format_hex(instruction_word(pc)) << " "
+      << time_text(sc_core::sc_time_stamp() + quantum_.get_local_time());
+  report_error(kMsgCpu, msg.str());
+}
+
+void CortexA9::on_block(uc_engine* uc, uint64_t address, uint32_t size, void* user) {
+  auto* self = static_cast<CortexA9*>(user);
+  uint32_t cpsr = 0;
+  uc_reg_read(uc, UC_ARM_REG_CPSR, &cpsr);
+  uint64_t count = 0;
+  if (cpsr & (1u << 5)) {
+    // Thumb: 32-bit encodings start with 0b11101, 0b11110 or 0b11111.
+    const uint8_t* p = self->ram_ + (address - self->ram_base_);
+    for (uint32_t i = 0; i < size; ++count) {
+      const uint16_t hw = static_cast<uint16_t>(p[i] | (p[i + 1] << 8));
+      i += ((hw >> 11) >= 0x1D) ? 4 : 2;
+    }
+  } else {
+    count = size / 4;
+  }
+  self->instructions_ += count;
+  self->quantum_instructions_ += count;
+  self->quantum_.inc(self->clock_.cycles(
+      static_cast<uint64_t>(static_cast<double>(count) * self->config_.cpi + 0.5)));
+  if (self->halted_ || self->quantum_instructions_ >= self->config_.quantum_instructions)
+    uc_emu_stop(uc);
+}
+
+bool CortexA9::on_unmapped(uc_engine*, uc_mem_type type, uint64_t address, int, int64_t,
+                           void* user) {
+  auto* self = static_cast<CortexA9*>(user);
+  self->faulted_ = true;
+  self->fault_address_ = address;
+  self->fault_ = type == UC_MEM_FETCH_UNMAPPED   ? "fetch from unmapped memory"
+                 : type == UC_MEM_WRITE_UNMAPPED ? "write to unmapped memory"
+                                                 : "read from unmapped memory";
+  return false;
+}
+
+uint64_t CortexA9::mmio(bool write, uint64_t address, unsigned size, uint64_t value) {
+  tlm::tlm_generic_payload gp;
+  uint8_t data[8] = {};
+  for (unsigned i = 0; i < size; ++i) data[i] = static_cast<uint8_t>(value >> (8 * i));
+  gp.set_command(write ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND);
+  gp.set_address(address);
+  gp.set_data_ptr(data);
+  gp.set_data_length(size);
+  gp.set_streaming_width(size);
+  gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+  sc_core::sc_time delay = quantum_.get_local_time();
+  socket->b_transport(gp, delay);
+  quantum_.set(delay);
+  if (gp.is_response_error()) {
+    faulted_ = true;
+    fault_ = std::string("bus error (") + gp.get_response_string() + ") on " +
+             (write ? "write" : "read");
+    fault_address_ = address;
+    uc_emu_stop(uc_);
+    return 0;
+  }
+  uint64_t result = 0;
+  for (unsigned i = 0; i < size; ++i) result |= static_cast<uint64_t>(data[i]) << (8 * i);
+  return result;
+}
+
+uint64_t CortexA9::on_mmio_read(uc_engine*, uint64_t offset, unsigned size, void* user) {
+  auto* self = static_cast<CortexA9*>(user);
+  return self->mmio(false, kMmioBase + offset, size, 0);
+}
+
+void CortexA9::on_mmio_write(uc_engine*, uint64_t offset, unsigned size, uint64_t value,
+                             void* user) {
+  auto* self = static_cast<CortexA9*>(user);
+  self->mmio(true, kMmioBase + offset, size, value);
+  if (self->halted_) uc_emu_stop(self->uc_);  // the write ended the run (sim control)
+}
+
+void CortexA9::locate_fault(uint32_t block_start) {
+  // Unicorn restores the registers to the faulting block's start and reports
+  // that PC. Re-running the block with a per-instruction hook (slow, but the
+  // run is ending) repeats the fault and names the exact instruction.
+  uint32_t last = block_start & ~1u;
+  uc_hook code;
+  auto on_code = [](uc_engine*, uint64_t address, uint32_t, void* user) {
+    *static_cast<uint32_t*>(user) = static_cast<uint32_t>(address);
+  };
+  using CodeHook = void (*)(uc_engine*, uint64_t, uint32_t, void*);
+  if (uc_hook_add(uc_, &code, UC_HOOK_CODE, reinterpret_cast<void*>(static_cast<CodeHook>(on_code)),
+                  &last, 1, 0) != UC_ERR_OK) {
+    return;
+  }
+  // Translated blocks do not carry hooks added later: drop the cached ones.
+  uc_ctl_remove_cache(uc_, block_start & ~0xFFFull, (block_start & ~0xFFFull) + 0x2000);
+  faulted_ = false;
+  quantum_instructions_ = 0;
+  uc_emu_start(uc_, block_start, 0xFFFFFFFFull, 0, 0);
+  uc_hook_del(uc_, code);
+  fault_pc_ = last;
+  faulted_ = true;
+}
+
+void CortexA9::run() {
+  map_memory();
+  uint32_t pc = image_.entry;
+  while (!halted_) {
+    quantum_instructions_ = 0;
+    const uc_err err = uc_emu_start(uc_, pc, 0xFFFFFFFFull, 0, 0);
+    uint32_t cpsr = 0;
+    uc_reg_read(uc_, UC_ARM_REG_PC, &pc);
+    uc_reg_read(uc_, UC_ARM_REG_CPSR, &cpsr);
+    if (cpsr & (1u << 5)) pc |= 1u;  // unicorn takes the Thumb state from bit 0
+    if (faulted_) {
+      locate_fault(pc);
+      fault(fault_, fault_address_);
+    }
+    if (err == UC_ERR_INSN_INVALID) fault("undefined instruction", pc & ~1u);
+    if (err != UC_ERR_OK) fault(std::string("ISS error: ") + uc_strerror(err), pc & ~1u);
+    quantum_.sync();
+  }
+  quantum_.sync();
+  sc_core::sc_stop();
+}
+
+}  // namespace vp

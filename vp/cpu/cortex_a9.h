@@ -1,0 +1,83 @@
+// The ARM Cortex-A9: unicorn-engine (ARMv7-A, VFP/NEON) as the instruction-set
+// simulator, inside an SC_THREAD with a tlm_quantumkeeper.
+//
+// Timing: instructions x CPI cycles at the CPU clock. Instructions are counted
+// per translated block (ARM: 4 bytes each; Thumb: decoded 16/32-bit), and the
+// block hook ends a quantum of `quantum_instructions` by stopping unicorn,
+// after which the thread synchronises with SystemC time.
+// Memory: the DDR is mapped into unicorn directly from the DMI pointer the bus
+// grants (memory_model: dmi); the peripheral window is MMIO whose accesses
+// become b_transport on the CPU's socket, with the quantum's local time.
+// Faults (unmapped access, bus error response, undefined instruction) end the
+// run with one line naming the fault, PC, address and instruction word.
+#pragma once
+
+#include <tlm_utils/simple_initiator_socket.h>
+#include <tlm_utils/tlm_quantumkeeper.h>
+#include <unicorn/unicorn.h>
+
+#include <string>
+#include <systemc>
+#include <tlm>
+
+#include "elf_image.h"
+#include "vp/config/scenario.h"
+#include "vp/kernel/clock.h"
+#include "vp/kernel/stats.h"
+#include "vp/kernel/trace.h"
+
+namespace vp {
+
+class CortexA9 : public sc_core::sc_module {
+ public:
+  tlm_utils::simple_initiator_socket<CortexA9> socket;
+
+  CortexA9(sc_core::sc_module_name name, const CpuConfig& config, ElfImage image,
+           StatsRegistry& stats, Tracer& tracer);
+  ~CortexA9() override;
+
+  // Called by sim control when the firmware exits: the CPU stops at once.
+  void halt(int exit_code);
+  bool halted() const { return halted_; }
+  int exit_code() const { return exit_code_; }
+  uint64_t instructions() const { return instructions_; }
+  uint32_t pc() const;
+
+ private:
+  void run();
+  void map_memory();
+  void fault(const std::string& what, uint64_t address);
+  void locate_fault(uint32_t block_start);
+  uint32_t instruction_word(uint32_t pc);
+  uint64_t mmio(bool write, uint64_t address, unsigned size, uint64_t value);
+
+  static void on_block(uc_engine* uc, uint64_t address, uint32_t size, void* self);
+  static bool on_unmapped(uc_engine* uc, uc_mem_type type, uint64_t address, int size,
+                          int64_t value, void* self);
+  static uint64_t on_mmio_read(uc_engine* uc, uint64_t offset, unsigned size, void* self);
+  static void on_mmio_write(uc_engine* uc, uint64_t offset, unsigned size, uint64_t value,
+                            void* self);
+
+  CpuConfig config_;
+  ElfImage image_;
+  ClockDomain clock_;
+  uc_engine* uc_ = nullptr;
+  tlm_utils::tlm_quantumkeeper quantum_;
+  uint8_t* ram_ = nullptr;
+  uint64_t ram_base_ = 0, ram_size_ = 0;
+
+  uint64_t instructions_ = 0;
+  uint64_t quantum_instructions_ = 0;
+  bool halted_ = false;
+  int exit_code_ = 0;
+  bool faulted_ = false;
+  std::string fault_;
+  uint64_t fault_address_ = 0;
+  static constexpr uint32_t kNoPc = 0xFFFFFFFFu;
+  uint32_t fault_pc_ = kNoPc;  // PC of the faulting access, when a hook knows it
+
+  Tracer& tracer_;
+  TraceTrack track_;
+};
+
+}  // namespace vp

@@ -8,7 +8,7 @@ set(CMAKE_C_STANDARD 11)
 add_compile_options(-Wall -Wextra -O2 -g)
 
 set(SLAMVP_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/..)
-add_library(bsp STATIC bsp/startup.S bsp/uart.c bsp/syscalls.c)
+add_library(bsp STATIC bsp/startup.S bsp/uart.c bsp/syscalls.c bsp/trace.c)
 target_include_directories(bsp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bsp ${SLAMVP_ROOT}/vp/periph)
 
 function(slamvp_app name)

@@ -34,6 +34,7 @@ add_library(slamvp_core STATIC
   cpu/cortex_a9.cpp
   periph/uart/uart.cpp
   periph/simctrl/simctrl.cpp
+  periph/tracemark/tracemark.cpp
   camera/camera.cpp
   top/frame_table.cpp
   top/platform.cpp

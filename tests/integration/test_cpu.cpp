@@ -23,6 +23,31 @@ TEST(Cpu, HelloPrintsOnTheUartAndItsExitEndsTheRun) {
   EXPECT_EQ(m["end_reason"], "firmware_exit");
   EXPECT_EQ(m["cpu"]["exit_code"], 0);
   EXPECT_GT(m["cpu"]["instructions"].get<uint64_t>(), 1000u);
+  // The firmware's trace marker is a named slice on the CPU's "firmware" track.
+  const json trace = json::parse(test::read_file(dir + "/run/trace.json"));
+  int cpu_pid = -1, firmware_tid = -1;
+  for (const json& e : trace["traceEvents"]) {
+    if (e["ph"] == "M" && e["name"] == "process_name" && e["args"]["name"] == "cpu")
+      cpu_pid = e["pid"];
+  }
+  for (const json& e : trace["traceEvents"]) {
+    if (e["ph"] == "M" && e["name"] == "thread_name" && e["pid"] == cpu_pid &&
+        e["args"]["name"] == "firmware") {
+      firmware_tid = e["tid"];
+    }
+  }
+  int slices = 0;
+  for (const json& e : trace["traceEvents"]) {
+    if (e["ph"] == "X" && e["cat"] == "fw") {
+      EXPECT_EQ(e["name"], "hello");
+      EXPECT_EQ(e["pid"], cpu_pid);
+      EXPECT_EQ(e["tid"], firmware_tid);
+      EXPECT_GT(e["dur"].get<double>(), 0.0);
+      ++slices;
+    }
+  }
+  EXPECT_EQ(slices, 1);
+  EXPECT_EQ(m["cpu"]["markers"], 1);
   // Simulated time is the instructions' cycles at the CPU clock (CPI 1, 666.666687 MHz).
   EXPECT_NEAR(m["sim_time_s"].get<double>(), m["cpu"]["cycles"].get<double>() / 666666687.0, 1e-9);
 }

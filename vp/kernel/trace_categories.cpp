@@ -8,6 +8,7 @@ const std::vector<TraceCategoryName>& trace_category_names() {
       {TraceCategory::Memory, "mem", "memory bandwidth and utilisation counters"},
       {TraceCategory::Camera, "camera", "frame readout slices on the camera track"},
       {TraceCategory::Frames, "frames", "per-frame slices from first pixel to done"},
+      {TraceCategory::Firmware, "fw", "firmware phases from trace markers, on the CPU track"},
   };
   return names;
 }

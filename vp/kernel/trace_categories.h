@@ -14,6 +14,7 @@ enum class TraceCategory : uint32_t {
   Memory = 1u << 1,  // memory controller activity and bandwidth counters
   Camera = 1u << 2,  // frame (and later line) activity of the camera
   Frames = 1u << 3,  // per-frame pipeline slices (start to done)
+  Firmware = 1u << 4,  // firmware phases from trace markers, on the CPU track
 };
 
 struct TraceCategoryName {

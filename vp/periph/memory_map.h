@@ -10,5 +10,6 @@
 
 #define SLAMVP_UART1_BASE 0xE0001000u   /* Zynq UART1 (the ZedBoard's USB-UART) */
 #define SLAMVP_SIMCTRL_BASE 0xE00F0000u /* simulation control: exit code */
+#define SLAMVP_TRACEMARK_BASE 0xE00F1000u /* trace marker: firmware phases in trace.json */
 
 #endif

@@ -57,6 +57,7 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
     cpu_bus = std::make_unique<Router>("cpu_bus");
     uart = std::make_unique<Uart>("uart1", stats, false);
     simctrl = std::make_unique<SimControl>("simctrl");
+    tracemark = std::make_unique<TraceMarker>("tracemark", tracer, tracer.track("cpu", "firmware"), stats);
     simctrl->on_exit = [this](int code) { cpu->halt(code); };
     cpu->socket.bind(cpu_bus->target_socket);
     if (check) {
@@ -69,9 +70,11 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
     }
     cpu_bus->initiator_socket.bind(uart->socket);
     cpu_bus->initiator_socket.bind(simctrl->socket);
+    cpu_bus->initiator_socket.bind(tracemark->socket);
     cpu_bus->map(0, d.base, d.size.bytes, "ddr");
     cpu_bus->map(1, SLAMVP_UART1_BASE, 0x1000, "uart1");
     cpu_bus->map(2, SLAMVP_SIMCTRL_BASE, 0x1000, "simctrl");
+    cpu_bus->map(3, SLAMVP_TRACEMARK_BASE, 0x1000, "tracemark");
   }
 
   for (const TrafficConfig& t : s.traffic) {
@@ -98,6 +101,7 @@ HostMemory& Platform::ddr_storage() {
 }
 
 void Platform::finish(const sc_core::sc_time& end) {
+  if (tracemark) tracemark->finish(end);
   if (ddr3) ddr3->finish(end);
   if (fixed_ddr) fixed_ddr->finish_trace(end);
   bus.finish(end);

@@ -15,6 +15,7 @@
 #include "vp/camera/camera.h"
 #include "vp/cpu/cortex_a9.h"
 #include "vp/periph/simctrl/simctrl.h"
+#include "vp/periph/tracemark/tracemark.h"
 #include "vp/periph/uart/uart.h"
 #include "vp/config/scenario.h"
 #include "vp/kernel/stats.h"
@@ -49,6 +50,7 @@ class Platform : public sc_core::sc_module {
   std::unique_ptr<Router> cpu_bus;
   std::unique_ptr<Uart> uart;
   std::unique_ptr<SimControl> simctrl;
+  std::unique_ptr<TraceMarker> tracemark;
 };
 
 }  // namespace vp

@@ -117,7 +117,9 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
     m["host"] = {{"wall_time_s", wall},
                  {"realtime_factor",
                   wall > 0 ? nlohmann::json(now.to_seconds() / wall) : nlohmann::json(nullptr)},
-                 {"host_mips", nullptr}};
+                 {"host_mips", platform && platform->cpu && wall > 0
+                                   ? nlohmann::json(static_cast<double>(platform->cpu->instructions()) / wall / 1e6)
+                                   : nlohmann::json(nullptr)}};
     write_text_file(dir->file("metrics.json"), m.dump(2) + "\n");
     write_text_file(dir->file("frames.csv"),
                     frames ? frames->csv() : "frame,t_start_ns,t_end_ns\n");

@@ -8,7 +8,7 @@ set(CMAKE_C_STANDARD 11)
 add_compile_options(-Wall -Wextra -O2 -g)
 
 set(SLAMVP_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/..)
-add_library(bsp STATIC bsp/startup.S bsp/uart.c bsp/syscalls.c bsp/trace.c)
+add_library(bsp STATIC bsp/startup.S bsp/uart.c bsp/syscalls.c bsp/trace.c bsp/gic.c bsp/timer.c)
 target_include_directories(bsp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bsp ${SLAMVP_ROOT}/vp/periph)
 
 function(slamvp_app name)
@@ -22,3 +22,4 @@ endfunction()
 
 slamvp_app(hello apps/hello/main.c)
 slamvp_app(fault_unmapped apps/fault_unmapped/main.c)
+slamvp_app(timer_irq apps/timer_irq/main.c)

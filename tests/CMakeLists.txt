@@ -56,6 +56,7 @@ add_executable(slamvp_contention_tests
   support/sc_main.cpp
   support/process.cpp
   integration/test_contention.cpp
+  integration/test_cpu_timing.cpp
 )
 target_link_libraries(slamvp_contention_tests PRIVATE slamvp_core GTest::gtest slamvp_warnings)
 target_include_directories(slamvp_contention_tests PRIVATE ${PROJECT_SOURCE_DIR})
@@ -63,5 +64,5 @@ target_compile_definitions(slamvp_contention_tests PRIVATE
   SLAMVP_BINARY="$<TARGET_FILE:slamvp>"
   SLAMVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SLAMVP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
-add_dependencies(slamvp_contention_tests slamvp)
+add_dependencies(slamvp_contention_tests slamvp firmware)
 gtest_discover_tests(slamvp_contention_tests TEST_PREFIX "contention." DISCOVERY_TIMEOUT 30)

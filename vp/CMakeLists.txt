@@ -35,6 +35,8 @@ add_library(slamvp_core STATIC
   periph/uart/uart.cpp
   periph/simctrl/simctrl.cpp
   periph/tracemark/tracemark.cpp
+  periph/gic/gic.cpp
+  periph/timer/global_timer.cpp
   camera/camera.cpp
   top/frame_table.cpp
   top/platform.cpp

@@ -48,10 +48,24 @@ _start:
     bl _exit                       /* never returns */
 
     /* Unexpected exceptions end the run with a recognisable code. */
-    .weak _undefined, _svc, _prefetch_abort, _data_abort, _irq, _fiq
+    .weak _undefined, _svc, _prefetch_abort, _data_abort, _fiq
 _undefined:      mov r0, #0xE1; b _exit
 _svc:            mov r0, #0xE2; b _exit
 _prefetch_abort: mov r0, #0xE3; b _exit
 _data_abort:     mov r0, #0xE4; b _exit
-_irq:            mov r0, #0xE5; b _exit
 _fiq:            mov r0, #0xE6; b _exit
+
+    /* IRQ: save the caller-saved registers (and the VFP ones the C handler
+     * may use), dispatch through the GIC, return to the interrupted code. */
+    .global _irq
+_irq:
+    push {r0-r3, r12, lr}
+    vpush {d0-d7}
+    vmrs r0, fpscr
+    push {r0, r1}                  /* keep the stack 8-byte aligned */
+    bl gic_dispatch
+    pop {r0, r1}
+    vmsr fpscr, r0
+    vpop {d0-d7}
+    pop {r0-r3, r12, lr}
+    subs pc, lr, #4

@@ -174,8 +174,8 @@ TEST(Contention, FrFcfsTurnsTwoStreamsConflictingInOneBankIntoRowHits) {
   // Two sequential streams whose rows share banks: in arrival order every
   // access closes the other stream's row; FR-FCFS serves open-row hits first.
   const std::string dir = test::fresh_directory("contention-frfcfs");
-  const std::vector<std::string> sequential{"traffic.0.pattern=sequential", "traffic.1.pattern=sequential",
-                                            "run.sim_time=200us"};
+  const std::vector<std::string> sequential{"traffic.0.pattern=sequential",
+                                            "traffic.1.pattern=sequential", "run.sim_time=200us"};
   auto with = [&](const char* scheduler) {
     auto sets = sequential;
     sets.push_back(std::string("platform.ddr.scheduler=") + scheduler);
@@ -184,5 +184,6 @@ TEST(Contention, FrFcfsTurnsTwoStreamsConflictingInOneBankIntoRowHits) {
   const json fr = with("fr_fcfs"), fc = with("fcfs");
   EXPECT_GT(fr["ddr"]["row_hit_rate"].get<double>(), 0.5);
   EXPECT_LT(fc["ddr"]["row_hit_rate"].get<double>(), 0.1);
-  EXPECT_GT(fr["ddr"]["bandwidth_MBps"].get<double>(), 2.0 * fc["ddr"]["bandwidth_MBps"].get<double>());
+  EXPECT_GT(fr["ddr"]["bandwidth_MBps"].get<double>(),
+            2.0 * fc["ddr"]["bandwidth_MBps"].get<double>());
 }

@@ -1,5 +1,7 @@
 #include "cortex_a9.h"
 
+#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 #include "vp/config/units.h"
@@ -21,6 +23,7 @@ CortexA9::CortexA9(sc_core::sc_module_name name, const CpuConfig& config, ElfIma
                    StatsRegistry& stats, Tracer& tracer)
     : sc_module(name),
       socket("socket"),
+      irq("irq"),
       config_(config),
       image_(std::move(image)),
       clock_(std::string(this->name()) + ".clock", config.clock),
@@ -32,6 +35,10 @@ CortexA9::CortexA9(sc_core::sc_module_name name, const CpuConfig& config, ElfIma
   stats.value("cpu.instructions", [this] { return instructions_; });
   stats.value("cpu.cycles", [this, cpi] {
     return static_cast<uint64_t>(static_cast<double>(instructions_) * cpi + 0.5);
+  });
+  stats.value("cpu.idle_fraction", [this] {
+    const double now = sc_core::sc_time_stamp().to_seconds();
+    return now > 0 ? idle_.to_seconds() / now : 0.0;
   });
   stats.value("cpu.exit_code", [this]() -> nlohmann::json {
     if (!halted_) return nullptr;
@@ -127,6 +134,10 @@ void CortexA9::on_block(uc_engine* uc, uint64_t address, uint32_t size, void* us
   self->quantum_instructions_ += count;
   self->quantum_.inc(self->clock_.cycles(
       static_cast<uint64_t>(static_cast<double>(count) * self->config_.cpi + 0.5)));
+  if (!(cpsr & (1u << 7)) && self->irq.read()) {  // an IRQ is deliverable and not masked
+    self->irq_entry_ = true;
+    uc_emu_stop(uc);
+  }
   if (self->halted_ || self->quantum_instructions_ >= self->config_.quantum_instructions)
     uc_emu_stop(uc);
 }
@@ -204,6 +215,34 @@ void CortexA9::locate_fault(uint32_t block_start) {
   faulted_ = true;
 }
 
+bool CortexA9::stopped_at_wfi(uint32_t pc) {
+  if (pc & 1u) {  // Thumb: WFI is 0xBF30, or 0xF3AF 0x8003 in its 32-bit form
+    uint16_t h[2] = {0, 0};
+    uc_mem_read(uc_, (pc & ~1u) - 2, &h[1], 2);
+    if (h[1] == 0xBF30) return true;
+    uc_mem_read(uc_, (pc & ~1u) - 4, h, 4);
+    return h[0] == 0xF3AF && h[1] == 0x8003;
+  }
+  return instruction_word(pc - 4) == 0xE320F003u;  // ARM WFI
+}
+
+void CortexA9::enter_irq(uint32_t next_pc) {
+  uint32_t old_cpsr = 0;
+  uc_reg_read(uc_, UC_ARM_REG_CPSR, &old_cpsr);
+  // IRQ mode (0x12), IRQs and aborts masked, ARM state, IT bits cleared.
+  const uint32_t it_bits = (3u << 25) | (0x3Fu << 10);
+  const uint32_t cpsr = (old_cpsr & ~(0x1Fu | (1u << 5) | it_bits)) | 0x12u | (1u << 7) | (1u << 8);
+  uc_reg_write(uc_, UC_ARM_REG_CPSR, &cpsr);
+  uc_reg_write(uc_, UC_ARM_REG_SPSR, &old_cpsr);  // the IRQ bank's SPSR, now current
+  const uint32_t lr = (next_pc & ~1u) + 4;        // the handler returns with SUBS PC, LR, #4
+  uc_reg_write(uc_, UC_ARM_REG_LR, &lr);
+  // VBAR (CP15 c12, c0, 0). Measured on unicorn 2.0.1: the value the firmware
+  // writes with MCR reads back through the sec = 0 view (sec = 1 reads 0).
+  uc_arm_cp_reg vbar{15, 0, 0, 12, 0, 0, 0, 0};
+  uc_reg_read(uc_, UC_ARM_REG_CP_REG, &vbar);
+  next_pc_after_entry_ = static_cast<uint32_t>(vbar.val) + 0x18;
+}
+
 void CortexA9::run() {
   map_memory();
   uint32_t pc = image_.entry;
@@ -220,6 +259,22 @@ void CortexA9::run() {
     }
     if (err == UC_ERR_INSN_INVALID) fault("undefined instruction", pc & ~1u);
     if (err != UC_ERR_OK) fault(std::string("ISS error: ") + uc_strerror(err), pc & ~1u);
+    if (irq_entry_) {
+      irq_entry_ = false;
+      next_pc_after_entry_ = pc;
+      if (irq.read()) enter_irq(pc);
+      pc = next_pc_after_entry_;
+      quantum_.sync();
+      continue;
+    }
+    if (!halted_ && quantum_instructions_ < config_.quantum_instructions && stopped_at_wfi(pc)) {
+      // WFI: no instructions until the IRQ line rises.
+      quantum_.sync();
+      const sc_core::sc_time start = sc_core::sc_time_stamp();
+      if (!irq.read()) wait(irq.posedge_event());
+      idle_ += sc_core::sc_time_stamp() - start;
+      continue;
+    }
     quantum_.sync();
   }
   quantum_.sync();

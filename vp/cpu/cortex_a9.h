@@ -8,6 +8,10 @@
 // Memory: the DDR is mapped into unicorn directly from the DMI pointer the bus
 // grants (memory_model: dmi); the peripheral window is MMIO whose accesses
 // become b_transport on the CPU's socket, with the quantum's local time.
+// Interrupts: a block hook that sees the IRQ line high with CPSR.I clear
+// stops the ISS; the exception entry is then emulated (IRQ mode, SPSR, LR =
+// next PC + 4, PC = VBAR + 0x18). WFI returns from unicorn with PC after it:
+// the thread waits for the IRQ line without running the ISS (idle time).
 // Faults (unmapped access, bus error response, undefined instruction) end the
 // run with one line naming the fault, PC, address and instruction word.
 #pragma once
@@ -31,6 +35,7 @@ namespace vp {
 class CortexA9 : public sc_core::sc_module {
  public:
   tlm_utils::simple_initiator_socket<CortexA9> socket;
+  sc_core::sc_in<bool> irq;  // level, from the interrupt controller
 
   CortexA9(sc_core::sc_module_name name, const CpuConfig& config, ElfImage image,
            StatsRegistry& stats, Tracer& tracer);
@@ -48,6 +53,8 @@ class CortexA9 : public sc_core::sc_module {
   void map_memory();
   void fault(const std::string& what, uint64_t address);
   void locate_fault(uint32_t block_start);
+  void enter_irq(uint32_t next_pc);
+  bool stopped_at_wfi(uint32_t pc);
   uint32_t instruction_word(uint32_t pc);
   uint64_t mmio(bool write, uint64_t address, unsigned size, uint64_t value);
 
@@ -69,6 +76,9 @@ class CortexA9 : public sc_core::sc_module {
   uint64_t instructions_ = 0;
   uint64_t quantum_instructions_ = 0;
   bool halted_ = false;
+  bool irq_entry_ = false;  // the block hook saw a deliverable IRQ and stopped the ISS
+  sc_core::sc_time idle_;   // time spent in WFI
+  uint32_t next_pc_after_entry_ = 0;
   int exit_code_ = 0;
   bool faulted_ = false;
   std::string fault_;

@@ -9,6 +9,8 @@
 #define SLAMVP_FIRMWARE_SIZE 0x01F00000u /* 31 MiB: code, data, heap, stacks */
 
 #define SLAMVP_UART1_BASE 0xE0001000u   /* Zynq UART1 (the ZedBoard's USB-UART) */
+#define SLAMVP_GTIMER_BASE 0xF8F00200u /* Cortex-A9 MPCore global timer */
+#define SLAMVP_GIC_BASE 0xF8F01000u    /* GIC-lite, where the Zynq's GIC distributor sits */
 #define SLAMVP_SIMCTRL_BASE 0xE00F0000u /* simulation control: exit code */
 #define SLAMVP_TRACEMARK_BASE 0xE00F1000u /* trace marker: firmware phases in trace.json */
 

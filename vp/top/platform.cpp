@@ -4,6 +4,7 @@
 
 #include "vp/config/validate.h"
 #include "vp/periph/memory_map.h"
+#include "vp/periph/timer/regs.h"
 
 namespace vp {
 
@@ -58,6 +59,11 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
     uart = std::make_unique<Uart>("uart1", stats, false);
     simctrl = std::make_unique<SimControl>("simctrl");
     tracemark = std::make_unique<TraceMarker>("tracemark", tracer, tracer.track("cpu", "firmware"), stats);
+    gic = std::make_unique<GicLite>("gic");
+    // The MPCore's private timers run at PERIPHCLK = CPU clock / 2.
+    timer = std::make_unique<GlobalTimer>("global_timer", Frequency{s.platform.cpu.clock.hz / 2});
+    timer->on_interrupt = [this] { gic->raise(GTIMER_IRQ_ID); };
+    cpu->irq.bind(gic->irq);
     simctrl->on_exit = [this](int code) { cpu->halt(code); };
     cpu->socket.bind(cpu_bus->target_socket);
     if (check) {
@@ -71,10 +77,14 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
     cpu_bus->initiator_socket.bind(uart->socket);
     cpu_bus->initiator_socket.bind(simctrl->socket);
     cpu_bus->initiator_socket.bind(tracemark->socket);
+    cpu_bus->initiator_socket.bind(gic->socket);
+    cpu_bus->initiator_socket.bind(timer->socket);
     cpu_bus->map(0, d.base, d.size.bytes, "ddr");
     cpu_bus->map(1, SLAMVP_UART1_BASE, 0x1000, "uart1");
     cpu_bus->map(2, SLAMVP_SIMCTRL_BASE, 0x1000, "simctrl");
     cpu_bus->map(3, SLAMVP_TRACEMARK_BASE, 0x1000, "tracemark");
+    cpu_bus->map(4, SLAMVP_GIC_BASE, 0x1000, "gic");
+    cpu_bus->map(5, SLAMVP_GTIMER_BASE, 0x100, "global_timer");
   }
 
   for (const TrafficConfig& t : s.traffic) {

@@ -14,7 +14,9 @@
 #include "vp/bus/router.h"
 #include "vp/camera/camera.h"
 #include "vp/cpu/cortex_a9.h"
+#include "vp/periph/gic/gic.h"
 #include "vp/periph/simctrl/simctrl.h"
+#include "vp/periph/timer/global_timer.h"
 #include "vp/periph/tracemark/tracemark.h"
 #include "vp/periph/uart/uart.h"
 #include "vp/config/scenario.h"
@@ -51,6 +53,8 @@ class Platform : public sc_core::sc_module {
   std::unique_ptr<Uart> uart;
   std::unique_ptr<SimControl> simctrl;
   std::unique_ptr<TraceMarker> tracemark;
+  std::unique_ptr<GicLite> gic;
+  std::unique_ptr<GlobalTimer> timer;
 };
 
 }  // namespace vp

@@ -1,0 +1,44 @@
+#include "gic.h"
+
+#include <stdint.h>
+
+#include "gic/regs.h"
+#include "memory_map.h"
+
+#define REG(offset) (*(volatile uint32_t*)(SLAMVP_GIC_BASE + (offset)))
+
+static gic_handler handlers[GIC_INPUTS];
+
+void gic_init(void) {
+  REG(GIC_CTRL) = 1;
+}
+
+void gic_register(unsigned id, gic_handler handler, unsigned priority) {
+  if (id >= GIC_INPUTS) return;
+  handlers[id] = handler;
+  REG(GIC_PRIORITY(id)) = priority & 0xFF;
+}
+
+void gic_enable(unsigned id) {
+  REG(GIC_ENABLE_SET) = 1u << id;
+}
+void gic_disable(unsigned id) {
+  REG(GIC_ENABLE_CLR) = 1u << id;
+}
+
+void irq_enable(void) {
+  __asm__ volatile("cpsie i" ::: "memory");
+}
+void irq_disable(void) {
+  __asm__ volatile("cpsid i" ::: "memory");
+}
+void cpu_wait_for_interrupt(void) {
+  __asm__ volatile("wfi" ::: "memory");
+}
+
+void gic_dispatch(void) {
+  const uint32_t id = REG(GIC_ACK);
+  if (id >= GIC_INPUTS) return; /* spurious */
+  if (handlers[id]) handlers[id](id);
+  REG(GIC_EOI) = id;
+}

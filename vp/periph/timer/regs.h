@@ -1,0 +1,21 @@
+/* Global timer: the Cortex-A9 MPCore's 64-bit global timer (ARM DDI 0407,
+ * 4.3), at the Zynq's 0xF8F00200, clocked by PERIPHCLK = CPU clock / 2. */
+#ifndef SLAMVP_TIMER_REGS_H
+#define SLAMVP_TIMER_REGS_H
+
+#define GTIMER_COUNTER_LO 0x00u
+#define GTIMER_COUNTER_HI 0x04u
+#define GTIMER_CONTROL \
+  0x08u /* bit 0 enable, 1 comparator enable, 2 IRQ enable, 3 auto-increment, 15:8 prescaler */
+#define GTIMER_STATUS 0x0Cu /* bit 0 event flag; write 1 to clear */
+#define GTIMER_COMPARE_LO 0x10u
+#define GTIMER_COMPARE_HI 0x14u
+#define GTIMER_AUTO_INC 0x18u
+
+#define GTIMER_CONTROL_ENABLE (1u << 0)
+#define GTIMER_CONTROL_COMP_ENABLE (1u << 1)
+#define GTIMER_CONTROL_IRQ_ENABLE (1u << 2)
+#define GTIMER_CONTROL_AUTO_INC (1u << 3)
+#define GTIMER_IRQ_ID 27u /* its interrupt on the GIC (a PPI on the A9) */
+
+#endif

@@ -58,7 +58,10 @@ TEST(Cpu, AnUnmappedReadFailsTheRunNamingPcAddressAndInstruction) {
       {SLAMVP_BINARY, "run", kScenarios + "cpu_fault.yaml", "--out", dir + "/run"});
   EXPECT_EQ(r.exit_code, 1);
   // One line: the fault, the PC of the load, the address, the instruction word (an ARM LDR).
-  const std::string line = r.err.substr(0, r.err.find('\n'));
+  // (Under AddressSanitizer a warning about the coroutine stack may come first.)
+  const size_t at = r.err.find("slamvp: error: ");
+  ASSERT_NE(at, std::string::npos) << r.err;
+  const std::string line = r.err.substr(at, r.err.find('\n', at) - at);
   EXPECT_NE(line.find("read from unmapped memory at PC 0x001"), std::string::npos) << line;
   EXPECT_NE(line.find("address 0x40000000"), std::string::npos) << line;
   EXPECT_NE(line.find("instruction 0xe59"), std::string::npos) << line;

@@ -4,11 +4,10 @@
 // advances the same simulation by a fixed slice of simulated time.
 #include <benchmark/benchmark.h>
 
-#include <systemc>
-
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <systemc>
 
 #include "vp/config/loader.h"
 #include "vp/kernel/report.h"
@@ -21,8 +20,9 @@ namespace {
 // `slamvp run` builds it: two AT masters with 8 reads in flight each, the
 // AXI interconnect, the DDR3 controller with its queues, banks and refresh.
 struct SaturatedPlatform {
-  vp::Scenario scenario = vp::config::load_scenario(std::string(SLAMVP_SOURCE_DIR) + "/scenarios/contention_rr.yaml",
-                                                    {"run.trace.categories=[]"});
+  vp::Scenario scenario =
+      vp::config::load_scenario(std::string(SLAMVP_SOURCE_DIR) + "/scenarios/contention_rr.yaml",
+                                {"run.trace.categories=[]"});
   vp::StatsRegistry stats;
   vp::Tracer tracer;
   vp::FrameTable frames{tracer};
@@ -40,8 +40,8 @@ void BM_SaturatedTwoMasterRun(benchmark::State& state) {
   for (auto _ : state) sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_US));
   const double simulated = static_cast<double>(p.transactions() - before);
   state.counters["sim_transactions/s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
-  state.counters["realtime_factor"] =
-      benchmark::Counter(sc_core::sc_time_stamp().to_seconds() - sim_before, benchmark::Counter::kIsRate);
+  state.counters["realtime_factor"] = benchmark::Counter(
+      sc_core::sc_time_stamp().to_seconds() - sim_before, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_SaturatedTwoMasterRun)->Unit(benchmark::kMillisecond);
 

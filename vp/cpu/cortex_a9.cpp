@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "instruction_count.h"
 #include "vp/config/units.h"
 #include "vp/kernel/report.h"
 
@@ -111,7 +112,7 @@ void CortexA9::fault(const std::string& what, uint64_t address) {
   std::ostringstream msg;
   msg << name() << ": " << what << " at PC " << format_hex(pc) << ", address "
       << format_hex(address) << ", instruction " << format_hex(instruction_word(pc)) << " "
-      << time_text(sc_core::sc_time_stamp() + quantum_.get_local_time());
+      << time_text(sc_core::sc_time_stamp() + local_time());
   report_error(kMsgCpu, msg.str());
 }
 
@@ -119,27 +120,37 @@ void CortexA9::on_block(uc_engine* uc, uint64_t address, uint32_t size, void* us
   auto* self = static_cast<CortexA9*>(user);
   uint32_t cpsr = 0;
   uc_reg_read(uc, UC_ARM_REG_CPSR, &cpsr);
-  uint64_t count = 0;
-  if (cpsr & (1u << 5)) {
-    // Thumb: 32-bit encodings start with 0b11101, 0b11110 or 0b11111.
-    const uint8_t* p = self->ram_ + (address - self->ram_base_);
-    for (uint32_t i = 0; i < size; ++count) {
-      const uint16_t hw = static_cast<uint16_t>(p[i] | (p[i + 1] << 8));
-      i += ((hw >> 11) >= 0x1D) ? 4 : 2;
-    }
-  } else {
-    count = size / 4;
-  }
-  self->instructions_ += count;
-  self->quantum_instructions_ += count;
-  self->quantum_.inc(self->clock_.cycles(
-      static_cast<uint64_t>(static_cast<double>(count) * self->config_.cpi + 0.5)));
+  // Stopping here keeps this block from running (it runs on resume, and is
+  // counted then): decide before counting it.
   if (!(cpsr & (1u << 7)) && self->irq.read()) {  // an IRQ is deliverable and not masked
     self->irq_entry_ = true;
+    self->hook_stopped_ = true;
     uc_emu_stop(uc);
+    return;
   }
-  if (self->halted_ || self->quantum_instructions_ >= self->config_.quantum_instructions)
+  if (self->halted_ || self->quantum_instructions_ >= self->config_.quantum_instructions) {
+    self->hook_stopped_ = true;
     uc_emu_stop(uc);
+    return;
+  }
+  const uint64_t count =
+      block_instructions(self->ram_ + (address - self->ram_base_), size, (cpsr & (1u << 5)) != 0);
+  // Time is derived from the count when it is needed (MMIO, sync), not per block.
+  self->instructions_ += count;
+  self->quantum_instructions_ += count;
+}
+
+sc_core::sc_time CortexA9::local_time() const {
+  const auto cycles =
+      static_cast<uint64_t>(static_cast<double>(quantum_instructions_) * config_.cpi + 0.5);
+  return clock_.cycles(cycles) + mmio_extra_;
+}
+
+void CortexA9::sync() {
+  quantum_.set(local_time());
+  quantum_.sync();
+  quantum_instructions_ = 0;
+  mmio_extra_ = sc_core::SC_ZERO_TIME;
 }
 
 bool CortexA9::on_unmapped(uc_engine*, uc_mem_type type, uint64_t address, int, int64_t,
@@ -163,9 +174,10 @@ uint64_t CortexA9::mmio(bool write, uint64_t address, unsigned size, uint64_t va
   gp.set_data_length(size);
   gp.set_streaming_width(size);
   gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
-  sc_core::sc_time delay = quantum_.get_local_time();
+  const sc_core::sc_time before = local_time();
+  sc_core::sc_time delay = before;
   socket->b_transport(gp, delay);
-  quantum_.set(delay);
+  if (delay > before) mmio_extra_ += delay - before;  // the access's own latency
   if (gp.is_response_error()) {
     faulted_ = true;
     fault_ = std::string("bus error (") + gp.get_response_string() + ") on " +
@@ -208,9 +220,12 @@ void CortexA9::locate_fault(uint32_t block_start) {
   // Translated blocks do not carry hooks added later: drop the cached ones.
   uc_ctl_remove_cache(uc_, block_start & ~0xFFFull, (block_start & ~0xFFFull) + 0x2000);
   faulted_ = false;
-  quantum_instructions_ = 0;
+  const uint64_t saved_quantum = quantum_instructions_, saved_total = instructions_;
+  quantum_instructions_ = 0;  // no quantum stop during the re-run
   uc_emu_start(uc_, block_start, 0xFFFFFFFFull, 0, 0);
   uc_hook_del(uc_, code);
+  quantum_instructions_ = saved_quantum;  // the re-run is not the firmware's time
+  instructions_ = saved_total;
   fault_pc_ = last;
   faulted_ = true;
 }
@@ -247,7 +262,7 @@ void CortexA9::run() {
   map_memory();
   uint32_t pc = image_.entry;
   while (!halted_) {
-    quantum_instructions_ = 0;
+    hook_stopped_ = false;
     const uc_err err = uc_emu_start(uc_, pc, 0xFFFFFFFFull, 0, 0);
     uint32_t cpsr = 0;
     uc_reg_read(uc_, UC_ARM_REG_PC, &pc);
@@ -264,20 +279,20 @@ void CortexA9::run() {
       next_pc_after_entry_ = pc;
       if (irq.read()) enter_irq(pc);
       pc = next_pc_after_entry_;
-      quantum_.sync();
+      sync();
       continue;
     }
-    if (!halted_ && quantum_instructions_ < config_.quantum_instructions && stopped_at_wfi(pc)) {
+    if (!halted_ && !hook_stopped_ && stopped_at_wfi(pc)) {
       // WFI: no instructions until the IRQ line rises.
-      quantum_.sync();
+      sync();
       const sc_core::sc_time start = sc_core::sc_time_stamp();
       if (!irq.read()) wait(irq.posedge_event());
       idle_ += sc_core::sc_time_stamp() - start;
       continue;
     }
-    quantum_.sync();
+    if (quantum_instructions_ >= config_.quantum_instructions) sync();
   }
-  quantum_.sync();
+  sync();
   sc_core::sc_stop();
 }
 

@@ -54,6 +54,8 @@ class CortexA9 : public sc_core::sc_module {
   void fault(const std::string& what, uint64_t address);
   void locate_fault(uint32_t block_start);
   void enter_irq(uint32_t next_pc);
+  sc_core::sc_time local_time() const;  // the ISS's time ahead of SystemC in this quantum
+  void sync();                          // catch SystemC up with the ISS
   bool stopped_at_wfi(uint32_t pc);
   uint32_t instruction_word(uint32_t pc);
   uint64_t mmio(bool write, uint64_t address, unsigned size, uint64_t value);
@@ -76,9 +78,11 @@ class CortexA9 : public sc_core::sc_module {
   uint64_t instructions_ = 0;
   uint64_t quantum_instructions_ = 0;
   bool halted_ = false;
-  bool irq_entry_ = false;  // the block hook saw a deliverable IRQ and stopped the ISS
-  sc_core::sc_time idle_;   // time spent in WFI
+  bool hook_stopped_ = false;  // the block hook ended this uc_emu_start (quantum, IRQ, halt)
+  bool irq_entry_ = false;     // the block hook saw a deliverable IRQ and stopped the ISS
+  sc_core::sc_time idle_;      // time spent in WFI
   uint32_t next_pc_after_entry_ = 0;
+  sc_core::sc_time mmio_extra_;  // latency of this quantum's MMIO accesses
   int exit_code_ = 0;
   bool faulted_ = false;
   std::string fault_;

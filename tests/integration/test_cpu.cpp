@@ -69,3 +69,11 @@ TEST(Cpu, AnUnmappedReadFailsTheRunNamingPcAddressAndInstruction) {
   EXPECT_EQ(json::parse(test::read_file(dir + "/run.failed/metrics.json"))["status"], "failed");
   EXPECT_EQ(test::read_file(dir + "/run.failed/console.log"), "reading 40000000\n");
 }
+
+TEST(Cpu, ConsoleFlagEchoesTheUartOnStdout) {
+  const std::string dir = test::fresh_directory("cpu-console");
+  const auto r = test::run_process(
+      {SLAMVP_BINARY, "run", kScenarios + "cpu_hello.yaml", "--out", dir + "/run", "--console"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "hello from the Cortex-A9\nrun directory: " + dir + "/run\n");
+}

@@ -44,6 +44,8 @@ int sc_main(int argc, char* argv[]) {
   run->add_option("--out", out_dir,
                   "run directory to create (must not exist); default runs/<scenario>-NNN");
   run->add_flag("-q,--quiet", quiet, "no progress line and no warnings on stderr");
+  bool console = false;
+  run->add_flag("--console", console, "also print the firmware's UART output on stdout as it runs");
 
   auto* check =
       app.add_subcommand("check", "validate a scenario and print it resolved, defaults filled in");
@@ -76,6 +78,7 @@ int sc_main(int argc, char* argv[]) {
   vp::RunOptions options;
   options.out = out_dir;
   options.quiet = quiet;
+  options.console = console;
   options.progress = ::isatty(STDERR_FILENO) != 0;
   return vp::run_scenario(scenario, options);
 }

@@ -9,7 +9,7 @@
 namespace vp {
 
 Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistry& stats,
-                   Tracer& tracer, FrameTable& frames)
+                   Tracer& tracer, FrameTable& frames, bool console)
     : sc_module(name),
       bus("bus", s.platform.bus, s.platform.ddr, stats, tracer, s.run.trace.counter_window),
       camera("camera", s.camera, frames, stats, tracer) {
@@ -54,11 +54,13 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
   if (!s.software.firmware.empty()) {
     // CPU -> decoder -> {DDR through the interconnect's cpu port, UART, sim control}.
     cpu = std::make_unique<CortexA9>("cpu", s.platform.cpu,
-                                     load_elf(config::firmware_path(s), d.base, d.size.bytes), stats, tracer);
+                                     load_elf(config::firmware_path(s), d.base, d.size.bytes),
+                                     stats, tracer);
     cpu_bus = std::make_unique<Router>("cpu_bus");
-    uart = std::make_unique<Uart>("uart1", stats, false);
+    uart = std::make_unique<Uart>("uart1", stats, console);
     simctrl = std::make_unique<SimControl>("simctrl");
-    tracemark = std::make_unique<TraceMarker>("tracemark", tracer, tracer.track("cpu", "firmware"), stats);
+    tracemark =
+        std::make_unique<TraceMarker>("tracemark", tracer, tracer.track("cpu", "firmware"), stats);
     gic = std::make_unique<GicLite>("gic");
     // The MPCore's private timers run at PERIPHCLK = CPU clock / 2.
     timer = std::make_unique<GlobalTimer>("global_timer", Frequency{s.platform.cpu.clock.hz / 2});
@@ -67,8 +69,8 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
     simctrl->on_exit = [this](int code) { cpu->halt(code); };
     cpu->socket.bind(cpu_bus->target_socket);
     if (check) {
-      checkers.push_back(std::make_unique<ProtocolChecker>("check_cpu", 8, max_beats, ProtocolChecker::Mode::Report,
-                                                           false));
+      checkers.push_back(std::make_unique<ProtocolChecker>("check_cpu", 8, max_beats,
+                                                           ProtocolChecker::Mode::Report, false));
       cpu_bus->initiator_socket.bind(checkers.back()->target_socket);
       bus.attach(checkers.back()->initiator_socket, "cpu");
     } else {
@@ -104,7 +106,9 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
   }
 }
 
-std::string Platform::stop_reason() const { return cpu && cpu->halted() ? "firmware_exit" : ""; }
+std::string Platform::stop_reason() const {
+  return cpu && cpu->halted() ? "firmware_exit" : "";
+}
 
 HostMemory& Platform::ddr_storage() {
   return ddr3 ? ddr3->storage() : fixed_ddr->storage();

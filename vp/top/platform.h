@@ -13,25 +13,26 @@
 #include "vp/bus/protocol_checker.h"
 #include "vp/bus/router.h"
 #include "vp/camera/camera.h"
+#include "vp/config/scenario.h"
 #include "vp/cpu/cortex_a9.h"
+#include "vp/kernel/stats.h"
+#include "vp/kernel/trace.h"
+#include "vp/mem/ddr3_controller.h"
+#include "vp/mem/fixed_latency_memory.h"
 #include "vp/periph/gic/gic.h"
 #include "vp/periph/simctrl/simctrl.h"
 #include "vp/periph/timer/global_timer.h"
 #include "vp/periph/tracemark/tracemark.h"
 #include "vp/periph/uart/uart.h"
-#include "vp/config/scenario.h"
-#include "vp/kernel/stats.h"
-#include "vp/kernel/trace.h"
-#include "vp/mem/ddr3_controller.h"
-#include "vp/mem/fixed_latency_memory.h"
 #include "vp/traffic/traffic_generator.h"
 
 namespace vp {
 
 class Platform : public sc_core::sc_module {
  public:
+  // `console`: echo the UART to stdout as the firmware writes it.
   Platform(sc_core::sc_module_name name, const Scenario& scenario, StatsRegistry& stats,
-           Tracer& tracer, FrameTable& frames);
+           Tracer& tracer, FrameTable& frames, bool console = false);
 
   // End-of-run bookkeeping (refresh, counter tracks) at simulated time `end`.
   void finish(const sc_core::sc_time& end);

@@ -114,12 +114,14 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
     m["sim_time_s"] = now.to_seconds();
     if (frames) m["frames"] = frames->summary();
     const double wall = wall_seconds();
-    m["host"] = {{"wall_time_s", wall},
-                 {"realtime_factor",
-                  wall > 0 ? nlohmann::json(now.to_seconds() / wall) : nlohmann::json(nullptr)},
-                 {"host_mips", platform && platform->cpu && wall > 0
-                                   ? nlohmann::json(static_cast<double>(platform->cpu->instructions()) / wall / 1e6)
-                                   : nlohmann::json(nullptr)}};
+    m["host"] = {
+        {"wall_time_s", wall},
+        {"realtime_factor",
+         wall > 0 ? nlohmann::json(now.to_seconds() / wall) : nlohmann::json(nullptr)},
+        {"host_mips",
+         platform && platform->cpu && wall > 0
+             ? nlohmann::json(static_cast<double>(platform->cpu->instructions()) / wall / 1e6)
+             : nlohmann::json(nullptr)}};
     write_text_file(dir->file("metrics.json"), m.dump(2) + "\n");
     write_text_file(dir->file("frames.csv"),
                     frames ? frames->csv() : "frame,t_start_ns,t_end_ns\n");
@@ -132,7 +134,7 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
     tracer.open(dir->file("trace.json").string(),
                 trace_category_mask(scenario.run.trace.categories));
     frames = std::make_unique<FrameTable>(tracer);
-    platform = std::make_unique<Platform>("top", scenario, stats, tracer, *frames);
+    platform = std::make_unique<Platform>("top", scenario, stats, tracer, *frames, options.console);
 
     const uint64_t frame_limit = scenario.run.frames;
     frames->on_done = [&](uint64_t, const sc_core::sc_time&) {
@@ -164,7 +166,8 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
     if (end_reason.empty()) end_reason = platform->stop_reason();
     if (end_reason == "sim_time" && platform->cpu && !platform->cpu->halted()) {
       throw std::runtime_error("slamvp/cpu: the firmware did not exit before run.sim_time (" +
-                               format_duration(scenario.run.sim_time) + "); PC " + format_hex(platform->cpu->pc()));
+                               format_duration(scenario.run.sim_time) + "); PC " +
+                               format_hex(platform->cpu->pc()));
     }
     write_outputs("ok");
     dir->commit();

@@ -14,6 +14,7 @@ struct RunOptions {
   std::string out;        // --out; empty = runs/<scenario>-NNN
   bool quiet = false;     // no progress line, no warnings
   bool progress = false;  // progress line on stderr (set when stderr is a terminal)
+  bool console = false;   // echo the firmware's UART to stdout
 };
 
 // Exit codes of `slamvp run`.

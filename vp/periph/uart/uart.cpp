@@ -32,7 +32,10 @@ void Uart::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&) {
       const char c = static_cast<char>(value & 0xFF);
       if (c != '\r') {
         text_ += c;
-        if (echo_) std::fputc(c, stdout);
+        if (echo_) {
+          std::fputc(c, stdout);
+          if (c == '\n') std::fflush(stdout);
+        }
       }
       bytes_.add();
     } else {

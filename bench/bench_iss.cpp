@@ -101,16 +101,3 @@ void BM_PlatformIss(benchmark::State& state) {
 BENCHMARK(BM_PlatformIss)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
-
-int sc_main(int argc, char* argv[]) {
-  vp::install_report_handler(true, false);
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
-
-int main(int argc, char* argv[]) {
-  ::setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
-  return sc_core::sc_elab_and_sim(argc, argv);
-}

@@ -66,16 +66,3 @@ void BM_LoadDefaultScenario(benchmark::State& state) {
 BENCHMARK(BM_LoadDefaultScenario)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
-
-int sc_main(int argc, char* argv[]) {
-  vp::install_report_handler(true, false);
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
-
-int main(int argc, char* argv[]) {
-  ::setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
-  return sc_core::sc_elab_and_sim(argc, argv);
-}

@@ -244,7 +244,6 @@ tlm::tlm_sync_enum ProtocolChecker::nb_transport_bw(tlm::tlm_generic_payload& gp
   if (!gp.has_mm())
     fail(gp, "bp.memory_manager", "14.5 i)", "nb_transport_bw with no memory manager");
   backward_phase(gp, phase, delay, "nb_transport_bw");
-  const tlm::tlm_phase sent = phase;
   const tlm::tlm_sync_enum status = target_socket->nb_transport_bw(gp, phase, delay);
   if (!states_.count(&gp)) return status;
   if (status == tlm::TLM_COMPLETED || (status == tlm::TLM_UPDATED && phase == tlm::END_RESP)) {
@@ -252,7 +251,6 @@ tlm::tlm_sync_enum ProtocolChecker::nb_transport_bw(tlm::tlm_generic_payload& gp
   } else if (status == tlm::TLM_UPDATED && phase == tlm::BEGIN_REQ) {
     fail(gp, "bp.phase_path", "15.2.3 c)", "BEGIN_REQ returned on the backward path");
   }
-  (void)sent;
   return status;
 }
 

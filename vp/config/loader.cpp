@@ -193,7 +193,6 @@ class Loader : public Binder {
     const std::string path = child(s.key);
     if (!e) {
       if (s.required) ctx_.problem(path, where_, "required key is missing");
-      if (s.kind == Kind::File && ctx_.source) resolve_default_file(s);
       return;
     }
     ctx_.source->set(path, ctx_.location(path, e->value.Mark()));
@@ -369,8 +368,6 @@ class Loader : public Binder {
     return true;
   }
 
-  // A default file name (none today) is resolved like a given one.
-  void resolve_default_file(const FieldSpec&) {}
 
   LoadContext& ctx_;
   std::string path_;

@@ -167,9 +167,6 @@ int Interconnect::port_index(const std::string& name) const {
   }
   return -1;
 }
-const ClockDomain& Interconnect::port_clock(int port) const {
-  return ports_.at(static_cast<size_t>(port))->clock;
-}
 unsigned Interconnect::port_bytes(int port) const {
   return ports_.at(static_cast<size_t>(port))->bytes;
 }

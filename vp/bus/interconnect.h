@@ -71,7 +71,6 @@ class Interconnect : public sc_core::sc_module, public tlm::tlm_mm_interface {
     socket.bind(target_socket);
   }
   int port_index(const std::string& name) const;
-  const ClockDomain& port_clock(int port) const;
   unsigned port_bytes(int port) const;
 
   void finish(const sc_core::sc_time& end);

@@ -34,7 +34,6 @@ class Router : public sc_core::sc_module {
     std::string name;
   };
   const Region* decode(uint64_t address) const;
-  const std::vector<Region>& regions() const { return regions_; }
 
  private:
   void b_transport(int id, tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);

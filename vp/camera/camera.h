@@ -24,7 +24,6 @@ class Camera : public sc_core::sc_module {
          StatsRegistry& stats, Tracer& tracer);
 
   const VideoTiming& timing() const { return timing_; }
-  const ClockDomain& pixel_clock() const { return pixel_clock_; }
   // Time of pixel (x, y) of frame n.
   sc_core::sc_time pixel_time(uint64_t frame, uint64_t y, uint64_t x) const {
     return pixel_clock_.edge(timing_.pixel_edge(frame, y, x));

@@ -65,7 +65,6 @@ class Tracer {
   void counter(TraceCategory c, TraceTrack t, std::string_view name, const sc_core::sc_time& at,
                std::initializer_list<TraceArg> series);
 
-  uint64_t events_written() const { return events_; }
 
  private:
   void begin_event();

@@ -45,8 +45,6 @@ class Ddr3Controller : public sc_core::sc_module {
   ~Ddr3Controller() override;
 
   HostMemory& storage() { return storage_; }
-  const ClockDomain& clock() const { return clock_; }
-  const Ddr3Device& device() const { return device_; }
 
   // End of run: refreshes due by `end` and the counter tracks.
   void finish(const sc_core::sc_time& end);

@@ -37,8 +37,6 @@ class FixedLatencyMemory : public sc_core::sc_module {
                      const std::string& stats_prefix, Tracer& tracer, Duration counter_window);
 
   HostMemory& storage() { return storage_; }
-  const ClockDomain& clock() const { return clock_; }
-  uint64_t bytes_per_clock() const { return bytes_per_clock_; }
 
   // Writes the counter tracks; call once at the end of the run.
   void finish_trace(const sc_core::sc_time& end);

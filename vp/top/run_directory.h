@@ -15,7 +15,6 @@ class RunDirectory {
   // Throws std::runtime_error if `requested` already exists.
   RunDirectory(const std::string& requested, const std::string& scenario_name);
 
-  const std::filesystem::path& work() const { return work_; }  // write here
   const std::filesystem::path& final_path() const { return final_; }
   std::filesystem::path file(const std::string& name) const { return work_ / name; }
 

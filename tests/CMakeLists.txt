@@ -25,6 +25,7 @@ add_executable(slamvp_model_tests
   unit/test_protocol_checker.cpp
   unit/test_interconnect.cpp
   unit/test_elf_image.cpp
+  unit/test_cache_model.cpp
 )
 target_link_libraries(slamvp_model_tests PRIVATE slamvp_core GTest::gtest slamvp_warnings)
 target_compile_definitions(slamvp_model_tests PRIVATE

@@ -26,11 +26,13 @@ add_library(slamvp_core STATIC
   mem/ddr3_timing.cpp
   mem/ddr3_controller.cpp
   bus/axi.cpp
+  bus/master_stats.cpp
   bus/interconnect.cpp
   bus/protocol_checker.cpp
   traffic/traffic_generator.cpp
   camera/video_timing.cpp
   cpu/elf_image.cpp
+  cpu/cache_model.cpp
   cpu/cortex_a9.cpp
   periph/uart/uart.cpp
   periph/simctrl/simctrl.cpp

@@ -71,3 +71,15 @@ TEST(ElfImage, RefusesWhatIsNotAnArmExecutableInRam) {
   EXPECT_EQ(error_of(temp("x86", other)),
             temp("x86", other) + ": not an ARM executable (e_machine 3)");
 }
+
+TEST(ElfImage, ReadsFunctionsAndDataObjectsFromTheSymbolTable) {
+  const vp::ElfImage image = vp::load_elf(kHello, SLAMVP_DDR_BASE, 512u << 20);
+  ASSERT_TRUE(image.symbols.count("main"));
+  const vp::ElfSymbol main = image.symbols.at("main");
+  EXPECT_TRUE(main.function);
+  EXPECT_GT(main.size, 0u);
+  EXPECT_GE(main.address, SLAMVP_FIRMWARE_BASE);
+  EXPECT_LT(main.address, SLAMVP_FIRMWARE_BASE + SLAMVP_FIRMWARE_SIZE);
+  EXPECT_EQ(main.address % 4, 0u);  // ARM code
+  EXPECT_FALSE(image.symbols.count("no_such_symbol"));
+}

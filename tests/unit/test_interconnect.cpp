@@ -24,11 +24,12 @@ struct Bench {
     s.platform.ddr.size = vp::ByteSize{16 << 20};
     bus = std::make_unique<vp::Interconnect>("bus", s.platform.bus, s.platform.ddr, stats, tracer,
                                              vp::Duration::from_us(1));
-    ddr = std::make_unique<vp::Ddr3Controller>("ddr", s.platform.ddr, stats, tracer, vp::Duration::from_us(1));
+    ddr = std::make_unique<vp::Ddr3Controller>("ddr", s.platform.ddr, stats, tracer,
+                                               vp::Duration::from_us(1));
     for (size_t i = 0; i < bus->ddr_sockets.size(); ++i) {
       // Every piece that reaches the DDR must be a legal AXI3 burst.
-      checkers.push_back(std::make_unique<vp::ProtocolChecker>(("check" + std::to_string(i)).c_str(), 8, 16,
-                                                               vp::ProtocolChecker::Mode::Record));
+      checkers.push_back(std::make_unique<vp::ProtocolChecker>(
+          ("check" + std::to_string(i)).c_str(), 8, 16, vp::ProtocolChecker::Mode::Record));
       bus->ddr_sockets[i]->bind(checkers.back()->target_socket);
       checkers.back()->initiator_socket.bind(ddr->socket);
     }
@@ -130,7 +131,8 @@ TEST(Interconnect, APortHoldsBackRequestsBeyondItsOutstandingLimit) {
   s.platform.bus.ports[0].read_outstanding = 2;  // hp0
   vp::StatsRegistry stats;
   vp::Tracer tracer;
-  vp::Interconnect bus("bus", s.platform.bus, s.platform.ddr, stats, tracer, vp::Duration::from_us(1));
+  vp::Interconnect bus("bus", s.platform.bus, s.platform.ddr, stats, tracer,
+                       vp::Duration::from_us(1));
   vp::Ddr3Controller ddr("ddr", s.platform.ddr, stats, tracer, vp::Duration::from_us(1));
   for (auto& socket : bus.ddr_sockets) socket->bind(ddr.socket);
   auto config = [](const char* name, const char* port, uint64_t base, uint64_t outstanding) {
@@ -143,7 +145,8 @@ TEST(Interconnect, APortHoldsBackRequestsBeyondItsOutstandingLimit) {
     t.outstanding = outstanding;
     return t;
   };
-  vp::TrafficGenerator limited("limited", config("limited", "hp0", 0x000000, 8), 1, stats, tracer, 8);
+  vp::TrafficGenerator limited("limited", config("limited", "hp0", 0x000000, 8), 1, stats, tracer,
+                               8);
   vp::TrafficGenerator modest("modest", config("modest", "hp2", 0x400000, 2), 1, stats, tracer, 8);
   bus.attach(limited.socket, "hp0");
   bus.attach(modest.socket, "hp2");

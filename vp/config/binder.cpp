@@ -18,6 +18,8 @@ const char* kind_name(Kind kind) {
       return "choice";
     case Kind::ChoiceList:
       return "list of choices";
+    case Kind::NameList:
+      return "list of names";
     case Kind::Duration:
       return "duration";
     case Kind::Frequency:
@@ -84,6 +86,9 @@ FieldSpec choice_list(const char* key, std::vector<std::string>& v,
   FieldSpec s = make(key, Kind::ChoiceList, &v, doc);
   s.choices = std::move(choices);
   return s;
+}
+FieldSpec name_list(const char* key, std::vector<std::string>& v, const char* doc) {
+  return make(key, Kind::NameList, &v, doc);
 }
 
 }  // namespace vp::config

@@ -22,6 +22,7 @@ enum class Kind {
   String,      // std::string
   Choice,      // std::string restricted to `choices`
   ChoiceList,  // std::vector<std::string>, each restricted to `choices`
+  NameList,    // std::vector<std::string>, each a non-empty name
   Duration,    // vp::Duration
   Frequency,   // vp::Frequency
   ByteSize,    // vp::ByteSize
@@ -74,6 +75,7 @@ FieldSpec choice(const char* key, std::string& v, std::vector<std::string> choic
                  const char* doc);
 FieldSpec choice_list(const char* key, std::vector<std::string>& v,
                       std::vector<std::string> choices, const char* doc);
+FieldSpec name_list(const char* key, std::vector<std::string>& v, const char* doc);
 
 // Element access for a list of sections, independent of the element type.
 struct ListAccess {

@@ -199,18 +199,23 @@ class Loader : public Binder {
     const YAML::Node& n = e->value;
     const YAML::Mark mark = n.Mark();
 
-    if (s.kind == Kind::ChoiceList) {
+    if (s.kind == Kind::ChoiceList || s.kind == Kind::NameList) {
+      const bool names = s.kind == Kind::NameList;
       if (!n.IsSequence()) {
-        ctx_.problem(
-            path, mark,
-            "expected a list such as [" + join(s.choices, ", ") + "], got " + describe_node(n));
+        ctx_.problem(path, mark,
+                     "expected a list such as [" + (names ? "name" : join(s.choices, ", ")) +
+                         "], got " + describe_node(n));
         return;
       }
       std::vector<std::string> out;
       for (size_t i = 0; i < n.size(); ++i) {
-        if (!n[i].IsScalar() || !is_choice(s, n[i].Scalar())) {
+        const bool ok =
+            n[i].IsScalar() && (names ? !n[i].Scalar().empty() : is_choice(s, n[i].Scalar()));
+        if (!ok) {
           ctx_.problem(path + "." + std::to_string(i), n[i].Mark(),
-                       "expected one of " + join(s.choices, ", ") + ", got " + describe_node(n[i]));
+                       (names ? std::string("expected a name")
+                              : "expected one of " + join(s.choices, ", ")) +
+                           ", got " + describe_node(n[i]));
           return;
         }
         out.push_back(n[i].Scalar());
@@ -219,7 +224,8 @@ class Loader : public Binder {
       return;
     }
     if (n.IsNull() && s.kind == Kind::String && !s.required) {
-      *static_cast<std::string*>(s.target) = "";  // an optional string left unset (how resolved YAML shows it)
+      *static_cast<std::string*>(s.target) =
+          "";  // an optional string left unset (how resolved YAML shows it)
       return;
     }
     if (!n.IsScalar()) {
@@ -283,6 +289,7 @@ class Loader : public Binder {
         return;
       }
       case Kind::ChoiceList:
+      case Kind::NameList:
         break;
     }
   }
@@ -367,7 +374,6 @@ class Loader : public Binder {
     }
     return true;
   }
-
 
   LoadContext& ctx_;
   std::string path_;
@@ -545,7 +551,8 @@ class Emitter : public Binder {
           out_ << YAML::DoubleQuoted << v;
         break;
       }
-      case Kind::ChoiceList: {
+      case Kind::ChoiceList:
+      case Kind::NameList: {
         out_ << YAML::Flow << YAML::BeginSeq;
         for (const auto& v : *static_cast<std::vector<std::string>*>(s.target)) out_ << v;
         out_ << YAML::EndSeq;

@@ -34,8 +34,9 @@ void bind(Binder& b, RunConfig& c) {
   b.value(field("sim_time", c.sim_time, "stop at this simulated time; 0 s = no time limit")
               .at_most(3600.0L * 1e12L));
   b.value(field("seed", c.seed, "seed of every random choice in the run"));
-  b.value(field("protocol_checks", c.protocol_checks,
-                "check TLM-2.0 base-protocol and AXI rules on every bus socket; a violation ends the run"));
+  b.value(field(
+      "protocol_checks", c.protocol_checks,
+      "check TLM-2.0 base-protocol and AXI rules on every bus socket; a violation ends the run"));
   bind_section(b, "trace", "what trace.json records", c.trace);
 }
 
@@ -144,6 +145,13 @@ void bind(Binder& b, BusConfig& c) {
   bind_list(b, "ports", "AXI ports where masters attach, one master each", c.ports);
 }
 
+void bind(Binder& b, CacheConfig& c) {
+  b.value(field("size", c.size, "capacity (a power of two)").range(1024, 64ull << 20));
+  b.value(field("ways", c.ways, "associativity (a power of two)").range(1, 64));
+  b.value(field("line", c.line, "line size (a power of two; one burst on the CPU's port)")
+              .range(8, 128));
+}
+
 void bind(Binder& b, CpuConfig& c) {
   b.value(field("clock", c.clock, "CPU clock").range(1e6, 5e9));
   b.value(field("cpi", c.cpi, "cycles per instruction: simulated time = instructions x cpi / clock")
@@ -151,17 +159,25 @@ void bind(Binder& b, CpuConfig& c) {
   b.value(field("quantum_instructions", c.quantum_instructions,
                 "instructions the ISS runs ahead of SystemC time before it synchronises")
               .range(100, 100000000));
-  b.value(choice("memory_model", c.memory_model, {"dmi"},
-                 "dmi: the CPU reads and writes DDR directly (no bus traffic, fastest)"));
+  b.value(choice("memory_model", c.memory_model, {"dmi", "cache"},
+                 "dmi: the CPU reads and writes DDR directly (no bus traffic, fastest); cache: "
+                 "a cache model whose line fills and write-backs go over the bus"));
+  bind_section(b, "cache", "the cache model (memory_model: cache)", c.cache);
 }
 
 void bind(Binder& b, SoftwareConfig& c) {
-  b.value(field("firmware", c.firmware,
-                "the firmware the CPU runs: an app name (hello) or a path to an ELF; unset: no CPU"));
+  b.value(
+      field("firmware", c.firmware,
+            "the firmware the CPU runs: an app name (hello) or a path to an ELF; unset: no CPU"));
+  b.value(name_list("dump_symbols", c.dump_symbols,
+                    "firmware symbols (data objects) whose memory is written to symbols/NAME.bin "
+                    "when the run ends, as the CPU sees it"));
 }
 
 void bind(Binder& b, PlatformConfig& c) {
-  bind_section(b, "cpu", "the Cortex-A9 instruction-set simulator (used when software.firmware is set)", c.cpu);
+  bind_section(b, "cpu",
+               "the Cortex-A9 instruction-set simulator (used when software.firmware is set)",
+               c.cpu);
   bind_section(b, "bus", "the AXI interconnect in front of the DDR", c.bus);
   bind_section(b, "ddr", "external DDR memory", c.ddr);
 }

@@ -99,11 +99,20 @@ struct BusConfig {
 };
 
 // The Cortex-A9 (an instruction-set simulator), present when a firmware is set.
+// The CPU's cache model (cpu.memory_model: cache). Defaults: the Zynq's
+// PL310 L2 controller, 512 KiB, 8 ways, 32-byte lines.
+struct CacheConfig {
+  ByteSize size{512 * 1024};
+  uint64_t ways = 8;
+  ByteSize line{32};
+};
+
 struct CpuConfig {
   Frequency clock{666666687};  // Zynq-7020 -1: 666.67 MHz
   double cpi = 1.0;            // cycles per instruction (the A9 issues up to two)
   uint64_t quantum_instructions = 10000;
   std::string memory_model = "dmi";
+  CacheConfig cache;
 };
 
 struct PlatformConfig {
@@ -113,7 +122,10 @@ struct PlatformConfig {
 };
 
 struct SoftwareConfig {
-  std::string firmware;  // an app name from sw/apps (build/firmware/NAME.elf) or an ELF path; empty: no CPU
+  std::string
+      firmware;  // an app name from sw/apps (build/firmware/NAME.elf) or an ELF path; empty: no CPU
+  std::vector<std::string>
+      dump_symbols;  // firmware data objects written to DIR/symbols/NAME.bin at the end
 };
 
 // Video timing of the camera. Defaults: VGA 640x480 in an 800x525 total at

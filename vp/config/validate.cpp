@@ -36,10 +36,13 @@ std::string firmware_path(const Scenario& s) {
   const std::string& f = s.software.firmware;
   if (f.empty()) return {};
   namespace fs = std::filesystem;
-  const bool is_path = f.find('/') != std::string::npos || (f.size() > 4 && f.compare(f.size() - 4, 4, ".elf") == 0);
+  const bool is_path =
+      f.find('/') != std::string::npos || (f.size() > 4 && f.compare(f.size() - 4, 4, ".elf") == 0);
   if (!is_path) return (fs::path(SLAMVP_FIRMWARE_DIR) / (f + ".elf")).string();
   const fs::path p(f);
-  return (p.is_absolute() ? p : fs::absolute(fs::path(s.file)).parent_path() / p).lexically_normal().string();
+  return (p.is_absolute() ? p : fs::absolute(fs::path(s.file)).parent_path() / p)
+      .lexically_normal()
+      .string();
 }
 
 std::vector<std::string> validate(const Scenario& s) {
@@ -49,8 +52,24 @@ std::vector<std::string> validate(const Scenario& s) {
     const std::string path = firmware_path(s);
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) {
-      p.add("software.firmware", "firmware '" + s.software.firmware + "' not found (looked for " + path + ")");
+      p.add("software.firmware",
+            "firmware '" + s.software.firmware + "' not found (looked for " + path + ")");
     }
+  }
+
+  // The cache's geometry: power-of-two sizes, at least one set.
+  const CacheConfig& cache = s.platform.cpu.cache;
+  auto power_of_two = [](uint64_t v) { return v != 0 && (v & (v - 1)) == 0; };
+  if (!power_of_two(cache.size.bytes))
+    p.add("platform.cpu.cache.size", format_byte_size(cache.size) + " is not a power of two");
+  if (!power_of_two(cache.ways))
+    p.add("platform.cpu.cache.ways", std::to_string(cache.ways) + " is not a power of two");
+  if (!power_of_two(cache.line.bytes))
+    p.add("platform.cpu.cache.line", format_byte_size(cache.line) + " is not a power of two");
+  if (cache.ways * cache.line.bytes > cache.size.bytes) {
+    p.add("platform.cpu.cache.ways", std::to_string(cache.ways) + " ways of " +
+                                         format_byte_size(cache.line) + " lines do not fit in " +
+                                         format_byte_size(cache.size));
   }
 
   // Run limits: something must end the run.

@@ -29,7 +29,8 @@ CortexA9::CortexA9(sc_core::sc_module_name name, const CpuConfig& config, ElfIma
       image_(std::move(image)),
       clock_(std::string(this->name()) + ".clock", config.clock),
       tracer_(tracer),
-      track_(tracer.track(basename(), "firmware")) {
+      track_(tracer.track(basename(), "firmware")),
+      bus_track_(tracer.track(basename(), "bus")) {
   check(uc_open(UC_ARCH_ARM, UC_MODE_ARM, &uc_), "uc_open");
   check(uc_ctl_set_cpu_model(uc_, UC_CPU_ARM_CORTEX_A9), "select the Cortex-A9 model");
   const double cpi = config.cpi;
@@ -45,6 +46,16 @@ CortexA9::CortexA9(sc_core::sc_module_name name, const CpuConfig& config, ElfIma
     if (!halted_) return nullptr;
     return exit_code_;
   });
+  if (config.memory_model == "cache") {
+    cache_ = std::make_unique<CacheModel>(config.cache.size.bytes,
+                                          static_cast<unsigned>(config.cache.ways),
+                                          static_cast<unsigned>(config.cache.line.bytes));
+    line_buffer_.resize(config.cache.line.bytes);
+    bus_stats_ = std::make_unique<MasterStats>(stats, basename());
+    stats.value("cpu.cache.hits", [this] { return cache_->hits(); });
+    stats.value("cpu.cache.misses", [this] { return cache_->misses(); });
+    stats.value("cpu.cache.writebacks", [this] { return cache_->writebacks(); });
+  }
   SC_HAS_PROCESS(CortexA9);
   SC_THREAD(run);
 }
@@ -91,6 +102,13 @@ void CortexA9::map_memory() {
   check(uc_hook_add(uc_, &unmapped, UC_HOOK_MEM_UNMAPPED,
                     reinterpret_cast<void*>(&CortexA9::on_unmapped), this, 1, 0),
         "add the unmapped-access hook");
+  if (cache_) {
+    uc_hook memory;
+    check(uc_hook_add(uc_, &memory, UC_HOOK_MEM_READ | UC_HOOK_MEM_WRITE,
+                      reinterpret_cast<void*>(&CortexA9::on_memory), this, ram_base_,
+                      ram_base_ + ram_size_ - 1),
+          "add the cache model's memory hook");
+  }
 }
 
 uint32_t CortexA9::pc() const {
@@ -138,19 +156,87 @@ void CortexA9::on_block(uc_engine* uc, uint64_t address, uint32_t size, void* us
   // Time is derived from the count when it is needed (MMIO, sync), not per block.
   self->instructions_ += count;
   self->quantum_instructions_ += count;
+  self->span_instructions_ += count;
+  // The block's instructions are fetched through the cache: one lookup per line.
+  if (self->cache_ && !self->replaying_) self->cache_access(address, size, false);
+}
+
+void CortexA9::on_memory(uc_engine*, uc_mem_type type, uint64_t address, int size, int64_t,
+                         void* user) {
+  auto* self = static_cast<CortexA9*>(user);
+  if (!self->replaying_)
+    self->cache_access(address, static_cast<unsigned>(size), type == UC_MEM_WRITE);
+}
+
+void CortexA9::cache_access(uint64_t address, unsigned size, bool write) {
+  const uint64_t last = cache_->line_address(address + (size ? size - 1 : 0));
+  for (uint64_t line = cache_->line_address(address); line <= last; line += cache_->line_bytes()) {
+    const CacheModel::Outcome o = cache_->access(line, write);
+    if (o.hit) continue;
+    // No write buffer: the CPU waits for the write-back, then for the fill.
+    if (o.writeback && !line_transfer(true, o.writeback_line)) return;
+    if (!line_transfer(false, o.fill_line)) return;
+  }
+}
+
+bool CortexA9::line_transfer(bool write, uint64_t line) {
+  tlm::tlm_generic_payload gp;
+  const unsigned bytes = cache_->line_bytes();
+  // The data lives in the DDR's storage (the cache keeps tags only): a
+  // write-back carries the line as it is now, a fill's data is not needed.
+  if (write) std::copy_n(ram_ + (line - ram_base_), bytes, line_buffer_.data());
+  gp.set_command(write ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND);
+  gp.set_address(line);
+  gp.set_data_ptr(line_buffer_.data());
+  gp.set_data_length(bytes);
+  gp.set_streaming_width(bytes);
+  gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+  line_timing_.wait = sc_core::SC_ZERO_TIME;
+  gp.set_extension(&line_timing_);
+  const sc_core::sc_time issued = sc_core::sc_time_stamp() + local_time();
+  transport(gp);
+  gp.clear_extension(&line_timing_);
+  const sc_core::sc_time done = sc_core::sc_time_stamp() + local_time();
+  if (!gp.is_response_error()) {
+    bus_stats_->record(!write, bytes, done - issued, line_timing_.wait);
+    if (tracer_.on(TraceCategory::Bus)) {
+      tracer_.complete(TraceCategory::Bus, bus_track_, write ? "write-back" : "fill", issued, done,
+                       {{"addr", format_hex(line)},
+                        {"wait_ns", static_cast<double>(to_ps(line_timing_.wait)) * 1e-3}});
+    }
+    return true;
+  }
+  bus_stats_->error();
+  faulted_ = true;
+  fault_ = std::string("bus error (") + gp.get_response_string() + ") on a cache line " +
+           (write ? "write-back" : "fill");
+  fault_address_ = line;
+  uc_emu_stop(uc_);
+  return false;
 }
 
 sc_core::sc_time CortexA9::local_time() const {
   const auto cycles =
-      static_cast<uint64_t>(static_cast<double>(quantum_instructions_) * config_.cpi + 0.5);
-  return clock_.cycles(cycles) + mmio_extra_;
+      static_cast<uint64_t>(static_cast<double>(span_instructions_) * config_.cpi + 0.5);
+  return base_time_ + clock_.cycles(cycles);
 }
 
 void CortexA9::sync() {
   quantum_.set(local_time());
   quantum_.sync();
   quantum_instructions_ = 0;
-  mmio_extra_ = sc_core::SC_ZERO_TIME;
+  span_instructions_ = 0;
+  base_time_ = sc_core::SC_ZERO_TIME;
+}
+
+void CortexA9::transport(tlm::tlm_generic_payload& gp) {
+  const sc_core::sc_time stamp = sc_core::sc_time_stamp();
+  sc_core::sc_time delay = local_time();
+  socket->b_transport(gp, delay);
+  base_time_ = delay;
+  span_instructions_ = 0;
+  // A target that waited has brought SystemC time up to the ISS: a new quantum starts.
+  if (sc_core::sc_time_stamp() != stamp) quantum_instructions_ = 0;
 }
 
 bool CortexA9::on_unmapped(uc_engine*, uc_mem_type type, uint64_t address, int, int64_t,
@@ -165,6 +251,7 @@ bool CortexA9::on_unmapped(uc_engine*, uc_mem_type type, uint64_t address, int, 
 }
 
 uint64_t CortexA9::mmio(bool write, uint64_t address, unsigned size, uint64_t value) {
+  if (replaying_) return 0;  // the block's accesses already happened once
   tlm::tlm_generic_payload gp;
   uint8_t data[8] = {};
   for (unsigned i = 0; i < size; ++i) data[i] = static_cast<uint8_t>(value >> (8 * i));
@@ -174,10 +261,10 @@ uint64_t CortexA9::mmio(bool write, uint64_t address, unsigned size, uint64_t va
   gp.set_data_length(size);
   gp.set_streaming_width(size);
   gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
-  const sc_core::sc_time before = local_time();
-  sc_core::sc_time delay = before;
-  socket->b_transport(gp, delay);
-  if (delay > before) mmio_extra_ += delay - before;  // the access's own latency
+  transport(gp);
+  // Let what the access changed (the GIC's IRQ line after an acknowledge or an
+  // end of interrupt) settle before the next instruction looks at it.
+  wait(sc_core::SC_ZERO_TIME);
   if (gp.is_response_error()) {
     faulted_ = true;
     fault_ = std::string("bus error (") + gp.get_response_string() + ") on " +
@@ -220,12 +307,16 @@ void CortexA9::locate_fault(uint32_t block_start) {
   // Translated blocks do not carry hooks added later: drop the cached ones.
   uc_ctl_remove_cache(uc_, block_start & ~0xFFFull, (block_start & ~0xFFFull) + 0x2000);
   faulted_ = false;
-  const uint64_t saved_quantum = quantum_instructions_, saved_total = instructions_;
+  const uint64_t saved_quantum = quantum_instructions_, saved_total = instructions_,
+                 saved_span = span_instructions_;
   quantum_instructions_ = 0;  // no quantum stop during the re-run
+  replaying_ = true;
   uc_emu_start(uc_, block_start, 0xFFFFFFFFull, 0, 0);
+  replaying_ = false;
   uc_hook_del(uc_, code);
   quantum_instructions_ = saved_quantum;  // the re-run is not the firmware's time
   instructions_ = saved_total;
+  span_instructions_ = saved_span;
   fault_pc_ = last;
   faulted_ = true;
 }

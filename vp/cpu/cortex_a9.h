@@ -6,8 +6,11 @@
 // block hook ends a quantum of `quantum_instructions` by stopping unicorn,
 // after which the thread synchronises with SystemC time.
 // Memory: the DDR is mapped into unicorn directly from the DMI pointer the bus
-// grants (memory_model: dmi); the peripheral window is MMIO whose accesses
-// become b_transport on the CPU's socket, with the quantum's local time.
+// grants; the peripheral window is MMIO whose accesses become b_transport on
+// the CPU's socket, with the quantum's local time. With memory_model: cache,
+// every fetch and data access is looked up in a tag-only cache model, and its
+// misses become line fills (and write-backs) on the CPU's socket, through the
+// interconnect to the DDR, where they contend with the other masters.
 // Interrupts: a block hook that sees the IRQ line high with CPSR.I clear
 // stops the ISS; the exception entry is then emulated (IRQ mode, SPSR, LR =
 // next PC + 4, PC = VBAR + 0x18). WFI returns from unicorn with PC after it:
@@ -20,11 +23,16 @@
 #include <tlm_utils/tlm_quantumkeeper.h>
 #include <unicorn/unicorn.h>
 
+#include <memory>
 #include <string>
 #include <systemc>
 #include <tlm>
+#include <vector>
 
+#include "cache_model.h"
 #include "elf_image.h"
+#include "vp/bus/master_stats.h"
+#include "vp/bus/transaction_timing.h"
 #include "vp/config/scenario.h"
 #include "vp/kernel/clock.h"
 #include "vp/kernel/stats.h"
@@ -56,6 +64,10 @@ class CortexA9 : public sc_core::sc_module {
   void enter_irq(uint32_t next_pc);
   sc_core::sc_time local_time() const;  // the ISS's time ahead of SystemC in this quantum
   void sync();                          // catch SystemC up with the ISS
+  // b_transport at the ISS's local time; the returned delay becomes the new local time.
+  void transport(tlm::tlm_generic_payload& gp);
+  void cache_access(uint64_t address, unsigned size, bool write);
+  bool line_transfer(bool write, uint64_t line);
   bool stopped_at_wfi(uint32_t pc);
   uint32_t instruction_word(uint32_t pc);
   uint64_t mmio(bool write, uint64_t address, unsigned size, uint64_t value);
@@ -66,6 +78,8 @@ class CortexA9 : public sc_core::sc_module {
   static uint64_t on_mmio_read(uc_engine* uc, uint64_t offset, unsigned size, void* self);
   static void on_mmio_write(uc_engine* uc, uint64_t offset, unsigned size, uint64_t value,
                             void* self);
+  static void on_memory(uc_engine* uc, uc_mem_type type, uint64_t address, int size, int64_t value,
+                        void* self);
 
   CpuConfig config_;
   ElfImage image_;
@@ -76,13 +90,21 @@ class CortexA9 : public sc_core::sc_module {
   uint64_t ram_base_ = 0, ram_size_ = 0;
 
   uint64_t instructions_ = 0;
-  uint64_t quantum_instructions_ = 0;
+  uint64_t quantum_instructions_ = 0;  // since the last synchronisation with SystemC
+  // Local time = base_time_ + the cycles of span_instructions_; a transport
+  // resets the base to the delay it returns (the access's latency included).
+  sc_core::sc_time base_time_;
+  uint64_t span_instructions_ = 0;
   bool halted_ = false;
   bool hook_stopped_ = false;  // the block hook ended this uc_emu_start (quantum, IRQ, halt)
   bool irq_entry_ = false;     // the block hook saw a deliverable IRQ and stopped the ISS
   sc_core::sc_time idle_;      // time spent in WFI
   uint32_t next_pc_after_entry_ = 0;
-  sc_core::sc_time mmio_extra_;  // latency of this quantum's MMIO accesses
+  std::unique_ptr<CacheModel> cache_;  // memory_model: cache
+  std::vector<uint8_t> line_buffer_;
+  std::unique_ptr<MasterStats> bus_stats_;  // bus.masters.cpu: the cache's line transfers
+  TransactionTiming line_timing_;
+  bool replaying_ = false;  // re-running a faulting block: no cache traffic, no time
   int exit_code_ = 0;
   bool faulted_ = false;
   std::string fault_;
@@ -92,6 +114,7 @@ class CortexA9 : public sc_core::sc_module {
 
   Tracer& tracer_;
   TraceTrack track_;
+  TraceTrack bus_track_;  // line fills and write-backs
 };
 
 }  // namespace vp

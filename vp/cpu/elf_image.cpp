@@ -11,6 +11,47 @@
 
 namespace vp {
 
+namespace {
+
+template <typename Fail>
+void read_symbols(const std::string& file, const Elf32_Ehdr& eh, Fail fail,
+                  std::map<std::string, ElfSymbol>& out) {
+  if (eh.e_shoff == 0 || eh.e_shnum == 0) return;  // no section headers: stripped
+  if (eh.e_shentsize != sizeof(Elf32_Shdr)) fail("unexpected section header size");
+  if (static_cast<uint64_t>(eh.e_shoff) + static_cast<uint64_t>(eh.e_shnum) * sizeof(Elf32_Shdr) >
+      file.size()) {
+    fail("section headers beyond the end of the file");
+  }
+  auto section = [&](unsigned i) {
+    Elf32_Shdr sh;
+    std::memcpy(&sh, file.data() + eh.e_shoff + i * sizeof(Elf32_Shdr), sizeof sh);
+    if (sh.sh_type != SHT_NOBITS && static_cast<uint64_t>(sh.sh_offset) + sh.sh_size > file.size())
+      fail("section " + std::to_string(i) + " beyond the end of the file");
+    return sh;
+  };
+  for (unsigned i = 0; i < eh.e_shnum; ++i) {
+    const Elf32_Shdr symtab = section(i);
+    if (symtab.sh_type != SHT_SYMTAB) continue;
+    if (symtab.sh_link >= eh.e_shnum) fail("symbol table names a missing string table");
+    const Elf32_Shdr strtab = section(symtab.sh_link);
+    const char* names = file.data() + strtab.sh_offset;
+    for (uint32_t at = 0; at + sizeof(Elf32_Sym) <= symtab.sh_size; at += sizeof(Elf32_Sym)) {
+      Elf32_Sym sym;
+      std::memcpy(&sym, file.data() + symtab.sh_offset + at, sizeof sym);
+      const unsigned type = ELF32_ST_TYPE(sym.st_info);
+      if ((type != STT_OBJECT && type != STT_FUNC) || sym.st_shndx == SHN_UNDEF) continue;
+      if (sym.st_name >= strtab.sh_size) fail("symbol name beyond its string table");
+      const size_t length = strnlen(names + sym.st_name, strtab.sh_size - sym.st_name);
+      if (length == strtab.sh_size - sym.st_name) fail("unterminated symbol name");
+      const bool function = type == STT_FUNC;
+      out.emplace(std::string(names + sym.st_name, length),
+                  ElfSymbol{function ? sym.st_value & ~1u : sym.st_value, sym.st_size, function});
+    }
+  }
+}
+
+}  // namespace
+
 ElfImage load_elf(const std::string& path, uint64_t ram_base, uint64_t ram_size) {
   auto fail = [&](const std::string& what) -> void {
     throw std::runtime_error(path + ": " + what);
@@ -66,6 +107,7 @@ ElfImage load_elf(const std::string& path, uint64_t ram_base, uint64_t ram_size)
     image.segments.push_back(std::move(seg));
   }
   if (image.segments.empty()) fail("no loadable segments");
+  read_symbols(file, eh, fail, image.symbols);
   if (!entry_inside)
     fail("entry point " + format_hex(image.entry) + " is not in an executable segment");
   return image;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -16,9 +17,18 @@ struct ElfSegment {
   bool executable;
 };
 
+// A data object or function from the symbol table (for memory dumps and,
+// later, a debugger). Thumb functions have bit 0 of `address` cleared.
+struct ElfSymbol {
+  uint32_t address;
+  uint32_t size;
+  bool function;
+};
+
 struct ElfImage {
   uint32_t entry;  // bit 0 set: Thumb entry
   std::vector<ElfSegment> segments;
+  std::map<std::string, ElfSymbol> symbols;  // empty for a stripped file
 };
 
 // Throws std::runtime_error("PATH: what is wrong").

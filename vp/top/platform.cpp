@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "run_directory.h"
 #include "vp/config/validate.h"
 #include "vp/periph/memory_map.h"
 #include "vp/periph/timer/regs.h"
@@ -53,9 +54,25 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
 
   if (!s.software.firmware.empty()) {
     // CPU -> decoder -> {DDR through the interconnect's cpu port, UART, sim control}.
-    cpu = std::make_unique<CortexA9>("cpu", s.platform.cpu,
-                                     load_elf(config::firmware_path(s), d.base, d.size.bytes),
-                                     stats, tracer);
+    const std::string elf_path = config::firmware_path(s);
+    ElfImage image = load_elf(elf_path, d.base, d.size.bytes);
+    for (size_t i = 0; i < s.software.dump_symbols.size(); ++i) {
+      const std::string& symbol = s.software.dump_symbols[i];
+      const std::string key = "software.dump_symbols." + std::to_string(i);
+      const auto found = image.symbols.find(symbol);
+      std::string problem;
+      if (found == image.symbols.end())
+        problem = "no symbol '" + symbol + "' in " + elf_path;
+      else if (found->second.function || found->second.size == 0)
+        problem = "'" + symbol + "' in " + elf_path + " is not a data object with a size";
+      else if (found->second.address < d.base ||
+               found->second.address + uint64_t{found->second.size} > d.base + d.size.bytes)
+        problem = "'" + symbol + "' is not in the DDR";
+      if (!problem.empty())
+        throw std::runtime_error(s.source.where(key) + ": " + key + ": " + problem);
+      dumps_.push_back({symbol, found->second.address - d.base, found->second.size});
+    }
+    cpu = std::make_unique<CortexA9>("cpu", s.platform.cpu, std::move(image), stats, tracer);
     cpu_bus = std::make_unique<Router>("cpu_bus");
     uart = std::make_unique<Uart>("uart1", stats, console);
     simctrl = std::make_unique<SimControl>("simctrl");
@@ -108,6 +125,19 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
 
 std::string Platform::stop_reason() const {
   return cpu && cpu->halted() ? "firmware_exit" : "";
+}
+
+void Platform::dump_symbols(const std::filesystem::path& dir) {
+  if (dumps_.empty()) return;
+  std::filesystem::create_directories(dir);
+  // The CPU's memory models keep no data of their own (the cache is a timing
+  // model), so the DDR's storage is what the firmware sees.
+  const HostMemory& storage = ddr_storage();
+  for (const SymbolDump& d : dumps_) {
+    std::string bytes(d.size, '\0');
+    storage.read(d.offset, bytes.data(), d.size);
+    write_text_file(dir / (d.name + ".bin"), bytes);
+  }
 }
 
 HostMemory& Platform::ddr_storage() {

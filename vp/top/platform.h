@@ -4,6 +4,7 @@
 // IPs) from its scenario section.
 #pragma once
 
+#include <filesystem>
 #include <memory>
 #include <systemc>
 #include <vector>
@@ -41,6 +42,8 @@ class Platform : public sc_core::sc_module {
   // Why the simulation stopped, if a component stopped it ("firmware_exit").
   std::string stop_reason() const;
   std::string console_text() const { return uart ? uart->text() : std::string(); }
+  // software.dump_symbols: each symbol's bytes, as they are in memory now, to DIR/NAME.bin.
+  void dump_symbols(const std::filesystem::path& dir);
 
   Interconnect bus;
   std::unique_ptr<Ddr3Controller> ddr3;
@@ -56,6 +59,14 @@ class Platform : public sc_core::sc_module {
   std::unique_ptr<TraceMarker> tracemark;
   std::unique_ptr<GicLite> gic;
   std::unique_ptr<GlobalTimer> timer;
+
+ private:
+  struct SymbolDump {
+    std::string name;
+    uint64_t offset;  // in the DDR's storage
+    uint32_t size;
+  };
+  std::vector<SymbolDump> dumps_;
 };
 
 }  // namespace vp

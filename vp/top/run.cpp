@@ -127,6 +127,7 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
                     frames ? frames->csv() : "frame,t_start_ns,t_end_ns\n");
     // The firmware's UART output (empty without a CPU).
     write_text_file(dir->file("console.log"), platform ? platform->console_text() : "");
+    if (platform) platform->dump_symbols(dir->file("symbols"));
   };
 
   try {

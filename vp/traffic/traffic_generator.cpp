@@ -16,11 +16,7 @@ TrafficGenerator::TrafficGenerator(sc_core::sc_module_name name, const TrafficCo
       bus_bytes_(bus_bytes),
       address_random_(seed, config.name + "/address"),
       command_random_(seed, config.name + "/command"),
-      bytes_(stats.counter("bus.masters." + config.name + ".bytes")),
-      reads_(stats.counter("bus.masters." + config.name + ".reads")),
-      writes_(stats.counter("bus.masters." + config.name + ".writes")),
-      errors_(stats.counter("bus.masters." + config.name + ".errors")),
-      latency_(stats.histogram("bus.masters." + config.name + ".latency_ns", 1e-3)),
+      master_stats_(stats, config.name),
       tracer_(tracer) {
   socket.register_nb_transport_bw(this, &TrafficGenerator::nb_transport_bw);
   const uint64_t burst = config_.burst_bytes.bytes;
@@ -33,12 +29,6 @@ TrafficGenerator::TrafficGenerator(sc_core::sc_module_name name, const TrafficCo
     slot_tracks_.push_back(tracer.track("traffic", track));
   }
 
-  const std::string p = "bus.masters." + config.name;
-  stats.value(p + ".transactions", [this] { return reads_.value() + writes_.value(); });
-  stats.value(p + ".bandwidth_MBps", [this] {
-    return megabytes_per_second(bytes_.value(), sc_core::sc_time_stamp().to_seconds());
-  });
-  stats.value(p + ".wait_ns", [this] { return static_cast<double>(wait_ps_) * 1e-3; });
   SC_HAS_PROCESS(TrafficGenerator);
   SC_THREAD(run);
 }
@@ -195,17 +185,14 @@ void TrafficGenerator::complete(tlm::tlm_generic_payload& gp, const sc_core::sc_
   if (gp.is_response_error()) {
     // An error response is a fault of the platform as configured: the run
     // ends with one line naming the master, the access and the time.
-    errors_.add();
+    master_stats_.error();
     report_error(kMsgTraffic, "master '" + config_.name + "': " + gp.get_response_string() +
                                   " for " + (is_read ? "read" : "write") + " of " +
                                   std::to_string(gp.get_data_length()) + " bytes at " +
                                   format_hex(address) + " " + time_text(f.issued));
   }
   const sc_core::sc_time waited = gp.get_extension<TransactionTiming>()->wait;
-  bytes_.add(gp.get_data_length());
-  (is_read ? reads_ : writes_).add();
-  latency_.add(to_ps(at - f.issued));
-  wait_ps_ += to_ps(waited);
+  master_stats_.record(is_read, gp.get_data_length(), at - f.issued, waited);
   if (tracer_.on(TraceCategory::Bus)) {
     tracer_.complete(TraceCategory::Bus, slot_tracks_[f.slot], is_read ? "read" : "write", f.issued,
                      at,

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "vp/bus/axi.h"
+#include "vp/bus/master_stats.h"
 #include "vp/bus/transaction_timing.h"
 #include "vp/config/scenario.h"
 #include "vp/kernel/random.h"
@@ -73,12 +74,7 @@ class TrafficGenerator : public sc_core::sc_module, public tlm::tlm_mm_interface
   sc_core::sc_event end_req_;
   sc_core::sc_event response_;
 
-  Counter& bytes_;
-  Counter& reads_;
-  Counter& writes_;
-  Counter& errors_;
-  uint64_t wait_ps_ = 0;  // summed queueing wait, reported as wait_ns
-  Histogram& latency_;
+  MasterStats master_stats_;
 
   Tracer& tracer_;
 };

@@ -55,6 +55,8 @@ void GicLite::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&) {
       enable_ &= ~v;
     else if (offset == GIC_EOI && v < GIC_INPUTS)
       active_ &= ~(1u << v);
+    else if (offset == GIC_SET_PENDING)
+      pending_ |= v;
     else if (priority_reg)
       priority_[(offset - GIC_PRIORITY(0)) / 4] = static_cast<uint8_t>(v);
     else {

@@ -7,13 +7,14 @@
 #ifndef SLAMVP_GIC_REGS_H
 #define SLAMVP_GIC_REGS_H
 
-#define GIC_CTRL 0x00u       /* bit 0: deliver interrupts */
-#define GIC_ENABLE_SET 0x04u /* write 1s to enable inputs; read the enable mask */
-#define GIC_ENABLE_CLR 0x08u /* write 1s to disable inputs */
-#define GIC_PENDING 0x0Cu    /* read: pending inputs */
-#define GIC_ACTIVE 0x10u     /* read: active inputs */
-#define GIC_ACK 0x14u        /* read: acknowledge the most urgent deliverable input (1023: none) */
-#define GIC_EOI 0x18u        /* write an id: end of that interrupt */
+#define GIC_CTRL 0x00u        /* bit 0: deliver interrupts */
+#define GIC_ENABLE_SET 0x04u  /* write 1s to enable inputs; read the enable mask */
+#define GIC_ENABLE_CLR 0x08u  /* write 1s to disable inputs */
+#define GIC_PENDING 0x0Cu     /* read: pending inputs */
+#define GIC_ACTIVE 0x10u      /* read: active inputs */
+#define GIC_ACK 0x14u         /* read: acknowledge the most urgent deliverable input (1023: none) */
+#define GIC_EOI 0x18u         /* write an id: end of that interrupt */
+#define GIC_SET_PENDING 0x1Cu /* write 1s: make inputs pending (software-generated interrupts) */
 #define GIC_PRIORITY(n) (0x40u + 4u * (n)) /* 8-bit priority of input n */
 
 #define GIC_INPUTS 32u

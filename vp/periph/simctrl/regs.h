@@ -4,5 +4,8 @@
 #define SLAMVP_SIMCTRL_REGS_H
 
 #define SIMCTRL_EXIT 0x00u /* write: end the run with this exit code */
+#define SIMCTRL_ID 0x04u   /* read: SIMCTRL_ID_VALUE, so firmware can tell it runs on slamvp */
+
+#define SIMCTRL_ID_VALUE 0x534C5650u /* "SLVP" */
 
 #endif

@@ -11,7 +11,9 @@ SimControl::SimControl(sc_core::sc_module_name name) : sc_module(name), socket("
 }
 
 void SimControl::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&) {
-  if (gp.get_data_length() != 4 || gp.get_address() != SIMCTRL_EXIT) {
+  const uint64_t offset = gp.get_address();
+  const bool exit_reg = offset == SIMCTRL_EXIT, id_reg = offset == SIMCTRL_ID && !gp.is_write();
+  if (gp.get_data_length() != 4 || !(exit_reg || id_reg)) {
     gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
     return;
   }
@@ -20,7 +22,8 @@ void SimControl::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&) {
     std::memcpy(&code, gp.get_data_ptr(), 4);
     if (on_exit) on_exit(code);
   } else {
-    std::memset(gp.get_data_ptr(), 0, 4);
+    const uint32_t value = id_reg ? SIMCTRL_ID_VALUE : 0;
+    std::memcpy(gp.get_data_ptr(), &value, 4);
   }
   gp.set_response_status(tlm::TLM_OK_RESPONSE);
 }

@@ -8,5 +8,6 @@
 #define TRACEMARK_BEGIN 0x04u   /* write id: open a slice named by the pending name */
 #define TRACEMARK_END 0x08u     /* write id: close the open slice with this id */
 #define TRACEMARK_INSTANT 0x0Cu /* write id: an instant event named by the pending name */
+#define TRACEMARK_OPEN 0x10u    /* read: how many slices are open */
 
 #endif

@@ -17,9 +17,22 @@ TraceMarker::TraceMarker(sc_core::sc_module_name name, Tracer& tracer, TraceTrac
 }
 
 void TraceMarker::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) {
-  if (!gp.is_write() || gp.get_data_length() != 4 || gp.get_address() > TRACEMARK_INSTANT ||
-      gp.get_address() % 4 != 0) {
-    gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);  // write-only 32-bit registers
+  if (gp.get_data_length() != 4 || gp.get_address() % 4 != 0) {
+    gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);  // 32-bit registers only
+    return;
+  }
+  if (!gp.is_write()) {
+    if (gp.get_address() != TRACEMARK_OPEN) {
+      gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);  // the others are write-only
+      return;
+    }
+    const auto open = static_cast<uint32_t>(open_.size());
+    std::memcpy(gp.get_data_ptr(), &open, 4);
+    gp.set_response_status(tlm::TLM_OK_RESPONSE);
+    return;
+  }
+  if (gp.get_address() > TRACEMARK_INSTANT) {
+    gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
     return;
   }
   uint32_t value = 0;

@@ -36,9 +36,30 @@ void cpu_wait_for_interrupt(void) {
   __asm__ volatile("wfi" ::: "memory");
 }
 
+unsigned wait_for_interrupt_flag(volatile int* flag, unsigned max_wakeups) {
+  unsigned wakeups = 0;
+  irq_disable();
+  while (!*flag && wakeups < max_wakeups) {
+    cpu_wait_for_interrupt();
+    ++wakeups;
+    /* Take the interrupt that woke us: the ISB ends the instruction stream
+     * here so the CPU sees it before IRQs are masked again. */
+    __asm__ volatile("cpsie i\n\tisb\n\tcpsid i" ::: "memory");
+  }
+  irq_enable();
+  return wakeups;
+}
+
+void gic_set_pending(unsigned id) {
+  REG(GIC_SET_PENDING) = 1u << id;
+}
+
 void gic_dispatch(void) {
   const uint32_t id = REG(GIC_ACK);
   if (id >= GIC_INPUTS) return; /* spurious */
+  /* The GIC now signals only inputs more urgent than this one: let them in. */
+  irq_enable();
   if (handlers[id]) handlers[id](id);
+  irq_disable();
   REG(GIC_EOI) = id;
 }

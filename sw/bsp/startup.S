@@ -55,17 +55,28 @@ _prefetch_abort: mov r0, #0xE3; b _exit
 _data_abort:     mov r0, #0xE4; b _exit
 _fiq:            mov r0, #0xE6; b _exit
 
-    /* IRQ: save the caller-saved registers (and the VFP ones the C handler
-     * may use), dispatch through the GIC, return to the interrupted code. */
+    /* IRQ, nestable: the return state (LR_irq, SPSR_irq) goes onto the SVC
+     * stack and the handler runs in SVC mode, so a more urgent interrupt taken
+     * while it runs (gic_dispatch unmasks IRQs) cannot overwrite it. Saved:
+     * the caller-saved core registers, LR_svc, and the VFP/NEON caller-saved
+     * registers (d0-d7, d16-d31) and FPSCR the C handler may use. */
     .global _irq
 _irq:
-    push {r0-r3, r12, lr}
+    sub lr, lr, #4                 /* the interrupted instruction */
+    srsdb sp!, #0x13               /* push LR_irq and SPSR_irq onto the SVC stack */
+    cps #0x13
+    push {r0-r3, r12, lr}          /* lr: the interrupted code's LR_svc */
+    and r1, sp, #4                 /* 8-byte align the stack for C */
+    sub sp, sp, r1
     vpush {d0-d7}
+    vpush {d16-d31}
     vmrs r0, fpscr
-    push {r0, r1}                  /* keep the stack 8-byte aligned */
+    push {r0, r1}
     bl gic_dispatch
     pop {r0, r1}
     vmsr fpscr, r0
+    vpop {d16-d31}
     vpop {d0-d7}
+    add sp, sp, r1
     pop {r0-r3, r12, lr}
-    subs pc, lr, #4
+    rfeia sp!                      /* PC and CPSR back: resume the interrupted code */

@@ -35,6 +35,16 @@ void timer_periodic_irq(uint64_t period) {
                         GTIMER_CONTROL_IRQ_ENABLE | GTIMER_CONTROL_AUTO_INC;
 }
 
+void timer_oneshot_irq(uint64_t delay) {
+  REG(GTIMER_CONTROL) = GTIMER_CONTROL_ENABLE;
+  const uint64_t at = timer_now() + delay;
+  REG(GTIMER_COMPARE_LO) = (uint32_t)at;
+  REG(GTIMER_COMPARE_HI) = (uint32_t)(at >> 32);
+  REG(GTIMER_STATUS) = 1;
+  REG(GTIMER_CONTROL) =
+      GTIMER_CONTROL_ENABLE | GTIMER_CONTROL_COMP_ENABLE | GTIMER_CONTROL_IRQ_ENABLE;
+}
+
 void timer_stop_irq(void) {
   REG(GTIMER_CONTROL) = GTIMER_CONTROL_ENABLE;
 }

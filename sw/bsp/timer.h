@@ -8,6 +8,8 @@ void timer_start(void);
 uint64_t timer_now(void);
 /* Periodic comparator interrupt every `period` ticks, the first at now + period. */
 void timer_periodic_irq(uint64_t period);
+/* One comparator interrupt at now + delay ticks. */
+void timer_oneshot_irq(uint64_t delay);
 void timer_stop_irq(void);
 void timer_clear_event(void);
 uint64_t timer_comparator(void);

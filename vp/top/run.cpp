@@ -38,6 +38,11 @@ struct Interrupted : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The firmware ran to its exit and reported a failure (a non-zero exit code).
+struct FirmwareFailed : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 class ProgressLine {
  public:
   explicit ProgressLine(bool enabled) : enabled_(enabled) {}
@@ -170,13 +175,19 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
                                format_duration(scenario.run.sim_time) + "); PC " +
                                format_hex(platform->cpu->pc()));
     }
+    if (platform->cpu && platform->cpu->halted() && platform->cpu->exit_code() != 0) {
+      // The firmware reported a failure: the outputs are whole, the run is not a pass.
+      throw FirmwareFailed("slamvp/cpu: the firmware exited with code " +
+                           std::to_string(platform->cpu->exit_code()) + " " +
+                           time_text(sc_core::sc_time_stamp()));
+    }
     write_outputs("ok");
     dir->commit();
   } catch (const std::exception& e) {
     progress.clear();
     std::string why = e.what();
     if (const auto* r = dynamic_cast<const sc_core::sc_report*>(&e)) why = error_text(*r);
-    end_reason = "error";
+    if (!dynamic_cast<const FirmwareFailed*>(&e)) end_reason = "error";
     try {
       write_outputs("failed");
     } catch (const std::exception&) {

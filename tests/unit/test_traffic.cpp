@@ -1,6 +1,7 @@
 // Traffic generators: schedule, address patterns, and figures measured
 // against a memory whose timing is worked out by hand.
 #include <gtest/gtest.h>
+#include <tlm_utils/simple_target_socket.h>
 
 #include <set>
 
@@ -205,4 +206,58 @@ TEST(TrafficGenerator, DecodeErrorFromTheInterconnectEndsTheRun) {
   }
   EXPECT_EQ(stats.to_json()["bus"]["masters"]["g"]["errors"], 1);
   EXPECT_EQ(stats.to_json()["bus"]["masters"]["g"]["transactions"], 0);
+}
+
+namespace {
+// Takes the first request at once and answers it at 10 ns; holds the second
+// request's END_REQ until 50 ns; takes later requests at once, never answering.
+struct SlowSecondRequestTarget : sc_core::sc_module {
+  tlm_utils::simple_target_socket<SlowSecondRequestTarget> socket;
+  std::vector<tlm::tlm_generic_payload*> requests;
+  std::vector<sc_core::sc_time> begin_times;
+
+  explicit SlowSecondRequestTarget(sc_core::sc_module_name name)
+      : sc_module(name), socket("socket") {
+    socket.register_nb_transport_fw(this, &SlowSecondRequestTarget::nb_transport_fw);
+    SC_HAS_PROCESS(SlowSecondRequestTarget);
+    SC_THREAD(script);
+  }
+  tlm::tlm_sync_enum nb_transport_fw(tlm::tlm_generic_payload& gp, tlm::tlm_phase& phase,
+                                     sc_core::sc_time&) {
+    if (phase != tlm::BEGIN_REQ) return tlm::TLM_ACCEPTED;  // END_RESP
+    requests.push_back(&gp);
+    begin_times.push_back(sc_core::sc_time_stamp());
+    if (requests.size() == 2) return tlm::TLM_ACCEPTED;  // END_REQ comes later
+    phase = tlm::END_REQ;
+    return tlm::TLM_UPDATED;
+  }
+  void script() {
+    wait(10, sc_core::SC_NS);
+    send(*requests.at(0), tlm::BEGIN_RESP);  // the first one's response, the second still waiting
+    wait(40, sc_core::SC_NS);
+    send(*requests.at(1), tlm::END_REQ);
+  }
+  void send(tlm::tlm_generic_payload& gp, tlm::tlm_phase phase) {
+    gp.set_response_status(tlm::TLM_OK_RESPONSE);
+    sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
+    socket->nb_transport_bw(gp, phase, delay);
+  }
+};
+}  // namespace
+
+TEST(TrafficGenerator, AResponseToAnEarlierRequestDoesNotEndThePendingRequest) {
+  vp::StatsRegistry stats;
+  vp::Tracer tracer;
+  vp::TrafficConfig t = generator("g");
+  t.outstanding = 4;
+  vp::TrafficGenerator g("g", t, 1, stats, tracer);
+  SlowSecondRequestTarget target("target");
+  g.socket.bind(target.socket);
+  sc_core::sc_start(sc_core::sc_time(1, sc_core::SC_US));
+  // Request exclusion: the third BEGIN_REQ waits for the second's END_REQ at
+  // 50 ns, not for the first's response at 10 ns.
+  ASSERT_GE(target.begin_times.size(), 3u);
+  EXPECT_EQ(target.begin_times[0], sc_core::SC_ZERO_TIME);
+  EXPECT_EQ(target.begin_times[1], sc_core::SC_ZERO_TIME);
+  EXPECT_EQ(target.begin_times[2], sc_core::sc_time(50, sc_core::SC_NS));
 }

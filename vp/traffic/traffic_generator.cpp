@@ -95,8 +95,12 @@ void TrafficGenerator::run() {
         wait(response_);
         continue;
       }
-      if (request_pending_) {
+      if (pending_request_) {
         wait(end_req_);
+        continue;
+      }
+      if (request_free_at_ > sc_core::sc_time_stamp()) {
+        wait(request_free_at_ - sc_core::sc_time_stamp());
         continue;
       }
       break;
@@ -137,16 +141,15 @@ void TrafficGenerator::run() {
 
     tlm::tlm_phase phase = tlm::BEGIN_REQ;
     sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
-    request_pending_ = true;
+    pending_request_ = gp;
     const tlm::tlm_sync_enum status = socket->nb_transport_fw(*gp, phase, delay);
     if (status == tlm::TLM_UPDATED && phase == tlm::END_REQ) {
-      request_pending_ = false;
-      if (delay > sc_core::SC_ZERO_TIME) wait(delay);
+      end_of_request(*gp, delay);
     } else if (status == tlm::TLM_UPDATED && phase == tlm::BEGIN_RESP) {
-      request_pending_ = false;
+      end_of_request(*gp, delay);
       complete(*gp, sc_core::sc_time_stamp() + delay);
     } else if (status == tlm::TLM_COMPLETED) {
-      request_pending_ = false;
+      end_of_request(*gp, delay);
       complete(*gp, sc_core::sc_time_stamp() + delay);
     }
   }
@@ -156,19 +159,23 @@ tlm::tlm_sync_enum TrafficGenerator::nb_transport_bw(tlm::tlm_generic_payload& g
                                                      tlm::tlm_phase& phase,
                                                      sc_core::sc_time& delay) {
   if (phase == tlm::END_REQ) {
-    request_pending_ = false;
-    end_req_.notify(delay);
+    end_of_request(gp, delay);
     return tlm::TLM_ACCEPTED;
   }
   if (phase == tlm::BEGIN_RESP) {
-    if (request_pending_ && in_flight_.count(&gp))
-      request_pending_ = false;  // BEGIN_RESP implies END_REQ
-    end_req_.notify(delay);
+    end_of_request(gp, delay);  // BEGIN_RESP implies END_REQ, for this transaction
     complete(gp, sc_core::sc_time_stamp() + delay);
     return tlm::TLM_COMPLETED;  // END_RESP at once: a generator always sinks responses
   }
   report_error(kMsgTraffic,
                "master '" + config_.name + "': unexpected phase " + std::string(phase.get_name()));
+}
+
+void TrafficGenerator::end_of_request(tlm::tlm_generic_payload& gp, const sc_core::sc_time& delay) {
+  if (&gp != pending_request_) return;  // a response to an earlier request
+  pending_request_ = nullptr;
+  request_free_at_ = sc_core::sc_time_stamp() + delay;
+  end_req_.notify(delay);
 }
 
 void TrafficGenerator::complete(tlm::tlm_generic_payload& gp, const sc_core::sc_time& at) {

@@ -70,7 +70,11 @@ class TrafficGenerator : public sc_core::sc_module, public tlm::tlm_mm_interface
   std::map<tlm::tlm_generic_payload*, InFlight> in_flight_;
   std::vector<bool> slot_busy_;
   std::vector<TraceTrack> slot_tracks_;
-  bool request_pending_ = false;  // BEGIN_REQ sent, END_REQ not yet seen
+  // The request whose END_REQ has not come yet, and when the request channel
+  // is free again (END_REQ, or the BEGIN_RESP that implies it, plus its delay).
+  tlm::tlm_generic_payload* pending_request_ = nullptr;
+  sc_core::sc_time request_free_at_;
+  void end_of_request(tlm::tlm_generic_payload& gp, const sc_core::sc_time& delay);
   sc_core::sc_event end_req_;
   sc_core::sc_event response_;
 

@@ -26,11 +26,16 @@ add_executable(slamvp_model_tests
   unit/test_interconnect.cpp
   unit/test_elf_image.cpp
   unit/test_cache_model.cpp
+  unit/test_cpu_debug.cpp
+  support/process.cpp
 )
 target_link_libraries(slamvp_model_tests PRIVATE slamvp_core GTest::gtest slamvp_warnings)
 target_compile_definitions(slamvp_model_tests PRIVATE
   SLAMVP_FIRMWARE_DIR="${SLAMVP_FIRMWARE_DIR}"
-  SLAMVP_BINARY="$<TARGET_FILE:slamvp>")
+  SLAMVP_BINARY="$<TARGET_FILE:slamvp>"
+  SLAMVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SLAMVP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+target_include_directories(slamvp_model_tests PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(slamvp_model_tests firmware slamvp)
 gtest_discover_tests(slamvp_model_tests TEST_PREFIX "model." DISCOVERY_TIMEOUT 30
                      PROPERTIES ENVIRONMENT "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1")

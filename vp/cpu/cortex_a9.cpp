@@ -157,6 +157,9 @@ void CortexA9::on_block(uc_engine* uc, uint64_t address, uint32_t size, void* us
   self->instructions_ += count;
   self->quantum_instructions_ += count;
   self->span_instructions_ += count;
+  self->block_address_ = static_cast<uint32_t>(address);
+  self->block_size_ = size;
+  self->block_thumb_ = (cpsr & (1u << 5)) != 0;
   // The block's instructions are fetched through the cache: one lookup per line.
   if (self->cache_ && !self->replaying_) self->cache_access(address, size, false);
 }
@@ -349,8 +352,93 @@ void CortexA9::enter_irq(uint32_t next_pc) {
   next_pc_after_entry_ = static_cast<uint32_t>(vbar.val) + 0x18;
 }
 
+// --- debugger control ---------------------------------------------------------------------
+
+void CortexA9::add_breakpoint(uint32_t address) {
+  breakpoints_.insert(address & ~1u);
+  update_debug_hook();
+}
+
+void CortexA9::remove_breakpoint(uint32_t address) {
+  breakpoints_.erase(address & ~1u);
+  update_debug_hook();
+}
+
+void CortexA9::request_step() {
+  stepping_ = true;
+  step_started_ = false;
+  update_debug_hook();
+}
+
+uint32_t CortexA9::read_register(unsigned index) const {
+  static const int kRegisters[] = {
+      UC_ARM_REG_R0,  UC_ARM_REG_R1, UC_ARM_REG_R2, UC_ARM_REG_R3, UC_ARM_REG_R4,  UC_ARM_REG_R5,
+      UC_ARM_REG_R6,  UC_ARM_REG_R7, UC_ARM_REG_R8, UC_ARM_REG_R9, UC_ARM_REG_R10, UC_ARM_REG_R11,
+      UC_ARM_REG_R12, UC_ARM_REG_SP, UC_ARM_REG_LR, UC_ARM_REG_PC, UC_ARM_REG_CPSR};
+  uint32_t value = 0;
+  if (index < sizeof kRegisters / sizeof kRegisters[0]) uc_reg_read(uc_, kRegisters[index], &value);
+  return value;
+}
+
+bool CortexA9::read_memory(uint32_t address, void* out, uint32_t size) const {
+  return uc_mem_read(uc_, address, out, size) == UC_ERR_OK;
+}
+
+void CortexA9::update_debug_hook() {
+  const bool needed = !breakpoints_.empty() || stepping_;
+  if (needed == code_hook_on_) return;
+  if (needed) {
+    check(uc_hook_add(uc_, &code_hook_, UC_HOOK_CODE, reinterpret_cast<void*>(&CortexA9::on_code),
+                      this, 1, 0),
+          "add the debugger's instruction hook");
+  } else {
+    uc_hook_del(uc_, code_hook_);
+  }
+  code_hook_on_ = needed;
+  // Translated blocks keep the hooks they were translated with: retranslate
+  // the firmware's code (a whole-cache flush costs tens of milliseconds).
+  if (!started_) return;
+  for (const ElfSegment& seg : image_.segments) {
+    if (seg.executable) uc_ctl_remove_cache(uc_, seg.address, seg.address + seg.memory_size);
+  }
+}
+
+void CortexA9::on_code(uc_engine*, uint64_t address, uint32_t, void* user) {
+  auto* self = static_cast<CortexA9*>(user);
+  if (self->replaying_) return;
+  const auto pc = static_cast<uint32_t>(address);
+  const bool resumed_here = pc == self->skip_breakpoint_at_;
+  self->skip_breakpoint_at_ = kNoPc;
+  if (self->stepping_) {
+    if (self->step_started_) {
+      self->debug_stop(DebugStop::Step, pc);
+      return;
+    }
+    self->step_started_ = true;  // this is the instruction to step over: let it run
+    return;
+  }
+  if (!resumed_here && self->breakpoints_.count(pc)) self->debug_stop(DebugStop::Breakpoint, pc);
+}
+
+void CortexA9::debug_stop(DebugStop reason, uint32_t pc) {
+  // The block hook counted the whole block; the instructions from `pc` on
+  // have not run (they are counted again when the block resumes there).
+  const uint32_t end = block_address_ + block_size_;
+  if (pc >= block_address_ && pc < end) {
+    const uint64_t not_run = block_instructions(ram_ + (pc - ram_base_), end - pc, block_thumb_);
+    instructions_ -= not_run;
+    quantum_instructions_ -= not_run;
+    span_instructions_ -= not_run;
+  }
+  debug_stopped_ = true;
+  debug_reason_ = reason;
+  hook_stopped_ = true;
+  uc_emu_stop(uc_);
+}
+
 void CortexA9::run() {
   map_memory();
+  started_ = true;
   uint32_t pc = image_.entry;
   while (!halted_) {
     hook_stopped_ = false;
@@ -365,6 +453,15 @@ void CortexA9::run() {
     }
     if (err == UC_ERR_INSN_INVALID) fault("undefined instruction", pc & ~1u);
     if (err != UC_ERR_OK) fault(std::string("ISS error: ") + uc_strerror(err), pc & ~1u);
+    if (debug_stopped_) {
+      debug_stopped_ = false;
+      if (debug_reason_ == DebugStop::Step) stepping_ = false;
+      sync();
+      if (on_debug_stop) on_debug_stop(debug_reason_, pc);
+      skip_breakpoint_at_ = pc & ~1u;
+      update_debug_hook();
+      continue;
+    }
     if (irq_entry_) {
       irq_entry_ = false;
       next_pc_after_entry_ = pc;

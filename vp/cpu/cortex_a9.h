@@ -23,7 +23,9 @@
 #include <tlm_utils/tlm_quantumkeeper.h>
 #include <unicorn/unicorn.h>
 
+#include <functional>
 #include <memory>
+#include <set>
 #include <string>
 #include <systemc>
 #include <tlm>
@@ -56,6 +58,20 @@ class CortexA9 : public sc_core::sc_module {
   uint64_t instructions() const { return instructions_; }
   uint32_t pc() const;
 
+  // --- Debugger control: what a gdb remote stub needs, all of it here. ---
+  enum class DebugStop { Breakpoint, Step };
+  // Called in the CPU's thread when execution stops for the debugger, with
+  // the PC of the next instruction; SystemC time has caught up with the ISS.
+  // It may read registers and memory, change breakpoints, request a step, and
+  // wait (in SystemC) for the debugger to resume.
+  std::function<void(DebugStop, uint32_t pc)> on_debug_stop;
+  void add_breakpoint(uint32_t address);
+  void remove_breakpoint(uint32_t address);
+  void request_step();  // after resuming, stop again after one instruction
+  // r0-r15 as 0-15, CPSR as 16 (gdb's ARM register order).
+  uint32_t read_register(unsigned index) const;
+  bool read_memory(uint32_t address, void* out, uint32_t size) const;
+
  private:
   void run();
   void map_memory();
@@ -80,6 +96,9 @@ class CortexA9 : public sc_core::sc_module {
                             void* self);
   static void on_memory(uc_engine* uc, uc_mem_type type, uint64_t address, int size, int64_t value,
                         void* self);
+  static void on_code(uc_engine* uc, uint64_t address, uint32_t size, void* self);
+  void update_debug_hook();  // the per-instruction hook runs only while a debugger needs it
+  void debug_stop(DebugStop reason, uint32_t pc);
 
   CpuConfig config_;
   ElfImage image_;
@@ -111,6 +130,18 @@ class CortexA9 : public sc_core::sc_module {
   uint64_t fault_address_ = 0;
   static constexpr uint32_t kNoPc = 0xFFFFFFFFu;
   uint32_t fault_pc_ = kNoPc;  // PC of the faulting access, when a hook knows it
+
+  // Debugger state.
+  std::set<uint32_t> breakpoints_;
+  bool stepping_ = false, step_started_ = false;
+  uc_hook code_hook_ = 0;
+  bool code_hook_on_ = false;
+  bool started_ = false;  // the ISS has run (there are translated blocks)
+  bool debug_stopped_ = false;
+  DebugStop debug_reason_ = DebugStop::Breakpoint;
+  uint32_t skip_breakpoint_at_ = kNoPc;          // resuming from a breakpoint does not hit it again
+  uint32_t block_address_ = 0, block_size_ = 0;  // the block being run (counted)
+  bool block_thumb_ = false;
 
   Tracer& tracer_;
   TraceTrack track_;

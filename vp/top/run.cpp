@@ -111,7 +111,9 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
     const sc_core::sc_time now = sc_core::sc_time_stamp();
     if (platform) platform->finish(now);
     tracer.close();
-    nlohmann::json m = stats.to_json();
+    // Without a platform (its construction failed) the figures registered so
+    // far belong to components already destroyed: report none.
+    nlohmann::json m = platform ? stats.to_json() : nlohmann::json::object();
     m["scenario"] = scenario.name;
     m["seed"] = scenario.run.seed;
     m["status"] = status;

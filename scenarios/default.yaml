@@ -10,7 +10,7 @@ platform:
 camera:
   width: 640
   height: 480
-  pixel_clock: 25.175 MHz
+  pclk_hz: 25.175 MHz
 traffic:
   - name: video_writer
     port: hp0

@@ -27,6 +27,7 @@ add_executable(slamvp_model_tests
   unit/test_elf_image.cpp
   unit/test_cache_model.cpp
   unit/test_cpu_debug.cpp
+  unit/test_synthetic_scene.cpp
   support/process.cpp
 )
 target_link_libraries(slamvp_model_tests PRIVATE slamvp_core GTest::gtest slamvp_warnings)

@@ -31,6 +31,10 @@ add_library(slamvp_core STATIC
   bus/protocol_checker.cpp
   traffic/traffic_generator.cpp
   camera/video_timing.cpp
+  camera/geometry.cpp
+  camera/synthetic_scene.cpp
+  camera/image_source.cpp
+  camera/ground_truth.cpp
   cpu/elf_image.cpp
   cpu/cache_model.cpp
   cpu/cortex_a9.cpp
@@ -46,7 +50,7 @@ add_library(slamvp_core STATIC
   top/run.cpp
 )
 pkg_check_modules(Unicorn REQUIRED IMPORTED_TARGET unicorn)
-target_link_libraries(slamvp_core PUBLIC slamvp_config slamvp_systemc nlohmann_json::nlohmann_json PkgConfig::Unicorn
+target_link_libraries(slamvp_core PUBLIC slamvp_config slamvp_systemc nlohmann_json::nlohmann_json PkgConfig::Unicorn ${OpenCV_LIBS}
                                   PRIVATE slamvp_warnings)
 
 add_executable(slamvp cli/main.cpp)

@@ -169,13 +169,16 @@ TEST(RunOutputs, TraceCategoriesSelectWhatIsRecorded) {
              camera = read_json(dir + "/camera/trace.json");
   EXPECT_FALSE(none["traceEvents"].empty());
   for (const json& e : none["traceEvents"]) EXPECT_EQ(e["ph"], "M");
-  size_t camera_slices = 0;
+  size_t frame_slices = 0, line_slices = 0;
   for (const json& e : camera["traceEvents"]) {
     if (e["ph"] == "M") continue;
     EXPECT_EQ(e["cat"], "camera");
-    ++camera_slices;
+    const std::string name = e["name"];
+    frame_slices += name.rfind("frame ", 0) == 0;
+    line_slices += name.rfind("line ", 0) == 0;
   }
-  EXPECT_EQ(camera_slices, 3u);
+  EXPECT_EQ(frame_slices, 3u);        // run.frames
+  EXPECT_EQ(line_slices, 3u * 480u);  // every active line of them
 }
 
 TEST(RunOutputs, SameScenarioAndSeedGiveByteIdenticalRuns) {

@@ -38,7 +38,7 @@ TEST(Scenario, EmptyFileGivesTheDefaults) {
   const Scenario d;
   EXPECT_EQ(s.name, "empty");
   EXPECT_EQ(s.run.frames, d.run.frames);
-  EXPECT_EQ(s.camera.pixel_clock.hz, 25'175'000ull);
+  EXPECT_EQ(s.camera.pclk_hz.hz, 25'175'000ull);
   EXPECT_EQ(s.platform.ddr.size.bytes, 512ull << 20);
   EXPECT_EQ(s.run.trace.categories, std::vector<std::string>{"all"});
   EXPECT_TRUE(s.traffic.empty());
@@ -47,7 +47,7 @@ TEST(Scenario, EmptyFileGivesTheDefaults) {
 TEST(Scenario, ValuesAndUnitsAreRead) {
   const Scenario s = load_scenario(write_scenario("values", R"(
 camera:
-  pixel_clock: 48 MHz
+  pclk_hz: 48 MHz
   fps: 30
 run:
   sim_time: 2.5 ms
@@ -55,7 +55,7 @@ run:
 traffic:
   - {name: a, base: 0x00200000, size: 8 KiB, burst_bytes: 64, bandwidth_MBps: 100}
 )"));
-  EXPECT_EQ(s.camera.pixel_clock.hz, 48'000'000ull);
+  EXPECT_EQ(s.camera.pclk_hz.hz, 48'000'000ull);
   EXPECT_EQ(s.camera.fps, 30.0);
   EXPECT_EQ(s.run.sim_time.ps, 2'500'000'000ull);
   EXPECT_EQ(s.run.trace.categories, (std::vector<std::string>{"bus", "mem"}));
@@ -116,7 +116,7 @@ TEST(Scenario, CrossKeyProblemsPointAtTheKeyToChange) {
 
 TEST(Scenario, KeyReferenceListsEveryKey) {
   const std::string ref = vp::config::key_reference();
-  for (const char* key : {"platform.ddr.clock", "camera.pixel_clock", "traffic.N.bandwidth_MBps",
+  for (const char* key : {"platform.ddr.clock", "camera.pclk_hz", "traffic.N.bandwidth_MBps",
                           "run.frames", "run.sim_time", "run.seed", "run.trace.categories"}) {
     EXPECT_NE(ref.find(key), std::string::npos) << key;
   }

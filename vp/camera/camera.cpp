@@ -1,17 +1,25 @@
 #include "camera.h"
 
+#include <stdexcept>
+
 namespace vp {
 
-Camera::Camera(sc_core::sc_module_name name, const CameraConfig& config, FrameTable& frames,
+Camera::Camera(sc_core::sc_module_name name, const CameraConfig& config,
+               std::unique_ptr<ImageSource> source, GroundTruthRecorder& truth, FrameTable& frames,
                StatsRegistry& stats, Tracer& tracer)
     : sc_module(name),
+      config_(config),
       timing_(VideoTiming::from(config)),
-      pixel_clock_(std::string(this->name()) + ".pixel_clock", config.pixel_clock,
+      pixel_clock_(std::string(this->name()) + ".pixel_clock", config.pclk_hz,
                    to_sc_time(config.start)),
+      source_(std::move(source)),
+      truth_(truth),
       frames_(frames),
       readout_column_(frames.add_time_column("t_end_ns", true)),
+      lines_(stats.counter("camera.lines")),
       tracer_(tracer),
-      track_(tracer.track(basename(), "frames")) {
+      track_(tracer.track(basename(), "frames")),
+      line_track_(tracer.track(basename(), "lines")) {
   const VideoTiming t = timing_;
   stats.value("camera.frame_rate_fps", [t] { return t.frame_rate(); });
   stats.value("camera.frame_period_ns", [t] {
@@ -22,12 +30,50 @@ Camera::Camera(sc_core::sc_module_name name, const CameraConfig& config, FrameTa
   SC_THREAD(run);
 }
 
+void Camera::deliver(uint64_t frame, uint32_t y, uint32_t x, uint32_t count) {
+  VideoBeat beat;
+  beat.frame = frame;
+  beat.line = y;
+  beat.first_pixel = x;
+  beat.count = count;
+  beat.pixels = image_.ptr<uint8_t>(static_cast<int>(y)) + x;
+  beat.start_of_frame = x == 0 && y == 0;
+  beat.end_of_line = x + count == timing_.width;
+  beat.pixel_clock = &pixel_clock_;
+  beat.first_edge = timing_.pixel_edge(frame, y, x);
+  for (VideoSink* sink : sinks_) sink->on_video(beat);
+}
+
 void Camera::run() {
-  for (uint64_t n = 0;; ++n) {
+  const std::optional<uint64_t> available = source_->count();
+  const bool per_pixel = config_.mode == "pixel";
+  const auto width = static_cast<uint32_t>(timing_.width);
+  for (uint64_t n = 0; !available || n < *available; ++n) {
     const sc_core::sc_time start = pixel_time(n, 0, 0);
     wait(start - sc_core::sc_time_stamp());
+    SourceFrame f = source_->frame(n, start.to_seconds());
+    image_ = f.grey;
+    truth_.record(n, f);
     frames_.start(n, start);
     frame_started.notify(sc_core::SC_ZERO_TIME);
+
+    for (uint32_t y = 0; y < timing_.height; ++y) {
+      if (per_pixel) {
+        for (uint32_t x = 0; x < width; ++x) {
+          wait(pixel_time(n, y, x) - sc_core::sc_time_stamp());
+          deliver(n, y, x, 1);
+        }
+      } else {
+        wait(pixel_time(n, y, 0) - sc_core::sc_time_stamp());
+        deliver(n, y, 0, width);
+      }
+      lines_.add();
+      if (tracer_.on(TraceCategory::Camera)) {
+        tracer_.complete(TraceCategory::Camera, line_track_, "line " + std::to_string(y),
+                         pixel_time(n, y, 0), pixel_time(n, y, width),
+                         {{"frame", n}, {"line", static_cast<uint64_t>(y)}});
+      }
+    }
 
     const sc_core::sc_time end = pixel_clock_.edge(timing_.readout_end_edge(n));
     wait(end - sc_core::sc_time_stamp());
@@ -37,6 +83,11 @@ void Camera::run() {
     frame_read_out.notify(sc_core::SC_ZERO_TIME);
     frames_.set_time(n, readout_column_, end);
   }
+  exhausted_ = true;
+}
+
+void Camera::finish() {
+  truth_.finish(source_->intrinsics());
 }
 
 }  // namespace vp

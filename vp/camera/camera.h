@@ -1,11 +1,20 @@
-// The camera: a pixel-clock source that produces frames at the times its
-// video timing gives. Each frame's start (its first active pixel) and
-// readout end (its last active pixel clocked out) go to the frame table;
-// `frame_started` / `frame_read_out` events let consumers follow it.
+// The camera: a pixel-clock source. Each frame's image comes from the image
+// source at the frame's start; its active pixels go to the subscribed sinks
+// as a video stream (video_stream.h) at their exact pixel-clock times, a beat
+// per line (camera.mode: line) or per pixel (camera.mode: pixel). Each
+// frame's start (its first active pixel) and readout end (its last active
+// pixel clocked out) go to the frame table; `frame_started` and
+// `frame_read_out` events let consumers follow it.
 #pragma once
 
+#include <memory>
+#include <optional>
 #include <systemc>
+#include <vector>
 
+#include "ground_truth.h"
+#include "image_source.h"
+#include "video_stream.h"
 #include "video_timing.h"
 #include "vp/config/scenario.h"
 #include "vp/kernel/clock.h"
@@ -20,26 +29,45 @@ class Camera : public sc_core::sc_module {
   sc_core::sc_event frame_started;
   sc_core::sc_event frame_read_out;
 
-  Camera(sc_core::sc_module_name name, const CameraConfig& config, FrameTable& frames,
+  Camera(sc_core::sc_module_name name, const CameraConfig& config,
+         std::unique_ptr<ImageSource> source, GroundTruthRecorder& truth, FrameTable& frames,
          StatsRegistry& stats, Tracer& tracer);
 
+  void subscribe(VideoSink& sink) { sinks_.push_back(&sink); }
+
   const VideoTiming& timing() const { return timing_; }
+  const ClockDomain& pixel_clock() const { return pixel_clock_; }
   // Time of pixel (x, y) of frame n.
   sc_core::sc_time pixel_time(uint64_t frame, uint64_t y, uint64_t x) const {
     return pixel_clock_.edge(timing_.pixel_edge(frame, y, x));
   }
   uint64_t frames_read_out() const { return frames_read_out_; }
+  // True once a finite source has delivered its last frame and it has been read out.
+  bool source_exhausted() const { return exhausted_; }
+  // The image of the frame being read out (or the last one).
+  const cv::Mat& current_image() const { return image_; }
+
+  void finish();
 
  private:
   void run();
+  void deliver(uint64_t frame, uint32_t y, uint32_t x, uint32_t count);
 
+  CameraConfig config_;
   VideoTiming timing_;
   ClockDomain pixel_clock_;
+  std::unique_ptr<ImageSource> source_;
+  GroundTruthRecorder& truth_;
   FrameTable& frames_;
   int readout_column_;
   uint64_t frames_read_out_ = 0;
+  bool exhausted_ = false;
+  cv::Mat image_;
+  std::vector<VideoSink*> sinks_;
+  Counter& lines_;
   Tracer& tracer_;
   TraceTrack track_;
+  TraceTrack line_track_;
 };
 
 }  // namespace vp

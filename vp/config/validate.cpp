@@ -89,11 +89,11 @@ std::vector<std::string> validate(const Scenario& s) {
   }
   if (cam.fps > 0) {
     const long double frame_clocks =
-        std::llround(static_cast<long double>(cam.pixel_clock.hz) / cam.fps);
+        std::llround(static_cast<long double>(cam.pclk_hz.hz) / cam.fps);
     const long double timing_clocks = static_cast<long double>(cam.h_total) * cam.v_total;
     if (frame_clocks < timing_clocks) {
       const double max_fps =
-          static_cast<double>(static_cast<long double>(cam.pixel_clock.hz) / timing_clocks);
+          static_cast<double>(static_cast<long double>(cam.pclk_hz.hz) / timing_clocks);
       p.add("camera.fps", format_real(cam.fps) + " fps leaves " +
                               std::to_string(static_cast<long long>(frame_clocks)) +
                               " pixel clocks per frame, fewer than h_total x v_total = " +

@@ -30,6 +30,7 @@ class FrameTable {
   std::function<void(uint64_t frame, const sc_core::sc_time& done)> on_done;
 
   uint64_t done_count() const { return done_count_; }
+  uint64_t started_count() const { return rows_.size(); }
   // frames.csv: frame,t_start_ns,<columns...>,t_done_ns,latency_ns; times in
   // ns with 3 decimals (exact to the ps); unknown cells empty.
   std::string csv() const;

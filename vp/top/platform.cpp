@@ -9,11 +9,24 @@
 
 namespace vp {
 
+namespace {
+std::unique_ptr<ImageSource> image_source(const Scenario& s) {
+  try {
+    return make_image_source(s.camera, std::filesystem::path(s.file).parent_path().string(),
+                             s.run.seed);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(s.source.where("camera.source") + ": camera.source: " + e.what());
+  }
+}
+}  // namespace
+
 Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistry& stats,
-                   Tracer& tracer, FrameTable& frames, bool console)
+                   Tracer& tracer, FrameTable& frames, bool console,
+                   const std::filesystem::path& output_dir)
     : sc_module(name),
       bus("bus", s.platform.bus, s.platform.ddr, stats, tracer, s.run.trace.counter_window),
-      camera("camera", s.camera, frames, stats, tracer) {
+      truth(output_dir),
+      camera("camera", s.camera, image_source(s), truth, frames, stats, tracer) {
   const DdrConfig& d = s.platform.ddr;
   const bool check = s.run.protocol_checks;
   const unsigned max_beats = static_cast<unsigned>(s.platform.bus.max_burst_beats);
@@ -145,6 +158,7 @@ HostMemory& Platform::ddr_storage() {
 }
 
 void Platform::finish(const sc_core::sc_time& end) {
+  camera.finish();
   if (tracemark) tracemark->finish(end);
   if (ddr3) ddr3->finish(end);
   if (fixed_ddr) fixed_ddr->finish_trace(end);

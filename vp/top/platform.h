@@ -31,9 +31,11 @@ namespace vp {
 
 class Platform : public sc_core::sc_module {
  public:
-  // `console`: echo the UART to stdout as the firmware writes it.
+  // `console`: echo the UART to stdout as the firmware writes it. `output_dir`:
+  // where the camera's ground truth goes (empty: nowhere).
   Platform(sc_core::sc_module_name name, const Scenario& scenario, StatsRegistry& stats,
-           Tracer& tracer, FrameTable& frames, bool console = false);
+           Tracer& tracer, FrameTable& frames, bool console = false,
+           const std::filesystem::path& output_dir = {});
 
   // End-of-run bookkeeping (refresh, counter tracks) at simulated time `end`.
   void finish(const sc_core::sc_time& end);
@@ -46,6 +48,7 @@ class Platform : public sc_core::sc_module {
   void dump_symbols(const std::filesystem::path& dir);
 
   Interconnect bus;
+  GroundTruthRecorder truth;
   std::unique_ptr<Ddr3Controller> ddr3;
   std::unique_ptr<FixedLatencyMemory> fixed_ddr;
   Camera camera;

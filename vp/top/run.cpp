@@ -142,7 +142,8 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
     tracer.open(dir->file("trace.json").string(),
                 trace_category_mask(scenario.run.trace.categories));
     frames = std::make_unique<FrameTable>(tracer);
-    platform = std::make_unique<Platform>("top", scenario, stats, tracer, *frames, options.console);
+    platform = std::make_unique<Platform>("top", scenario, stats, tracer, *frames, options.console,
+                                          dir->file("."));
 
     const uint64_t frame_limit = scenario.run.frames;
     frames->on_done = [&](uint64_t, const sc_core::sc_time&) {
@@ -164,6 +165,10 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
       sc_core::sc_time slice = slice_length();
       if (time_limited && limit - now < slice) slice = limit - now;
       sc_core::sc_start(slice);
+      if (platform->camera.source_exhausted() && frames->done_count() == frames->started_count()) {
+        end_reason = "source_end";  // a finite source has run out and its last frame is done
+        break;
+      }
       if (g_signal)
         throw Interrupted("interrupted by signal " + std::to_string(g_signal.load()) + " " +
                           time_text(sc_core::sc_time_stamp()));

@@ -1,0 +1,142 @@
+// The synthetic source's renderer against its own ground truth: the scene's
+// texture corners, projected with the ground-truth pose and intrinsics, land
+// within 0.5 px of where the rendered image has them (found by OpenCV's
+// sub-pixel corner refinement, on the saddle-shaped corners where it is
+// unbiased), and the depth image there agrees with the point's depth within
+// 1 mm.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "vp/camera/geometry.h"
+#include "vp/camera/synthetic_scene.h"
+
+namespace {
+
+struct Checked {
+  size_t corners = 0;
+  double worst_px = 0, worst_depth_m = 0;
+};
+
+// Bilinear interpolation of the depth image (metres) at (u, v).
+double depth_at(const cv::Mat& depth, double u, double v) {
+  const int x = static_cast<int>(std::floor(u)), y = static_cast<int>(std::floor(v));
+  const double a = u - x, b = v - y;
+  auto d = [&](int yy, int xx) {
+    return depth.at<uint16_t>(yy, xx) / vp::SyntheticScene::kDepthScale;
+  };
+  return (1 - a) * (1 - b) * d(y, x) + a * (1 - b) * d(y, x + 1) + (1 - a) * b * d(y + 1, x) +
+         a * b * d(y + 1, x + 1);
+}
+
+Checked check_frame(const vp::SyntheticScene& scene, const vp::Pose& pose,
+                    const vp::PinholeIntrinsics& k) {
+  cv::Mat grey, depth;
+  scene.render(pose, k, grey, depth);
+  Checked result;
+  for (const auto& corner : scene.corners()) {
+    const auto& face = scene.faces()[static_cast<size_t>(corner.face)];
+    const cv::Vec3d pc = pose.to_camera(corner.point);
+    if (pc[2] < 0.3) continue;
+    const cv::Vec2d uv = k.project(pc);
+    if (uv[0] < 10 || uv[1] < 10 || uv[0] > k.width - 11 || uv[1] > k.height - 11) continue;
+    // Visible: the first surface along the ray from the camera is this corner's face, at it.
+    const cv::Vec3d to_point = corner.point - pose.t;
+    const double distance = cv::norm(to_point);
+    const cv::Vec3d direction = to_point / distance;
+    int hit_face = -1;
+    const double t = scene.intersect(pose.t, direction, &hit_face);
+    if (hit_face != corner.face || std::abs(t - distance) > 1e-6) continue;
+    // ... and so is everything in the refinement window around it (no occluding edge).
+    bool window_on_face = true;
+    for (int dy = -6; dy <= 6; dy += 3) {
+      for (int dx = -6; dx <= 6; dx += 3) {
+        int f = -1;
+        scene.intersect(pose.t, pose.R * k.ray(uv[0] + dx, uv[1] + dy), &f);
+        window_on_face = window_on_face && f == corner.face;
+      }
+    }
+    if (!window_on_face) continue;
+    // Not too oblique, cells at least 10 px across in the image, and contrast
+    // across all four cell boundaries, so the corner is well defined.
+    if (std::abs(direction[face.axis]) < 0.5) continue;
+    cv::Vec3d du(0, 0, 0), dv(0, 0, 0);
+    du[face.u_axis] = face.cell;
+    dv[face.v_axis] = face.cell;
+    if (cv::norm(k.project(pose.to_camera(corner.point + du)) - uv) < 10 ||
+        cv::norm(k.project(pose.to_camera(corner.point + dv)) - uv) < 10)
+      continue;
+    const int a = scene.texture(corner.face, corner.point + 0.5 * (du + dv)),
+              b = scene.texture(corner.face, corner.point + 0.5 * (-du + dv)),
+              c = scene.texture(corner.face, corner.point + 0.5 * (du - dv)),
+              d = scene.texture(corner.face, corner.point + 0.5 * (-du - dv));
+    // A saddle (X-junction: diagonal cells both brighter than the other two):
+    // sub-pixel refinement is unbiased there; at L- and T-junctions of
+    // unequal contrasts its gradient model pulls the estimate off the corner.
+    const bool saddle =
+        std::min(a, d) > std::max(b, c) + 30 || std::max(a, d) + 30 < std::min(b, c);
+    if (!saddle) continue;
+
+    std::vector<cv::Point2f> found{
+        cv::Point2f(static_cast<float>(uv[0]), static_cast<float>(uv[1]))};
+    cv::cornerSubPix(grey, found, cv::Size(4, 4), cv::Size(-1, -1),
+                     cv::TermCriteria(cv::TermCriteria::EPS | cv::TermCriteria::COUNT, 100, 1e-4));
+    const double error_px = std::hypot(found[0].x - uv[0], found[0].y - uv[1]);
+    const double error_m = std::abs(depth_at(depth, uv[0], uv[1]) - pc[2]);
+    EXPECT_LT(error_px, 0.5) << "corner " << corner.point << " at " << uv << " found " << found[0]
+                             << " levels " << a << " " << b << " " << c << " " << d;
+    EXPECT_LT(error_m, 1e-3) << "corner " << corner.point << " at " << uv;
+    result.worst_px = std::max(result.worst_px, error_px);
+    result.worst_depth_m = std::max(result.worst_depth_m, error_m);
+    ++result.corners;
+  }
+  return result;
+}
+
+}  // namespace
+
+TEST(SyntheticScene, ProjectedCornersLandWhereTheRendererDrewThem) {
+  const vp::PinholeIntrinsics k = vp::PinholeIntrinsics::from_fov(640, 480, 60);
+  const vp::SyntheticScene scene("room_box", 7);
+  size_t corners = 0;
+  double worst_px = 0, worst_m = 0;
+  for (const char* kind : {"circle", "line", "shake", "rotation"}) {
+    const vp::Trajectory trajectory(kind, 0.5, 7);
+    for (double t : {0.0, 1.3, 2.9}) {
+      const Checked c = check_frame(scene, trajectory.at(t), k);
+      EXPECT_GT(c.corners, 5u) << kind << " at " << t << " s";
+      corners += c.corners;
+      worst_px = std::max(worst_px, c.worst_px);
+      worst_m = std::max(worst_m, c.worst_depth_m);
+    }
+  }
+  EXPECT_GT(corners, 200u);
+  std::printf("checked %zu corners: worst %.3f px, %.3f mm\n", corners, worst_px, worst_m * 1e3);
+}
+
+TEST(SyntheticScene, TheSeedPicksTheTextureAndTheSameSeedRepeatsIt) {
+  const vp::PinholeIntrinsics k = vp::PinholeIntrinsics::from_fov(160, 120, 60);
+  const vp::Pose pose = vp::Trajectory("circle", 0.5, 1).at(0.4);
+  cv::Mat a, b, c, depth;
+  vp::SyntheticScene("room", 1).render(pose, k, a, depth);
+  vp::SyntheticScene("room", 1).render(pose, k, b, depth);
+  vp::SyntheticScene("room", 2).render(pose, k, c, depth);
+  EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
+  EXPECT_GT(cv::norm(a, c, cv::NORM_L1), 0.0);
+}
+
+TEST(Geometry, QuaternionsAndRotationsRoundTrip) {
+  for (double yaw : {0.0, 1.0, 2.5, -2.0}) {
+    for (double pitch : {-0.5, 0.0, 0.3}) {
+      const cv::Matx33d R = vp::look_rotation(yaw, pitch, 0.2);
+      EXPECT_NEAR(cv::determinant(R), 1.0, 1e-12);
+      EXPECT_LT(cv::norm(vp::rotation_of(vp::quaternion_of(R)) - R, cv::NORM_INF), 1e-12);
+    }
+  }
+  // The camera looks along +z of its frame: yaw 0, pitch 0 looks along world +x.
+  const cv::Matx33d R = vp::look_rotation(0, 0, 0);
+  EXPECT_LT(cv::norm(R * cv::Vec3d(0, 0, 1) - cv::Vec3d(1, 0, 0)), 1e-12);
+  EXPECT_LT(cv::norm(R * cv::Vec3d(0, 1, 0) - cv::Vec3d(0, 0, -1)),
+            1e-12);  // image down = world down
+}

@@ -1,0 +1,47 @@
+#include "ground_truth.h"
+
+#include <cstdio>
+#include <opencv2/imgcodecs.hpp>
+#include <stdexcept>
+
+#include "vp/top/run_directory.h"
+
+namespace vp {
+
+void GroundTruthRecorder::record(uint64_t frame, const SourceFrame& f) {
+  if (dir_.empty()) return;
+  if (f.pose) {
+    const cv::Vec4d q = quaternion_of(f.pose->R);
+    char line[256];
+    std::snprintf(line, sizeof line, "%.9f %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n", f.stamp,
+                  f.pose->t[0], f.pose->t[1], f.pose->t[2], q[0], q[1], q[2], q[3]);
+    poses_ += line;
+  }
+  if (!f.depth.empty()) {
+    std::filesystem::create_directories(dir_ / "depth");
+    char name[32];
+    std::snprintf(name, sizeof name, "%06llu.png", static_cast<unsigned long long>(frame));
+    const std::string path = (dir_ / "depth" / name).string();
+    if (!cv::imwrite(path, f.depth)) throw std::runtime_error(path + ": cannot write");
+  }
+}
+
+void GroundTruthRecorder::finish(const std::optional<PinholeIntrinsics>& k) {
+  if (dir_.empty()) return;
+  if (!poses_.empty()) {
+    write_text_file(
+        dir_ / "groundtruth.tum",
+        "# ground truth: timestamp tx ty tz qx qy qz qw (camera to world, metres)\n" + poses_);
+  }
+  if (k) {
+    char text[512];
+    std::snprintf(text, sizeof text,
+                  "# pinhole intrinsics (OpenCV convention: pixel centres at integer "
+                  "coordinates, no distortion)\nwidth: %d\nheight: %d\nfx: %.9f\nfy: %.9f\n"
+                  "cx: %.9f\ncy: %.9f\ndistortion: [0, 0, 0, 0, 0]\ndepth_scale: 5000\n",
+                  k->width, k->height, k->fx, k->fy, k->cx, k->cy);
+    write_text_file(dir_ / "intrinsics.yaml", text);
+  }
+}
+
+}  // namespace vp

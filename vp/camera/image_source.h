@@ -1,0 +1,48 @@
+// Where the camera's images come from (camera.source): each frame as 8-bit
+// grey at the camera's size, with its ground truth when the source has one.
+// No SystemC here: sources are plain C++ and OpenCV, usable by tools.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string>
+
+#include "geometry.h"
+#include "vp/config/scenario.h"
+
+namespace vp {
+
+struct SourceFrame {
+  cv::Mat grey;              // CV_8UC1, camera width x height
+  cv::Mat depth;             // CV_16UC1 (5000 per metre) or empty
+  std::optional<Pose> pose;  // ground truth, camera to world
+  double stamp = 0;          // seconds: the data set's timestamp, or the frame's start time
+  std::string origin;        // the file it came from ("" when rendered)
+};
+
+class ImageSource {
+ public:
+  virtual ~ImageSource() = default;
+  // Frame n, which the camera starts at `start_s` seconds. Throws
+  // std::runtime_error naming the file and what is wrong.
+  virtual SourceFrame frame(uint64_t n, double start_s) = 0;
+  // How many frames there are (nullopt: unbounded).
+  virtual std::optional<uint64_t> count() const = 0;
+  // The camera model, when the source knows it.
+  virtual std::optional<PinholeIntrinsics> intrinsics() const { return std::nullopt; }
+};
+
+// The source a scenario's camera.source names. `scenario_dir` resolves a
+// relative path; `seed` is run.seed. Throws std::runtime_error for a missing
+// or malformed data set (naming the file).
+std::unique_ptr<ImageSource> make_image_source(const CameraConfig& camera,
+                                               const std::string& scenario_dir, uint64_t seed);
+
+// Applies camera.source.size_policy to an image read from `origin`: the
+// camera's size as it is, resized (INTER_AREA) or centre-cropped, or an error
+// naming the file and both sizes.
+cv::Mat fit_to_camera(const cv::Mat& grey, const CameraConfig& camera, const std::string& origin);
+
+}  // namespace vp

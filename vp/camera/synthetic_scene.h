@@ -1,0 +1,77 @@
+// The synthetic source's world: a 6 m x 6 m x 3 m room (world z up, floor at
+// z = 0, walls at x, y = +-3 m), optionally with a 0.8 m textured box on the
+// floor, every face tiled with square cells of seeded random grey levels
+// (20-235): where four cells meet there is a corner at a known 3-D position
+// (an L-, T- or X-junction by the levels, so FAST finds many of them).
+// Rendering casts rays through a pinhole camera: a pixel that lies inside one
+// texture cell takes its grey level, a pixel on a cell or face edge averages
+// 4 x 4 samples (box filter); depth is the camera-frame z where the pixel
+// centre's ray hits.
+#pragma once
+
+#include <cstdint>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "geometry.h"
+
+namespace vp {
+
+class SyntheticScene {
+ public:
+  struct Face {
+    int axis;  // the face's plane is world[axis] = position
+    double position;
+    int facing;  // +1: the visible side looks towards +axis, -1 towards -axis
+    int u_axis, v_axis;
+    double u_min, u_max, v_min, v_max;
+    double cell;  // checker cell size, metres
+  };
+
+  SyntheticScene(const std::string& scene, uint64_t seed);
+
+  // Grey (CV_8UC1) and depth (CV_16UC1, 5000 per metre as TUM; 0: nothing hit).
+  void render(const Pose& pose, const PinholeIntrinsics& k, cv::Mat& grey, cv::Mat& depth) const;
+
+  // Distance along `direction` (unit) to the first visible surface, or -1;
+  // `face` receives its index.
+  double intersect(const cv::Vec3d& origin, const cv::Vec3d& direction, int* face) const;
+  uint8_t texture(int face, const cv::Vec3d& world_point) const;
+  // Which texture cell of which face a point is in (all ones: nothing hit).
+  uint64_t cell_key(int face, const cv::Vec3d& world_point) const;
+
+  // Interior texture corners (four cells meeting, at least one cell from the
+  // face's edges), with the face they lie on.
+  struct Corner {
+    cv::Vec3d point;
+    int face;
+  };
+  std::vector<Corner> corners() const;
+  const std::vector<Face>& faces() const { return faces_; }
+
+  static constexpr double kDepthScale = 5000.0;  // depth PNG units per metre
+  static constexpr int kSamplesPerAxis = 4;
+
+ private:
+  std::vector<Face> faces_;
+  uint64_t seed_;
+};
+
+// Camera motion for the synthetic source. All start at the room's centre
+// region at 1.5 m height, looking horizontally and 10 degrees down.
+class Trajectory {
+ public:
+  Trajectory(const std::string& kind, double speed_mps, uint64_t seed);
+  Pose at(double t_seconds) const;
+
+ private:
+  std::string kind_;
+  double speed_;
+  double phases_[6];  // shake: seeded phases of its sines
+};
+
+// Camera axes from a viewing direction: yaw about world z, pitch up, roll about the optical axis.
+cv::Matx33d look_rotation(double yaw, double pitch, double roll);
+
+}  // namespace vp

@@ -9,3 +9,7 @@ target_link_libraries(slamvp_bench_iss PRIVATE slamvp_core benchmark::benchmark 
 target_compile_definitions(slamvp_bench_iss PRIVATE SLAMVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(slamvp_bench_iss PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 add_dependencies(slamvp_bench_iss firmware)
+
+add_executable(slamvp_bench_camera bench_camera.cpp bench_main.cpp)
+target_link_libraries(slamvp_bench_camera PRIVATE slamvp_core benchmark::benchmark slamvp_warnings)
+set_target_properties(slamvp_bench_camera PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

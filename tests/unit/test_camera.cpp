@@ -2,6 +2,9 @@
 // clock: edge n at round(n * 10^12 / 25175000) ps.
 #include <gtest/gtest.h>
 
+#include <map>
+#include <tuple>
+
 #include "vp/camera/camera.h"
 
 using vp::ps_time;
@@ -104,4 +107,70 @@ TEST(FrameTable, SummaryCountsDoneFramesAndTheirLatency) {
   EXPECT_DOUBLE_EQ(s["fps"].get<double>(), 1.0 / 0.012);  // done at 4 ms and 16 ms
   EXPECT_DOUBLE_EQ(s["latency_ms"]["max"].get<double>(), 6.0);
   EXPECT_DOUBLE_EQ(s["latency_ms"]["p50"].get<double>(), 4.0);
+}
+
+namespace {
+// Records every pixel the stream delivers: value and time, by (frame, y, x).
+struct PixelRecorder : vp::VideoSink {
+  struct Pixel {
+    uint8_t value;
+    sc_core::sc_time time;
+    bool operator==(const Pixel& o) const { return value == o.value && time == o.time; }
+  };
+  std::map<std::tuple<uint64_t, uint32_t, uint32_t>, Pixel> pixels;
+  size_t beats = 0, starts_of_frame = 0, ends_of_line = 0;
+  void on_video(const vp::VideoBeat& b) override {
+    ++beats;
+    starts_of_frame += b.start_of_frame;
+    ends_of_line += b.end_of_line;
+    // Delivered at the first pixel's time.
+    EXPECT_EQ(sc_core::sc_time_stamp(), b.pixel_time(0));
+    for (uint32_t i = 0; i < b.count; ++i)
+      pixels[{b.frame, b.line, b.first_pixel + i}] = Pixel{b.pixels[i], b.pixel_time(i)};
+  }
+};
+}  // namespace
+
+TEST(Camera, LineAndPixelModesDeliverIdenticalPixelsAtIdenticalTimes) {
+  vp::CameraConfig line_mode;
+  line_mode.width = 64;
+  line_mode.height = 48;
+  line_mode.h_total = 80;
+  line_mode.v_total = 53;
+  vp::CameraConfig pixel_mode = line_mode;
+  pixel_mode.mode = "pixel";
+  vp::Tracer tracer;
+  vp::StatsRegistry stats_a, stats_b;
+  vp::FrameTable frames_a(tracer), frames_b(tracer);
+  vp::GroundTruthRecorder truth({});
+  vp::Camera a("line_camera", line_mode, std::make_unique<PatternSource>(64, 48), truth, frames_a,
+               stats_a, tracer);
+  vp::Camera b("pixel_camera", pixel_mode, std::make_unique<PatternSource>(64, 48), truth, frames_b,
+               stats_b, tracer);
+  PixelRecorder by_line, by_pixel;
+  a.subscribe(by_line);
+  b.subscribe(by_pixel);
+  // Two whole frames: frame 2 starts at 2 x 80 x 53 clocks, 336.8 us at 25.175 MHz.
+  sc_core::sc_start(sc_core::sc_time(336, sc_core::SC_US));
+  ASSERT_EQ(by_line.pixels.size(), 2u * 64u * 48u);
+  EXPECT_TRUE(by_line.pixels == by_pixel.pixels);
+  EXPECT_EQ(by_line.beats, 2u * 48u);
+  EXPECT_EQ(by_pixel.beats, 2u * 64u * 48u);
+  EXPECT_EQ(by_line.starts_of_frame, 2u);
+  EXPECT_EQ(by_pixel.starts_of_frame, 2u);
+  EXPECT_EQ(by_line.ends_of_line, 2u * 48u);
+  EXPECT_EQ(by_pixel.ends_of_line, 2u * 48u);
+  // Pixel (5, 7) of frame 1: edge 1 x 4240 + 7 x 80 + 5 = 4805, value 5 + 21 + 7.
+  const auto& p = by_line.pixels.at({1, 7, 5});
+  EXPECT_EQ(p.value, 33);
+  EXPECT_EQ(p.time, ps_time(190'863'952));  // round(4805e12 / 25175000)
+}
+
+TEST(Camera, AFiniteSourceEndsAfterItsLastFrame) {
+  vp::CameraConfig c;
+  CameraBench b(c, 2);
+  sc_core::sc_start(sc_core::sc_time(60, sc_core::SC_MS));
+  EXPECT_EQ(b.camera.frames_read_out(), 2u);
+  EXPECT_TRUE(b.camera.source_exhausted());
+  EXPECT_EQ(b.frames.done_count(), 2u);
 }

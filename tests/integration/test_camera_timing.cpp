@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -48,4 +50,69 @@ TEST(CameraTiming, FramePeriodIsHtotalTimesVtotalOverThePixelClock) {
     ++n;
   }
   EXPECT_GE(n, 4u);
+}
+
+namespace {
+test::ProcessResult run_default(const std::string& out, const std::vector<std::string>& sets) {
+  std::vector<std::string> argv = {
+      SLAMVP_BINARY, "run", std::string(SLAMVP_SOURCE_DIR) + "/scenarios/default.yaml",
+      "--out",       out,   "-q"};
+  for (const auto& s : sets) {
+    argv.push_back("--set");
+    argv.push_back(s);
+  }
+  return test::run_process(argv);
+}
+}  // namespace
+
+TEST(CameraSources, TheSyntheticSourceWritesItsGroundTruthNextToTheRun) {
+  const std::string dir = test::fresh_directory("camera-truth");
+  const auto r =
+      run_default(dir + "/run", {"traffic=[]", "run.frames=2", "run.trace.categories=[]"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream poses(test::read_file(dir + "/run/groundtruth.tum"));
+  std::string line;
+  std::vector<double> stamps;
+  while (std::getline(poses, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    double v[8];
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf %lf %lf %lf %lf %lf %lf %lf", &v[0], &v[1], &v[2],
+                          &v[3], &v[4], &v[5], &v[6], &v[7]),
+              8)
+        << line;
+    EXPECT_NEAR(v[4] * v[4] + v[5] * v[5] + v[6] * v[6] + v[7] * v[7], 1.0, 1e-8);
+    stamps.push_back(v[0]);
+  }
+  // A pose per frame begun (run.frames done, and the next one started), at its start time.
+  ASSERT_GE(stamps.size(), 2u);
+  EXPECT_DOUBLE_EQ(stamps[0], 0.0);
+  EXPECT_NEAR(stamps[1], 800.0 * 525.0 / 25175000.0, 1e-9);
+  const std::string k = test::read_file(dir + "/run/intrinsics.yaml");
+  EXPECT_NE(k.find("fx: 554.256258422\n"), std::string::npos) << k;  // 320 / tan(30 degrees)
+  EXPECT_NE(k.find("cx: 319.500000000\n"), std::string::npos) << k;
+  for (size_t n = 0; n < stamps.size(); ++n) {
+    char name[48];
+    std::snprintf(name, sizeof name, "/run/depth/%06zu.png", n);
+    EXPECT_FALSE(test::read_file(dir + name).empty()) << name;
+  }
+}
+
+TEST(CameraSources, AFolderSourceEndsTheRunWhenItRunsOut) {
+  const std::string images = std::string(SLAMVP_SOURCE_DIR) + "/../shared/data/images";
+  if (!std::ifstream(images + "/SOURCE.txt")) GTEST_SKIP() << images << " is absent: skipped";
+  const std::string dir = test::fresh_directory("camera-folder");
+  const auto r =
+      run_default(dir + "/run", {"traffic=[]", "camera.source.kind=folder",
+                                 "camera.source.path=" + images, "camera.source.size_policy=resize",
+                                 "run.frames=0", "run.sim_time=10 s", "run.trace.categories=[]"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto m = nlohmann::json::parse(test::read_file(dir + "/run/metrics.json"));
+  EXPECT_EQ(m["end_reason"], "source_end");
+  size_t images_in_folder = 0;
+  for (const auto& e : std::filesystem::directory_iterator(images)) {
+    const std::string ext = e.path().extension().string();
+    images_in_folder += ext == ".png" || ext == ".jpg";
+  }
+  EXPECT_EQ(m["frames"]["count"], images_in_folder);
+  EXPECT_EQ(m["camera"]["frames"], images_in_folder);
 }

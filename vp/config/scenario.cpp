@@ -203,9 +203,9 @@ void bind(Binder& b, CameraConfig& c) {
 }
 
 void bind(Binder& b, CameraSourceConfig& c) {
-  b.value(choice("kind", c.kind, {"synthetic", "folder"},
+  b.value(choice("kind", c.kind, {"synthetic", "folder", "tum", "euroc", "kitti"},
                  "synthetic: a rendered 3-D room with exact ground truth; folder: images in name "
-                 "order"));
+                 "order; tum, euroc, kitti: those data sets' layouts, with their ground truth"));
   b.value(field("path", c.path, "the folder or data-set root (relative to the scenario file)"));
   b.value(choice("size_policy", c.size_policy, {"error", "resize", "crop"},
                  "an image whose size is not the camera's: error, resize (area), or crop "

@@ -10,10 +10,14 @@ add_compile_options(-Wall -Wextra -O2 -g)
 set(SLAMVP_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/..)
 add_library(bsp STATIC bsp/startup.S bsp/uart.c bsp/syscalls.c bsp/trace.c bsp/gic.c bsp/timer.c)
 target_include_directories(bsp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bsp ${SLAMVP_ROOT}/vp/periph)
+# Drivers for the platform's DMA engines and IPs (register maps from vp/periph and ip/).
+add_library(drivers STATIC drivers/vdma.c)
+target_include_directories(drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/drivers)
+target_link_libraries(drivers PUBLIC bsp)
 
 function(slamvp_app name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE bsp)
+  target_link_libraries(${name} PRIVATE drivers bsp)
   # Startup first, so the vectors lead the image; the BSP's syscalls resolve newlib.
   target_link_options(${name} PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/bsp/link.ld -Wl,--whole-archive
                       $<TARGET_FILE:bsp> -Wl,--no-whole-archive)
@@ -27,3 +31,4 @@ slamvp_app(compute apps/compute/main.c)
 slamvp_app(selftest apps/selftest/main.c)
 slamvp_app(exit_code apps/exit_code/main.c)
 slamvp_app(memstress apps/memstress/main.c)
+slamvp_app(camera_frames apps/camera_frames/main.c)

@@ -27,6 +27,7 @@ add_library(slamvp_core STATIC
   mem/ddr3_controller.cpp
   bus/axi.cpp
   bus/master_stats.cpp
+  bus/axi_master.cpp
   bus/interconnect.cpp
   bus/protocol_checker.cpp
   traffic/traffic_generator.cpp
@@ -43,6 +44,7 @@ add_library(slamvp_core STATIC
   periph/tracemark/tracemark.cpp
   periph/gic/gic.cpp
   periph/timer/global_timer.cpp
+  periph/vdma/vdma.cpp
   camera/camera.cpp
   top/frame_table.cpp
   top/platform.cpp

@@ -168,7 +168,7 @@ const BadCase kCases[] = {
      {},
      "5:11",
      "traffic.1.name",
-     "another generator is already named 'a'"},
+     "another master is already named 'a'"},
     {"required_key_missing",
      "run:\n  frames: 1\ntraffic:\n  - pattern: random\n",
      {},

@@ -63,11 +63,11 @@ TEST(Cpu, AnUnmappedReadFailsTheRunNamingPcAddressAndInstruction) {
   ASSERT_NE(at, std::string::npos) << r.err;
   const std::string line = r.err.substr(at, r.err.find('\n', at) - at);
   EXPECT_NE(line.find("read from unmapped memory at PC 0x001"), std::string::npos) << line;
-  EXPECT_NE(line.find("address 0x40000000"), std::string::npos) << line;
+  EXPECT_NE(line.find("address 0x30000000"), std::string::npos) << line;
   EXPECT_NE(line.find("instruction 0xe59"), std::string::npos) << line;
   EXPECT_FALSE(fs::exists(dir + "/run"));
   EXPECT_EQ(json::parse(test::read_file(dir + "/run.failed/metrics.json"))["status"], "failed");
-  EXPECT_EQ(test::read_file(dir + "/run.failed/console.log"), "reading 40000000\n");
+  EXPECT_EQ(test::read_file(dir + "/run.failed/console.log"), "reading 30000000\n");
 }
 
 TEST(Cpu, ConsoleFlagEchoesTheUartOnStdout) {

@@ -180,6 +180,18 @@ void bind(Binder& b, PlatformConfig& c) {
                c.cpu);
   bind_section(b, "bus", "the AXI interconnect in front of the DDR", c.bus);
   bind_section(b, "ddr", "external DDR memory", c.ddr);
+  bind_section(b, "vdma", "the AXI VDMA write channel: camera frames into DDR", c.vdma);
+}
+
+void bind(Binder& b, VdmaConfig& c) {
+  b.value(field("enabled", c.enabled, "put the VDMA in the platform, fed by the camera"));
+  b.value(field("port", c.port, "the bus port (platform.bus.ports.N.name) its AXI master drives"));
+  b.value(field("line_buffer", c.line_buffer,
+                "stream FIFO in front of the AXI master; a line that does not fit is dropped")
+              .range(64, 1 << 20));
+  b.value(field("max_burst_beats", c.max_burst_beats, "longest write burst, in data beats")
+              .range(1, 256));
+  b.value(field("outstanding", c.outstanding, "writes in flight at most").range(1, 64));
 }
 
 void bind(Binder& b, CameraConfig& c) {

@@ -115,10 +115,20 @@ struct CpuConfig {
   CacheConfig cache;
 };
 
+// The AXI VDMA's write channel (S2MM): camera stream -> frame buffers in DDR.
+struct VdmaConfig {
+  bool enabled = false;
+  std::string port = "hp0";       // the bus port its AXI master drives
+  ByteSize line_buffer{4096};     // stream FIFO (C_S2MM_LINEBUFFER_DEPTH 512 x 64 bit)
+  uint64_t max_burst_beats = 16;  // C_S2MM_MAX_BURST_LENGTH
+  uint64_t outstanding = 8;       // writes in flight at most
+};
+
 struct PlatformConfig {
   CpuConfig cpu;
   BusConfig bus;
   DdrConfig ddr;
+  VdmaConfig vdma;
 };
 
 struct SoftwareConfig {

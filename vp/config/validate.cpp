@@ -158,9 +158,23 @@ std::vector<std::string> validate(const Scenario& s) {
     }
   }
 
-  // Traffic generators.
+  // Traffic generators, and the other masters (one per port).
   std::set<std::string> names;
   std::map<std::string, std::string> port_user;
+  if (s.platform.vdma.enabled) {
+    if (!bus_ports.count(s.platform.vdma.port))
+      p.add("platform.vdma.port", "no bus port is named '" + s.platform.vdma.port + "'");
+    else
+      port_user[s.platform.vdma.port] = "vdma";
+    names.insert("vdma");  // its name in bus.masters
+  }
+  if (!s.software.firmware.empty() && s.platform.cpu.memory_model == "cache") {
+    if (port_user.count("cpu"))
+      p.add("platform.cpu.memory_model", "bus port 'cpu' already has a master ('" +
+                                             port_user["cpu"] + "'): one master per port");
+    port_user["cpu"] = "cpu";
+    names.insert("cpu");
+  }
   for (size_t i = 0; i < s.traffic.size(); ++i) {
     const TrafficConfig& t = s.traffic[i];
     const std::string path = "traffic." + std::to_string(i);
@@ -168,7 +182,7 @@ std::vector<std::string> validate(const Scenario& s) {
       if (!is_identifier(t.name)) {
         p.add(path + ".name", "'" + t.name + "' is not a name of letters, digits and '_'");
       } else if (!names.insert(t.name).second) {
-        p.add(path + ".name", "another generator is already named '" + t.name + "'");
+        p.add(path + ".name", "another master is already named '" + t.name + "'");
       }
     }
     if (!bus_ports.count(t.port)) {

@@ -11,8 +11,10 @@
 namespace vp {
 
 namespace {
-constexpr uint64_t kMmioBase = 0xE0000000ull;  // peripherals: the Zynq's IOP and private-bus range
-constexpr uint64_t kMmioSize = 0x20000000ull;
+// Device windows: the programmable logic behind M_AXI_GP0, and the Zynq's
+// IOP and private-bus range. Accesses there are b_transport on the socket.
+constexpr uint64_t kMmioBases[2] = {0x40000000ull, 0xE0000000ull};
+constexpr uint64_t kMmioSizes[2] = {0x40000000ull, 0x20000000ull};
 const char* kMsgCpu = "slamvp/cpu";
 
 void check(uc_err err, const char* what) {
@@ -84,9 +86,12 @@ void CortexA9::map_memory() {
   ram_base_ = dmi.get_start_address();
   ram_size_ = dmi.get_end_address() - dmi.get_start_address() + 1;
   check(uc_mem_map_ptr(uc_, ram_base_, ram_size_, UC_PROT_ALL, ram_), "map RAM");
-  check(uc_mmio_map(uc_, kMmioBase, kMmioSize, &CortexA9::on_mmio_read, this,
-                    &CortexA9::on_mmio_write, this),
-        "map the peripheral window");
+  for (size_t i = 0; i < mmio_windows_.size(); ++i) {
+    mmio_windows_[i] = MmioWindow{this, kMmioBases[i]};
+    check(uc_mmio_map(uc_, kMmioBases[i], kMmioSizes[i], &CortexA9::on_mmio_read, &mmio_windows_[i],
+                      &CortexA9::on_mmio_write, &mmio_windows_[i]),
+          "map a device window");
+  }
   for (const ElfSegment& s : image_.segments) {
     if (s.address < ram_base_ || s.address + s.memory_size > ram_base_ + ram_size_) {
       report_error(kMsgCpu,
@@ -282,14 +287,15 @@ uint64_t CortexA9::mmio(bool write, uint64_t address, unsigned size, uint64_t va
 }
 
 uint64_t CortexA9::on_mmio_read(uc_engine*, uint64_t offset, unsigned size, void* user) {
-  auto* self = static_cast<CortexA9*>(user);
-  return self->mmio(false, kMmioBase + offset, size, 0);
+  const auto* window = static_cast<MmioWindow*>(user);
+  return window->cpu->mmio(false, window->base + offset, size, 0);
 }
 
 void CortexA9::on_mmio_write(uc_engine*, uint64_t offset, unsigned size, uint64_t value,
                              void* user) {
-  auto* self = static_cast<CortexA9*>(user);
-  self->mmio(true, kMmioBase + offset, size, value);
+  const auto* window = static_cast<MmioWindow*>(user);
+  CortexA9* self = window->cpu;
+  self->mmio(true, window->base + offset, size, value);
   if (self->halted_) uc_emu_stop(self->uc_);  // the write ended the run (sim control)
 }
 

@@ -6,7 +6,7 @@
 // block hook ends a quantum of `quantum_instructions` by stopping unicorn,
 // after which the thread synchronises with SystemC time.
 // Memory: the DDR is mapped into unicorn directly from the DMI pointer the bus
-// grants; the peripheral window is MMIO whose accesses become b_transport on
+// grants; the device windows (PL and peripherals) are MMIO whose accesses become b_transport on
 // the CPU's socket, with the quantum's local time. With memory_model: cache,
 // every fetch and data access is looked up in a tag-only cache model, and its
 // misses become line fills (and write-backs) on the CPU's socket, through the
@@ -23,6 +23,7 @@
 #include <tlm_utils/tlm_quantumkeeper.h>
 #include <unicorn/unicorn.h>
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <set>
@@ -119,6 +120,11 @@ class CortexA9 : public sc_core::sc_module {
   bool irq_entry_ = false;     // the block hook saw a deliverable IRQ and stopped the ISS
   sc_core::sc_time idle_;      // time spent in WFI
   uint32_t next_pc_after_entry_ = 0;
+  struct MmioWindow {
+    CortexA9* cpu;
+    uint64_t base;
+  };
+  std::array<MmioWindow, 2> mmio_windows_{};
   std::unique_ptr<CacheModel> cache_;  // memory_model: cache
   std::vector<uint8_t> line_buffer_;
   std::unique_ptr<MasterStats> bus_stats_;  // bus.masters.cpu: the cache's line transfers

@@ -14,4 +14,17 @@
 #define SLAMVP_SIMCTRL_BASE 0xE00F0000u /* simulation control: exit code */
 #define SLAMVP_TRACEMARK_BASE 0xE00F1000u /* trace marker: firmware phases in trace.json */
 
+/* Programmable logic, behind M_AXI_GP0 (0x40000000-0x7FFFFFFF), at the
+ * addresses Vivado gives these IPs by default. */
+#define SLAMVP_PL_BASE 0x40000000u
+#define SLAMVP_PL_SIZE 0x40000000u
+#define SLAMVP_AXI_DMA_BASE 0x40400000u /* AXI DMA */
+#define SLAMVP_VDMA_BASE 0x43000000u    /* AXI VDMA */
+
+/* GIC-lite inputs of the PL's interrupts (the Zynq's IRQ_F2P lines; GIC-lite
+ * numbers them from 0, the peripherals' private timer interrupt is 27). */
+#define SLAMVP_IRQ_VDMA_S2MM 4u
+#define SLAMVP_IRQ_DMA_MM2S 5u
+#define SLAMVP_IRQ_DMA_S2MM 6u
+
 #endif

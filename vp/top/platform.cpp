@@ -26,7 +26,8 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
     : sc_module(name),
       bus("bus", s.platform.bus, s.platform.ddr, stats, tracer, s.run.trace.counter_window),
       truth(output_dir),
-      camera("camera", s.camera, image_source(s), truth, frames, stats, tracer) {
+      camera("camera", s.camera, image_source(s), truth, frames, stats, tracer),
+      debug_socket("debug_socket") {
   const DdrConfig& d = s.platform.ddr;
   const bool check = s.run.protocol_checks;
   const unsigned max_beats = static_cast<unsigned>(s.platform.bus.max_burst_beats);
@@ -51,6 +52,24 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
       bind_to_ddr(checkers.back()->initiator_socket);
     } else {
       bind_to_ddr(*bus.ddr_sockets[i]);
+    }
+  }
+
+  bind_to_ddr(debug_socket);
+  ddr_base_ = d.base;
+
+  if (s.platform.vdma.enabled) {
+    const int port = bus.port_index(s.platform.vdma.port);
+    vdma = std::make_unique<Vdma>("vdma", s.platform.vdma, bus.port_bytes(port), frames, stats,
+                                  tracer);
+    camera.subscribe(*vdma);
+    if (check) {
+      checkers.push_back(std::make_unique<ProtocolChecker>(
+          "check_vdma", bus.port_bytes(port), max_beats, ProtocolChecker::Mode::Report, false));
+      vdma->master.socket.bind(checkers.back()->target_socket);
+      bus.attach(checkers.back()->initiator_socket, s.platform.vdma.port);
+    } else {
+      bus.attach(vdma->master.socket, s.platform.vdma.port);
     }
   }
 
@@ -117,6 +136,11 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
     cpu_bus->map(3, SLAMVP_TRACEMARK_BASE, 0x1000, "tracemark");
     cpu_bus->map(4, SLAMVP_GIC_BASE, 0x1000, "gic");
     cpu_bus->map(5, SLAMVP_GTIMER_BASE, 0x100, "global_timer");
+    if (vdma) {
+      cpu_bus->initiator_socket.bind(vdma->socket);
+      cpu_bus->map(6, SLAMVP_VDMA_BASE, 0x10000, "vdma");
+      vdma->on_interrupt = [this] { gic->raise(SLAMVP_IRQ_VDMA_S2MM); };
+    }
   }
 
   for (const TrafficConfig& t : s.traffic) {
@@ -151,6 +175,17 @@ void Platform::dump_symbols(const std::filesystem::path& dir) {
     storage.read(d.offset, bytes.data(), d.size);
     write_text_file(dir / (d.name + ".bin"), bytes);
   }
+}
+
+void Platform::debug_read(uint64_t address, uint8_t* data, unsigned length) {
+  tlm::tlm_generic_payload gp;
+  gp.set_command(tlm::TLM_READ_COMMAND);
+  gp.set_address(address - ddr_base_);
+  gp.set_data_ptr(data);
+  gp.set_data_length(length);
+  if (debug_socket->transport_dbg(gp) != length)
+    throw std::runtime_error("debug read of " + std::to_string(length) + " bytes at " +
+                             format_hex(address) + " failed");
 }
 
 HostMemory& Platform::ddr_storage() {

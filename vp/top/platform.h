@@ -4,6 +4,8 @@
 // IPs) from its scenario section.
 #pragma once
 
+#include <tlm_utils/simple_initiator_socket.h>
+
 #include <filesystem>
 #include <memory>
 #include <systemc>
@@ -25,6 +27,7 @@
 #include "vp/periph/timer/global_timer.h"
 #include "vp/periph/tracemark/tracemark.h"
 #include "vp/periph/uart/uart.h"
+#include "vp/periph/vdma/vdma.h"
 #include "vp/traffic/traffic_generator.h"
 
 namespace vp {
@@ -41,6 +44,8 @@ class Platform : public sc_core::sc_module {
   void finish(const sc_core::sc_time& end);
 
   HostMemory& ddr_storage();
+  // TLM debug access to the DDR (transport_dbg): what a debugger or a test sees.
+  void debug_read(uint64_t address, uint8_t* data, unsigned length);
   // Why the simulation stopped, if a component stopped it ("firmware_exit").
   std::string stop_reason() const;
   std::string console_text() const { return uart ? uart->text() : std::string(); }
@@ -62,6 +67,8 @@ class Platform : public sc_core::sc_module {
   std::unique_ptr<TraceMarker> tracemark;
   std::unique_ptr<GicLite> gic;
   std::unique_ptr<GlobalTimer> timer;
+  std::unique_ptr<Vdma> vdma;                                 // with platform.vdma.enabled
+  tlm_utils::simple_initiator_socket<Platform> debug_socket;  // to the DDR, debug transport only
 
  private:
   struct SymbolDump {
@@ -70,6 +77,7 @@ class Platform : public sc_core::sc_module {
     uint32_t size;
   };
   std::vector<SymbolDump> dumps_;
+  uint64_t ddr_base_ = 0;
 };
 
 }  // namespace vp

@@ -3,7 +3,7 @@
 #include <stdint.h>
 #include <stdio.h>
 
-#define UNMAPPED 0x40000000u /* between the DDR and the peripheral window */
+#define UNMAPPED 0x30000000u /* between the DDR (512 MiB) and the programmable logic */
 
 int main(void) {
   printf("reading %08x\n", (unsigned)UNMAPPED);

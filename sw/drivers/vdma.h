@@ -1,0 +1,30 @@
+/* AXI VDMA write-channel (S2MM) driver: frame buffers, geometry, circular or
+ * park mode, frame-count interrupts. Registers: vp/periph/vdma/regs.h. */
+#ifndef SLAMVP_DRIVER_VDMA_H
+#define SLAMVP_DRIVER_VDMA_H
+
+#include <stdint.h>
+
+struct vdma_s2mm_config {
+  const uint32_t* buffers; /* frame-buffer addresses */
+  unsigned buffer_count;   /* 1..32 */
+  uint32_t hsize;          /* bytes per line */
+  uint32_t vsize;          /* lines per frame */
+  uint32_t stride;         /* bytes between line starts */
+  int circular;            /* 1: cycle through the buffers, 0: park on buffer 0 */
+  unsigned frames_per_irq; /* 0: no frame-count interrupt */
+  int error_irq;           /* interrupt on errors too */
+};
+
+void vdma_reset(void);
+/* Programs the channel and starts it (RS, then VSIZE last, as PG020 asks). */
+void vdma_s2mm_start(const struct vdma_s2mm_config* config);
+void vdma_s2mm_stop(void);
+uint32_t vdma_s2mm_status(void);
+/* Clears status bits (interrupt and error bits are write-1-to-clear). */
+void vdma_s2mm_clear(uint32_t bits);
+/* The frame buffer being written (PARK_PTR.WrFrmStore). */
+unsigned vdma_s2mm_current_buffer(void);
+uint32_t vdma_version(void);
+
+#endif

@@ -1,0 +1,80 @@
+// The camera -> VDMA -> DDR path of scenarios/camera_vga.yaml, with the
+// firmware driving the VDMA: every frame the VDMA reports written is, byte
+// for byte, the image the source produced for it (read back from DDR through
+// the TLM debug interface), in the buffer the ring order gives.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <nlohmann/json.hpp>
+
+#include "sw/apps/camera_frames/results.h"
+#include "tests/support/process.h"
+#include "vp/config/loader.h"
+#include "vp/top/platform.h"
+
+TEST(Vdma, EveryFrameInDdrIsTheSourceImage) {
+  const std::string file = std::string(SLAMVP_SOURCE_DIR) + "/scenarios/camera_vga.yaml";
+  const vp::Scenario s = vp::config::load_scenario(file);
+  vp::StatsRegistry stats;
+  vp::Tracer tracer;
+  vp::FrameTable frames(tracer);
+  vp::Platform platform("top", s, stats, tracer, frames);
+  // An independent copy of the source: the same scenario and seed give the same images.
+  auto reference = vp::make_image_source(s.camera, SLAMVP_SOURCE_DIR "/scenarios", s.run.seed);
+  const int w = static_cast<int>(s.camera.width), h = static_cast<int>(s.camera.height);
+  std::vector<uint64_t> checked, buffers;
+  frames.on_done = [&](uint64_t frame, const sc_core::sc_time&) {
+    const auto buffer = platform.vdma->buffer_of(frame);
+    ASSERT_TRUE(buffer) << "frame " << frame;
+    cv::Mat in_ddr(h, w, CV_8UC1);
+    platform.debug_read(*buffer, in_ddr.data, static_cast<unsigned>(w * h));
+    const cv::Mat expected =
+        reference->frame(frame, platform.camera.pixel_time(frame, 0, 0).to_seconds()).grey;
+    EXPECT_EQ(cv::norm(in_ddr, expected, cv::NORM_INF), 0.0) << "frame " << frame;
+    checked.push_back(frame);
+    buffers.push_back(*buffer);
+  };
+  sc_core::sc_start(vp::to_sc_time(s.run.sim_time));
+  ASSERT_TRUE(platform.cpu->halted());
+  EXPECT_EQ(platform.cpu->exit_code(), 0) << platform.console_text();
+  // Frame 0 began before the firmware started the VDMA: it waits for frame 1's start.
+  EXPECT_EQ(checked, (std::vector<uint64_t>{1, 2, 3, 4, 5, 6}));
+  // Circular mode through three buffers 512 KiB apart.
+  const std::vector<uint64_t> ring = {0x08000000, 0x08080000, 0x08100000};
+  for (size_t i = 0; i < buffers.size(); ++i) EXPECT_EQ(buffers[i], ring[i % 3]);
+}
+
+TEST(Vdma, TheFirmwareCountsFramesByInterruptAtTheCameraPeriod) {
+  const std::string dir = test::fresh_directory("vdma-firmware");
+  const std::string file = std::string(SLAMVP_SOURCE_DIR) + "/scenarios/camera_vga.yaml";
+  const auto r = test::run_process({SLAMVP_BINARY, "run", file, "--out", dir + "/run", "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  camera_frames_results res;
+  const std::string bytes = test::read_file(dir + "/run/symbols/camera_frames_results.bin");
+  ASSERT_EQ(bytes.size(), sizeof res);
+  std::memcpy(&res, bytes.data(), sizeof res);
+  EXPECT_EQ(res.frames, CAMERA_FRAMES_COUNT);
+  EXPECT_EQ(res.version, 0x63000000u);
+  EXPECT_EQ(res.status & 0xFFF0u & ~0x7000u, 0u);  // no error bits
+  // Interrupt to interrupt: the frame period, 420000 pixel clocks, in timer
+  // ticks (333.33 MHz), give or take the interrupt latency bound (a quantum: 5000 ticks).
+  const vp::Scenario s = vp::config::load_scenario(file);
+  const double period_ticks = 420000.0 / static_cast<double>(s.camera.pclk_hz.hz) *
+                              static_cast<double>(s.platform.cpu.clock.hz / 2);
+  const double quantum_ticks = static_cast<double>(s.platform.cpu.quantum_instructions) / 2.0;
+  for (unsigned i = 1; i < res.frames; ++i) {
+    EXPECT_NEAR(static_cast<double>(res.done_ticks[i] - res.done_ticks[i - 1]), period_ticks,
+                quantum_ticks)
+        << "frame " << i;
+    EXPECT_EQ(res.buffer[i], i % 3);
+  }
+  const auto m = nlohmann::json::parse(test::read_file(dir + "/run/metrics.json"));
+  EXPECT_EQ(m["vdma"]["frames"], CAMERA_FRAMES_COUNT);
+  EXPECT_EQ(m["vdma"]["dropped_lines"], 0);
+  EXPECT_EQ(m["bus"]["masters"]["vdma"]["bytes"], CAMERA_FRAMES_COUNT * 640u * 480u);
+  // Line mode and pixel mode: the same frames at the same times.
+  const auto p = test::run_process(
+      {SLAMVP_BINARY, "run", file, "--out", dir + "/pixel", "-q", "--set", "camera.mode=pixel"});
+  ASSERT_EQ(p.exit_code, 0) << p.err;
+  EXPECT_EQ(test::read_file(dir + "/pixel/frames.csv"), test::read_file(dir + "/run/frames.csv"));
+}

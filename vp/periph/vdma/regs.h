@@ -1,0 +1,46 @@
+/* AXI VDMA (Xilinx PG020 v6.3), the write channel S2MM: the registers the
+ * Linux xilinx_vdma driver and bare-metal drivers use. Shared by the model
+ * (vp/periph/vdma) and the firmware driver (sw/drivers/vdma). */
+#ifndef SLAMVP_VDMA_REGS_H
+#define SLAMVP_VDMA_REGS_H
+
+#define VDMA_PARK_PTR \
+  0x28u /* 4:0 RdFrmPtrRef, 12:8 WrFrmPtrRef, 20:16 RdFrmStore, 28:24 WrFrmStore */
+#define VDMA_VERSION 0x2Cu
+#define VDMA_S2MM_CR 0x30u       /* S2MM_VDMACR */
+#define VDMA_S2MM_SR 0x34u       /* S2MM_VDMASR */
+#define VDMA_S2MM_FRMSTORE 0x48u /* frame buffers used, 1..32 */
+#define VDMA_S2MM_VSIZE 0xA0u    /* lines per frame; writing it (with RS set) starts the channel */
+#define VDMA_S2MM_HSIZE 0xA4u    /* bytes per line */
+#define VDMA_S2MM_FRMDLY_STRIDE 0xA8u /* 15:0 stride in bytes, 28:24 frame delay */
+#define VDMA_S2MM_START_ADDRESS(n) (0xACu + 4u * (n))
+
+#define VDMA_MAX_FRAMES 32u
+#define VDMA_VERSION_VALUE 0x63000000u /* v6.3 */
+
+/* S2MM_VDMACR */
+#define VDMA_CR_RS (1u << 0)
+#define VDMA_CR_CIRCULAR (1u << 1) /* 1: circular through the frame buffers, 0: park */
+#define VDMA_CR_RESET (1u << 2)
+#define VDMA_CR_FRMCNT_IRQ_EN (1u << 12)
+#define VDMA_CR_ERR_IRQ_EN (1u << 14)
+#define VDMA_CR_IRQ_FRAME_COUNT_SHIFT 16 /* 23:16: frames per frame-count interrupt */
+
+/* S2MM_VDMASR (interrupt bits 12-14 and error bits 4-11, 15: write 1 to clear) */
+#define VDMA_SR_HALTED (1u << 0)
+#define VDMA_SR_INT_ERR \
+  (1u << 4) /* internal: here, a line dropped because the line buffer was full */
+#define VDMA_SR_SLV_ERR (1u << 5)   /* a write got SLVERR */
+#define VDMA_SR_DEC_ERR (1u << 6)   /* a write got DECERR (no memory at the address) */
+#define VDMA_SR_SOF_EARLY (1u << 7) /* a frame ended before VSIZE lines */
+#define VDMA_SR_EOL_EARLY (1u << 8) /* a line shorter than HSIZE */
+#define VDMA_SR_SOF_LATE (1u << 11) /* a frame with more than VSIZE lines */
+#define VDMA_SR_FRMCNT_IRQ (1u << 12)
+#define VDMA_SR_ERR_IRQ (1u << 14)
+#define VDMA_SR_EOL_LATE (1u << 15)      /* a line longer than HSIZE */
+#define VDMA_SR_IRQ_FRAME_COUNT_SHIFT 16 /* 23:16: frames left until the next interrupt */
+
+#define VDMA_PARK_WR_REF_SHIFT 8
+#define VDMA_PARK_WR_STORE_SHIFT 24
+
+#endif

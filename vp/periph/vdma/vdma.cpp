@@ -1,0 +1,310 @@
+#include "vdma.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include "regs.h"
+#include "vp/kernel/clock.h"
+
+namespace vp {
+
+namespace {
+constexpr uint32_t kErrorBits = VDMA_SR_INT_ERR | VDMA_SR_SLV_ERR | VDMA_SR_DEC_ERR |
+                                VDMA_SR_SOF_EARLY | VDMA_SR_EOL_EARLY | VDMA_SR_SOF_LATE |
+                                VDMA_SR_EOL_LATE;
+constexpr uint32_t kClearableBits = kErrorBits | VDMA_SR_FRMCNT_IRQ | VDMA_SR_ERR_IRQ;
+}  // namespace
+
+Vdma::Vdma(sc_core::sc_module_name name, const VdmaConfig& config, unsigned bus_bytes,
+           FrameTable& frames, StatsRegistry& stats, Tracer& tracer)
+    : sc_module(name),
+      socket("socket"),
+      master("master", basename(), bus_bytes, static_cast<unsigned>(config.outstanding), stats,
+             tracer, "vdma"),
+      config_(config),
+      burst_bytes_(static_cast<unsigned>(config.max_burst_beats) * bus_bytes),
+      frames_(frames),
+      vdma_column_(frames.add_time_column("t_vdma_ns", true)),
+      dropped_lines_(stats.counter("vdma.dropped_lines")),
+      frames_counter_(stats.counter("vdma.frames")),
+      tracer_(tracer),
+      track_(tracer.track("vdma", "frames")) {
+  socket.register_b_transport(this, &Vdma::b_transport);
+  stats.value("vdma.stall_ns", [this] { return static_cast<double>(stall_ps_) * 1e-3; });
+  stats.value("vdma.max_line_buffer_bytes", [this] { return max_fifo_; });
+  stats.value("vdma.status", [this] { return static_cast<uint64_t>(status()); });
+  SC_HAS_PROCESS(Vdma);
+  SC_THREAD(writer);
+  SC_THREAD(completions);
+}
+
+std::optional<uint64_t> Vdma::buffer_of(uint64_t camera_frame) const {
+  const auto it = buffer_of_frame_.find(camera_frame);
+  if (it == buffer_of_frame_.end()) return std::nullopt;
+  return it->second;
+}
+
+uint32_t Vdma::status() const {
+  const bool halted = !(cr_ & VDMA_CR_RS) && queue_.empty() && master.in_flight() == 0;
+  return sr_ | (halted ? VDMA_SR_HALTED : 0u) | (frames_to_irq_ << VDMA_SR_IRQ_FRAME_COUNT_SHIFT);
+}
+
+void Vdma::reset() {
+  cr_ = 0;
+  sr_ = 0;
+  frmstore_ = 3;
+  vsize_ = hsize_ = stride_ = park_ref_ = 0;
+  start_.fill(0);
+  started_ = false;
+  in_frame_ = false;
+  first_frame_ = true;
+  frames_to_irq_ = 1;
+}
+
+void Vdma::flag(uint32_t bits) {
+  sr_ |= bits;
+  if ((bits & kErrorBits) && (cr_ & VDMA_CR_ERR_IRQ_EN)) {
+    sr_ |= VDMA_SR_ERR_IRQ;
+    if (on_interrupt) on_interrupt();
+  }
+}
+
+void Vdma::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&) {
+  const uint64_t offset = gp.get_address();
+  if (gp.get_data_length() != 4 || offset % 4 != 0) {
+    gp.set_response_status(tlm::TLM_BURST_ERROR_RESPONSE);  // AXI4-Lite: 32-bit accesses
+    return;
+  }
+  uint32_t v = 0;
+  std::memcpy(&v, gp.get_data_ptr(), 4);
+  const bool address_reg =
+      offset >= VDMA_S2MM_START_ADDRESS(0) && offset < VDMA_S2MM_START_ADDRESS(VDMA_MAX_FRAMES);
+  const auto frame_index = static_cast<unsigned>((offset - VDMA_S2MM_START_ADDRESS(0)) / 4);
+  if (gp.is_write()) {
+    switch (offset) {
+      case VDMA_S2MM_CR: {
+        if (v & VDMA_CR_RESET) {
+          reset();
+          break;
+        }
+        cr_ = v;
+        if (!(cr_ & VDMA_CR_RS)) {
+          started_ = false;  // halt: no new lines; writes in flight complete
+          in_frame_ = false;
+        }
+        frames_to_irq_ = std::max(1u, (cr_ >> VDMA_CR_IRQ_FRAME_COUNT_SHIFT) & 0xFFu);
+        break;
+      }
+      case VDMA_S2MM_SR:
+        sr_ &= ~(v & kClearableBits);
+        break;
+      case VDMA_S2MM_FRMSTORE:
+        frmstore_ = std::clamp(v & 0x3Fu, 1u, VDMA_MAX_FRAMES);
+        break;
+      case VDMA_S2MM_VSIZE:
+        vsize_ = v & 0x1FFFu;
+        if (cr_ & VDMA_CR_RS) started_ = true;
+        break;
+      case VDMA_S2MM_HSIZE:
+        hsize_ = v & 0xFFFFu;
+        break;
+      case VDMA_S2MM_FRMDLY_STRIDE:
+        stride_ = v & 0xFFFFu;
+        break;
+      case VDMA_PARK_PTR:
+        park_ref_ = (v >> VDMA_PARK_WR_REF_SHIFT) & 0x1Fu;
+        break;
+      default:
+        if (!address_reg) {
+          gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+          return;
+        }
+        start_[frame_index] = v;
+    }
+  } else {
+    switch (offset) {
+      case VDMA_S2MM_CR:
+        v = cr_;
+        break;
+      case VDMA_S2MM_SR:
+        v = status();
+        break;
+      case VDMA_S2MM_FRMSTORE:
+        v = frmstore_;
+        break;
+      case VDMA_S2MM_VSIZE:
+        v = vsize_;
+        break;
+      case VDMA_S2MM_HSIZE:
+        v = hsize_;
+        break;
+      case VDMA_S2MM_FRMDLY_STRIDE:
+        v = stride_;
+        break;
+      case VDMA_PARK_PTR:
+        v = (park_ref_ << VDMA_PARK_WR_REF_SHIFT) | (buffer_ << VDMA_PARK_WR_STORE_SHIFT);
+        break;
+      case VDMA_VERSION:
+        v = VDMA_VERSION_VALUE;
+        break;
+      default:
+        if (!address_reg) {
+          gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+          return;
+        }
+        v = start_[frame_index];
+    }
+    std::memcpy(gp.get_data_ptr(), &v, 4);
+  }
+  gp.set_response_status(tlm::TLM_OK_RESPONSE);
+}
+
+void Vdma::start_frame(uint64_t frame) {
+  if (in_frame_) {
+    if (line_ < vsize_) flag(VDMA_SR_SOF_EARLY);  // the previous frame ended short
+    close_frame(frame_);
+  }
+  in_frame_ = started_;
+  if (!in_frame_) return;
+  // Circular: the next buffer in turn; park: the one WrFrmPtrRef names.
+  if (cr_ & VDMA_CR_CIRCULAR)
+    buffer_ = first_frame_ ? 0 : (buffer_ + 1) % frmstore_;
+  else
+    buffer_ = std::min(park_ref_, frmstore_ - 1);
+  first_frame_ = false;
+  frame_ = frame;
+  line_ = 0;
+  late_flagged_ = false;
+  progress_[frame].buffer_address = start_[buffer_];
+  buffer_of_frame_[frame] = start_[buffer_];
+}
+
+void Vdma::close_frame(uint64_t frame) {
+  auto it = progress_.find(frame);
+  if (it == progress_.end() || it->second.closed) return;
+  it->second.closed = true;
+  maybe_done(frame);
+}
+
+void Vdma::queue_burst(const VideoBeat& beat, uint32_t last_index) {
+  if (assembling_.empty()) return;
+  Burst b;
+  b.ready = beat.pixel_clock->edge(beat.first_edge + last_index + 1);
+  b.address = assembling_address_;
+  b.data.swap(assembling_);
+  b.frame = frame_;
+  ++progress_[frame_].queued;
+  queue_.push_back(std::move(b));
+  queued_.notify(sc_core::SC_ZERO_TIME);
+}
+
+void Vdma::on_video(const VideoBeat& beat) {
+  if (beat.start_of_frame) start_frame(beat.frame);
+  if (!in_frame_ || beat.frame != frame_) return;  // not running, or waiting for a frame start
+  for (uint32_t i = 0; i < beat.count; ++i) {
+    const uint32_t x = beat.first_pixel + i;
+    if (x == 0) {
+      // A new line: too many for the frame, or no room in the line buffer?
+      line_bytes_ = 0;
+      line_dropped_ = line_ >= vsize_;
+      if (line_dropped_ && !late_flagged_) {
+        flag(VDMA_SR_SOF_LATE);
+        late_flagged_ = true;
+      } else if (!line_dropped_ && fifo_bytes_ + hsize_ > config_.line_buffer.bytes) {
+        line_dropped_ = true;
+        dropped_lines_.add();
+        flag(VDMA_SR_INT_ERR);
+        if (tracer_.on(TraceCategory::Memory)) {
+          tracer_.instant(TraceCategory::Memory, track_, "line dropped", sc_core::sc_time_stamp(),
+                          {{"frame", beat.frame}, {"line", static_cast<uint64_t>(beat.line)}});
+        }
+      }
+    }
+    const bool last_of_line = beat.end_of_line && i + 1 == beat.count;
+    if (!line_dropped_ && x < hsize_) {
+      if (assembling_.empty())
+        assembling_address_ = uint64_t{start_[buffer_]} + uint64_t{line_} * stride_ + x;
+      assembling_.push_back(beat.pixels[i]);
+      ++line_bytes_;
+      ++fifo_bytes_;
+      if (assembling_.size() == burst_bytes_ || x + 1 == hsize_ || last_of_line)
+        queue_burst(beat, i);
+    }
+    if (last_of_line) {
+      if (!line_dropped_ && x + 1 < hsize_) flag(VDMA_SR_EOL_EARLY);
+      if (!line_dropped_ && x + 1 > hsize_) flag(VDMA_SR_EOL_LATE);
+      if (line_ < vsize_ && ++line_ == vsize_) close_frame(frame_);
+    }
+  }
+}
+
+void Vdma::writer() {
+  while (true) {
+    while (queue_.empty()) wait(queued_);
+    if (queue_.front().ready > sc_core::sc_time_stamp())
+      wait(queue_.front().ready - sc_core::sc_time_stamp());
+    // The backlog: bytes clocked in and waiting for the bus (the same in line and pixel mode).
+    uint64_t backlog = 0;
+    for (const Burst& q : queue_) {
+      if (q.ready > sc_core::sc_time_stamp()) break;
+      backlog += q.data.size();
+    }
+    max_fifo_ = std::max(max_fifo_, backlog);
+    Burst b = std::move(queue_.front());
+    queue_.pop_front();
+    FrameProgress& p = progress_[b.frame];
+    if (!p.issued) p.first_issue = b.ready;
+    p.issued = true;
+    const uint64_t frame = b.frame;
+    const auto bytes = static_cast<unsigned>(b.data.size());
+    master.write(b.address, b.data.data(), bytes,
+                 [this, frame](const tlm::tlm_generic_payload& gp, const sc_core::sc_time& at) {
+                   FrameProgress& f = progress_[frame];
+                   ++f.completed;
+                   f.last_response = std::max(f.last_response, at);
+                   if (gp.get_response_status() == tlm::TLM_ADDRESS_ERROR_RESPONSE)
+                     flag(VDMA_SR_DEC_ERR);
+                   else if (gp.is_response_error())
+                     flag(VDMA_SR_SLV_ERR);
+                   maybe_done(frame);
+                 });
+    // Accepted by the interconnect: its bytes have left the line buffer.
+    fifo_bytes_ -= bytes;
+    stall_ps_ += to_ps(sc_core::sc_time_stamp() - b.ready);
+  }
+}
+
+void Vdma::maybe_done(uint64_t frame) {
+  FrameProgress& p = progress_[frame];
+  if (!p.closed || p.completed != p.queued) return;
+  const sc_core::sc_time at = std::max(p.last_response, sc_core::sc_time_stamp());
+  finishing_.emplace(at, frame);
+  finishing_event_.notify(at - sc_core::sc_time_stamp());
+}
+
+void Vdma::completions() {
+  while (true) {
+    wait(finishing_event_);
+    while (!finishing_.empty() && finishing_.begin()->first <= sc_core::sc_time_stamp()) {
+      const auto [at, frame] = *finishing_.begin();
+      finishing_.erase(finishing_.begin());
+      const FrameProgress p = progress_[frame];
+      progress_.erase(frame);
+      ++frames_written_;
+      frames_counter_.add();
+      frames_.set_time(frame, vdma_column_, at);
+      tracer_.complete(TraceCategory::Memory, track_, "frame " + std::to_string(frame),
+                       std::min(p.first_issue, at), at,
+                       {{"frame", frame}, {"buffer", format_hex(p.buffer_address)}});
+      if (--frames_to_irq_ == 0) {
+        frames_to_irq_ = std::max(1u, (cr_ >> VDMA_CR_IRQ_FRAME_COUNT_SHIFT) & 0xFFu);
+        sr_ |= VDMA_SR_FRMCNT_IRQ;
+        if ((cr_ & VDMA_CR_FRMCNT_IRQ_EN) && on_interrupt) on_interrupt();
+      }
+    }
+    if (!finishing_.empty())
+      finishing_event_.notify(finishing_.begin()->first - sc_core::sc_time_stamp());
+  }
+}
+
+}  // namespace vp

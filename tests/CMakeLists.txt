@@ -29,6 +29,7 @@ add_executable(slamvp_model_tests
   unit/test_cpu_debug.cpp
   unit/test_synthetic_scene.cpp
   unit/test_image_sources.cpp
+  unit/test_vdma.cpp
   support/process.cpp
 )
 target_link_libraries(slamvp_model_tests PRIVATE slamvp_core GTest::gtest slamvp_warnings)

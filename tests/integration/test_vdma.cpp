@@ -4,8 +4,10 @@
 // the TLM debug interface), in the buffer the ring order gives.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstring>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "sw/apps/camera_frames/results.h"
 #include "tests/support/process.h"
@@ -77,4 +79,54 @@ TEST(Vdma, TheFirmwareCountsFramesByInterruptAtTheCameraPeriod) {
       {SLAMVP_BINARY, "run", file, "--out", dir + "/pixel", "-q", "--set", "camera.mode=pixel"});
   ASSERT_EQ(p.exit_code, 0) << p.err;
   EXPECT_EQ(test::read_file(dir + "/pixel/frames.csv"), test::read_file(dir + "/run/frames.csv"));
+}
+
+namespace {
+// Mean of t_vdma_ns - t_end_ns over the frames the VDMA wrote: how long after
+// its readout a frame is all in DDR.
+double mean_write_behind_ns(const std::string& csv_text) {
+  std::istringstream csv(csv_text);
+  std::string line;
+  std::getline(csv, line);
+  double sum = 0;
+  int n = 0;
+  while (std::getline(csv, line)) {
+    unsigned long long frame;
+    double start, end, vdma;
+    if (std::sscanf(line.c_str(), "%llu,%lf,%lf,%lf", &frame, &start, &end, &vdma) == 4) {
+      sum += vdma - end;
+      ++n;
+    }
+  }
+  return n ? sum / n : 0;
+}
+}  // namespace
+
+TEST(Vdma, UnderASaturatedDdrItsWritesWaitAndFramesLandLater) {
+  const std::string dir = test::fresh_directory("vdma-contention");
+  const std::string scenarios = std::string(SLAMVP_SOURCE_DIR) + "/scenarios/";
+  auto quiet = test::run_process(
+      {SLAMVP_BINARY, "run", scenarios + "camera_vga.yaml", "--out", dir + "/quiet", "-q"});
+  auto loaded = test::run_process(
+      {SLAMVP_BINARY, "run", scenarios + "camera_contention.yaml", "--out", dir + "/loaded", "-q"});
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+  ASSERT_EQ(loaded.exit_code, 0) << loaded.err;  // the firmware still saw its six frames
+  const auto q = nlohmann::json::parse(test::read_file(dir + "/quiet/metrics.json"));
+  const auto l = nlohmann::json::parse(test::read_file(dir + "/loaded/metrics.json"));
+  EXPECT_GT(l["ddr"]["utilization"].get<double>(), 0.5);
+  const auto& qv = q["bus"]["masters"]["vdma"];
+  const auto& lv = l["bus"]["masters"]["vdma"];
+  EXPECT_GT(lv["latency_ns"]["mean"].get<double>(), 2 * qv["latency_ns"]["mean"].get<double>());
+  EXPECT_GT(lv["wait_ns"].get<double>(), 10 * qv["wait_ns"].get<double>());
+  EXPECT_EQ(l["vdma"]["frames"], q["vdma"]["frames"]);
+  EXPECT_EQ(l["vdma"]["dropped_lines"], 0);  // the line buffer absorbed the waits
+  EXPECT_GT(mean_write_behind_ns(test::read_file(dir + "/loaded/frames.csv")),
+            2 * mean_write_behind_ns(test::read_file(dir + "/quiet/frames.csv")));
+  // The trace has the VDMA's frames and its writes.
+  const auto trace = nlohmann::json::parse(test::read_file(dir + "/loaded/trace.json"));
+  size_t vdma_frames = 0;
+  for (const auto& e : trace["traceEvents"])
+    vdma_frames +=
+        e["ph"] == "X" && e["cat"] == "mem" && e["name"].get<std::string>().rfind("frame ", 0) == 0;
+  EXPECT_EQ(vdma_frames, 6u);
 }

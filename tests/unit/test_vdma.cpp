@@ -1,0 +1,190 @@
+// The VDMA's S2MM channel on its own: registers as PG020 defines them, the
+// bytes of each line at start address + line x stride, and the line buffer
+// rule worked out by hand against a memory that never answers.
+#include <gtest/gtest.h>
+#include <tlm_utils/simple_initiator_socket.h>
+#include <tlm_utils/simple_target_socket.h>
+
+#include <cstring>
+
+#include "vp/camera/camera.h"
+#include "vp/periph/vdma/regs.h"
+#include "vp/periph/vdma/vdma.h"
+
+namespace {
+
+// A small camera: 64 x 8 active in 80 x 10 clocks; pixel (x, y) of frame n = x + 3y + 7n.
+class Pattern : public vp::ImageSource {
+ public:
+  vp::SourceFrame frame(uint64_t n, double s) override {
+    vp::SourceFrame f;
+    f.grey.create(8, 64, CV_8UC1);
+    for (int y = 0; y < 8; ++y)
+      for (int x = 0; x < 64; ++x)
+        f.grey.at<uint8_t>(y, x) = static_cast<uint8_t>(x + 3 * y + 7 * static_cast<int>(n));
+    f.stamp = s;
+    return f;
+  }
+  std::optional<uint64_t> count() const override { return std::nullopt; }
+};
+
+vp::CameraConfig small_camera() {
+  vp::CameraConfig c;
+  c.width = 64;
+  c.height = 8;
+  c.h_total = 80;
+  c.v_total = 10;
+  c.start = vp::Duration::from_us(1);  // after the registers are written at time 0
+  return c;
+}
+
+// Memory behind the VDMA: takes every write at once; answers only if `answer`.
+struct Memory : sc_core::sc_module {
+  tlm_utils::simple_target_socket<Memory> socket;
+  std::vector<uint8_t> bytes = std::vector<uint8_t>(1 << 16, 0);
+  bool answer = true;
+  size_t writes = 0;
+  explicit Memory(sc_core::sc_module_name n) : sc_module(n), socket("socket") {
+    socket.register_nb_transport_fw(this, &Memory::nb_transport_fw);
+  }
+  tlm::tlm_sync_enum nb_transport_fw(tlm::tlm_generic_payload& gp, tlm::tlm_phase& phase,
+                                     sc_core::sc_time& delay) {
+    if (phase != tlm::BEGIN_REQ) return tlm::TLM_ACCEPTED;
+    ++writes;
+    std::memcpy(&bytes.at(gp.get_address()), gp.get_data_ptr(), gp.get_data_length());
+    if (!answer) {
+      phase = tlm::END_REQ;
+      return tlm::TLM_UPDATED;
+    }
+    gp.set_response_status(tlm::TLM_OK_RESPONSE);
+    phase = tlm::BEGIN_RESP;
+    delay = sc_core::sc_time(10, sc_core::SC_NS);
+    return tlm::TLM_UPDATED;
+  }
+};
+
+// The register side: an initiator module for the AXI4-Lite accesses.
+struct RegisterMaster : sc_core::sc_module {
+  tlm_utils::simple_initiator_socket<RegisterMaster> socket{"socket"};
+  explicit RegisterMaster(sc_core::sc_module_name n) : sc_module(n) {}
+};
+
+struct Bench {
+  vp::Tracer tracer;
+  vp::StatsRegistry stats;
+  vp::FrameTable frames{tracer};
+  vp::GroundTruthRecorder truth{{}};
+  vp::Camera camera;
+  vp::VdmaConfig config;
+  vp::Vdma vdma;
+  Memory memory{"memory"};
+  RegisterMaster cpu{"cpu"};
+  int interrupts = 0;
+
+  explicit Bench(vp::VdmaConfig c)
+      : camera("camera", small_camera(), std::make_unique<Pattern>(), truth, frames, stats, tracer),
+        config(c),
+        vdma("vdma", config, 8, frames, stats, tracer) {
+    camera.subscribe(vdma);
+    vdma.master.socket.bind(memory.socket);
+    cpu.socket.bind(vdma.socket);
+    vdma.on_interrupt = [this] { ++interrupts; };
+  }
+  uint32_t access(bool write, uint32_t offset, uint32_t value = 0) {
+    tlm::tlm_generic_payload gp;
+    gp.set_command(write ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND);
+    gp.set_address(offset);
+    gp.set_data_ptr(reinterpret_cast<unsigned char*>(&value));
+    gp.set_data_length(4);
+    gp.set_streaming_width(4);
+    sc_core::sc_time delay;
+    cpu.socket->b_transport(gp, delay);
+    EXPECT_TRUE(gp.is_response_ok()) << "register " << offset;
+    return value;
+  }
+  void start(uint32_t cr_extra, uint32_t hsize = 64, uint32_t vsize = 8) {
+    access(true, VDMA_S2MM_FRMSTORE, 2);
+    access(true, VDMA_S2MM_START_ADDRESS(0), 0x1000);
+    access(true, VDMA_S2MM_START_ADDRESS(1), 0x3000);
+    access(true, VDMA_S2MM_CR, VDMA_CR_RS | cr_extra);
+    access(true, VDMA_S2MM_HSIZE, hsize);
+    access(true, VDMA_S2MM_FRMDLY_STRIDE, 100);
+    access(true, VDMA_S2MM_VSIZE, vsize);
+  }
+};
+
+vp::VdmaConfig vdma_config(uint64_t line_buffer, uint64_t outstanding, uint64_t beats) {
+  vp::VdmaConfig c;
+  c.enabled = true;
+  c.line_buffer = vp::ByteSize{line_buffer};
+  c.outstanding = outstanding;
+  c.max_burst_beats = beats;
+  return c;
+}
+
+}  // namespace
+
+TEST(VdmaModel, WritesEachLineAtItsStrideAndCyclesTheBuffers) {
+  Bench b(vdma_config(4096, 8, 16));
+  EXPECT_EQ(b.access(false, VDMA_S2MM_SR) & VDMA_SR_HALTED, VDMA_SR_HALTED);
+  EXPECT_EQ(b.access(false, VDMA_VERSION), VDMA_VERSION_VALUE);
+  b.start(VDMA_CR_CIRCULAR | VDMA_CR_FRMCNT_IRQ_EN | (1u << VDMA_CR_IRQ_FRAME_COUNT_SHIFT));
+  EXPECT_EQ(b.access(false, VDMA_S2MM_SR) & VDMA_SR_HALTED, 0u);
+  // Two frames: 2 x 800 clocks of 39.7 ns after the 1 us start.
+  sc_core::sc_start(sc_core::sc_time(66, sc_core::SC_US));
+  EXPECT_EQ(b.vdma.frames_written(), 2u);
+  EXPECT_EQ(b.interrupts, 2);
+  EXPECT_EQ(b.access(false, VDMA_S2MM_SR) & VDMA_SR_FRMCNT_IRQ, VDMA_SR_FRMCNT_IRQ);
+  b.access(true, VDMA_S2MM_SR, VDMA_SR_FRMCNT_IRQ);  // write 1 to clear
+  EXPECT_EQ(b.access(false, VDMA_S2MM_SR) & VDMA_SR_FRMCNT_IRQ, 0u);
+  for (int frame = 0; frame < 2; ++frame) {
+    const uint32_t base = frame == 0 ? 0x1000 : 0x3000;
+    for (int y = 0; y < 8; ++y)
+      for (int x = 0; x < 64; ++x)
+        ASSERT_EQ(b.memory.bytes[base + 100 * y + x], static_cast<uint8_t>(x + 3 * y + 7 * frame))
+            << frame << " " << x << "," << y;
+    EXPECT_EQ(b.memory.bytes[base + 100 * 0 + 64], 0);  // stride padding untouched
+  }
+  // One burst per line: 64 bytes in 16 beats of 8 would allow 128.
+  EXPECT_EQ(b.memory.writes, 16u);
+  EXPECT_EQ(b.access(false, VDMA_S2MM_SR) & 0xFF0u, 0u);  // no errors
+}
+
+TEST(VdmaModel, ALineThatFindsTheLineBufferFullIsDropped) {
+  // Bursts of one line (64 B), two in flight, a 128-byte line buffer, a memory
+  // that never answers: lines 0 and 1 go out and stay in flight; lines 2 and
+  // 3 wait in the line buffer (64 + 64 = 128 B: full); lines 4..7 find no room.
+  Bench b(vdma_config(128, 2, 8));
+  b.memory.answer = false;
+  b.start(VDMA_CR_CIRCULAR | VDMA_CR_ERR_IRQ_EN);
+  sc_core::sc_start(sc_core::sc_time(32, sc_core::SC_US));  // frame 0 only (frame 1 at 32.78 us)
+  EXPECT_EQ(b.stats.to_json()["vdma"]["dropped_lines"], 4);
+  EXPECT_EQ(b.memory.writes, 2u);
+  const uint32_t sr = b.access(false, VDMA_S2MM_SR);
+  EXPECT_EQ(sr & VDMA_SR_INT_ERR, VDMA_SR_INT_ERR);
+  EXPECT_EQ(sr & VDMA_SR_ERR_IRQ, VDMA_SR_ERR_IRQ);
+  EXPECT_GE(b.interrupts, 1);
+  EXPECT_EQ(b.vdma.frames_written(), 0u);  // its writes never completed
+}
+
+TEST(VdmaModel, GeometryMismatchesSetTheSofAndEolErrors) {
+  Bench b(vdma_config(4096, 8, 16));
+  // VSIZE 6 of the camera's 8 lines (a frame too long: SOFLateErr), HSIZE 80
+  // of its 64 pixels (a line too short: EOLEarlyErr).
+  b.start(VDMA_CR_CIRCULAR, 80, 6);
+  sc_core::sc_start(sc_core::sc_time(32, sc_core::SC_US));
+  const uint32_t sr = b.access(false, VDMA_S2MM_SR);
+  EXPECT_EQ(sr & VDMA_SR_SOF_LATE, VDMA_SR_SOF_LATE);
+  EXPECT_EQ(sr & VDMA_SR_EOL_EARLY, VDMA_SR_EOL_EARLY);
+  EXPECT_EQ(b.interrupts, 0);              // error interrupts not enabled
+  EXPECT_EQ(b.vdma.frames_written(), 1u);  // six lines of 64 bytes written
+  EXPECT_EQ(b.memory.bytes[0x1000 + 100 * 5], static_cast<uint8_t>(15));
+  EXPECT_EQ(b.memory.bytes[0x1000 + 100 * 6], 0);
+  // Halt: RS cleared, nothing in flight.
+  b.access(true, VDMA_S2MM_CR, 0);
+  EXPECT_EQ(b.access(false, VDMA_S2MM_SR) & VDMA_SR_HALTED, VDMA_SR_HALTED);
+  // Reset: registers to their defaults.
+  b.access(true, VDMA_S2MM_CR, VDMA_CR_RESET);
+  EXPECT_EQ(b.access(false, VDMA_S2MM_HSIZE), 0u);
+  EXPECT_EQ(b.access(false, VDMA_S2MM_SR) & 0xFFF0u, 0u);
+}

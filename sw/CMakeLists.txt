@@ -11,7 +11,7 @@ set(SLAMVP_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/..)
 add_library(bsp STATIC bsp/startup.S bsp/uart.c bsp/syscalls.c bsp/trace.c bsp/gic.c bsp/timer.c)
 target_include_directories(bsp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bsp ${SLAMVP_ROOT}/vp/periph)
 # Drivers for the platform's DMA engines and IPs (register maps from vp/periph and ip/).
-add_library(drivers STATIC drivers/vdma.c)
+add_library(drivers STATIC drivers/vdma.c drivers/dma.c)
 target_include_directories(drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/drivers)
 target_link_libraries(drivers PUBLIC bsp)
 
@@ -32,3 +32,4 @@ slamvp_app(selftest apps/selftest/main.c)
 slamvp_app(exit_code apps/exit_code/main.c)
 slamvp_app(memstress apps/memstress/main.c)
 slamvp_app(camera_frames apps/camera_frames/main.c)
+slamvp_app(dma_test apps/dma_test/main.c)

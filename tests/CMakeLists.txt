@@ -70,6 +70,7 @@ add_executable(slamvp_contention_tests
   integration/test_cpu_memstress.cpp
   integration/test_camera_timing.cpp
   integration/test_vdma.cpp
+  integration/test_dma.cpp
 )
 target_link_libraries(slamvp_contention_tests PRIVATE slamvp_core GTest::gtest slamvp_warnings)
 target_include_directories(slamvp_contention_tests PRIVATE ${PROJECT_SOURCE_DIR})

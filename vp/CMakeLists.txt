@@ -45,6 +45,7 @@ add_library(slamvp_core STATIC
   periph/gic/gic.cpp
   periph/timer/global_timer.cpp
   periph/vdma/vdma.cpp
+  periph/axi_dma/axi_dma.cpp
   camera/camera.cpp
   top/frame_table.cpp
   top/platform.cpp

@@ -37,9 +37,13 @@ void cpu_wait_for_interrupt(void) {
 }
 
 unsigned wait_for_interrupt_flag(volatile int* flag, unsigned max_wakeups) {
+  return wait_for_interrupt_count(flag, 1, max_wakeups);
+}
+
+unsigned wait_for_interrupt_count(volatile int* counter, int target, unsigned max_wakeups) {
   unsigned wakeups = 0;
   irq_disable();
-  while (!*flag && wakeups < max_wakeups) {
+  while (*counter < target && wakeups < max_wakeups) {
     cpu_wait_for_interrupt();
     ++wakeups;
     /* Take the interrupt that woke us: the ISB ends the instruction stream

@@ -19,6 +19,8 @@ void cpu_wait_for_interrupt(void);
  * return how many WFIs it took. Race-free: the flag is tested with IRQs
  * masked, and WFI wakes on a pending IRQ even while they are. */
 unsigned wait_for_interrupt_flag(volatile int* flag, unsigned max_wakeups);
+/* The same until `*counter` reaches `target`. */
+unsigned wait_for_interrupt_count(volatile int* counter, int target, unsigned max_wakeups);
 /* Called by the IRQ vector: acknowledge, run the handler with IRQs unmasked
  * (more urgent interrupts preempt it), end of interrupt. */
 void gic_dispatch(void);

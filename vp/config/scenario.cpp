@@ -181,6 +181,24 @@ void bind(Binder& b, PlatformConfig& c) {
   bind_section(b, "bus", "the AXI interconnect in front of the DDR", c.bus);
   bind_section(b, "ddr", "external DDR memory", c.ddr);
   bind_section(b, "vdma", "the AXI VDMA write channel: camera frames into DDR", c.vdma);
+  bind_section(b, "dma", "the AXI DMA: memory to stream and stream to memory", c.dma);
+}
+
+void bind(Binder& b, DmaConfig& c) {
+  b.value(field("enabled", c.enabled, "put the AXI DMA in the platform"));
+  b.value(field("port", c.port, "the bus port (platform.bus.ports.N.name) its AXI master drives"));
+  b.value(
+      field("clock", c.clock, "the DMA's clock: stream beats and the delay timer").range(1e6, 1e9));
+  b.value(field("stream_bytes", c.stream_bytes, "AXI4-Stream data width, bytes per clock")
+              .range(1, 128));
+  b.value(
+      field("max_burst_beats", c.max_burst_beats, "longest burst, in data beats").range(1, 256));
+  b.value(field("outstanding", c.outstanding, "transactions in flight at most").range(1, 64));
+  b.value(
+      field("loopback_fifo", c.loopback_fifo, "the FIFO from the MM2S stream to the S2MM stream")
+          .range(64, 1 << 24));
+  b.value(field("scatter_gather", c.scatter_gather,
+                "descriptor chains (C_INCLUDE_SG); false: simple mode (address and length)"));
 }
 
 void bind(Binder& b, VdmaConfig& c) {

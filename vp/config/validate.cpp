@@ -168,6 +168,16 @@ std::vector<std::string> validate(const Scenario& s) {
       port_user[s.platform.vdma.port] = "vdma";
     names.insert("vdma");  // its name in bus.masters
   }
+  if (s.platform.dma.enabled) {
+    if (!bus_ports.count(s.platform.dma.port))
+      p.add("platform.dma.port", "no bus port is named '" + s.platform.dma.port + "'");
+    else if (port_user.count(s.platform.dma.port))
+      p.add("platform.dma.port", "bus port '" + s.platform.dma.port + "' already has a master ('" +
+                                     port_user[s.platform.dma.port] + "'): one master per port");
+    else
+      port_user[s.platform.dma.port] = "dma";
+    names.insert("dma");
+  }
   if (!s.software.firmware.empty() && s.platform.cpu.memory_model == "cache") {
     if (port_user.count("cpu"))
       p.add("platform.cpu.memory_model", "bus port 'cpu' already has a master ('" +

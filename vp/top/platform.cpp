@@ -73,6 +73,19 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
     }
   }
 
+  if (s.platform.dma.enabled) {
+    const int port = bus.port_index(s.platform.dma.port);
+    dma = std::make_unique<AxiDma>("dma", s.platform.dma, bus.port_bytes(port), stats, tracer);
+    if (check) {
+      checkers.push_back(std::make_unique<ProtocolChecker>(
+          "check_dma", bus.port_bytes(port), max_beats, ProtocolChecker::Mode::Report, false));
+      dma->master.socket.bind(checkers.back()->target_socket);
+      bus.attach(checkers.back()->initiator_socket, s.platform.dma.port);
+    } else {
+      bus.attach(dma->master.socket, s.platform.dma.port);
+    }
+  }
+
   for (size_t i = 0; i < d.preload.size(); ++i) {
     const MemoryPreload& p = d.preload[i];
     try {
@@ -140,6 +153,12 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
       cpu_bus->initiator_socket.bind(vdma->socket);
       cpu_bus->map(6, SLAMVP_VDMA_BASE, 0x10000, "vdma");
       vdma->on_interrupt = [this] { gic->raise(SLAMVP_IRQ_VDMA_S2MM); };
+    }
+    if (dma) {
+      cpu_bus->initiator_socket.bind(dma->socket);
+      cpu_bus->map(vdma ? 7 : 6, SLAMVP_AXI_DMA_BASE, 0x10000, "dma");
+      dma->on_mm2s_interrupt = [this] { gic->raise(SLAMVP_IRQ_DMA_MM2S); };
+      dma->on_s2mm_interrupt = [this] { gic->raise(SLAMVP_IRQ_DMA_S2MM); };
     }
   }
 

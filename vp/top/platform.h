@@ -22,6 +22,7 @@
 #include "vp/kernel/trace.h"
 #include "vp/mem/ddr3_controller.h"
 #include "vp/mem/fixed_latency_memory.h"
+#include "vp/periph/axi_dma/axi_dma.h"
 #include "vp/periph/gic/gic.h"
 #include "vp/periph/simctrl/simctrl.h"
 #include "vp/periph/timer/global_timer.h"
@@ -68,6 +69,7 @@ class Platform : public sc_core::sc_module {
   std::unique_ptr<GicLite> gic;
   std::unique_ptr<GlobalTimer> timer;
   std::unique_ptr<Vdma> vdma;                                 // with platform.vdma.enabled
+  std::unique_ptr<AxiDma> dma;                                // with platform.dma.enabled
   tlm_utils::simple_initiator_socket<Platform> debug_socket;  // to the DDR, debug transport only
 
  private:

@@ -35,19 +35,23 @@ void check_mode(bool scatter_gather) {
   EXPECT_EQ(res.error_interrupts, 1u);
   EXPECT_EQ(res.internal_error, 1u);
   EXPECT_EQ(res.reset_clears, 1u);
+  EXPECT_EQ(res.delay_interrupts, scatter_gather ? 2u : 0u);
   EXPECT_EQ(res.passed, 1u);
   const auto m = nlohmann::json::parse(test::read_file(dir + "/run/metrics.json"));
-  EXPECT_EQ(m["dma"]["mm2s"]["bytes"], DMA_TEST_BYTES);
-  EXPECT_EQ(m["dma"]["s2mm"]["bytes"], DMA_TEST_BYTES);
+  const unsigned moved = DMA_TEST_BYTES + (scatter_gather ? DMA_TEST_BYTES / 2 : 0);
+  EXPECT_EQ(m["dma"]["mm2s"]["bytes"], moved);
+  EXPECT_EQ(m["dma"]["s2mm"]["bytes"], moved);
   const auto& port = m["bus"]["masters"]["dma"];
   // Data: 4 KiB read and 4 KiB written in 128-byte bursts (16 beats of 8 bytes).
   // Descriptors: a 32-byte fetch and a 4-byte status write each; the bad
   // source: 256 bytes, two bursts that fail (DECERR); its descriptor and the
   // zero-length one: fetched, status written.
-  const unsigned descriptors = scatter_gather ? 2 * DMA_TEST_DESCRIPTORS : 0;
+  // The delay test: two more descriptors per channel, 1 KiB each (8 bursts).
+  const unsigned descriptors = scatter_gather ? 2 * DMA_TEST_DESCRIPTORS + 4 : 0;
+  const unsigned delay_test_bursts = scatter_gather ? 16 : 0;
   EXPECT_EQ(port["errors"], 2);
-  EXPECT_EQ(port["reads"], 32u + descriptors + (scatter_gather ? 2u : 0u));
-  EXPECT_EQ(port["writes"], 32u + descriptors + (scatter_gather ? 2u : 0u));
+  EXPECT_EQ(port["reads"], 32u + delay_test_bursts + descriptors + (scatter_gather ? 2u : 0u));
+  EXPECT_EQ(port["writes"], 32u + delay_test_bursts + descriptors + (scatter_gather ? 2u : 0u));
 }
 }  // namespace
 

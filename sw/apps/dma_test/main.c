@@ -19,13 +19,14 @@
 
 struct dma_test_results dma_test_results;
 static struct dma_descriptor mm2s_chain[DMA_TEST_DESCRIPTORS], s2mm_chain[DMA_TEST_DESCRIPTORS];
-static volatile int ioc_count, err_count;
+static volatile int ioc_count, err_count, delay_count;
 
 static void on_dma(unsigned id) {
   const enum dma_channel ch = id == SLAMVP_IRQ_DMA_MM2S ? DMA_CHANNEL_MM2S : DMA_CHANNEL_S2MM;
   const uint32_t sr = dma_status(ch);
   if (sr & DMA_SR_IOC_IRQ) ++ioc_count;
   if (sr & DMA_SR_ERR_IRQ) ++err_count;
+  if (sr & DMA_SR_DLY_IRQ) ++delay_count;
   dma_clear(ch, sr & (DMA_SR_IOC_IRQ | DMA_SR_DLY_IRQ | DMA_SR_ERR_IRQ));
 }
 
@@ -102,6 +103,20 @@ int main(void) {
   r->data_matches = memcmp(src, dst, DMA_TEST_BYTES) == 0;
   r->ioc_cleared = both(DMA_SR_IOC_IRQ, 0); /* the handler cleared them */
 
+  if (r->scatter_gather) {
+    /* Fewer completions than the threshold: the delay timer interrupts (IRQDelay 1: 125 clocks). */
+    dma_reset();
+    const uint32_t piece = DMA_TEST_BYTES / DMA_TEST_DESCRIPTORS;
+    const uint32_t srcs[2] = {SOURCE, SOURCE + piece}, dsts[2] = {DESTINATION, DESTINATION + piece};
+    dma_chain(mm2s_chain, 2, srcs, piece, 1);
+    dma_chain(s2mm_chain, 2, dsts, piece, 0);
+    const uint32_t delay = DMA_CR_DLY_IRQ_EN | DMA_CR_IOC_IRQ_EN | (1u << DMA_CR_IRQ_DELAY_SHIFT);
+    dma_start_chain(DMA_CHANNEL_S2MM, &s2mm_chain[0], &s2mm_chain[1], delay, 4);
+    dma_start_chain(DMA_CHANNEL_MM2S, &mm2s_chain[0], &mm2s_chain[1], delay, 4);
+    wait_for(&delay_count, 2);
+    r->delay_interrupts = (uint32_t)delay_count;
+  }
+
   /* A source nothing decodes: DMADecErr, an error interrupt, the channel halts. */
   trace_begin(2, "errors");
   dma_reset();
@@ -139,7 +154,8 @@ int main(void) {
               r->ioc_interrupts == 2 && r->data_matches && r->s2mm_bytes == DMA_TEST_BYTES &&
               r->descriptors_complete == (r->scatter_gather ? 2 * DMA_TEST_DESCRIPTORS : 0) &&
               r->eof_on_last && r->ioc_cleared && r->decode_error && r->error_interrupts == 1 &&
-              r->internal_error && r->reset_clears;
+              r->internal_error && r->reset_clears &&
+              r->delay_interrupts == (r->scatter_gather ? 2u : 0u);
   printf(
       "dma_test: %s mode: halted/idle %u/%u/%u ioc=%u data=%s bytes=%u descriptors=%u eof=%u "
       "decerr=%u errirq=%u interr=%u reset=%u: %s\n",

@@ -21,9 +21,11 @@ struct dma_test_results {
   uint32_t ioc_cleared;          /* IOC_Irq write-1-to-clear */
   uint32_t decode_error;         /* a bad address: DMADecErr, Err_Irq, Halted */
   uint32_t error_interrupts;
-  uint32_t internal_error; /* a zero length: DMAIntErr */
-  uint32_t reset_clears;   /* after a reset: Halted, no error bits */
-  uint32_t passed;         /* all of the above */
+  uint32_t internal_error;   /* a zero length: DMAIntErr */
+  uint32_t reset_clears;     /* after a reset: Halted, no error bits */
+  uint32_t delay_interrupts; /* SG: two descriptors below a threshold of 4, IRQDelay 1: one per
+                                channel */
+  uint32_t passed;           /* all of the above */
 };
 
 #endif

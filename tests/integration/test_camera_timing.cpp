@@ -116,3 +116,18 @@ TEST(CameraSources, AFolderSourceEndsTheRunWhenItRunsOut) {
   EXPECT_EQ(m["frames"]["count"], images_in_folder);
   EXPECT_EQ(m["camera"]["frames"], images_in_folder);
 }
+
+TEST(CameraSources, AnUnreadableImageFailsTheRunNamingTheFrameAndTheFile) {
+  const std::string dir = test::fresh_directory("camera-bad-image");
+  std::filesystem::create_directories(dir + "/images");
+  test::write_file(dir + "/images/000.png", "not a PNG");
+  const auto r = run_default(dir + "/run", {"traffic=[]", "camera.source.kind=folder",
+                                            "camera.source.path=" + dir + "/images"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("slamvp: error: slamvp/camera: frame 0: " + dir +
+                       "/images/000.png: not a readable image\n"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/run"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/run.failed/metrics.json"));
+}

@@ -188,3 +188,16 @@ TEST(VdmaModel, GeometryMismatchesSetTheSofAndEolErrors) {
   EXPECT_EQ(b.access(false, VDMA_S2MM_HSIZE), 0u);
   EXPECT_EQ(b.access(false, VDMA_S2MM_SR) & 0xFFF0u, 0u);
 }
+
+TEST(VdmaModel, ParkModeWritesEveryFrameIntoTheParkedBuffer) {
+  Bench b(vdma_config(4096, 8, 16));
+  b.access(true, VDMA_PARK_PTR, 1u << VDMA_PARK_WR_REF_SHIFT);
+  b.start(0);  // Circular_Park = 0: park
+  sc_core::sc_start(sc_core::sc_time(66, sc_core::SC_US));
+  EXPECT_EQ(b.vdma.frames_written(), 2u);
+  EXPECT_EQ(b.vdma.buffer_of(0), 0x3000u);
+  EXPECT_EQ(b.vdma.buffer_of(1), 0x3000u);
+  EXPECT_EQ(b.access(false, VDMA_PARK_PTR) >> VDMA_PARK_WR_STORE_SHIFT & 0x1Fu, 1u);
+  EXPECT_EQ(b.memory.bytes[0x3000 + 100 * 7 + 63], static_cast<uint8_t>(63 + 21 + 7));  // frame 1
+  EXPECT_EQ(b.memory.bytes[0x1000], 0);  // buffer 0 untouched
+}

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "vp/kernel/report.h"
+
 namespace vp {
 
 Camera::Camera(sc_core::sc_module_name name, const CameraConfig& config,
@@ -51,7 +53,12 @@ void Camera::run() {
   for (uint64_t n = 0; !available || n < *available; ++n) {
     const sc_core::sc_time start = pixel_time(n, 0, 0);
     wait(start - sc_core::sc_time_stamp());
-    SourceFrame f = source_->frame(n, start.to_seconds());
+    SourceFrame f;
+    try {
+      f = source_->frame(n, start.to_seconds());
+    } catch (const std::exception& e) {
+      report_error("slamvp/camera", "frame " + std::to_string(n) + ": " + e.what());
+    }
     image_ = f.grey;
     truth_.record(n, f);
     frames_.start(n, start);

@@ -15,7 +15,9 @@ std::unique_ptr<ImageSource> image_source(const Scenario& s) {
     return make_image_source(s.camera, std::filesystem::path(s.file).parent_path().string(),
                              s.run.seed);
   } catch (const std::exception& e) {
-    throw std::runtime_error(s.source.where("camera.source") + ": camera.source: " + e.what());
+    const std::string key =
+        s.camera.source.kind == "synthetic" ? "camera.source" : "camera.source.path";
+    throw std::runtime_error(s.source.where(key) + ": " + key + ": " + e.what());
   }
 }
 }  // namespace

@@ -57,6 +57,12 @@ std::vector<std::string> validate(const Scenario& s) {
     }
   }
 
+  if (s.camera.source.kind != "synthetic" && s.camera.source.path.empty()) {
+    p.add("camera.source.kind",
+          "the " + s.camera.source.kind +
+              " source needs camera.source.path (the folder or data-set root)");
+  }
+
   // The cache's geometry: power-of-two sizes, at least one set.
   const CacheConfig& cache = s.platform.cpu.cache;
   auto power_of_two = [](uint64_t v) { return v != 0 && (v & (v - 1)) == 0; };

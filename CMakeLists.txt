@@ -57,6 +57,7 @@ ExternalProject_Add(firmware
   BUILD_ALWAYS ON
   INSTALL_COMMAND "")
 
+add_subdirectory(ip)
 add_subdirectory(vp)
 
 enable_testing()

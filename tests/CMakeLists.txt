@@ -30,9 +30,10 @@ add_executable(slamvp_model_tests
   unit/test_synthetic_scene.cpp
   unit/test_image_sources.cpp
   unit/test_vdma.cpp
+  unit/test_fast_brief_core.cpp
   support/process.cpp
 )
-target_link_libraries(slamvp_model_tests PRIVATE slamvp_core GTest::gtest slamvp_warnings)
+target_link_libraries(slamvp_model_tests PRIVATE slamvp_core fast_brief_core GTest::gtest slamvp_warnings)
 target_compile_definitions(slamvp_model_tests PRIVATE
   SLAMVP_FIRMWARE_DIR="${SLAMVP_FIRMWARE_DIR}"
   SLAMVP_BINARY="$<TARGET_FILE:slamvp>"

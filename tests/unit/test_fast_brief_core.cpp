@@ -1,0 +1,123 @@
+// The FAST + BRIEF core: its keypoints equal cv::FAST(TYPE_9_16) exactly, on
+// the shared sample images and on synthetic frames, at thresholds 10, 20, 40
+// with and without NMS (OpenCV reports a response only with NMS: scores are
+// compared there), and the BRIEF pattern table is what its documented
+// generator gives.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <opencv2/features2d.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <set>
+#include <tuple>
+
+#include "ip/fast_brief/brief_pattern.h"
+#include "ip/fast_brief/core.h"
+#include "vp/camera/synthetic_scene.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fast_brief::ImageView view(const cv::Mat& m) {
+  return {m.data, m.cols, m.rows, static_cast<std::ptrdiff_t>(m.step)};
+}
+
+void expect_same_as_opencv(const cv::Mat& grey, const std::string& what) {
+  for (int t : {10, 20, 40}) {
+    for (bool nms : {false, true}) {
+      std::vector<cv::KeyPoint> kp;
+      cv::FAST(grey, kp, t, nms, cv::FastFeatureDetector::TYPE_9_16);
+      const auto ours = fast_brief::detect(view(grey), t, nms);
+      ASSERT_EQ(ours.size(), kp.size()) << what << " t=" << t << " nms=" << nms;
+      for (size_t i = 0; i < kp.size(); ++i) {
+        ASSERT_EQ(ours[i].x, static_cast<int>(kp[i].pt.x)) << what << " #" << i;
+        ASSERT_EQ(ours[i].y, static_cast<int>(kp[i].pt.y)) << what << " #" << i;
+        if (nms) {
+          ASSERT_EQ(ours[i].score, static_cast<int>(kp[i].response)) << what << " #" << i;
+        }
+        ASSERT_GE(ours[i].score, t);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+TEST(FastBriefCore, KeypointsEqualOpenCvOnTheSampleImages) {
+  const fs::path images = fs::path(SLAMVP_SOURCE_DIR) / ".." / "shared" / "data" / "images";
+  if (!fs::is_directory(images)) GTEST_SKIP() << images << " is absent: skipped";
+  size_t count = 0;
+  for (const auto& e : fs::directory_iterator(images)) {
+    const cv::Mat grey = cv::imread(e.path().string(), cv::IMREAD_GRAYSCALE);
+    if (grey.empty()) continue;
+    expect_same_as_opencv(grey, e.path().filename().string());
+    ++count;
+  }
+  EXPECT_GT(count, 0u);
+}
+
+TEST(FastBriefCore, KeypointsEqualOpenCvOnSyntheticFrames) {
+  const vp::SyntheticScene scene("room_box", 3);
+  const auto k = vp::PinholeIntrinsics::from_fov(640, 480, 60);
+  for (int n = 0; n < 20; ++n) {
+    const vp::Pose pose = vp::Trajectory(n % 2 ? "shake" : "circle", 0.5, 3).at(0.1 * n);
+    cv::Mat grey, depth;
+    scene.render(pose, k, grey, depth);
+    expect_same_as_opencv(grey, "synthetic frame " + std::to_string(n));
+  }
+}
+
+TEST(FastBriefCore, ScoreIsTheLargestThresholdThatKeepsTheCorner) {
+  // A bright pixel on a dark ground: every circle pixel is 100 darker.
+  cv::Mat m(9, 9, CV_8UC1, cv::Scalar(50));
+  m.at<uint8_t>(4, 4) = 150;
+  EXPECT_EQ(fast_brief::fast_score(view(m), 4, 4), 99);
+  EXPECT_EQ(fast_brief::detect(view(m), 99, false).size(), 1u);
+  EXPECT_EQ(fast_brief::detect(view(m), 100, false).size(), 0u);
+  // Eight darker circle pixels in a row are not enough.
+  for (int k = 8; k < 16; ++k)
+    m.at<uint8_t>(4 + fast_brief::kCircle[k][1], 4 + fast_brief::kCircle[k][0]) = 150;
+  EXPECT_LT(fast_brief::fast_score(view(m), 4, 4), 0);
+}
+
+TEST(FastBriefCore, BriefPatternIsWhatItsGeneratorGives) {
+  uint64_t state = BRIEF_PATTERN_SEED;
+  auto next = [&] {
+    uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  };
+  auto uniform = [&] { return static_cast<double>(next() >> 11) * 0x1.0p-53; };
+  auto coord = [&] {
+    const double u1 = 1.0 - uniform(), u2 = uniform();
+    const long v = std::lround(1.8 * std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * M_PI * u2));
+    return static_cast<int>(std::clamp(v, -4L, 4L));
+  };
+  std::set<std::tuple<int, int, int, int>> seen;
+  for (int m = 0; m < BRIEF_PAIRS;) {
+    const int a = coord(), b = coord(), c = coord(), d = coord();
+    if ((a == c && b == d) || seen.count({a, b, c, d}) || seen.count({c, d, a, b})) continue;
+    seen.insert({a, b, c, d});
+    EXPECT_EQ(brief_pattern[m][0], a) << m;
+    EXPECT_EQ(brief_pattern[m][1], b) << m;
+    EXPECT_EQ(brief_pattern[m][2], c) << m;
+    EXPECT_EQ(brief_pattern[m][3], d) << m;
+    ++m;
+  }
+}
+
+TEST(FastBriefCore, BriefBitsFollowThePairsAndThePackingRule) {
+  cv::Mat m(9, 9, CV_8UC1);
+  for (int y = 0; y < 9; ++y)
+    for (int x = 0; x < 9; ++x)
+      m.at<uint8_t>(y, x) = static_cast<uint8_t>(x * 9 + y);  // grows with x, then y
+  const fast_brief::Descriptor d = fast_brief::brief(view(m), 4, 4);
+  for (int i = 0; i < BRIEF_PAIRS; ++i) {
+    const signed char* p = brief_pattern[i];
+    const bool expected = (p[0] * 9 + p[1]) < (p[2] * 9 + p[3]);
+    EXPECT_EQ((d[static_cast<size_t>(i / 8)] >> (i % 8)) & 1, expected ? 1 : 0) << i;
+  }
+}

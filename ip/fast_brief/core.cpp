@@ -37,6 +37,16 @@ std::vector<Corner> detect(const ImageView& image, int threshold, bool nms) {
   std::vector<bool> corner(score.size(), false);
   for (int y = 3; y < image.height - 3; ++y) {
     for (int x = 3; x < image.width - 3; ++x) {
+      // Any 9-pixel arc holds two of the circle pixels 0, 4, 8, 12: unless two
+      // of them are beyond the threshold the same way, there is no corner.
+      const int v = image.at(x, y);
+      int brighter = 0, darker = 0;
+      for (int k = 0; k < 16; k += 4) {
+        const int p = image.at(x + kCircle[k][0], y + kCircle[k][1]);
+        brighter += p > v + threshold;
+        darker += p < v - threshold;
+      }
+      if (brighter < 2 && darker < 2) continue;
       const int s = fast_score(image, x, y);
       if (s < threshold) continue;
       score[static_cast<size_t>(y) * w + static_cast<size_t>(x)] = s;

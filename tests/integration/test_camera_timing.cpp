@@ -3,6 +3,7 @@
 // parameters (an odd pixel clock, so rounding to picoseconds shows).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -88,8 +89,16 @@ TEST(CameraSources, TheSyntheticSourceWritesItsGroundTruthNextToTheRun) {
   EXPECT_DOUBLE_EQ(stamps[0], 0.0);
   EXPECT_NEAR(stamps[1], 800.0 * 525.0 / 25175000.0, 1e-9);
   const std::string k = test::read_file(dir + "/run/intrinsics.yaml");
-  EXPECT_NE(k.find("fx: 554.256258422\n"), std::string::npos) << k;  // 320 / tan(30 degrees)
-  EXPECT_NE(k.find("cx: 319.500000000\n"), std::string::npos) << k;
+  // fx = (width / 2) / tan(fov / 2), cx = (width - 1) / 2, from the scenario's defaults.
+  const vp::Scenario sc = vp::config::load_scenario(
+      std::string(SLAMVP_SOURCE_DIR) + "/scenarios/default.yaml", {"traffic=[]"});
+  char fx[64], cx[64];
+  std::snprintf(fx, sizeof fx, "fx: %.9f\n",
+                0.5 * static_cast<double>(sc.camera.width) /
+                    std::tan(0.5 * sc.camera.source.fov_deg * M_PI / 180.0));
+  std::snprintf(cx, sizeof cx, "cx: %.9f\n", 0.5 * static_cast<double>(sc.camera.width - 1));
+  EXPECT_NE(k.find(fx), std::string::npos) << k << " lacks " << fx;
+  EXPECT_NE(k.find(cx), std::string::npos) << k << " lacks " << cx;
   for (size_t n = 0; n < stamps.size(); ++n) {
     char name[48];
     std::snprintf(name, sizeof name, "/run/depth/%06zu.png", n);

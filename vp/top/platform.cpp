@@ -60,32 +60,32 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
   bind_to_ddr(debug_socket);
   ddr_base_ = d.base;
 
+  // A bus master onto its port; with protocol checks, through a checker of the
+  // master's side (the interconnect splits long transactions into legal bursts).
+  auto attach_master = [&](auto& socket, const std::string& port, const std::string& master) {
+    if (!check) {
+      bus.attach(socket, port);
+      return;
+    }
+    checkers.push_back(std::make_unique<ProtocolChecker>(
+        ("check_" + master).c_str(), bus.port_bytes(bus.port_index(port)), max_beats,
+        ProtocolChecker::Mode::Report, false));
+    socket.bind(checkers.back()->target_socket);
+    bus.attach(checkers.back()->initiator_socket, port);
+  };
+
   if (s.platform.vdma.enabled) {
     const int port = bus.port_index(s.platform.vdma.port);
     vdma = std::make_unique<Vdma>("vdma", s.platform.vdma, bus.port_bytes(port), frames, stats,
                                   tracer);
     camera.subscribe(*vdma);
-    if (check) {
-      checkers.push_back(std::make_unique<ProtocolChecker>(
-          "check_vdma", bus.port_bytes(port), max_beats, ProtocolChecker::Mode::Report, false));
-      vdma->master.socket.bind(checkers.back()->target_socket);
-      bus.attach(checkers.back()->initiator_socket, s.platform.vdma.port);
-    } else {
-      bus.attach(vdma->master.socket, s.platform.vdma.port);
-    }
+    attach_master(vdma->master.socket, s.platform.vdma.port, "vdma");
   }
 
   if (s.platform.dma.enabled) {
     const int port = bus.port_index(s.platform.dma.port);
     dma = std::make_unique<AxiDma>("dma", s.platform.dma, bus.port_bytes(port), stats, tracer);
-    if (check) {
-      checkers.push_back(std::make_unique<ProtocolChecker>(
-          "check_dma", bus.port_bytes(port), max_beats, ProtocolChecker::Mode::Report, false));
-      dma->master.socket.bind(checkers.back()->target_socket);
-      bus.attach(checkers.back()->initiator_socket, s.platform.dma.port);
-    } else {
-      bus.attach(dma->master.socket, s.platform.dma.port);
-    }
+    attach_master(dma->master.socket, s.platform.dma.port, "dma");
   }
 
   for (size_t i = 0; i < d.preload.size(); ++i) {
@@ -168,16 +168,7 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
     const int port = bus.port_index(t.port);
     traffic.push_back(std::make_unique<TrafficGenerator>(t.name.c_str(), t, s.run.seed, stats,
                                                          tracer, bus.port_bytes(port)));
-    if (check) {
-      // The master's side: the interconnect splits long transactions into legal bursts.
-      checkers.push_back(std::make_unique<ProtocolChecker>(("check_" + t.name).c_str(),
-                                                           bus.port_bytes(port), max_beats,
-                                                           ProtocolChecker::Mode::Report, false));
-      traffic.back()->socket.bind(checkers.back()->target_socket);
-      bus.attach(checkers.back()->initiator_socket, t.port);
-    } else {
-      bus.attach(traffic.back()->socket, t.port);
-    }
+    attach_master(traffic.back()->socket, t.port, t.name);
   }
 }
 

@@ -12,6 +12,11 @@ constexpr uint32_t kErrorBits = DMA_SR_INT_ERR | DMA_SR_SLV_ERR | DMA_SR_DEC_ERR
                                 DMA_SR_SG_INT_ERR | DMA_SR_SG_SLV_ERR | DMA_SR_SG_DEC_ERR;
 constexpr uint32_t kIrqBits = DMA_SR_IOC_IRQ | DMA_SR_DLY_IRQ | DMA_SR_ERR_IRQ;
 
+// DECERR (no target at the address) or SLVERR (the target failed), as status bits.
+uint32_t error_bits(tlm::tlm_response_status status, uint32_t decode, uint32_t slave) {
+  return status == tlm::TLM_ADDRESS_ERROR_RESPONSE ? decode : slave;
+}
+
 uint32_t word(const uint8_t* p) {
   uint32_t v;
   std::memcpy(&v, p, 4);
@@ -265,7 +270,7 @@ bool AxiDma::fetch(Channel& c, uint32_t address, Descriptor& d) {
               });
   while (!done) wait(arrived);
   if (status != tlm::TLM_OK_RESPONSE) {
-    fail(c, status == tlm::TLM_ADDRESS_ERROR_RESPONSE ? DMA_SR_SG_DEC_ERR : DMA_SR_SG_SLV_ERR);
+    fail(c, error_bits(status, DMA_SR_SG_DEC_ERR, DMA_SR_SG_SLV_ERR));
     return false;
   }
   d = Descriptor{address, word(bytes + DMA_BD_NXTDESC), word(bytes + DMA_BD_BUFFER),
@@ -291,7 +296,7 @@ void AxiDma::write_status(Channel& c, const Descriptor& d, uint32_t status_word)
                });
   while (!done) wait(written);
   if (status != tlm::TLM_OK_RESPONSE)
-    fail(c, status == tlm::TLM_ADDRESS_ERROR_RESPONSE ? DMA_SR_SG_DEC_ERR : DMA_SR_SG_SLV_ERR);
+    fail(c, error_bits(status, DMA_SR_SG_DEC_ERR, DMA_SR_SG_SLV_ERR));
 }
 
 bool AxiDma::mm2s_buffer(Channel& c, uint32_t addr, uint32_t length, bool end_of_packet) {
@@ -328,7 +333,7 @@ void AxiDma::mm2s_stream_out() {
     std::shared_ptr<ReadBurst> b = staged_.front();
     if (b->error) {
       staged_.clear();
-      fail(mm2s_, b->status == tlm::TLM_ADDRESS_ERROR_RESPONSE ? DMA_SR_DEC_ERR : DMA_SR_SLV_ERR);
+      fail(mm2s_, error_bits(b->status, DMA_SR_DEC_ERR, DMA_SR_SLV_ERR));
       staged_event_.notify(sc_core::SC_ZERO_TIME);
       continue;
     }
@@ -368,8 +373,7 @@ bool AxiDma::s2mm_buffer(Channel& c, uint32_t addr, uint32_t length, uint32_t* r
   while (s2mm_writes_pending_ > 0) wait(s2mm_write_done_);
   if (s2mm_write_error_) {
     s2mm_write_error_ = false;
-    fail(c,
-         s2mm_error_status_ == tlm::TLM_ADDRESS_ERROR_RESPONSE ? DMA_SR_DEC_ERR : DMA_SR_SLV_ERR);
+    fail(c, error_bits(s2mm_error_status_, DMA_SR_DEC_ERR, DMA_SR_SLV_ERR));
     return false;
   }
   c.bytes += *received;

@@ -44,6 +44,10 @@ std::optional<uint64_t> Vdma::buffer_of(uint64_t camera_frame) const {
   return it->second;
 }
 
+uint32_t Vdma::frames_per_interrupt() const {
+  return std::max(1u, (cr_ >> VDMA_CR_IRQ_FRAME_COUNT_SHIFT) & 0xFFu);  // IRQFrameCount 0 acts as 1
+}
+
 uint32_t Vdma::status() const {
   const bool halted = !(cr_ & VDMA_CR_RS) && queue_.empty() && master.in_flight() == 0;
   return sr_ | (halted ? VDMA_SR_HALTED : 0u) | (frames_to_irq_ << VDMA_SR_IRQ_FRAME_COUNT_SHIFT);
@@ -92,7 +96,7 @@ void Vdma::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&) {
           started_ = false;  // halt: no new lines; writes in flight complete
           in_frame_ = false;
         }
-        frames_to_irq_ = std::max(1u, (cr_ >> VDMA_CR_IRQ_FRAME_COUNT_SHIFT) & 0xFFu);
+        frames_to_irq_ = frames_per_interrupt();
         break;
       }
       case VDMA_S2MM_SR:
@@ -297,7 +301,7 @@ void Vdma::completions() {
                        std::min(p.first_issue, at), at,
                        {{"frame", frame}, {"buffer", format_hex(p.buffer_address)}});
       if (--frames_to_irq_ == 0) {
-        frames_to_irq_ = std::max(1u, (cr_ >> VDMA_CR_IRQ_FRAME_COUNT_SHIFT) & 0xFFu);
+        frames_to_irq_ = frames_per_interrupt();
         sr_ |= VDMA_SR_FRMCNT_IRQ;
         if ((cr_ & VDMA_CR_FRMCNT_IRQ_EN) && on_interrupt) on_interrupt();
       }

@@ -61,6 +61,7 @@ class Vdma : public sc_core::sc_module, public VideoSink {
 
   void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
   uint32_t status() const;
+  uint32_t frames_per_interrupt() const;
   void reset();
   void start_frame(uint64_t frame);
   void close_frame(uint64_t frame);

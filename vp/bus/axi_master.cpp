@@ -44,10 +44,6 @@ void AxiMasterPort::read(uint64_t address, uint8_t* read_into, unsigned length, 
   issue(false, address, read_into, length, std::move(done));
 }
 
-void AxiMasterPort::drain() {
-  while (!in_flight_.empty()) wait(response_);
-}
-
 void AxiMasterPort::issue(bool is_write, uint64_t address, uint8_t* data, unsigned length,
                           Done done) {
   while (true) {

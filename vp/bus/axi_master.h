@@ -45,10 +45,6 @@ class AxiMasterPort : public sc_core::sc_module, public tlm::tlm_mm_interface {
   void read(uint64_t address, uint8_t* read_into, unsigned length, Done done = {});
 
   unsigned in_flight() const { return static_cast<unsigned>(in_flight_.size()); }
-  // Notified whenever a response arrives.
-  const sc_core::sc_event& response_event() const { return response_; }
-  // Waits until nothing is in flight.
-  void drain();
 
   void free(tlm::tlm_generic_payload* gp) override;  // tlm_mm_interface
 

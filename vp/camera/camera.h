@@ -36,7 +36,6 @@ class Camera : public sc_core::sc_module {
   void subscribe(VideoSink& sink) { sinks_.push_back(&sink); }
 
   const VideoTiming& timing() const { return timing_; }
-  const ClockDomain& pixel_clock() const { return pixel_clock_; }
   // Time of pixel (x, y) of frame n.
   sc_core::sc_time pixel_time(uint64_t frame, uint64_t y, uint64_t x) const {
     return pixel_clock_.edge(timing_.pixel_edge(frame, y, x));
@@ -44,8 +43,6 @@ class Camera : public sc_core::sc_module {
   uint64_t frames_read_out() const { return frames_read_out_; }
   // True once a finite source has delivered its last frame and it has been read out.
   bool source_exhausted() const { return exhausted_; }
-  // The image of the frame being read out (or the last one).
-  const cv::Mat& current_image() const { return image_; }
 
   void finish();
 

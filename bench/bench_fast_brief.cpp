@@ -7,6 +7,7 @@
 #include <opencv2/features2d.hpp>
 
 #include "ip/fast_brief/core.h"
+#include "ip/fast_brief/stream_extractor.h"
 #include "vp/camera/synthetic_scene.h"
 
 namespace {
@@ -60,5 +61,26 @@ void BM_CoreFastBrief(benchmark::State& state) {
   state.counters["descriptors"] = static_cast<double>(descriptors.size());
 }
 BENCHMARK(BM_CoreFastBrief)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+namespace {
+
+// The IP model's datapath (ip/fast_brief/stream_extractor.h): the frame pushed
+// line by line, as the camera's line-mode beats bring it; FAST, NMS and a
+// descriptor for every feature.
+void BM_StreamExtractor(benchmark::State& state) {
+  fast_brief::StreamExtractor ex(frame().cols, frame().rows);
+  std::vector<fast_brief::Feature> features;
+  for (auto _ : state) {
+    features.clear();
+    ex.start_frame(20, true);
+    for (int y = 0; y < frame().rows; ++y)
+      ex.push(y, 0, frame().ptr<uint8_t>(y), frame().cols, features);
+    benchmark::DoNotOptimize(features.data());
+  }
+  state.counters["features"] = static_cast<double>(features.size());
+}
+BENCHMARK(BM_StreamExtractor)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -11,13 +11,17 @@ set(SLAMVP_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/..)
 add_library(bsp STATIC bsp/startup.S bsp/uart.c bsp/syscalls.c bsp/trace.c bsp/gic.c bsp/timer.c)
 target_include_directories(bsp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bsp ${SLAMVP_ROOT}/vp/periph)
 # Drivers for the platform's DMA engines and IPs (register maps from vp/periph and ip/).
-add_library(drivers STATIC drivers/vdma.c drivers/dma.c)
-target_include_directories(drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/drivers)
+add_library(drivers STATIC drivers/vdma.c drivers/dma.c drivers/fast_brief.c)
+target_include_directories(drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/drivers ${SLAMVP_ROOT}/ip)
 target_link_libraries(drivers PUBLIC bsp)
+# The vision algorithms on the CPU, the IPs' software twins (tables from ip/).
+add_library(vision STATIC vision/fast_brief_sw.c)
+target_include_directories(vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/vision)
+target_link_libraries(vision PUBLIC drivers)
 
 function(slamvp_app name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE drivers bsp)
+  target_link_libraries(${name} PRIVATE vision drivers bsp)
   # Startup first, so the vectors lead the image; the BSP's syscalls resolve newlib.
   target_link_options(${name} PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/bsp/link.ld -Wl,--whole-archive
                       $<TARGET_FILE:bsp> -Wl,--no-whole-archive)
@@ -33,3 +37,4 @@ slamvp_app(exit_code apps/exit_code/main.c)
 slamvp_app(memstress apps/memstress/main.c)
 slamvp_app(camera_frames apps/camera_frames/main.c)
 slamvp_app(dma_test apps/dma_test/main.c)
+slamvp_app(features apps/features/main.c)

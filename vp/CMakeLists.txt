@@ -46,6 +46,7 @@ add_library(slamvp_core STATIC
   periph/timer/global_timer.cpp
   periph/vdma/vdma.cpp
   periph/axi_dma/axi_dma.cpp
+  ${PROJECT_SOURCE_DIR}/ip/fast_brief/model.cpp
   camera/camera.cpp
   top/frame_table.cpp
   top/platform.cpp
@@ -53,7 +54,7 @@ add_library(slamvp_core STATIC
   top/run.cpp
 )
 pkg_check_modules(Unicorn REQUIRED IMPORTED_TARGET unicorn)
-target_link_libraries(slamvp_core PUBLIC slamvp_config slamvp_systemc nlohmann_json::nlohmann_json PkgConfig::Unicorn ${OpenCV_LIBS}
+target_link_libraries(slamvp_core PUBLIC slamvp_config slamvp_systemc nlohmann_json::nlohmann_json PkgConfig::Unicorn fast_brief_core ${OpenCV_LIBS}
                                   PRIVATE slamvp_warnings)
 
 add_executable(slamvp cli/main.cpp)

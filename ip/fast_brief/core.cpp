@@ -14,15 +14,31 @@ int fast_score(const ImageView& image, int x, int y) {
   const int v = image.at(x, y);
   int d[16];
   for (int k = 0; k < 16; ++k) d[k] = v - image.at(x + kCircle[k][0], y + kCircle[k][1]);
+  return fast_score_from_differences(d);
+}
+
+int fast_score_from_differences(const int d[16]) {
+  // The smallest of each 9 contiguous differences (and of their negations),
+  // by doubling windows: 2, 4, 8, then the 9th; the score is the best arc's.
+  int dark[32], bright[32];
+  for (int k = 0; k < 32; ++k) {
+    dark[k] = d[k % 16];
+    bright[k] = -d[k % 16];
+  }
   int best = -1000;
-  for (int start = 0; start < 16; ++start) {
-    int darker = 1000, brighter = 1000;  // the arc's smallest v - I, and smallest I - v
-    for (int i = 0; i < 9; ++i) {
-      const int di = d[(start + i) % 16];
-      darker = std::min(darker, di);
-      brighter = std::min(brighter, -di);
-    }
-    best = std::max({best, darker, brighter});
+  int dark2[30], bright2[30], dark4[28], bright4[28];
+  for (int k = 0; k < 30; ++k) {
+    dark2[k] = std::min(dark[k], dark[k + 1]);
+    bright2[k] = std::min(bright[k], bright[k + 1]);
+  }
+  for (int k = 0; k < 28; ++k) {
+    dark4[k] = std::min(dark2[k], dark2[k + 2]);
+    bright4[k] = std::min(bright2[k], bright2[k + 2]);
+  }
+  for (int k = 0; k < 16; ++k) {
+    const int dark9 = std::min({dark4[k], dark4[k + 4], dark[k + 8]});
+    const int bright9 = std::min({bright4[k], bright4[k + 4], bright[k + 8]});
+    best = std::max({best, dark9, bright9});
   }
   return best - 1;
 }
@@ -70,11 +86,14 @@ std::vector<Corner> detect(const ImageView& image, int threshold, bool nms) {
 }
 
 Descriptor brief(const ImageView& image, int x, int y) {
+  auto pixel = [&](int px, int py) {
+    return image.at(std::clamp(px, 0, image.width - 1), std::clamp(py, 0, image.height - 1));
+  };
   Descriptor d{};
   for (int m = 0; m < BRIEF_PAIRS; ++m) {
     const signed char* p = brief_pattern[m];
-    if (image.at(x + p[0], y + p[1]) < image.at(x + p[2], y + p[3]))
-      d[static_cast<size_t>(m / 8)] |= static_cast<uint8_t>(1u << (m % 8));
+    const bool bit = pixel(x + p[0], y + p[1]) < pixel(x + p[2], y + p[3]);
+    d[static_cast<size_t>(m / 8)] |= static_cast<uint8_t>(bit << (m % 8));
   }
   return d;
 }

@@ -26,6 +26,8 @@ extern const int kCircle[16][2];
 // v + t or all darker than v - t, strictly), i.e. the best 9-arc's smallest
 // difference minus 1; -1 or less when no arc is all brighter or all darker.
 int fast_score(const ImageView& image, int x, int y);
+// The same from the 16 differences d[k] = centre - circle pixel k.
+int fast_score_from_differences(const int d[16]);
 
 struct Corner {
   int x, y;
@@ -39,7 +41,9 @@ struct Corner {
 std::vector<Corner> detect(const ImageView& image, int threshold, bool nms);
 
 // BRIEF-128 on the 9 x 9 patch: bit m is 1 when I(p0) < I(p1) for pair m of
-// the pattern (brief_pattern.h); bit m is bit (m % 8) of byte m / 8.
+// the pattern (brief_pattern.h); bit m is bit (m % 8) of byte m / 8. A pixel
+// of the patch outside the image reads as the nearest pixel of the image
+// (coordinates clamped; ours), so corners 3 pixels from the border have one.
 using Descriptor = std::array<uint8_t, 16>;
 Descriptor brief(const ImageView& image, int x, int y);
 

@@ -14,6 +14,7 @@
 
 #include "ip/fast_brief/brief_pattern.h"
 #include "ip/fast_brief/core.h"
+#include "ip/fast_brief/stream_extractor.h"
 #include "vp/camera/synthetic_scene.h"
 
 namespace fs = std::filesystem;
@@ -120,4 +121,97 @@ TEST(FastBriefCore, BriefBitsFollowThePairsAndThePackingRule) {
     const bool expected = (p[0] * 9 + p[1]) < (p[2] * 9 + p[3]);
     EXPECT_EQ((d[static_cast<size_t>(i / 8)] >> (i % 8)) & 1, expected ? 1 : 0) << i;
   }
+}
+
+// --- the stream extractor (the IP's datapath) -------------------------------------------
+
+namespace {
+
+// Pushes `grey` through the extractor in chunks of `chunk` pixels (0: whole
+// lines) and returns the features in the order they were decided.
+std::vector<fast_brief::Feature> stream(const cv::Mat& grey, int t, bool nms, int chunk) {
+  fast_brief::StreamExtractor ex(grey.cols, grey.rows);
+  ex.start_frame(t, nms);
+  std::vector<fast_brief::Feature> out;
+  for (int y = 0; y < grey.rows; ++y) {
+    const int step = chunk ? chunk : grey.cols;
+    for (int x = 0; x < grey.cols; x += step)
+      ex.push(y, x, grey.ptr<uint8_t>(y) + x, std::min(step, grey.cols - x), out);
+  }
+  EXPECT_TRUE(ex.frame_done());
+  return out;
+}
+
+void expect_stream_same_as_opencv(const cv::Mat& grey, const std::string& what) {
+  for (int t : {10, 20, 40}) {
+    for (bool nms : {false, true}) {
+      std::vector<cv::KeyPoint> kp;
+      cv::FAST(grey, kp, t, nms, cv::FastFeatureDetector::TYPE_9_16);
+      const auto reference = fast_brief::detect(view(grey), t, nms);
+      for (int chunk : {0, 7}) {
+        const auto ours = stream(grey, t, nms, chunk);
+        ASSERT_EQ(ours.size(), kp.size()) << what << " t=" << t << " nms=" << nms;
+        for (size_t i = 0; i < kp.size(); ++i) {
+          ASSERT_EQ(ours[i].x, static_cast<int>(kp[i].pt.x)) << what << " #" << i;
+          ASSERT_EQ(ours[i].y, static_cast<int>(kp[i].pt.y)) << what << " #" << i;
+          if (nms) {
+            ASSERT_EQ(ours[i].score, static_cast<int>(kp[i].response)) << what;
+          }
+          ASSERT_EQ(ours[i].score, reference[i].score) << what << " #" << i;
+          ASSERT_EQ(ours[i].descriptor, fast_brief::brief(view(grey), ours[i].x, ours[i].y))
+              << what << " #" << i;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+TEST(FastBriefStream, EqualsOpenCvAndTheCoreOnTheSampleImages) {
+  const fs::path images = fs::path(SLAMVP_SOURCE_DIR) / ".." / "shared" / "data" / "images";
+  if (!fs::is_directory(images)) GTEST_SKIP() << images << " is absent: skipped";
+  size_t count = 0;
+  for (const auto& e : fs::directory_iterator(images)) {
+    const cv::Mat grey = cv::imread(e.path().string(), cv::IMREAD_GRAYSCALE);
+    if (grey.empty()) continue;
+    expect_stream_same_as_opencv(grey, e.path().filename().string());
+    ++count;
+  }
+  EXPECT_GT(count, 0u);
+}
+
+TEST(FastBriefStream, EqualsOpenCvAndTheCoreOnSyntheticFrames) {
+  const vp::SyntheticScene scene("room_box", 3);
+  const auto k = vp::PinholeIntrinsics::from_fov(640, 480, 60);
+  for (int n = 0; n < 20; ++n) {
+    const vp::Pose pose = vp::Trajectory(n % 2 ? "shake" : "circle", 0.5, 3).at(0.1 * n);
+    cv::Mat grey, depth;
+    scene.render(pose, k, grey, depth);
+    expect_stream_same_as_opencv(grey, "synthetic frame " + std::to_string(n));
+  }
+}
+
+TEST(FastBriefStream, DecidesEachCentreWhenItsWindowIsIn) {
+  // One corner at (10, 10) of a 32 x 24 image: decided by the pixel (14, 14),
+  // not before; a corner in the last candidate column and row only once its
+  // line, and the frame, have ended.
+  cv::Mat m(24, 32, CV_8UC1, cv::Scalar(50));
+  m.at<uint8_t>(10, 10) = 200;
+  m.at<uint8_t>(20, 28) = 200;  // (28, 20): the last candidate column and row
+  fast_brief::StreamExtractor ex(32, 24);
+  ex.start_frame(20, true);
+  std::vector<fast_brief::Feature> out;
+  for (int y = 0; y < 24; ++y) {
+    for (int x = 0; x < 32; ++x) {
+      ex.push(y, x, &m.at<uint8_t>(y, x), 1, out);
+      const bool first_in = y > 14 || (y == 14 && x >= 14);
+      const bool frame_over = y == 23 && x == 31;  // (32, 24) is in the blanking after it
+      ASSERT_EQ(out.size(), (first_in ? 1u : 0u) + (frame_over ? 1u : 0u)) << x << "," << y;
+    }
+  }
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[1].x, 28);
+  EXPECT_EQ(out[1].y, 20);
+  EXPECT_TRUE(ex.frame_done());
 }

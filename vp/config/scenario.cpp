@@ -37,6 +37,8 @@ void bind(Binder& b, RunConfig& c) {
   b.value(field(
       "protocol_checks", c.protocol_checks,
       "check TLM-2.0 base-protocol and AXI rules on every bus socket; a violation ends the run"));
+  b.value(field("dump_features", c.dump_features,
+                "write features/frame_NNNNNN.csv: each feature list the firmware reports"));
   bind_section(b, "trace", "what trace.json records", c.trace);
 }
 
@@ -172,6 +174,35 @@ void bind(Binder& b, SoftwareConfig& c) {
   b.value(name_list("dump_symbols", c.dump_symbols,
                     "firmware symbols (data objects) whose memory is written to symbols/NAME.bin "
                     "when the run ends, as the CPU sees it"));
+  bind_section(b, "mapping", "where each vision stage runs: hw (its IP) or sw (the CPU)",
+               c.mapping);
+}
+
+void bind(Binder& b, SoftwareConfig::Mapping& c) {
+  b.value(choice("extract", c.extract, {"hw", "sw"},
+                 "feature extraction: hw (the FAST + BRIEF IP) or sw (the same algorithm on the "
+                 "CPU, over the frame the VDMA wrote)"));
+}
+
+void bind(Binder& b, FastBriefConfig& c) {
+  b.value(field("enabled", c.enabled,
+                "put the FAST + BRIEF IP in the platform (camera stream in, records into the "
+                "AXI DMA's S2MM channel)"));
+  b.value(
+      field("threshold", c.threshold, "FAST threshold t (THRESHOLD's reset value)").at_most(255));
+  b.value(field("nms", c.nms, "3 x 3 non-maximum suppression (CONTROL.NMS's reset value)"));
+  b.value(field("max_features", c.max_features,
+                "features sent per frame at most; later ones are dropped (MAX_FEATURES's reset "
+                "value)")
+              .range(1, 65535));
+  b.value(field("pipeline_latency", c.pipeline_latency,
+                "pixel clocks from a feature's last window pixel to its record in the FIFO")
+              .range(1, 1024));
+  b.value(field("fifo", c.fifo, "the output FIFO in front of the stream").range(48, 1 << 20));
+}
+
+void bind(Binder& b, IpsConfig& c) {
+  bind_section(b, "fast_brief", "the FAST + BRIEF extractor IP (seed 001)", c.fast_brief);
 }
 
 void bind(Binder& b, PlatformConfig& c) {
@@ -280,6 +311,7 @@ void bind(Binder& b, TrafficConfig& c) {
 
 void bind(Binder& b, Scenario& c) {
   bind_section(b, "platform", "processor, bus and memory", c.platform);
+  bind_section(b, "ips", "the vision IPs in the programmable logic", c.ips);
   bind_section(b, "camera", "the camera's video timing", c.camera);
   bind_list(b, "traffic", "traffic generators: AXI masters that load the bus", c.traffic);
   bind_section(b, "software", "what the CPU runs", c.software);

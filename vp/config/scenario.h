@@ -27,6 +27,7 @@ struct RunConfig {
   Duration sim_time{0};
   uint64_t seed = 1;
   bool protocol_checks = true;  // a ProtocolChecker on every socket pair of the bus
+  bool dump_features = false;   // features/frame_NNNNNN.csv: the lists the firmware reports
   TraceConfig trace;
 };
 
@@ -136,6 +137,23 @@ struct DmaConfig {
   bool scatter_gather = true;    // C_INCLUDE_SG: descriptors; false: simple mode
 };
 
+// The FAST + BRIEF extractor IP (ip/fast_brief): the reset values of its
+// registers (threshold, nms, max_features) and its hardware parameters. It
+// takes the camera's stream and sends its feature records into the AXI DMA's
+// S2MM channel.
+struct FastBriefConfig {
+  bool enabled = false;
+  uint64_t threshold = 20;
+  bool nms = true;
+  uint64_t max_features = 1000;
+  uint64_t pipeline_latency = 12;  // pixel clocks from the decision pixel to the record
+  ByteSize fifo{2048};             // output FIFO: 512 x 32-bit, one BRAM18
+};
+
+struct IpsConfig {
+  FastBriefConfig fast_brief;
+};
+
 struct PlatformConfig {
   CpuConfig cpu;
   BusConfig bus;
@@ -149,6 +167,10 @@ struct SoftwareConfig {
       firmware;  // an app name from sw/apps (build/firmware/NAME.elf) or an ELF path; empty: no CPU
   std::vector<std::string>
       dump_symbols;  // firmware data objects written to DIR/symbols/NAME.bin at the end
+  // Where each stage of the vision pipeline runs: hw (its IP) or sw (the CPU).
+  struct Mapping {
+    std::string extract = "hw";
+  } mapping;
 };
 
 // Video timing of the camera. Defaults: VGA 640x480 in an 800x525 total at
@@ -218,6 +240,7 @@ struct Scenario {
   std::string name;  // the scenario file's stem
   std::string file;  // the scenario file as given
   PlatformConfig platform;
+  IpsConfig ips;
   CameraConfig camera;
   std::vector<TrafficConfig> traffic;
   SoftwareConfig software;
@@ -237,6 +260,9 @@ void bind(Binder& b, BusConfig& c);
 void bind(Binder& b, CpuConfig& c);
 void bind(Binder& b, PlatformConfig& c);
 void bind(Binder& b, SoftwareConfig& c);
+void bind(Binder& b, SoftwareConfig::Mapping& c);
+void bind(Binder& b, FastBriefConfig& c);
+void bind(Binder& b, IpsConfig& c);
 void bind(Binder& b, CameraConfig& c);
 void bind(Binder& b, TrafficConfig& c);
 void bind(Binder& b, Scenario& c);

@@ -184,6 +184,17 @@ std::vector<std::string> validate(const Scenario& s) {
       port_user[s.platform.dma.port] = "dma";
     names.insert("dma");
   }
+  if (s.ips.fast_brief.enabled) {
+    if (!s.platform.dma.enabled)
+      p.add("ips.fast_brief.enabled",
+            "the FAST + BRIEF IP sends its features into the AXI DMA's S2MM channel: set "
+            "platform.dma.enabled");
+    // The last centre column and row are decided in the blanking after them.
+    if (cam.h_total <= cam.width)
+      p.add("camera.h_total", "the FAST + BRIEF IP needs a blanking pixel after each line");
+    if (cam.v_total <= cam.height)
+      p.add("camera.v_total", "the FAST + BRIEF IP needs a blanking line after each frame");
+  }
   if (!s.software.firmware.empty() && s.platform.cpu.memory_model == "cache") {
     if (port_user.count("cpu"))
       p.add("platform.cpu.memory_model", "bus port 'cpu' already has a master ('" +

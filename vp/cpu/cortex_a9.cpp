@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "instruction_count.h"
+#include "vp/bus/error_reason.h"
 #include "vp/config/units.h"
 #include "vp/kernel/report.h"
 
@@ -277,6 +278,8 @@ uint64_t CortexA9::mmio(bool write, uint64_t address, unsigned size, uint64_t va
     faulted_ = true;
     fault_ = std::string("bus error (") + gp.get_response_string() + ") on " +
              (write ? "write" : "read");
+    const std::string reason = error_reason(gp);
+    if (!reason.empty()) fault_ += " (" + reason + ")";
     fault_address_ = address;
     uc_emu_stop(uc_);
     return 0;

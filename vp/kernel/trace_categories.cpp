@@ -9,6 +9,8 @@ const std::vector<TraceCategoryName>& trace_category_names() {
       {TraceCategory::Camera, "camera", "frame readout slices on the camera track"},
       {TraceCategory::Frames, "frames", "per-frame slices from first pixel to done"},
       {TraceCategory::Firmware, "fw", "firmware phases from trace markers, on the CPU track"},
+      {TraceCategory::Ip, "ip",
+       "vision IPs: a slice per frame from its first pixel to its results in memory"},
   };
   return names;
 }

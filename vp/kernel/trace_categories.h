@@ -10,11 +10,12 @@
 namespace vp {
 
 enum class TraceCategory : uint32_t {
-  Bus = 1u << 0,     // transactions as slices on their master's track
-  Memory = 1u << 1,  // memory controller activity and bandwidth counters
-  Camera = 1u << 2,  // frame (and later line) activity of the camera
-  Frames = 1u << 3,  // per-frame pipeline slices (start to done)
+  Bus = 1u << 0,       // transactions as slices on their master's track
+  Memory = 1u << 1,    // memory controller activity and bandwidth counters
+  Camera = 1u << 2,    // frame (and later line) activity of the camera
+  Frames = 1u << 3,    // per-frame pipeline slices (start to done)
   Firmware = 1u << 4,  // firmware phases from trace markers, on the CPU track
+  Ip = 1u << 5,        // vision IPs: a slice per frame they process
 };
 
 struct TraceCategoryName {

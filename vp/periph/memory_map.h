@@ -20,11 +20,13 @@
 #define SLAMVP_PL_SIZE 0x40000000u
 #define SLAMVP_AXI_DMA_BASE 0x40400000u /* AXI DMA */
 #define SLAMVP_VDMA_BASE 0x43000000u    /* AXI VDMA */
+#define SLAMVP_FAST_BRIEF_BASE 0x43C00000u /* FAST + BRIEF extractor (a custom AXI4-Lite IP) */
 
 /* GIC-lite inputs of the PL's interrupts (the Zynq's IRQ_F2P lines; GIC-lite
  * numbers them from 0, the peripherals' private timer interrupt is 27). */
 #define SLAMVP_IRQ_VDMA_S2MM 4u
 #define SLAMVP_IRQ_DMA_MM2S 5u
 #define SLAMVP_IRQ_DMA_S2MM 6u
+#define SLAMVP_IRQ_FAST_BRIEF 7u
 
 #endif

@@ -26,6 +26,22 @@ int FrameTable::add_time_column(const std::string& name, bool required_for_done)
   return static_cast<int>(columns_.size()) - 1;
 }
 
+int FrameTable::add_count_column(const std::string& name) {
+  const int index = add_time_column(name, false);
+  columns_.back().count = true;
+  return index;
+}
+
+bool FrameTable::is_set(uint64_t frame, int column) const {
+  const auto it = rows_.find(frame);
+  return it != rows_.end() && static_cast<size_t>(column) < it->second.times_ps.size() &&
+         it->second.times_ps[static_cast<size_t>(column)].has_value();
+}
+
+void FrameTable::set_count(uint64_t frame, int column, uint64_t value) {
+  row(frame).times_ps.at(static_cast<size_t>(column)) = value;
+}
+
 FrameTable::Row& FrameTable::row(uint64_t frame) {
   Row& r = rows_[frame];
   r.times_ps.resize(columns_.size());
@@ -65,7 +81,10 @@ std::string FrameTable::csv() const {
   out += ",t_done_ns,latency_ns\n";
   for (const auto& [frame, r] : rows_) {
     out += std::to_string(frame) + "," + (r.start_ps ? ns_text(*r.start_ps) : "");
-    for (const auto& t : r.times_ps) out += "," + (t ? ns_text(*t) : std::string());
+    for (size_t c = 0; c < r.times_ps.size(); ++c) {
+      const auto& v = r.times_ps[c];
+      out += "," + (!v ? std::string() : columns_[c].count ? std::to_string(*v) : ns_text(*v));
+    }
     out += "," + (r.done_ps ? ns_text(*r.done_ps) : "");
     out += "," + (r.done_ps ? ns_text(*r.done_ps - *r.start_ps) : "");
     out += "\n";

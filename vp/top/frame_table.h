@@ -24,8 +24,13 @@ class FrameTable {
   // Adds a time column "<name>" (written in ns); returns its index.
   int add_time_column(const std::string& name, bool required_for_done);
 
+  // Adds a column of whole numbers "<name>" (a count such as features); never required.
+  int add_count_column(const std::string& name);
+
   void start(uint64_t frame, const sc_core::sc_time& t);
   void set_time(uint64_t frame, int column, const sc_core::sc_time& t);
+  void set_count(uint64_t frame, int column, uint64_t value);
+  bool is_set(uint64_t frame, int column) const;
 
   std::function<void(uint64_t frame, const sc_core::sc_time& done)> on_done;
 
@@ -41,12 +46,13 @@ class FrameTable {
  private:
   struct Row {
     std::optional<uint64_t> start_ps;
-    std::vector<std::optional<uint64_t>> times_ps;
+    std::vector<std::optional<uint64_t>> times_ps;  // a count column's value as it is
     std::optional<uint64_t> done_ps;
   };
   struct Column {
     std::string name;
     bool required;
+    bool count = false;
   };
   Row& row(uint64_t frame);
   void check_done(uint64_t frame, Row& r);

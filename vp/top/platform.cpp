@@ -1,10 +1,12 @@
 #include "platform.h"
 
+#include <cstdio>
 #include <stdexcept>
 
 #include "run_directory.h"
 #include "vp/config/validate.h"
 #include "vp/periph/memory_map.h"
+#include "vp/periph/simctrl/regs.h"
 #include "vp/periph/timer/regs.h"
 
 namespace vp {
@@ -29,7 +31,10 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
       bus("bus", s.platform.bus, s.platform.ddr, stats, tracer, s.run.trace.counter_window),
       truth(output_dir),
       camera("camera", s.camera, image_source(s), truth, frames, stats, tracer),
-      debug_socket("debug_socket") {
+      debug_socket("debug_socket"),
+      frames_(frames),
+      dump_features_(s.run.dump_features),
+      output_dir_(output_dir) {
   const DdrConfig& d = s.platform.ddr;
   const bool check = s.run.protocol_checks;
   const unsigned max_beats = static_cast<unsigned>(s.platform.bus.max_burst_beats);
@@ -59,6 +64,7 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
 
   bind_to_ddr(debug_socket);
   ddr_base_ = d.base;
+  ddr_size_ = d.size.bytes;
 
   // A bus master onto its port; with protocol checks, through a checker of the
   // master's side (the interconnect splits long transactions into legal bursts).
@@ -86,6 +92,14 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
     const int port = bus.port_index(s.platform.dma.port);
     dma = std::make_unique<AxiDma>("dma", s.platform.dma, bus.port_bytes(port), stats, tracer);
     attach_master(dma->master.socket, s.platform.dma.port, "dma");
+  }
+
+  if (s.ips.fast_brief.enabled) {
+    // Camera stream in; its record stream into the DMA's S2MM channel (validated: a DMA).
+    fast_brief = std::make_unique<FastBriefIp>("fast_brief", s.ips.fast_brief, s.camera, frames,
+                                               stats, tracer);
+    camera.subscribe(*fast_brief);
+    dma->take_s2mm_stream_from(fast_brief->output);
   }
 
   for (size_t i = 0; i < d.preload.size(); ++i) {
@@ -122,7 +136,11 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
     cpu = std::make_unique<CortexA9>("cpu", s.platform.cpu, std::move(image), stats, tracer);
     cpu_bus = std::make_unique<Router>("cpu_bus");
     uart = std::make_unique<Uart>("uart1", stats, console);
-    simctrl = std::make_unique<SimControl>("simctrl");
+    simctrl = std::make_unique<SimControl>(
+        "simctrl", s.software.mapping.extract == "sw" ? SIMCTRL_MAPPING_EXTRACT_SW : 0u);
+    simctrl->on_report = [this](const SimControl::Report& r) { return take_feature_report(r); };
+    // With the IP and a firmware, a frame is done once the firmware has its list.
+    if (fast_brief) reported_column_ = frames.add_time_column("t_reported_ns", true);
     tracemark =
         std::make_unique<TraceMarker>("tracemark", tracer, tracer.track("cpu", "firmware"), stats);
     gic = std::make_unique<GicLite>("gic");
@@ -151,14 +169,20 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
     cpu_bus->map(3, SLAMVP_TRACEMARK_BASE, 0x1000, "tracemark");
     cpu_bus->map(4, SLAMVP_GIC_BASE, 0x1000, "gic");
     cpu_bus->map(5, SLAMVP_GTIMER_BASE, 0x100, "global_timer");
+    int next_target = 6;  // the router's targets are numbered in binding order
     if (vdma) {
       cpu_bus->initiator_socket.bind(vdma->socket);
-      cpu_bus->map(6, SLAMVP_VDMA_BASE, 0x10000, "vdma");
+      cpu_bus->map(next_target++, SLAMVP_VDMA_BASE, 0x10000, "vdma");
       vdma->on_interrupt = [this] { gic->raise(SLAMVP_IRQ_VDMA_S2MM); };
+    }
+    if (fast_brief) {
+      cpu_bus->initiator_socket.bind(fast_brief->socket);
+      cpu_bus->map(next_target++, SLAMVP_FAST_BRIEF_BASE, 0x10000, "fast_brief");
+      fast_brief->on_interrupt = [this] { gic->raise(SLAMVP_IRQ_FAST_BRIEF); };
     }
     if (dma) {
       cpu_bus->initiator_socket.bind(dma->socket);
-      cpu_bus->map(vdma ? 7 : 6, SLAMVP_AXI_DMA_BASE, 0x10000, "dma");
+      cpu_bus->map(next_target++, SLAMVP_AXI_DMA_BASE, 0x10000, "dma");
       dma->on_mm2s_interrupt = [this] { gic->raise(SLAMVP_IRQ_DMA_MM2S); };
       dma->on_s2mm_interrupt = [this] { gic->raise(SLAMVP_IRQ_DMA_S2MM); };
     }
@@ -187,6 +211,47 @@ void Platform::dump_symbols(const std::filesystem::path& dir) {
     storage.read(d.offset, bytes.data(), d.size);
     write_text_file(dir / (d.name + ".bin"), bytes);
   }
+}
+
+std::string Platform::take_feature_report(const SimControl::Report& r) {
+  const std::string what = "feature report for frame " + std::to_string(r.frame) + ": ";
+  const uint64_t bytes = uint64_t{r.count} * FAST_BRIEF_RECORD_BYTES;
+  if (r.count > 65535) return what + std::to_string(r.count) + " records, more than 65535";
+  if (r.address < ddr_base_ || r.address + bytes > ddr_base_ + ddr_size_)
+    return what + "the list at " + format_hex(r.address) + " (" + std::to_string(bytes) +
+           " bytes) is not inside the DDR";
+  std::vector<fast_brief_record> records(r.count);
+  if (r.count)
+    debug_read(r.address, reinterpret_cast<uint8_t*>(records.data()), static_cast<unsigned>(bytes));
+  std::string csv = "x,y,score,descriptor\n";
+  static const char* const hex = "0123456789abcdef";
+  for (size_t i = 0; i < records.size(); ++i) {
+    const fast_brief_record& f = records[i];
+    if (f.kind != FAST_BRIEF_KIND_FEATURE)
+      return what + "record " + std::to_string(i) + " at " +
+             format_hex(r.address + i * FAST_BRIEF_RECORD_BYTES) +
+             " is not a feature record (kind " + std::to_string(f.kind) + ")";
+    csv += std::to_string(f.x) + "," + std::to_string(f.y) + "," + std::to_string(f.score) + ",";
+    for (uint8_t b : f.u.descriptor) {
+      csv += hex[b >> 4];
+      csv += hex[b & 15];
+    }
+    csv += "\n";
+  }
+  // With the IP, frames.csv has the frame's list in memory as the IP's DMA
+  // put it there; a list the firmware made itself is in memory when reported.
+  if (fast_brief && !frames_.is_set(r.frame, fast_brief->time_column())) {
+    frames_.set_count(r.frame, fast_brief->count_column(), r.count);
+    frames_.set_time(r.frame, fast_brief->time_column(), r.at);
+  }
+  if (reported_column_ >= 0) frames_.set_time(r.frame, reported_column_, r.at);
+  if (dump_features_ && !output_dir_.empty()) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06u.csv", static_cast<unsigned>(r.frame));
+    std::filesystem::create_directories(output_dir_ / "features");
+    write_text_file(output_dir_ / "features" / name, csv);
+  }
+  return {};
 }
 
 void Platform::debug_read(uint64_t address, uint8_t* data, unsigned length) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "frame_table.h"
+#include "ip/fast_brief/model.h"
 #include "vp/bus/interconnect.h"
 #include "vp/bus/protocol_checker.h"
 #include "vp/bus/router.h"
@@ -70,6 +71,7 @@ class Platform : public sc_core::sc_module {
   std::unique_ptr<GlobalTimer> timer;
   std::unique_ptr<Vdma> vdma;                                 // with platform.vdma.enabled
   std::unique_ptr<AxiDma> dma;                                // with platform.dma.enabled
+  std::unique_ptr<FastBriefIp> fast_brief;                    // with ips.fast_brief.enabled
   tlm_utils::simple_initiator_socket<Platform> debug_socket;  // to the DDR, debug transport only
 
  private:
@@ -78,8 +80,15 @@ class Platform : public sc_core::sc_module {
     uint64_t offset;  // in the DDR's storage
     uint32_t size;
   };
+  // A feature list the firmware reported (sim control): frames.csv, dumps.
+  std::string take_feature_report(const SimControl::Report& r);
+
   std::vector<SymbolDump> dumps_;
-  uint64_t ddr_base_ = 0;
+  uint64_t ddr_base_ = 0, ddr_size_ = 0;
+  FrameTable& frames_;
+  int reported_column_ = -1;  // t_reported_ns: the firmware has the frame's list
+  bool dump_features_;
+  std::filesystem::path output_dir_;
 };
 
 }  // namespace vp

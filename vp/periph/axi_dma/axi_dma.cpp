@@ -43,6 +43,7 @@ size_t StreamFifo::pop(uint8_t* out, size_t max, bool* last) {
   bytes_.erase(bytes_.begin(), bytes_.begin() + static_cast<std::ptrdiff_t>(n));
   for (size_t& end : packet_ends_) end -= n;
   if (*last) packet_ends_.pop_front();
+  popped_total_ += n;
   if (n) space_freed.notify(sc_core::SC_ZERO_TIME);
   return n;
 }
@@ -351,19 +352,37 @@ bool AxiDma::s2mm_buffer(Channel& c, uint32_t addr, uint32_t length, uint32_t* r
   *received = 0;
   *eof = false;
   std::vector<uint8_t> chunk(burst_bytes_);
+  StreamFifo& in = *s2mm_in_;
   while (*received < length && !*eof) {
-    while (loopback_.empty()) wait(loopback_.data_ready);
+    while (in.empty()) wait(in.data_ready);
     const uint32_t to_boundary = 4096 - ((addr + *received) & 4095u);
     const uint32_t want = std::min({burst_bytes_, length - *received, to_boundary});
     bool last = false;
-    const auto n = static_cast<uint32_t>(loopback_.pop(chunk.data(), want, &last));
+    const auto n = static_cast<uint32_t>(in.pop(chunk.data(), want, &last));
+    const uint64_t stream_end = in.popped_total();
+    // From a source that does not pace itself the bytes cross the stream now,
+    // stream_bytes per clock; the burst goes out when its last beat is in.
+    if (!in.producer_paced)
+      wait(clock_.cycles((n + config_.stream_bytes - 1) / config_.stream_bytes));
     ++s2mm_writes_pending_;
+    s2mm_in_flight_.push_back({stream_end, false, sc_core::SC_ZERO_TIME});
+    StreamWrite* slot = &s2mm_in_flight_.back();
     master.write(addr + *received, chunk.data(), n,
-                 [this](const tlm::tlm_generic_payload& gp, const sc_core::sc_time& at) {
+                 [this, slot](const tlm::tlm_generic_payload& gp, const sc_core::sc_time& at) {
                    --s2mm_writes_pending_;
                    if (gp.is_response_error()) {
                      s2mm_write_error_ = true;
                      s2mm_error_status_ = gp.get_response_status();
+                   }
+                   slot->done = true;
+                   slot->at = at;
+                   // The stream is in memory up to the last of the writes answered in order.
+                   sc_core::sc_time by = at;
+                   while (!s2mm_in_flight_.empty() && s2mm_in_flight_.front().done) {
+                     const StreamWrite w = s2mm_in_flight_.front();
+                     s2mm_in_flight_.pop_front();
+                     by = std::max(by, w.at);
+                     if (s2mm_in_->on_delivered) s2mm_in_->on_delivered(w.stream_end, by);
                    }
                    s2mm_write_done_.notify(at - sc_core::sc_time_stamp());
                  });

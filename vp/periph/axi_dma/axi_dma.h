@@ -40,8 +40,21 @@ class StreamFifo {
   void clear();
   sc_core::sc_event data_ready, space_freed;
 
+  // Stream position: bytes popped since construction.
+  uint64_t popped_total() const { return popped_total_; }
+  uint64_t pushed_total() const { return popped_total_ + bytes_.size(); }
+  size_t size() const { return bytes_.size(); }
+  // true: the producer pushes bytes at the stream's beat rate (the DMA's MM2S);
+  // false: it pushes whole records at once and the consumer takes them at its
+  // beat rate (an IP's output FIFO).
+  bool producer_paced = true;
+  // The consumer reports that the stream up to `position` (popped_total
+  // terms) is in memory at `at`.
+  std::function<void(uint64_t position, const sc_core::sc_time& at)> on_delivered;
+
  private:
   size_t capacity_;
+  uint64_t popped_total_ = 0;
   std::deque<uint8_t> bytes_;
   std::deque<size_t> packet_ends_;  // positions (from the front) just past each packet's last byte
 };
@@ -54,6 +67,10 @@ class AxiDma : public sc_core::sc_module {
 
   AxiDma(sc_core::sc_module_name name, const DmaConfig& config, unsigned bus_bytes,
          StatsRegistry& stats, Tracer& tracer);
+
+  // S2MM takes its stream from `source` (a vision IP's output) instead of the
+  // MM2S loopback; MM2S's stream then goes to the loopback FIFO, unread.
+  void take_s2mm_stream_from(StreamFifo& source) { s2mm_in_ = &source; }
 
  private:
   struct Channel {
@@ -106,6 +123,13 @@ class AxiDma : public sc_core::sc_module {
   ClockDomain clock_;
   Channel mm2s_{false}, s2mm_{true};
   StreamFifo loopback_;
+  StreamFifo* s2mm_in_ = &loopback_;
+  struct StreamWrite {  // an S2MM write, in issue order (AXI: same-ID responses in order)
+    uint64_t stream_end;
+    bool done = false;
+    sc_core::sc_time at;
+  };
+  std::deque<StreamWrite> s2mm_in_flight_;
   std::deque<std::shared_ptr<ReadBurst>> staged_;  // MM2S reads in issue order
   sc_core::sc_event staged_event_;
   unsigned s2mm_writes_pending_ = 0;

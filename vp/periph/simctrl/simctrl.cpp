@@ -3,27 +3,69 @@
 #include <cstring>
 
 #include "regs.h"
+#include "vp/bus/error_reason.h"
 
 namespace vp {
 
-SimControl::SimControl(sc_core::sc_module_name name) : sc_module(name), socket("socket") {
+SimControl::SimControl(sc_core::sc_module_name name, uint32_t mapping)
+    : sc_module(name), socket("socket"), mapping_(mapping) {
   socket.register_b_transport(this, &SimControl::b_transport);
 }
 
-void SimControl::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&) {
+void SimControl::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) {
   const uint64_t offset = gp.get_address();
-  const bool exit_reg = offset == SIMCTRL_EXIT, id_reg = offset == SIMCTRL_ID && !gp.is_write();
-  if (gp.get_data_length() != 4 || !(exit_reg || id_reg)) {
+  if (gp.get_data_length() != 4 || offset % 4 != 0) {
     gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
     return;
   }
+  uint32_t v = 0;
+  std::memcpy(&v, gp.get_data_ptr(), 4);
   if (gp.is_write()) {
-    int32_t code = 0;
-    std::memcpy(&code, gp.get_data_ptr(), 4);
-    if (on_exit) on_exit(code);
+    switch (offset) {
+      case SIMCTRL_EXIT:
+        if (on_exit) on_exit(static_cast<int32_t>(v));
+        break;
+      case SIMCTRL_REPORT_FRAME:
+        frame_ = v;
+        break;
+      case SIMCTRL_REPORT_ADDRESS:
+        address_ = v;
+        break;
+      case SIMCTRL_REPORT_COUNT:
+        count_ = v;
+        break;
+      case SIMCTRL_REPORT_COMMIT: {
+        std::string problem = v == SIMCTRL_REPORT_FEATURES
+                                  ? std::string()
+                                  : "simctrl: unknown report kind " + std::to_string(v);
+        if (problem.empty() && on_report)
+          problem = on_report({v, frame_, address_, count_, sc_core::sc_time_stamp() + delay});
+        if (!problem.empty()) {
+          fail_with_reason(gp, tlm::TLM_GENERIC_ERROR_RESPONSE, problem);
+          return;
+        }
+        break;
+      }
+      default:
+        gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+        return;
+    }
   } else {
-    const uint32_t value = id_reg ? SIMCTRL_ID_VALUE : 0;
-    std::memcpy(gp.get_data_ptr(), &value, 4);
+    switch (offset) {
+      case SIMCTRL_EXIT:
+        v = 0;
+        break;
+      case SIMCTRL_ID:
+        v = SIMCTRL_ID_VALUE;
+        break;
+      case SIMCTRL_MAPPING:
+        v = mapping_;
+        break;
+      default:
+        gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+        return;
+    }
+    std::memcpy(gp.get_data_ptr(), &v, 4);
   }
   gp.set_response_status(tlm::TLM_OK_RESPONSE);
 }

@@ -1,0 +1,233 @@
+#include "stream_extractor.h"
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include "brief_pattern.h"
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace fast_brief {
+
+namespace {
+
+// True when the 16-bit circle mask holds 9 contiguous set bits, wrapping.
+bool has_arc_of_nine(uint32_t mask) {
+  uint32_t m = mask | (mask << 16);
+  uint32_t run = m & (m >> 1);  // runs of 2
+  run &= run >> 2;              // 4
+  run &= run >> 4;              // 8
+  run &= m >> 8;                // 9
+  return run != 0;
+}
+
+// Calls f(x) for each x in [x0, x1] where p[x] is not 0, skipping 8 zero bytes at a time.
+template <typename F>
+void for_each_nonzero(const uint8_t* p, int x0, int x1, F f) {
+  int x = x0;
+  for (; x + 7 <= x1; x += 8) {
+    uint64_t word;
+    std::memcpy(&word, p + x, 8);
+    while (word) {  // little-endian host: byte i is bits 8i .. 8i + 7
+      const int i = __builtin_ctzll(word) / 8;
+      f(x + i);
+      word &= ~(uint64_t{0xFF} << (8 * i));
+    }
+  }
+  for (; x <= x1; ++x)
+    if (p[x]) f(x);
+}
+
+}  // namespace
+
+StreamExtractor::StreamExtractor(int width, int height)
+    : width_(width),
+      height_(height),
+      lines_(static_cast<size_t>(kLines) * static_cast<size_t>(width), 0),
+      scores_(3 * static_cast<size_t>(width), 0),
+      corners_(3 * static_cast<size_t>(width), 0) {
+  if (width < 7 || height < 7)
+    throw std::invalid_argument("FAST + BRIEF: the image must be at least 7 x 7 pixels");
+}
+
+void StreamExtractor::start_frame(int threshold, bool nms) {
+  threshold_ = std::clamp(threshold, 0, 255);
+  nms_ = nms;
+  next_x_ = next_y_ = 0;
+  score_row_ = score_col_ = 3;
+  decide_row_ = decide_col_ = 3;
+}
+
+const uint8_t* StreamExtractor::line(int y) const {
+  y = std::clamp(y, 0, height_ - 1);
+  return &lines_[static_cast<size_t>(y % kLines) * static_cast<size_t>(width_)];
+}
+
+void StreamExtractor::push(int y, int first, const uint8_t* pixels, int count,
+                           std::vector<Feature>& decided) {
+  if (y != next_y_ || first != next_x_ || count < 0 || first + count > width_)
+    throw std::logic_error("FAST + BRIEF: pixels out of raster order (line " + std::to_string(y) +
+                           ", column " + std::to_string(first) + ")");
+  if (count == 0) return;
+  std::memcpy(&lines_[static_cast<size_t>(y % kLines) * static_cast<size_t>(width_) +
+                      static_cast<size_t>(first)],
+              pixels, static_cast<size_t>(count));
+  next_x_ = first + count;
+  // The furthest decision position the window has reached: the pixel just in,
+  // or the blanking after a line (column width) and after the frame (row height).
+  int reach_x = next_x_ - 1, reach_y = y;
+  if (next_x_ == width_) {
+    reach_x = width_;
+    if (y == height_ - 1) reach_y = height_;
+    next_x_ = 0;
+    ++next_y_;
+  }
+  decide_until(reach_y, reach_x, decided);
+}
+
+int StreamExtractor::score_at(int x, int y) {
+  if (y < 3 || y > height_ - 4) return 0;
+  return score_row(y)[x];  // columns outside 3 .. width - 4 hold 0
+}
+
+void StreamExtractor::score_until(int row, int col) {
+  // Scores every candidate up to (col, row) in raster order.
+  while (score_row_ <= std::min(row, height_ - 4)) {
+    const int last = score_row_ < row ? width_ - 4 : std::min(col, width_ - 4);
+    if (last < score_col_) return;
+    if (score_col_ == 3) {  // a new row takes the slot of row - 3
+      std::memset(score_row(score_row_), 0, static_cast<size_t>(width_));
+      std::memset(corner_row(score_row_), 0, static_cast<size_t>(width_));
+    }
+    score_span(score_row_, score_col_, last);
+    score_col_ = last + 1;
+    if (score_col_ > width_ - 4) {
+      ++score_row_;
+      score_col_ = 3;
+    }
+  }
+}
+
+void StreamExtractor::score_span(int y, int x0, int x1) {
+  const uint8_t* rows[7];
+  for (int dy = -3; dy <= 3; ++dy) rows[dy + 3] = line(y + dy);
+  const uint8_t *up = rows[0], *mid = rows[3], *down = rows[6];
+  uint8_t* scores = score_row(y);
+  uint8_t* corners = corner_row(y);
+  const int t = threshold_;
+  // The full test (9 contiguous circle pixels beyond the threshold) and, for a
+  // corner, its score.
+  const uint8_t* circle[16];  // circle pixel k of column x is circle[k][x]
+  for (int k = 0; k < 16; ++k) circle[k] = rows[kCircle[k][1] + 3] + kCircle[k][0];
+  auto full_test = [&](int x) {
+    const int v = mid[x];
+    int d[16];
+    uint32_t bright = 0, dark = 0;
+    for (int k = 0; k < 16; ++k) {
+      d[k] = v - circle[k][x];
+      bright |= static_cast<uint32_t>(-d[k] > t) << k;
+      dark |= static_cast<uint32_t>(d[k] > t) << k;
+    }
+    if (!has_arc_of_nine(bright) && !has_arc_of_nine(dark)) return;
+    scores[x] = static_cast<uint8_t>(fast_score_from_differences(d));
+    corners[x] = 1;
+  };
+  // The cheap test first: any 9-pixel arc holds two of the circle pixels 0, 4,
+  // 8, 12 (below, right, above, left); unless two of them are beyond the
+  // threshold the same way there is no corner.
+  int x = x0;
+#if defined(__SSE2__)
+  // 16 columns at a time: bytes biased by 0x80 compare as signed; v + t and
+  // v - t saturate, so nothing is brighter than 255 or darker than 0.
+  const __m128i bias = _mm_set1_epi8(static_cast<char>(0x80));
+  const __m128i tv = _mm_set1_epi8(static_cast<char>(t));
+  const __m128i minus_one = _mm_set1_epi8(-1);
+  auto load = [&](const uint8_t* p) {
+    return _mm_xor_si128(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)), bias);
+  };
+  for (; x + 15 <= x1; x += 16) {
+    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(mid + x));
+    const __m128i hi = _mm_xor_si128(_mm_adds_epu8(v, tv), bias);
+    const __m128i lo = _mm_xor_si128(_mm_subs_epu8(v, tv), bias);
+    const __m128i a = load(down + x), b = load(mid + x + 3), c = load(up + x),
+                  d = load(mid + x - 3);
+    // Each comparison is 0 or -1: the sums are minus the counts.
+    const __m128i bright = _mm_add_epi8(_mm_add_epi8(_mm_cmpgt_epi8(a, hi), _mm_cmpgt_epi8(b, hi)),
+                                        _mm_add_epi8(_mm_cmpgt_epi8(c, hi), _mm_cmpgt_epi8(d, hi)));
+    const __m128i dark = _mm_add_epi8(_mm_add_epi8(_mm_cmpgt_epi8(lo, a), _mm_cmpgt_epi8(lo, b)),
+                                      _mm_add_epi8(_mm_cmpgt_epi8(lo, c), _mm_cmpgt_epi8(lo, d)));
+    const __m128i two_or_more =
+        _mm_or_si128(_mm_cmpgt_epi8(minus_one, bright), _mm_cmpgt_epi8(minus_one, dark));
+    for (auto mask = static_cast<unsigned>(_mm_movemask_epi8(two_or_more)); mask; mask &= mask - 1)
+      full_test(x + __builtin_ctz(mask));
+  }
+#endif
+  for (; x <= x1; ++x) {
+    const int v = mid[x], hi = v + t, lo = v - t;
+    const int p[4] = {down[x], mid[x + 3], up[x], mid[x - 3]};
+    int bright = 0, dark = 0;
+    for (int q : p) {
+      bright += q > hi;
+      dark += q < lo;
+    }
+    if (bright >= 2 || dark >= 2) full_test(x);
+  }
+}
+
+void StreamExtractor::decide_until(int row, int col, std::vector<Feature>& decided) {
+  while (decide_row_ <= height_ - 4) {
+    const int at_row = decide_row_ + kReach;
+    if (at_row > row) return;
+    const int last = at_row < row ? width_ - 4 : std::min(col - kReach, width_ - 4);
+    if (last < decide_col_) return;
+    decide_span(decide_row_, decide_col_, last, decided);
+    decide_col_ = last + 1;
+    if (decide_col_ > width_ - 4) {
+      ++decide_row_;
+      decide_col_ = 3;
+    }
+  }
+}
+
+void StreamExtractor::decide_span(int y, int x0, int x1, std::vector<Feature>& decided) {
+  // NMS compares with the scores of the row below, up to the next column.
+  score_until(y + 1, x1 + 1);
+  const uint8_t* corners = corner_row(y);
+  for_each_nonzero(corners, x0, x1, [&](int x) {
+    const int s = score_row(y)[x];
+    if (nms_) {
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+          if ((dx || dy) && score_at(x + dx, y + dy) >= s) return;
+    }
+    decided.push_back({x, y, s, describe(x, y)});
+  });
+}
+
+Descriptor StreamExtractor::describe(int x, int y) const {
+  // The 9 x 9 window, edge pixels repeated outside the image (as brief() does).
+  const uint8_t* rows[9];
+  for (int dy = -4; dy <= 4; ++dy) rows[dy + 4] = line(y + dy);
+  Descriptor d{};
+  if (x >= 4 && x < width_ - 4) {
+    for (int m = 0; m < BRIEF_PAIRS; ++m) {
+      const signed char* p = brief_pattern[m];
+      const bool bit = rows[p[1] + 4][x + p[0]] < rows[p[3] + 4][x + p[2]];
+      d[static_cast<size_t>(m / 8)] |= static_cast<uint8_t>(bit << (m % 8));
+    }
+    return d;
+  }
+  auto pixel = [&](int dx, int dy) { return rows[dy + 4][std::clamp(x + dx, 0, width_ - 1)]; };
+  for (int m = 0; m < BRIEF_PAIRS; ++m) {
+    const signed char* p = brief_pattern[m];
+    const bool bit = pixel(p[0], p[1]) < pixel(p[2], p[3]);
+    d[static_cast<size_t>(m / 8)] |= static_cast<uint8_t>(bit << (m % 8));
+  }
+  return d;
+}
+
+}  // namespace fast_brief

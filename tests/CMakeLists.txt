@@ -31,6 +31,7 @@ add_executable(slamvp_model_tests
   unit/test_image_sources.cpp
   unit/test_vdma.cpp
   unit/test_fast_brief_core.cpp
+  unit/test_fast_brief_model.cpp
   support/process.cpp
 )
 target_link_libraries(slamvp_model_tests PRIVATE slamvp_core fast_brief_core GTest::gtest slamvp_warnings)
@@ -72,6 +73,7 @@ add_executable(slamvp_contention_tests
   integration/test_camera_timing.cpp
   integration/test_vdma.cpp
   integration/test_dma.cpp
+  integration/test_features.cpp
 )
 target_link_libraries(slamvp_contention_tests PRIVATE slamvp_core GTest::gtest slamvp_warnings)
 target_include_directories(slamvp_contention_tests PRIVATE ${PROJECT_SOURCE_DIR})

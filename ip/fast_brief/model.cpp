@@ -28,6 +28,7 @@ FastBriefIp::FastBriefIp(sc_core::sc_module_name name, const FastBriefConfig& co
       features_(stats.counter("fast_brief.features")),
       dropped_(stats.counter("fast_brief.dropped")),
       lost_(stats.counter("fast_brief.lost")),
+      skipped_frames_(stats.counter("fast_brief.skipped_frames")),
       features_per_frame_(stats.histogram("fast_brief.features_per_frame")),
       list_latency_(stats.histogram("fast_brief.list_in_memory_ms", 1e-9)),
       tracer_(tracer),
@@ -92,7 +93,8 @@ void FastBriefIp::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&) {
         v = max_features_;
         break;
       case FAST_BRIEF_STATUS:
-        v = status_flags_ | (frames_busy_ ? FAST_BRIEF_STATUS_BUSY : 0u);
+        v = status_flags_ | (frames_busy_ ? FAST_BRIEF_STATUS_BUSY : 0u) |
+            (skipped_ ? FAST_BRIEF_STATUS_SKIPPED : 0u);
         break;
       case FAST_BRIEF_FEATURES:
         v = last_features_;
@@ -125,6 +127,16 @@ void FastBriefIp::start_frame(const VideoBeat& beat) {
   // ENABLE, NMS, THRESHOLD and MAX_FEATURES are taken at the start of frame.
   in_frame_.reset();
   if (!(control_ & FAST_BRIEF_CONTROL_ENABLE)) return;
+  // A frame needs room for a feature and its end record (and for the end
+  // records still on their way in); with less, the output has not been
+  // drained and the frame is skipped, so that every list that starts ends.
+  size_t ends_pending = 0;
+  for (const Pending& p : pending_) ends_pending += p.record.kind == FAST_BRIEF_KIND_END;
+  skipped_ = output.space() < (2 + ends_pending) * FAST_BRIEF_RECORD_BYTES;
+  if (skipped_) {
+    skipped_frames_.add();
+    return;
+  }
   in_frame_ = std::make_shared<Frame>();
   in_frame_->number = beat.frame;
   in_frame_->start = beat.pixel_time(0);

@@ -91,6 +91,7 @@ class FastBriefIp : public sc_core::sc_module, public VideoSink {
   uint32_t last_features_ = 0, last_dropped_ = 0, last_lost_ = 0, last_frame_ = 0;
   uint32_t frames_done_ = 0;
   unsigned frames_busy_ = 0;  // frames started whose end record has not entered the FIFO
+  bool skipped_ = false;      // the last start of frame was skipped
 
   // The frame on the input.
   std::shared_ptr<Frame> in_frame_;
@@ -103,7 +104,7 @@ class FastBriefIp : public sc_core::sc_module, public VideoSink {
 
   FrameTable& frames_;
   int time_column_, count_column_;
-  Counter &frames_counter_, &features_, &dropped_, &lost_;
+  Counter &frames_counter_, &features_, &dropped_, &lost_, &skipped_frames_;
   Histogram &features_per_frame_, &list_latency_;
   uint64_t stream_bytes_ = 0, max_fifo_bytes_ = 0;
   Tracer& tracer_;

@@ -33,6 +33,9 @@
 #define FAST_BRIEF_STATUS_BUSY (1u << 0)     /* a frame is being processed */
 #define FAST_BRIEF_STATUS_OVERFLOW (1u << 1) /* the last frame found more than MAX_FEATURES */
 #define FAST_BRIEF_STATUS_LOST (1u << 2)     /* the last frame lost features to a full FIFO */
+#define FAST_BRIEF_STATUS_SKIPPED                                \
+  (1u << 3) /* the last start of frame found no room for a list: \
+               that frame was not processed */
 
 /* IRQ_STATUS */
 #define FAST_BRIEF_IRQ_FRAME (1u << 0)

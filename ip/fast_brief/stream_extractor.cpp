@@ -123,18 +123,22 @@ void StreamExtractor::score_span(int y, int x0, int x1) {
   // corner, its score.
   const uint8_t* circle[16];  // circle pixel k of column x is circle[k][x]
   for (int k = 0; k < 16; ++k) circle[k] = rows[kCircle[k][1] + 3] + kCircle[k][0];
-  auto full_test = [&](int x) {
+  auto corner = [&](int x) {  // x passed the full test: its score
     const int v = mid[x];
     int d[16];
-    uint32_t bright = 0, dark = 0;
-    for (int k = 0; k < 16; ++k) {
-      d[k] = v - circle[k][x];
-      bright |= static_cast<uint32_t>(-d[k] > t) << k;
-      dark |= static_cast<uint32_t>(d[k] > t) << k;
-    }
-    if (!has_arc_of_nine(bright) && !has_arc_of_nine(dark)) return;
+    for (int k = 0; k < 16; ++k) d[k] = v - circle[k][x];
     scores[x] = static_cast<uint8_t>(fast_score_from_differences(d));
     corners[x] = 1;
+  };
+  auto full_test = [&](int x) {
+    const int v = mid[x];
+    uint32_t bright = 0, dark = 0;
+    for (int k = 0; k < 16; ++k) {
+      const int d = v - circle[k][x];
+      bright |= static_cast<uint32_t>(-d > t) << k;
+      dark |= static_cast<uint32_t>(d > t) << k;
+    }
+    if (has_arc_of_nine(bright) || has_arc_of_nine(dark)) corner(x);
   };
   // The cheap test first: any 9-pixel arc holds two of the circle pixels 0, 4,
   // 8, 12 (below, right, above, left); unless two of them are beyond the
@@ -162,8 +166,31 @@ void StreamExtractor::score_span(int y, int x0, int x1) {
                                       _mm_add_epi8(_mm_cmpgt_epi8(lo, c), _mm_cmpgt_epi8(lo, d)));
     const __m128i two_or_more =
         _mm_or_si128(_mm_cmpgt_epi8(minus_one, bright), _mm_cmpgt_epi8(minus_one, dark));
-    for (auto mask = static_cast<unsigned>(_mm_movemask_epi8(two_or_more)); mask; mask &= mask - 1)
-      full_test(x + __builtin_ctz(mask));
+    if (!_mm_movemask_epi8(two_or_more)) continue;
+    // The full test on the 16 columns: the longest run of circle pixels
+    // beyond the threshold, counted around the circle and 9 past its end
+    // (a run that wraps); 9 or more is a corner.
+    __m128i run_bright = _mm_setzero_si128(), run_dark = run_bright;
+    __m128i longest_bright = run_bright, longest_dark = run_bright;
+    __m128i beyond_bright[16], beyond_dark[16];
+    for (int k = 0; k < 16; ++k) {
+      const __m128i p = load(circle[k] + x);
+      beyond_bright[k] = _mm_cmpgt_epi8(p, hi);
+      beyond_dark[k] = _mm_cmpgt_epi8(lo, p);
+    }
+    for (int k = 0; k < 25; ++k) {
+      // A lane's run grows by one where the pixel is beyond (mask -1) and restarts elsewhere.
+      run_bright =
+          _mm_and_si128(_mm_sub_epi8(run_bright, beyond_bright[k & 15]), beyond_bright[k & 15]);
+      run_dark = _mm_and_si128(_mm_sub_epi8(run_dark, beyond_dark[k & 15]), beyond_dark[k & 15]);
+      longest_bright = _mm_max_epu8(longest_bright, run_bright);
+      longest_dark = _mm_max_epu8(longest_dark, run_dark);
+    }
+    const __m128i eight = _mm_set1_epi8(8);
+    const __m128i is_corner =
+        _mm_or_si128(_mm_cmpgt_epi8(longest_bright, eight), _mm_cmpgt_epi8(longest_dark, eight));
+    for (auto mask = static_cast<unsigned>(_mm_movemask_epi8(is_corner)); mask; mask &= mask - 1)
+      corner(x + __builtin_ctz(mask));
   }
 #endif
   for (; x <= x1; ++x) {

@@ -1,10 +1,11 @@
 // Small helpers for model tests: an initiator whose socket tests call
-// directly, and a recording target.
+// directly, a recording target, and an AT memory behind a bus master.
 #pragma once
 
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/simple_target_socket.h>
 
+#include <cstring>
 #include <systemc>
 #include <tlm>
 #include <vector>
@@ -51,6 +52,37 @@ struct RecordingTarget : sc_core::sc_module {
   unsigned transport_dbg(tlm::tlm_generic_payload& gp) {
     addresses.push_back(gp.get_address());
     return gp.get_data_length();
+  }
+};
+
+// Memory behind an AT master (TLM base protocol): takes every transaction at
+// BEGIN_REQ and answers 10 ns later with BEGIN_RESP, or never if !answer.
+struct AtMemory : sc_core::sc_module {
+  tlm_utils::simple_target_socket<AtMemory> socket;
+  std::vector<uint8_t> bytes;
+  bool answer = true;
+  size_t writes = 0;
+  explicit AtMemory(sc_core::sc_module_name n, size_t size = 1 << 16)
+      : sc_module(n), socket("socket"), bytes(size, 0) {
+    socket.register_nb_transport_fw(this, &AtMemory::nb_transport_fw);
+  }
+  tlm::tlm_sync_enum nb_transport_fw(tlm::tlm_generic_payload& gp, tlm::tlm_phase& phase,
+                                     sc_core::sc_time& delay) {
+    if (phase != tlm::BEGIN_REQ) return tlm::TLM_ACCEPTED;
+    if (gp.is_write()) {
+      ++writes;
+      std::memcpy(&bytes.at(gp.get_address()), gp.get_data_ptr(), gp.get_data_length());
+    } else {
+      std::memcpy(gp.get_data_ptr(), &bytes.at(gp.get_address()), gp.get_data_length());
+    }
+    if (!answer) {
+      phase = tlm::END_REQ;
+      return tlm::TLM_UPDATED;
+    }
+    gp.set_response_status(tlm::TLM_OK_RESPONSE);
+    phase = tlm::BEGIN_RESP;
+    delay = sc_core::sc_time(10, sc_core::SC_NS);
+    return tlm::TLM_UPDATED;
   }
 };
 

@@ -7,6 +7,7 @@
 
 #include <cstring>
 
+#include "model_fixtures.h"
 #include "vp/camera/camera.h"
 #include "vp/periph/vdma/regs.h"
 #include "vp/periph/vdma/vdma.h"
@@ -38,31 +39,6 @@ vp::CameraConfig small_camera() {
   return c;
 }
 
-// Memory behind the VDMA: takes every write at once; answers only if `answer`.
-struct Memory : sc_core::sc_module {
-  tlm_utils::simple_target_socket<Memory> socket;
-  std::vector<uint8_t> bytes = std::vector<uint8_t>(1 << 16, 0);
-  bool answer = true;
-  size_t writes = 0;
-  explicit Memory(sc_core::sc_module_name n) : sc_module(n), socket("socket") {
-    socket.register_nb_transport_fw(this, &Memory::nb_transport_fw);
-  }
-  tlm::tlm_sync_enum nb_transport_fw(tlm::tlm_generic_payload& gp, tlm::tlm_phase& phase,
-                                     sc_core::sc_time& delay) {
-    if (phase != tlm::BEGIN_REQ) return tlm::TLM_ACCEPTED;
-    ++writes;
-    std::memcpy(&bytes.at(gp.get_address()), gp.get_data_ptr(), gp.get_data_length());
-    if (!answer) {
-      phase = tlm::END_REQ;
-      return tlm::TLM_UPDATED;
-    }
-    gp.set_response_status(tlm::TLM_OK_RESPONSE);
-    phase = tlm::BEGIN_RESP;
-    delay = sc_core::sc_time(10, sc_core::SC_NS);
-    return tlm::TLM_UPDATED;
-  }
-};
-
 // The register side: an initiator module for the AXI4-Lite accesses.
 struct RegisterMaster : sc_core::sc_module {
   tlm_utils::simple_initiator_socket<RegisterMaster> socket{"socket"};
@@ -77,7 +53,7 @@ struct Bench {
   vp::Camera camera;
   vp::VdmaConfig config;
   vp::Vdma vdma;
-  Memory memory{"memory"};
+  test::AtMemory memory{"memory"};
   RegisterMaster cpu{"cpu"};
   int interrupts = 0;
 

@@ -355,6 +355,9 @@ bool AxiDma::s2mm_buffer(Channel& c, uint32_t addr, uint32_t length, uint32_t* r
   StreamFifo& in = *s2mm_in_;
   while (*received < length && !*eof) {
     while (in.empty()) wait(in.data_ready);
+    // An IP pushes its records at its clock's times (the first delta): let all
+    // of this instant's in before taking them, whatever order the processes ran in.
+    if (!in.producer_paced) wait(sc_core::SC_ZERO_TIME);
     const uint32_t to_boundary = 4096 - ((addr + *received) & 4095u);
     const uint32_t want = std::min({burst_bytes_, length - *received, to_boundary});
     bool last = false;

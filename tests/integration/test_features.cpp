@@ -1,0 +1,100 @@
+// Features end to end (scenarios/features_*.yaml): the firmware gets each
+// frame's list from the FAST + BRIEF IP (hw) or extracts it itself (sw); both
+// give byte-identical features/ dumps, in the documented format, and
+// frames.csv counts what the dumps hold.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+#include <regex>
+#include <sstream>
+
+#include "tests/support/process.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string run(const std::string& scenario, const std::string& name,
+                std::vector<std::string> extra = {}) {
+  const std::string dir = test::fresh_directory(name);
+  std::vector<std::string> argv{
+      SLAMVP_BINARY, "run",        std::string(SLAMVP_SOURCE_DIR) + "/scenarios/" + scenario,
+      "--out",       dir + "/run", "-q"};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  const auto r = test::run_process(argv);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return dir + "/run";
+}
+
+std::map<std::string, std::string> dumps(const std::string& run_dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::directory_iterator(run_dir + "/features"))
+    files[e.path().filename().string()] = test::read_file(e.path().string());
+  return files;
+}
+
+// frames.csv's features column, per frame.
+std::map<std::string, std::string> feature_counts(const std::string& run_dir) {
+  std::istringstream csv(test::read_file(run_dir + "/frames.csv"));
+  std::string line;
+  std::getline(csv, line);
+  std::vector<std::string> header;
+  for (std::stringstream h(line); std::getline(h, line, ',');) header.push_back(line);
+  const auto column = std::find(header.begin(), header.end(), "features") - header.begin();
+  std::map<std::string, std::string> counts;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    if (static_cast<size_t>(column) < cells.size() && !cells[static_cast<size_t>(column)].empty())
+      counts[cells[0]] = cells[static_cast<size_t>(column)];
+  }
+  return counts;
+}
+
+void expect_same_dumps(const std::string& hw, const std::string& sw, size_t frames) {
+  const auto a = dumps(hw), b = dumps(sw);
+  ASSERT_EQ(a.size(), frames);
+  ASSERT_EQ(b.size(), frames);
+  const std::regex row("[0-9]+,[0-9]+,[0-9]+,[0-9a-f]{32}");
+  const auto counts = feature_counts(hw);
+  size_t features = 0;
+  for (const auto& [name, text] : a) {
+    ASSERT_TRUE(b.count(name)) << name;
+    EXPECT_EQ(text, b.at(name)) << name << " differs between hw and sw";
+    std::istringstream lines(text);
+    std::string line;
+    std::getline(lines, line);
+    EXPECT_EQ(line, "x,y,score,descriptor");
+    size_t rows = 0;
+    for (; std::getline(lines, line); ++rows)
+      ASSERT_TRUE(std::regex_match(line, row)) << name << ": " << line;
+    const std::string frame = std::to_string(std::stoul(name.substr(6, 6)));
+    EXPECT_EQ(counts.at(frame), std::to_string(rows)) << name;
+    features += rows;
+  }
+  EXPECT_GT(features, frames);  // not a run of empty lists
+}
+
+}  // namespace
+
+TEST(Features, HwAndSwMappingsGiveByteIdenticalDumps) {
+  const std::string hw = run("features_hw.yaml", "features-hw");
+  const std::string sw = run("features_sw.yaml", "features-sw");
+  expect_same_dumps(hw, sw, 10);
+  EXPECT_NE(test::read_file(hw + "/console.log").find("extraction on the IP"), std::string::npos);
+  EXPECT_NE(test::read_file(sw + "/console.log").find("extraction on the CPU"), std::string::npos);
+}
+
+TEST(Features, HwAndSwAgreeOnTheSampleImages) {
+  const fs::path images = fs::path(SLAMVP_SOURCE_DIR) / ".." / "shared" / "data" / "images";
+  if (!fs::is_directory(images)) GTEST_SKIP() << images << " is absent: skipped";
+  const std::string hw = run("features_image.yaml", "features-image-hw");
+  const std::string sw =
+      run("features_image.yaml", "features-image-sw", {"--set", "software.mapping.extract=sw"});
+  size_t count = 0;
+  for (const auto& e : fs::directory_iterator(images))
+    count += e.path().extension() == ".png" || e.path().extension() == ".jpg";
+  expect_same_dumps(hw, sw, count);
+}

@@ -30,7 +30,7 @@ FastBriefIp::FastBriefIp(sc_core::sc_module_name name, const FastBriefConfig& co
       lost_(stats.counter("fast_brief.lost")),
       skipped_frames_(stats.counter("fast_brief.skipped_frames")),
       features_per_frame_(stats.histogram("fast_brief.features_per_frame")),
-      list_latency_(stats.histogram("fast_brief.list_in_memory_ms", 1e-9)),
+      list_latency_(stats.histogram("fast_brief.features_in_memory_ms", 1e-9)),
       tracer_(tracer),
       track_(tracer.track("fast_brief", "frames")) {
   socket.register_b_transport(this, &FastBriefIp::b_transport);
@@ -125,6 +125,7 @@ void FastBriefIp::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&) {
 
 void FastBriefIp::start_frame(const VideoBeat& beat) {
   // ENABLE, NMS, THRESHOLD and MAX_FEATURES are taken at the start of frame.
+  if (in_frame_) --frames_busy_;  // a frame cut short by the next one is abandoned
   in_frame_.reset();
   if (!(control_ & FAST_BRIEF_CONTROL_ENABLE)) return;
   // A frame needs room for a feature and its end record (and for the end

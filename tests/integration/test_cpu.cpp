@@ -70,6 +70,24 @@ TEST(Cpu, AnUnmappedReadFailsTheRunNamingPcAddressAndInstruction) {
   EXPECT_EQ(test::read_file(dir + "/run.failed/console.log"), "reading 30000000\n");
 }
 
+TEST(Cpu, AReportThePlatformCannotReadFailsTheRunSayingWhy) {
+  const std::string dir = test::fresh_directory("cpu-bad-report");
+  test::write_file(dir + "/bad_report.yaml",
+                   "software:\n  firmware: bad_report\nrun:\n  frames: 0\n  sim_time: 1 ms\n");
+  const auto r =
+      test::run_process({SLAMVP_BINARY, "run", dir + "/bad_report.yaml", "--out", dir + "/run"});
+  EXPECT_EQ(r.exit_code, 1);
+  const size_t at = r.err.find("slamvp: error: ");
+  ASSERT_NE(at, std::string::npos) << r.err;
+  const std::string line = r.err.substr(at, r.err.find('\n', at) - at);
+  EXPECT_NE(line.find("bus error"), std::string::npos) << line;
+  EXPECT_NE(line.find("feature report for frame 0: the list at 0x30000000 (24 bytes) is not "
+                      "inside the DDR"),
+            std::string::npos)
+      << line;
+  EXPECT_NE(line.find("address 0xe00f001c"), std::string::npos) << line;
+}
+
 TEST(Cpu, ConsoleFlagEchoesTheUartOnStdout) {
   const std::string dir = test::fresh_directory("cpu-console");
   const auto r = test::run_process(

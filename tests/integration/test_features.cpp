@@ -98,3 +98,45 @@ TEST(Features, HwAndSwAgreeOnTheSampleImages) {
     count += e.path().extension() == ".png" || e.path().extension() == ".jpg";
   expect_same_dumps(hw, sw, count);
 }
+
+TEST(Features, SameScenarioAndSeedGiveIdenticalOutputs) {
+  const std::string a = run("features_hw.yaml", "features-repeat-a");
+  const std::string b = run("features_hw.yaml", "features-repeat-b");
+  for (const char* f : {"frames.csv", "trace.json", "console.log"})
+    EXPECT_EQ(test::read_file(a + "/" + f), test::read_file(b + "/" + f)) << f;
+  EXPECT_EQ(dumps(a), dumps(b));
+  // The IP's trace track: a slice per frame, first pixel to list in memory.
+  const std::string trace = test::read_file(a + "/trace.json");
+  EXPECT_NE(trace.find("\"fast_brief\""), std::string::npos);
+  EXPECT_NE(trace.find("\"cat\":\"ip\""), std::string::npos);
+}
+
+TEST(Features, AFrameTheIpMissedEndsTheRunWithTheFirmwaresMessage) {
+  // The camera starts at 0 s, before the firmware has enabled the IP: its
+  // first list is of frame 1, and the firmware says so and exits with 1.
+  const std::string dir = test::fresh_directory("features-missed");
+  const auto r = test::run_process({SLAMVP_BINARY, "run",
+                                    std::string(SLAMVP_SOURCE_DIR) + "/scenarios/features_hw.yaml",
+                                    "--out", dir + "/run", "-q", "--set", "camera.start=0s"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("the firmware exited with code 1"), std::string::npos) << r.err;
+  EXPECT_NE(test::read_file(dir + "/run.failed/console.log")
+                .find("list 0 is of camera frame 1: a frame was missed"),
+            std::string::npos);
+}
+
+TEST(Features, ACpuTooSlowForTheFrameRateIsReported) {
+  // Real images at 30 fps: the CPU's extraction of a busy image takes longer
+  // than two frame periods, and the VDMA overwrites the frame it works on.
+  const fs::path images = fs::path(SLAMVP_SOURCE_DIR) / ".." / "shared" / "data" / "images";
+  if (!fs::is_directory(images)) GTEST_SKIP() << images << " is absent: skipped";
+  const std::string dir = test::fresh_directory("features-too-slow");
+  const auto r = test::run_process(
+      {SLAMVP_BINARY, "run", std::string(SLAMVP_SOURCE_DIR) + "/scenarios/features_image.yaml",
+       "--out", dir + "/run", "-q", "--set", "software.mapping.extract=sw", "--set",
+       "camera.fps=30"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(test::read_file(dir + "/run.failed/console.log")
+                .find("was overwritten before its extraction ended"),
+            std::string::npos);
+}

@@ -38,6 +38,11 @@ bool FrameTable::is_set(uint64_t frame, int column) const {
          it->second.times_ps[static_cast<size_t>(column)].has_value();
 }
 
+bool FrameTable::has_started(uint64_t frame) const {
+  const auto it = rows_.find(frame);
+  return it != rows_.end() && it->second.start_ps.has_value();
+}
+
 void FrameTable::set_count(uint64_t frame, int column, uint64_t value) {
   row(frame).times_ps.at(static_cast<size_t>(column)) = value;
 }

@@ -31,6 +31,7 @@ class FrameTable {
   void set_time(uint64_t frame, int column, const sc_core::sc_time& t);
   void set_count(uint64_t frame, int column, uint64_t value);
   bool is_set(uint64_t frame, int column) const;
+  bool has_started(uint64_t frame) const;
 
   std::function<void(uint64_t frame, const sc_core::sc_time& done)> on_done;
 

@@ -217,6 +217,7 @@ std::string Platform::take_feature_report(const SimControl::Report& r) {
   const std::string what = "feature report for frame " + std::to_string(r.frame) + ": ";
   const uint64_t bytes = uint64_t{r.count} * FAST_BRIEF_RECORD_BYTES;
   if (r.count > 65535) return what + std::to_string(r.count) + " records, more than 65535";
+  if (!frames_.has_started(r.frame)) return what + "the camera has not started that frame";
   if (r.address < ddr_base_ || r.address + bytes > ddr_base_ + ddr_size_)
     return what + "the list at " + format_hex(r.address) + " (" + std::to_string(bytes) +
            " bytes) is not inside the DDR";

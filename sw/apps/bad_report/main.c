@@ -1,0 +1,20 @@
+/* Reports a feature list the platform cannot read (it lies outside the
+ * DDR): sim control answers with an error and the run must end with a fault
+ * that says why. */
+#include <stdint.h>
+#include <stdio.h>
+
+#include "memory_map.h"
+#include "simctrl/regs.h"
+
+#define SIMCTRL(offset) (*(volatile uint32_t*)(SLAMVP_SIMCTRL_BASE + (offset)))
+
+int main(void) {
+  printf("reporting a list at 30000000\n");
+  SIMCTRL(SIMCTRL_REPORT_FRAME) = 0;
+  SIMCTRL(SIMCTRL_REPORT_ADDRESS) = 0x30000000u;
+  SIMCTRL(SIMCTRL_REPORT_COUNT) = 1;
+  SIMCTRL(SIMCTRL_REPORT_COMMIT) = SIMCTRL_REPORT_FEATURES;
+  printf("reported: not reached\n");
+  return 1;
+}

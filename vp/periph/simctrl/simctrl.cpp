@@ -1,6 +1,7 @@
 #include "simctrl.h"
 
 #include <cstring>
+#include <exception>
 
 #include "regs.h"
 #include "vp/bus/error_reason.h"
@@ -38,8 +39,14 @@ void SimControl::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& del
         std::string problem = v == SIMCTRL_REPORT_FEATURES
                                   ? std::string()
                                   : "simctrl: unknown report kind " + std::to_string(v);
-        if (problem.empty() && on_report)
-          problem = on_report({v, frame_, address_, count_, sc_core::sc_time_stamp() + delay});
+        // This runs inside the CPU's MMIO access: a failure becomes the error
+        // response's reason, never an exception through the ISS.
+        try {
+          if (problem.empty() && on_report)
+            problem = on_report({v, frame_, address_, count_, sc_core::sc_time_stamp() + delay});
+        } catch (const std::exception& e) {
+          problem = std::string("simctrl: report: ") + e.what();
+        }
         if (!problem.empty()) {
           fail_with_reason(gp, tlm::TLM_GENERIC_ERROR_RESPONSE, problem);
           return;

@@ -32,9 +32,11 @@ add_executable(slamvp_model_tests
   unit/test_vdma.cpp
   unit/test_fast_brief_core.cpp
   unit/test_fast_brief_model.cpp
+  unit/test_correlator_core.cpp
+  unit/test_correlator_model.cpp
   support/process.cpp
 )
-target_link_libraries(slamvp_model_tests PRIVATE slamvp_core fast_brief_core GTest::gtest slamvp_warnings)
+target_link_libraries(slamvp_model_tests PRIVATE slamvp_core fast_brief_core correlator_core GTest::gtest slamvp_warnings)
 target_compile_definitions(slamvp_model_tests PRIVATE
   SLAMVP_FIRMWARE_DIR="${SLAMVP_FIRMWARE_DIR}"
   SLAMVP_BINARY="$<TARGET_FILE:slamvp>"

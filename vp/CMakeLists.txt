@@ -47,6 +47,7 @@ add_library(slamvp_core STATIC
   periph/vdma/vdma.cpp
   periph/axi_dma/axi_dma.cpp
   ${PROJECT_SOURCE_DIR}/ip/fast_brief/model.cpp
+  ${PROJECT_SOURCE_DIR}/ip/correlator/model.cpp
   camera/camera.cpp
   top/frame_table.cpp
   top/platform.cpp
@@ -54,7 +55,7 @@ add_library(slamvp_core STATIC
   top/run.cpp
 )
 pkg_check_modules(Unicorn REQUIRED IMPORTED_TARGET unicorn)
-target_link_libraries(slamvp_core PUBLIC slamvp_config slamvp_systemc nlohmann_json::nlohmann_json PkgConfig::Unicorn fast_brief_core ${OpenCV_LIBS}
+target_link_libraries(slamvp_core PUBLIC slamvp_config slamvp_systemc nlohmann_json::nlohmann_json PkgConfig::Unicorn fast_brief_core correlator_core ${OpenCV_LIBS}
                                   PRIVATE slamvp_warnings)
 
 add_executable(slamvp cli/main.cpp)

@@ -5,8 +5,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "brief_pattern.h"
-
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -47,7 +45,7 @@ void for_each_nonzero(const uint8_t* p, int x0, int x1, F f) {
 StreamExtractor::StreamExtractor(int width, int height)
     : width_(width),
       height_(height),
-      lines_(static_cast<size_t>(kLines) * static_cast<size_t>(width), 0),
+      lines_(width, height),
       scores_(3 * static_cast<size_t>(width), 0),
       corners_(3 * static_cast<size_t>(width), 0) {
   if (width < 7 || height < 7)
@@ -62,20 +60,13 @@ void StreamExtractor::start_frame(int threshold, bool nms) {
   decide_row_ = decide_col_ = 3;
 }
 
-const uint8_t* StreamExtractor::line(int y) const {
-  y = std::clamp(y, 0, height_ - 1);
-  return &lines_[static_cast<size_t>(y % kLines) * static_cast<size_t>(width_)];
-}
-
 void StreamExtractor::push(int y, int first, const uint8_t* pixels, int count,
                            std::vector<Feature>& decided) {
   if (y != next_y_ || first != next_x_ || count < 0 || first + count > width_)
     throw std::logic_error("FAST + BRIEF: pixels out of raster order (line " + std::to_string(y) +
                            ", column " + std::to_string(first) + ")");
   if (count == 0) return;
-  std::memcpy(&lines_[static_cast<size_t>(y % kLines) * static_cast<size_t>(width_) +
-                      static_cast<size_t>(first)],
-              pixels, static_cast<size_t>(count));
+  lines_.store(y, first, pixels, count);
   next_x_ = first + count;
   // The furthest decision position the window has reached: the pixel just in,
   // or the blanking after a line (column width) and after the frame (row height).
@@ -114,7 +105,7 @@ void StreamExtractor::score_until(int row, int col) {
 
 void StreamExtractor::score_span(int y, int x0, int x1) {
   const uint8_t* rows[7];
-  for (int dy = -3; dy <= 3; ++dy) rows[dy + 3] = line(y + dy);
+  for (int dy = -3; dy <= 3; ++dy) rows[dy + 3] = lines_.line(y + dy);
   const uint8_t *up = rows[0], *mid = rows[3], *down = rows[6];
   uint8_t* scores = score_row(y);
   uint8_t* corners = corner_row(y);
@@ -231,30 +222,8 @@ void StreamExtractor::decide_span(int y, int x0, int x1, std::vector<Feature>& d
         for (int dx = -1; dx <= 1; ++dx)
           if ((dx || dy) && score_at(x + dx, y + dy) >= s) return;
     }
-    decided.push_back({x, y, s, describe(x, y)});
+    decided.push_back({x, y, s, lines_.describe(x, y)});
   });
-}
-
-Descriptor StreamExtractor::describe(int x, int y) const {
-  // The 9 x 9 window, edge pixels repeated outside the image (as brief() does).
-  const uint8_t* rows[9];
-  for (int dy = -4; dy <= 4; ++dy) rows[dy + 4] = line(y + dy);
-  Descriptor d{};
-  if (x >= 4 && x < width_ - 4) {
-    for (int m = 0; m < BRIEF_PAIRS; ++m) {
-      const signed char* p = brief_pattern[m];
-      const bool bit = rows[p[1] + 4][x + p[0]] < rows[p[3] + 4][x + p[2]];
-      d[static_cast<size_t>(m / 8)] |= static_cast<uint8_t>(bit << (m % 8));
-    }
-    return d;
-  }
-  auto pixel = [&](int dx, int dy) { return rows[dy + 4][std::clamp(x + dx, 0, width_ - 1)]; };
-  for (int m = 0; m < BRIEF_PAIRS; ++m) {
-    const signed char* p = brief_pattern[m];
-    const bool bit = pixel(p[0], p[1]) < pixel(p[2], p[3]);
-    d[static_cast<size_t>(m / 8)] |= static_cast<uint8_t>(bit << (m % 8));
-  }
-  return d;
 }
 
 }  // namespace fast_brief

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core.h"
+#include "line_buffers.h"
 
 namespace fast_brief {
 
@@ -24,7 +25,6 @@ struct Feature {
 
 class StreamExtractor {
  public:
-  static constexpr int kLines = 9;  // 8 line buffers + the line arriving
   static constexpr int kReach = 4;  // a centre is decided at pixel (x + 4, y + 4)
 
   StreamExtractor(int width, int height);
@@ -43,7 +43,6 @@ class StreamExtractor {
   int height() const { return height_; }
 
  private:
-  const uint8_t* line(int y) const;  // row y (clamped to the image) in the line buffers
   uint8_t* score_row(int y) { return &scores_[static_cast<size_t>(y % 3) * width_]; }
   uint8_t* corner_row(int y) { return &corners_[static_cast<size_t>(y % 3) * width_]; }
   int score_at(int x, int y);  // 0 outside the candidate area and for non-corners
@@ -51,12 +50,11 @@ class StreamExtractor {
   void score_span(int y, int x0, int x1);
   void decide_until(int row, int col, std::vector<Feature>& decided);
   void decide_span(int y, int x0, int x1, std::vector<Feature>& decided);
-  Descriptor describe(int x, int y) const;
 
   int width_, height_;
   int threshold_ = 20;
   bool nms_ = true;
-  std::vector<uint8_t> lines_;             // kLines x width, row y in slot y % kLines
+  LineBuffers lines_;                      // the 9 x 9 window's lines
   std::vector<uint8_t> scores_, corners_;  // 3 x width, row y in slot y % 3
   int next_x_ = 0, next_y_ = 0;            // the next pixel expected
   int score_row_ = 3, score_col_ = 3;      // the next candidate to score

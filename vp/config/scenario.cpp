@@ -201,8 +201,22 @@ void bind(Binder& b, FastBriefConfig& c) {
   b.value(field("fifo", c.fifo, "the output FIFO in front of the stream").range(48, 1 << 20));
 }
 
+void bind(Binder& b, CorrelatorConfig& c) {
+  b.value(field("enabled", c.enabled,
+                "put the BRIEF correlator IP in the platform (camera stream in)"));
+  b.value(field("n", c.n, "correlator cores (the paper's 20)").range(1, 64));
+  b.value(choice("popcount", c.popcount, {"adder_tree", "lut6", "bram"},
+                 "128-bit popcount: adder_tree (7 stages, 150.921 MHz), lut6 (5 stages, "
+                 "160.436 MHz), bram (3 stages, 140 MHz)"));
+  b.value(field("scheduler", c.scheduler,
+                "let a core serve several windows that share no row (more slots than cores)"));
+  b.value(field("allow_overclock", c.allow_overclock,
+                "a pixel clock above the popcount's fmax is a warning instead of an error"));
+}
+
 void bind(Binder& b, IpsConfig& c) {
   bind_section(b, "fast_brief", "the FAST + BRIEF extractor IP (seed 001)", c.fast_brief);
+  bind_section(b, "correlator", "the N-core BRIEF correlator IP (seed 001)", c.correlator);
 }
 
 void bind(Binder& b, PlatformConfig& c) {

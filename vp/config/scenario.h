@@ -150,8 +150,18 @@ struct FastBriefConfig {
   ByteSize fifo{2048};             // output FIFO: 512 x 32-bit, one BRAM18
 };
 
+// The BRIEF correlator IP (ip/correlator): N cores on the camera's stream.
+struct CorrelatorConfig {
+  bool enabled = false;
+  uint64_t n = 20;                // correlator cores
+  std::string popcount = "lut6";  // adder_tree | lut6 | bram: pipeline depth and fmax
+  bool scheduler = false;         // a core serves several windows that share no row
+  bool allow_overclock = false;   // a pixel clock above fmax: a warning, not an error
+};
+
 struct IpsConfig {
   FastBriefConfig fast_brief;
+  CorrelatorConfig correlator;
 };
 
 struct PlatformConfig {
@@ -262,6 +272,7 @@ void bind(Binder& b, PlatformConfig& c);
 void bind(Binder& b, SoftwareConfig& c);
 void bind(Binder& b, SoftwareConfig::Mapping& c);
 void bind(Binder& b, FastBriefConfig& c);
+void bind(Binder& b, CorrelatorConfig& c);
 void bind(Binder& b, IpsConfig& c);
 void bind(Binder& b, CameraConfig& c);
 void bind(Binder& b, TrafficConfig& c);

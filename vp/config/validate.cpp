@@ -5,6 +5,8 @@
 #include <map>
 #include <set>
 
+#include "ip/correlator/popcount.h"
+
 namespace vp::config {
 
 namespace {
@@ -194,6 +196,19 @@ std::vector<std::string> validate(const Scenario& s) {
       p.add("camera.h_total", "the FAST + BRIEF IP needs a blanking pixel after each line");
     if (cam.v_total <= cam.height)
       p.add("camera.v_total", "the FAST + BRIEF IP needs a blanking line after each frame");
+  }
+  if (s.ips.correlator.enabled) {
+    // Descriptors of the last columns and lines are formed in the blanking.
+    if (cam.h_total < cam.width + 4)
+      p.add("camera.h_total", "the correlator needs 4 blanking pixels after each line");
+    if (cam.v_total < cam.height + 4)
+      p.add("camera.v_total", "the correlator needs 4 blanking lines after each frame");
+    const correlator::PopcountVariant* v = correlator::popcount_variant(s.ips.correlator.popcount);
+    if (v && static_cast<double>(cam.pclk_hz.hz) > v->fmax_hz && !s.ips.correlator.allow_overclock)
+      p.add("camera.pclk_hz", format_frequency(cam.pclk_hz) + " is above the correlator's fmax " +
+                                  format_frequency(Frequency{static_cast<uint64_t>(v->fmax_hz)}) +
+                                  " (ips.correlator.popcount: " + v->name +
+                                  "); ips.correlator.allow_overclock makes it a warning");
   }
   if (!s.software.firmware.empty() && s.platform.cpu.memory_model == "cache") {
     if (port_user.count("cpu"))

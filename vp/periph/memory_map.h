@@ -21,6 +21,7 @@
 #define SLAMVP_AXI_DMA_BASE 0x40400000u /* AXI DMA */
 #define SLAMVP_VDMA_BASE 0x43000000u    /* AXI VDMA */
 #define SLAMVP_FAST_BRIEF_BASE 0x43C00000u /* FAST + BRIEF extractor (a custom AXI4-Lite IP) */
+#define SLAMVP_CORRELATOR_BASE 0x43C10000u /* BRIEF correlator (the next custom IP) */
 
 /* GIC-lite inputs of the PL's interrupts (the Zynq's IRQ_F2P lines; GIC-lite
  * numbers them from 0, the peripherals' private timer interrupt is 27). */
@@ -28,5 +29,6 @@
 #define SLAMVP_IRQ_DMA_MM2S 5u
 #define SLAMVP_IRQ_DMA_S2MM 6u
 #define SLAMVP_IRQ_FAST_BRIEF 7u
+#define SLAMVP_IRQ_CORRELATOR 8u
 
 #endif

@@ -5,6 +5,7 @@
 
 #include "run_directory.h"
 #include "vp/config/validate.h"
+#include "vp/kernel/report.h"
 #include "vp/periph/memory_map.h"
 #include "vp/periph/simctrl/regs.h"
 #include "vp/periph/timer/regs.h"
@@ -102,6 +103,20 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
     dma->take_s2mm_stream_from(fast_brief->output);
   }
 
+  if (s.ips.correlator.enabled) {
+    correlator =
+        std::make_unique<CorrelatorIp>("correlator", s.ips.correlator, s.camera, stats, tracer);
+    camera.subscribe(*correlator);
+    const auto* v = correlator::popcount_variant(s.ips.correlator.popcount);
+    if (static_cast<double>(s.camera.pclk_hz.hz) >
+        v->fmax_hz)  // allowed by ips.correlator.allow_overclock
+      report_warning(kMsgRun, "the pixel clock " + format_frequency(s.camera.pclk_hz) +
+                                  " is above the correlator's fmax " +
+                                  format_frequency(Frequency{static_cast<uint64_t>(v->fmax_hz)}) +
+                                  " (popcount " + v->name +
+                                  "): the hardware would not meet timing");
+  }
+
   for (size_t i = 0; i < d.preload.size(); ++i) {
     const MemoryPreload& p = d.preload[i];
     try {
@@ -179,6 +194,11 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
       cpu_bus->initiator_socket.bind(fast_brief->socket);
       cpu_bus->map(next_target++, SLAMVP_FAST_BRIEF_BASE, 0x10000, "fast_brief");
       fast_brief->on_interrupt = [this] { gic->raise(SLAMVP_IRQ_FAST_BRIEF); };
+    }
+    if (correlator) {
+      cpu_bus->initiator_socket.bind(correlator->socket);
+      cpu_bus->map(next_target++, SLAMVP_CORRELATOR_BASE, 0x10000, "correlator");
+      correlator->on_interrupt = [this] { gic->raise(SLAMVP_IRQ_CORRELATOR); };
     }
     if (dma) {
       cpu_bus->initiator_socket.bind(dma->socket);

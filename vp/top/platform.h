@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "frame_table.h"
+#include "ip/correlator/model.h"
 #include "ip/fast_brief/model.h"
 #include "vp/bus/interconnect.h"
 #include "vp/bus/protocol_checker.h"
@@ -72,6 +73,7 @@ class Platform : public sc_core::sc_module {
   std::unique_ptr<Vdma> vdma;                                 // with platform.vdma.enabled
   std::unique_ptr<AxiDma> dma;                                // with platform.dma.enabled
   std::unique_ptr<FastBriefIp> fast_brief;                    // with ips.fast_brief.enabled
+  std::unique_ptr<CorrelatorIp> correlator;                   // with ips.correlator.enabled
   tlm_utils::simple_initiator_socket<Platform> debug_socket;  // to the DDR, debug transport only
 
  private:

@@ -1,0 +1,47 @@
+#include "line_buffers.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include "brief_pattern.h"
+
+namespace fast_brief {
+
+LineBuffers::LineBuffers(int width, int height)
+    : width_(width),
+      height_(height),
+      lines_(static_cast<size_t>(kLines) * static_cast<size_t>(width), 0) {}
+
+void LineBuffers::store(int y, int first, const uint8_t* pixels, int count) {
+  std::memcpy(&lines_[static_cast<size_t>(y % kLines) * static_cast<size_t>(width_) +
+                      static_cast<size_t>(first)],
+              pixels, static_cast<size_t>(count));
+}
+
+const uint8_t* LineBuffers::line(int y) const {
+  y = std::clamp(y, 0, height_ - 1);
+  return &lines_[static_cast<size_t>(y % kLines) * static_cast<size_t>(width_)];
+}
+
+Descriptor LineBuffers::describe(int x, int y) const {
+  const uint8_t* rows[9];
+  for (int dy = -4; dy <= 4; ++dy) rows[dy + 4] = line(y + dy);
+  Descriptor d{};
+  if (x >= 4 && x < width_ - 4) {
+    for (int m = 0; m < BRIEF_PAIRS; ++m) {
+      const signed char* p = brief_pattern[m];
+      const bool bit = rows[p[1] + 4][x + p[0]] < rows[p[3] + 4][x + p[2]];
+      d[static_cast<size_t>(m / 8)] |= static_cast<uint8_t>(bit << (m % 8));
+    }
+    return d;
+  }
+  auto pixel = [&](int dx, int dy) { return rows[dy + 4][std::clamp(x + dx, 0, width_ - 1)]; };
+  for (int m = 0; m < BRIEF_PAIRS; ++m) {
+    const signed char* p = brief_pattern[m];
+    const bool bit = pixel(p[0], p[1]) < pixel(p[2], p[3]);
+    d[static_cast<size_t>(m / 8)] |= static_cast<uint8_t>(bit << (m % 8));
+  }
+  return d;
+}
+
+}  // namespace fast_brief

@@ -6,7 +6,6 @@
 
 #include <filesystem>
 #include <map>
-#include <regex>
 #include <sstream>
 
 #include "tests/support/process.h"
@@ -25,6 +24,19 @@ std::string run(const std::string& scenario, const std::string& name,
   const auto r = test::run_process(argv);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return dir + "/run";
+}
+
+// "x,y,score,descriptor": three decimal numbers, then 32 lowercase hex digits.
+// (Checked by hand: GCC 12's <regex> trips -Werror=maybe-uninitialized.)
+bool is_feature_row(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream row(line);
+  for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+  if (cells.size() != 4 || cells[3].size() != 32) return false;
+  for (size_t i = 0; i < 3; ++i)
+    if (cells[i].empty() || cells[i].find_first_not_of("0123456789") != std::string::npos)
+      return false;
+  return cells[3].find_first_not_of("0123456789abcdef") == std::string::npos;
 }
 
 std::map<std::string, std::string> dumps(const std::string& run_dir) {
@@ -57,7 +69,6 @@ void expect_same_dumps(const std::string& hw, const std::string& sw, size_t fram
   const auto a = dumps(hw), b = dumps(sw);
   ASSERT_EQ(a.size(), frames);
   ASSERT_EQ(b.size(), frames);
-  const std::regex row("[0-9]+,[0-9]+,[0-9]+,[0-9a-f]{32}");
   const auto counts = feature_counts(hw);
   size_t features = 0;
   for (const auto& [name, text] : a) {
@@ -69,7 +80,7 @@ void expect_same_dumps(const std::string& hw, const std::string& sw, size_t fram
     EXPECT_EQ(line, "x,y,score,descriptor");
     size_t rows = 0;
     for (; std::getline(lines, line); ++rows)
-      ASSERT_TRUE(std::regex_match(line, row)) << name << ": " << line;
+      ASSERT_TRUE(is_feature_row(line)) << name << ": " << line;
     const std::string frame = std::to_string(std::stoul(name.substr(6, 6)));
     EXPECT_EQ(counts.at(frame), std::to_string(rows)) << name;
     features += rows;

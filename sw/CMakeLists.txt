@@ -11,11 +11,11 @@ set(SLAMVP_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/..)
 add_library(bsp STATIC bsp/startup.S bsp/uart.c bsp/syscalls.c bsp/trace.c bsp/gic.c bsp/timer.c)
 target_include_directories(bsp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bsp ${SLAMVP_ROOT}/vp/periph)
 # Drivers for the platform's DMA engines and IPs (register maps from vp/periph and ip/).
-add_library(drivers STATIC drivers/vdma.c drivers/dma.c drivers/fast_brief.c)
+add_library(drivers STATIC drivers/vdma.c drivers/dma.c drivers/fast_brief.c drivers/correlator.c)
 target_include_directories(drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/drivers ${SLAMVP_ROOT}/ip)
 target_link_libraries(drivers PUBLIC bsp)
 # The vision algorithms on the CPU, the IPs' software twins (tables from ip/).
-add_library(vision STATIC vision/fast_brief_sw.c)
+add_library(vision STATIC vision/fast_brief_sw.c vision/correlator_sw.c)
 target_include_directories(vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/vision)
 target_link_libraries(vision PUBLIC drivers)
 
@@ -39,3 +39,4 @@ slamvp_app(camera_frames apps/camera_frames/main.c)
 slamvp_app(dma_test apps/dma_test/main.c)
 slamvp_app(features apps/features/main.c)
 slamvp_app(bad_report apps/bad_report/main.c)
+slamvp_app(track apps/track/main.c)

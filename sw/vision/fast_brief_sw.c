@@ -47,8 +47,9 @@ static int clamp(int v, int lo, int hi) {
   return v < lo ? lo : v > hi ? hi : v;
 }
 
-static void describe(const uint8_t* image, int width, int height, int stride, int x, int y,
-                     uint8_t descriptor[16]) {
+void fast_brief_sw_describe(const uint8_t* image, unsigned w, unsigned h, unsigned stride, int x,
+                            int y, uint8_t descriptor[16]) {
+  const int width = (int)w, height = (int)h;
   memset(descriptor, 0, 16);
   const int inside = x >= 4 && y >= 4 && x < width - 4 && y < height - 4;
   for (int m = 0; m < BRIEF_PAIRS; ++m) {
@@ -60,7 +61,7 @@ static void describe(const uint8_t* image, int width, int height, int stride, in
       y0 = clamp(y0, 0, height - 1);
       y1 = clamp(y1, 0, height - 1);
     }
-    if (image[y0 * stride + x0] < image[y1 * stride + x1])
+    if (image[y0 * (int)stride + x0] < image[y1 * (int)stride + x1])
       descriptor[m >> 3] |= (uint8_t)(1u << (m & 7));
   }
 }
@@ -124,7 +125,7 @@ struct fast_brief_sw_result fast_brief_sw_extract(const uint8_t* image, unsigned
       r->score = (uint8_t)score;
       r->kind = FAST_BRIEF_KIND_FEATURE;
       r->flags = 0;
-      describe(image, w, h, s, x, y, r->u.descriptor);
+      fast_brief_sw_describe(image, width, height, stride, x, y, r->u.descriptor);
     }
   }
   return result;

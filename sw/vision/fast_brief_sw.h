@@ -20,4 +20,9 @@ struct fast_brief_sw_result fast_brief_sw_extract(const uint8_t* image, unsigned
                                                   const struct fast_brief_config* config,
                                                   uint16_t* scratch, struct fast_brief_record* out);
 
+/* The BRIEF-128 descriptor of pixel (x, y), patch pixels outside the image
+ * read as the nearest edge pixel. */
+void fast_brief_sw_describe(const uint8_t* image, unsigned width, unsigned height,
+                            unsigned stride, int x, int y, uint8_t descriptor[16]);
+
 #endif

@@ -39,6 +39,8 @@ void bind(Binder& b, RunConfig& c) {
       "check TLM-2.0 base-protocol and AXI rules on every bus socket; a violation ends the run"));
   b.value(field("dump_features", c.dump_features,
                 "write features/frame_NNNNNN.csv: each feature list the firmware reports"));
+  b.value(field("dump_tracks", c.dump_tracks,
+                "write tracks.csv (frame,track,x,y,distance): the tracks the firmware reports"));
   bind_section(b, "trace", "what trace.json records", c.trace);
 }
 
@@ -176,12 +178,32 @@ void bind(Binder& b, SoftwareConfig& c) {
                     "when the run ends, as the CPU sees it"));
   bind_section(b, "mapping", "where each vision stage runs: hw (its IP) or sw (the CPU)",
                c.mapping);
+  bind_section(b, "track", "the feature tracker (the track app)", c.track);
+}
+
+void bind(Binder& b, SoftwareConfig::Track& c) {
+  b.value(field("max_tracks", c.max_tracks, "tracks kept at most").range(1, 64));
+  b.value(field("drop_late_frames", c.drop_late_frames,
+                "behind the camera, take the newest complete frame and count the skipped; false: "
+                "every frame in order (the VDMA ring must be deep enough)"));
+  b.value(field("window", c.window, "search window half-size in pixels (grows with each miss)")
+              .range(1, 64));
+  b.value(field("max_distance", c.max_distance, "a match's Hamming distance at most (of 128)")
+              .at_most(128));
+  b.value(field("max_misses", c.max_misses, "misses in a row after which a track is dropped")
+              .range(0, 100));
+  b.value(field("min_separation", c.min_separation,
+                "new tracks start at least this many pixels from existing ones")
+              .range(0, 1000));
 }
 
 void bind(Binder& b, SoftwareConfig::Mapping& c) {
   b.value(choice("extract", c.extract, {"hw", "sw"},
                  "feature extraction: hw (the FAST + BRIEF IP) or sw (the same algorithm on the "
                  "CPU, over the frame the VDMA wrote)"));
+  b.value(choice("correlate", c.correlate, {"hw", "sw"},
+                 "descriptor search in windows: hw (the correlator IP) or sw (the CPU, over the "
+                 "frame the VDMA wrote)"));
 }
 
 void bind(Binder& b, FastBriefConfig& c) {

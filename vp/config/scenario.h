@@ -28,6 +28,7 @@ struct RunConfig {
   uint64_t seed = 1;
   bool protocol_checks = true;  // a ProtocolChecker on every socket pair of the bus
   bool dump_features = false;   // features/frame_NNNNNN.csv: the lists the firmware reports
+  bool dump_tracks = false;     // tracks.csv: the tracks the firmware reports
   TraceConfig trace;
 };
 
@@ -180,7 +181,17 @@ struct SoftwareConfig {
   // Where each stage of the vision pipeline runs: hw (its IP) or sw (the CPU).
   struct Mapping {
     std::string extract = "hw";
+    std::string correlate = "hw";
   } mapping;
+  // The feature tracker (sw/apps/track).
+  struct Track {
+    uint64_t max_tracks = 20;
+    bool drop_late_frames = true;  // behind the camera: take the newest frame, count the skipped
+    uint64_t window = 12;          // search window half-size, px (grows with each miss)
+    uint64_t max_distance = 30;    // a match: Hamming distance at most this (of 128)
+    uint64_t max_misses = 3;       // a track missed more often in a row is dropped
+    uint64_t min_separation = 16;  // new tracks start this far (px) from the others
+  } track;
 };
 
 // Video timing of the camera. Defaults: VGA 640x480 in an 800x525 total at
@@ -271,6 +282,7 @@ void bind(Binder& b, CpuConfig& c);
 void bind(Binder& b, PlatformConfig& c);
 void bind(Binder& b, SoftwareConfig& c);
 void bind(Binder& b, SoftwareConfig::Mapping& c);
+void bind(Binder& b, SoftwareConfig::Track& c);
 void bind(Binder& b, FastBriefConfig& c);
 void bind(Binder& b, CorrelatorConfig& c);
 void bind(Binder& b, IpsConfig& c);

@@ -1,6 +1,7 @@
 #include "frame_table.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "vp/kernel/clock.h"
@@ -125,6 +126,29 @@ nlohmann::json FrameTable::summary() const {
     lat["max"] = static_cast<double>(latency.max()) * 1e-9;
   }
   j["latency_ms"] = lat;
+  // The period between consecutive done frames (in done order).
+  std::vector<uint64_t> done_times;
+  for (const auto& [frame, r] : rows_)
+    if (r.done_ps) done_times.push_back(*r.done_ps);
+  std::sort(done_times.begin(), done_times.end());
+  nlohmann::json period;
+  if (done_times.size() < 2) {
+    for (const char* k : {"mean", "std", "p99"}) period[k] = nullptr;
+  } else {
+    Histogram periods;
+    double sum = 0, sum2 = 0;
+    for (size_t i = 1; i < done_times.size(); ++i) {
+      const uint64_t p = done_times[i] - done_times[i - 1];
+      periods.add(p);
+      sum += static_cast<double>(p);
+      sum2 += static_cast<double>(p) * static_cast<double>(p);
+    }
+    const double n = static_cast<double>(done_times.size() - 1), mean = sum / n;
+    period["mean"] = mean * 1e-9;
+    period["std"] = std::sqrt(std::max(0.0, sum2 / n - mean * mean)) * 1e-9;
+    period["p99"] = static_cast<double>(periods.percentile(99)) * 1e-9;
+  }
+  j["period_ms"] = period;
   return j;
 }
 

@@ -1,6 +1,8 @@
 #include "platform.h"
 
+#include <array>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 
 #include "run_directory.h"
@@ -35,6 +37,7 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
       debug_socket("debug_socket"),
       frames_(frames),
       dump_features_(s.run.dump_features),
+      dump_tracks_(s.run.dump_tracks),
       output_dir_(output_dir) {
   const DdrConfig& d = s.platform.ddr;
   const bool check = s.run.protocol_checks;
@@ -151,11 +154,25 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
     cpu = std::make_unique<CortexA9>("cpu", s.platform.cpu, std::move(image), stats, tracer);
     cpu_bus = std::make_unique<Router>("cpu_bus");
     uart = std::make_unique<Uart>("uart1", stats, console);
+    const SoftwareConfig::Track& t = s.software.track;
+    const uint32_t mapping = (s.software.mapping.extract == "sw" ? SIMCTRL_MAPPING_EXTRACT_SW : 0u) |
+                             (s.software.mapping.correlate == "sw" ? SIMCTRL_MAPPING_CORRELATE_SW : 0u);
     simctrl = std::make_unique<SimControl>(
-        "simctrl", s.software.mapping.extract == "sw" ? SIMCTRL_MAPPING_EXTRACT_SW : 0u);
-    simctrl->on_report = [this](const SimControl::Report& r) { return take_feature_report(r); };
-    // With the IP and a firmware, a frame is done once the firmware has its list.
-    if (fast_brief) reported_column_ = frames.add_time_column("t_reported_ns", true);
+        "simctrl", mapping,
+        std::array<uint32_t, SIMCTRL_PARAMS>{
+            static_cast<uint32_t>(t.max_tracks), t.drop_late_frames ? 1u : 0u,
+            static_cast<uint32_t>(t.window), static_cast<uint32_t>(t.max_distance),
+            static_cast<uint32_t>(t.max_misses), static_cast<uint32_t>(t.min_separation)});
+    simctrl->on_report = [this](const SimControl::Report& r) {
+      return r.kind == SIMCTRL_REPORT_FEATURES ? take_feature_report(r) : take_track_report(r);
+    };
+    simctrl->on_frame_done = [this](const SimControl::FrameDone& f) { return take_frame_done(f); };
+    // With a vision IP and a firmware, a frame is done when the firmware has processed it.
+    if (fast_brief || correlator) {
+      pose_column_ = frames.add_time_column("t_pose_ns", true);
+      processed_column_ = frames.add_count_column("processed");
+      matches_column_ = frames.add_count_column("matches");
+    }
     tracemark =
         std::make_unique<TraceMarker>("tracemark", tracer, tracer.track("cpu", "firmware"), stats);
     gic = std::make_unique<GicLite>("gic");
@@ -265,7 +282,6 @@ std::string Platform::take_feature_report(const SimControl::Report& r) {
     frames_.set_count(r.frame, fast_brief->count_column(), r.count);
     frames_.set_time(r.frame, fast_brief->time_column(), r.at);
   }
-  if (reported_column_ >= 0) frames_.set_time(r.frame, reported_column_, r.at);
   if (dump_features_ && !output_dir_.empty()) {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%06u.csv", static_cast<unsigned>(r.frame));
@@ -273,6 +289,55 @@ std::string Platform::take_feature_report(const SimControl::Report& r) {
     write_text_file(output_dir_ / "features" / name, csv);
   }
   return {};
+}
+
+std::string Platform::take_track_report(const SimControl::Report& r) {
+  // Tracks and correlations: 12-byte records each (simctrl/regs.h).
+  static_assert(sizeof(simctrl_track) == 12 && sizeof(simctrl_correlation) == 12);
+  const bool tracks = r.kind == SIMCTRL_REPORT_TRACKS;
+  const std::string what = std::string(tracks ? "track" : "correlation") + " report for frame " +
+                           std::to_string(r.frame) + ": ";
+  const uint64_t bytes = uint64_t{r.count} * sizeof(simctrl_track);
+  if (r.count > 4096) return what + std::to_string(r.count) + " records, more than 4096";
+  if (r.address < ddr_base_ || r.address + bytes > ddr_base_ + ddr_size_)
+    return what + "the list at " + format_hex(r.address) + " (" + std::to_string(bytes) +
+           " bytes) is not inside the DDR";
+  std::vector<uint8_t> bytes_read(bytes);
+  if (r.count) debug_read(r.address, bytes_read.data(), static_cast<unsigned>(bytes));
+  for (uint32_t i = 0; i < r.count; ++i) {
+    const uint8_t* p = bytes_read.data() + 12 * i;
+    if (tracks) {
+      simctrl_track t;
+      std::memcpy(&t, p, sizeof t);
+      tracks_csv_ += std::to_string(r.frame) + "," + std::to_string(t.track) + "," +
+                     std::to_string(t.x) + "," + std::to_string(t.y) + "," +
+                     std::to_string(t.distance) + "\n";
+    } else {
+      simctrl_correlation c;
+      std::memcpy(&c, p, sizeof c);
+      correlations_csv_ += std::to_string(r.frame) + "," + std::to_string(c.slot) + "," +
+                           std::to_string(c.valid ? 1 : 0) + "," + std::to_string(c.distance) +
+                           "," + std::to_string(c.x) + "," + std::to_string(c.y) + "\n";
+    }
+  }
+  return {};
+}
+
+std::string Platform::take_frame_done(const SimControl::FrameDone& f) {
+  if (!frames_.has_started(f.frame))
+    return "frame done for frame " + std::to_string(f.frame) + ": the camera has not started it";
+  if (pose_column_ < 0) return {};
+  frames_.set_count(f.frame, processed_column_, f.processed ? 1 : 0);
+  if (!f.processed) return {};
+  frames_.set_count(f.frame, matches_column_, f.matches);
+  frames_.set_time(f.frame, pose_column_, f.at);
+  return {};
+}
+
+void Platform::write_dumps(const std::filesystem::path& dir) {
+  if (!dump_tracks_) return;
+  write_text_file(dir / "tracks.csv", "frame,track,x,y,distance\n" + tracks_csv_);
+  write_text_file(dir / "correlations.csv", "frame,slot,valid,distance,x,y\n" + correlations_csv_);
 }
 
 void Platform::debug_read(uint64_t address, uint8_t* data, unsigned length) {

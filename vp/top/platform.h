@@ -54,6 +54,8 @@ class Platform : public sc_core::sc_module {
   std::string console_text() const { return uart ? uart->text() : std::string(); }
   // software.dump_symbols: each symbol's bytes, as they are in memory now, to DIR/NAME.bin.
   void dump_symbols(const std::filesystem::path& dir);
+  // run.dump_tracks: tracks.csv in `dir`.
+  void write_dumps(const std::filesystem::path& dir);
 
   Interconnect bus;
   GroundTruthRecorder truth;
@@ -82,14 +84,18 @@ class Platform : public sc_core::sc_module {
     uint64_t offset;  // in the DDR's storage
     uint32_t size;
   };
-  // A feature list the firmware reported (sim control): frames.csv, dumps.
+  // What the firmware hands over through sim control: frames.csv, dumps.
   std::string take_feature_report(const SimControl::Report& r);
+  std::string take_track_report(const SimControl::Report& r);
+  std::string take_frame_done(const SimControl::FrameDone& f);
 
   std::vector<SymbolDump> dumps_;
   uint64_t ddr_base_ = 0, ddr_size_ = 0;
   FrameTable& frames_;
-  int reported_column_ = -1;  // t_reported_ns: the firmware has the frame's list
-  bool dump_features_;
+  int pose_column_ = -1;  // t_pose_ns: the firmware has processed the frame
+  int processed_column_ = -1, matches_column_ = -1;
+  bool dump_features_, dump_tracks_;
+  std::string tracks_csv_, correlations_csv_;
   std::filesystem::path output_dir_;
 };
 

@@ -65,6 +65,10 @@ static void report(unsigned frame, uint32_t list, unsigned count) {
   SIMCTRL(SIMCTRL_REPORT_ADDRESS) = list;
   SIMCTRL(SIMCTRL_REPORT_COUNT) = count;
   SIMCTRL(SIMCTRL_REPORT_COMMIT) = SIMCTRL_REPORT_FEATURES;
+  /* The frame's processing ends with its list handed over. */
+  SIMCTRL(SIMCTRL_FRAME) = frame;
+  SIMCTRL(SIMCTRL_FRAME_MATCHES) = 0;
+  SIMCTRL(SIMCTRL_FRAME_DONE) = 1;
 }
 
 int main(void) {

@@ -19,8 +19,42 @@
 #define SIMCTRL_REPORT_COUNT 0x18u
 #define SIMCTRL_REPORT_COMMIT 0x1Cu
 
-#define SIMCTRL_ID_VALUE 0x534C5650u         /* "SLVP" */
-#define SIMCTRL_MAPPING_EXTRACT_SW (1u << 0) /* software.mapping.extract: sw */
+/* The end of a frame's processing: writing FRAME_DONE (1: processed, 0:
+ * skipped) for camera frame FRAME, with FRAME_MATCHES tracks matched in it,
+ * gives frames.csv its t_pose_ns, processed and matches (with a vision IP). */
+#define SIMCTRL_FRAME 0x20u
+#define SIMCTRL_FRAME_MATCHES 0x24u
+#define SIMCTRL_FRAME_DONE 0x28u
+
+/* Software parameters (read only): software.track, by SIMCTRL_PARAM_* index. */
+#define SIMCTRL_PARAM(n) (0x40u + 4u * (n))
+#define SIMCTRL_PARAM_MAX_TRACKS 0u
+#define SIMCTRL_PARAM_DROP_LATE_FRAMES 1u
+#define SIMCTRL_PARAM_WINDOW 2u
+#define SIMCTRL_PARAM_MAX_DISTANCE 3u
+#define SIMCTRL_PARAM_MAX_MISSES 4u
+#define SIMCTRL_PARAM_MIN_SEPARATION 5u
+#define SIMCTRL_PARAMS 6u
+
+#define SIMCTRL_ID_VALUE 0x534C5650u           /* "SLVP" */
+#define SIMCTRL_MAPPING_EXTRACT_SW (1u << 0)   /* software.mapping.extract: sw */
+#define SIMCTRL_MAPPING_CORRELATE_SW (1u << 1) /* software.mapping.correlate: sw */
 #define SIMCTRL_REPORT_FEATURES 1u
+#define SIMCTRL_REPORT_TRACKS 2u /* COUNT struct simctrl_track records: tracks.csv */
+#define SIMCTRL_REPORT_CORRELATIONS 3u /* COUNT struct simctrl_correlation: correlations.csv */
+
+#include <stdint.h>
+struct simctrl_track { /* 12 bytes, little-endian */
+  uint32_t track;      /* the track's id */
+  int16_t x, y;        /* where it is in the frame */
+  uint16_t distance;   /* the match's Hamming distance (0 in the frame the track starts) */
+  uint16_t reserved;
+};
+struct simctrl_correlation { /* 12 bytes: one slot's result */
+  uint16_t slot;
+  uint16_t distance;
+  int16_t x, y;
+  uint32_t valid;
+};
 
 #endif

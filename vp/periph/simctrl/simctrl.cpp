@@ -3,13 +3,13 @@
 #include <cstring>
 #include <exception>
 
-#include "regs.h"
 #include "vp/bus/error_reason.h"
 
 namespace vp {
 
-SimControl::SimControl(sc_core::sc_module_name name, uint32_t mapping)
-    : sc_module(name), socket("socket"), mapping_(mapping) {
+SimControl::SimControl(sc_core::sc_module_name name, uint32_t mapping,
+                       const std::array<uint32_t, SIMCTRL_PARAMS>& params)
+    : sc_module(name), socket("socket"), mapping_(mapping), params_(params) {
   socket.register_b_transport(this, &SimControl::b_transport);
 }
 
@@ -35,8 +35,29 @@ void SimControl::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& del
       case SIMCTRL_REPORT_COUNT:
         count_ = v;
         break;
+      case SIMCTRL_FRAME:
+        done_frame_ = v;
+        break;
+      case SIMCTRL_FRAME_MATCHES:
+        matches_ = v;
+        break;
+      case SIMCTRL_FRAME_DONE: {
+        std::string problem;
+        try {
+          if (on_frame_done)
+            problem = on_frame_done({done_frame_, matches_, v != 0, sc_core::sc_time_stamp() + delay});
+        } catch (const std::exception& e) {
+          problem = std::string("simctrl: frame done: ") + e.what();
+        }
+        if (!problem.empty()) {
+          fail_with_reason(gp, tlm::TLM_GENERIC_ERROR_RESPONSE, problem);
+          return;
+        }
+        break;
+      }
       case SIMCTRL_REPORT_COMMIT: {
-        std::string problem = v == SIMCTRL_REPORT_FEATURES
+        std::string problem = v == SIMCTRL_REPORT_FEATURES || v == SIMCTRL_REPORT_TRACKS ||
+                                      v == SIMCTRL_REPORT_CORRELATIONS
                                   ? std::string()
                                   : "simctrl: unknown report kind " + std::to_string(v);
         // This runs inside the CPU's MMIO access: a failure becomes the error
@@ -69,6 +90,10 @@ void SimControl::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& del
         v = mapping_;
         break;
       default:
+        if (offset >= SIMCTRL_PARAM(0) && offset < SIMCTRL_PARAM(SIMCTRL_PARAMS)) {
+          v = params_[(offset - SIMCTRL_PARAM(0)) / 4];
+          break;
+        }
         gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
         return;
     }

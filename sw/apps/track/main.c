@@ -1,0 +1,324 @@
+/* A feature tracker: FAST + BRIEF corners from the IP seed tracks; each
+ * frame every track's window is predicted (constant image velocity; the
+ * window grows with each miss), searched for the track's descriptor by the
+ * correlator IP or by the CPU (software.mapping.correlate), and a match
+ * under the distance threshold moves the track; a track missed more than
+ * max_misses times in a row is dropped; new tracks start at the strongest
+ * corners away from the others. Settings: software.track (sim control's
+ * PARAM registers). Each processed frame's tracks and its end go to the
+ * platform (tracks.csv, frames.csv t_pose_ns, processed, matches).
+ *
+ * Frames: the VDMA writes every frame into a ring of FRAME_BUFFERS; the IP's
+ * feature lists land in a ring of LISTS buffers, the DMA re-armed in its
+ * interrupt. With drop_late_frames the tracker, when behind, takes the
+ * newest frame (hw: the next the correlator can still be armed for) and
+ * reports the skipped ones as not processed; without it, it takes every
+ * frame in order and fails the run if the VDMA ring or the correlator's
+ * arming cannot keep up. */
+#include <stdint.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "correlator.h"
+#include "correlator_sw.h"
+#include "dma.h"
+#include "fast_brief.h"
+#include "gic.h"
+#include "memory_map.h"
+#include "simctrl/regs.h"
+#include "trace.h"
+#include "vdma.h"
+#include "vdma/regs.h"
+
+#define WIDTH 640
+#define HEIGHT 480
+#define FRAME_BUFFERS 8u
+#define FRAME_BUFFER_BASE 0x08000000u
+#define FRAME_BUFFER_SPACING 0x00080000u
+#define LISTS 4u
+#define LIST_BASE 0x09000000u
+#define LIST_SPACING 0x00200000u
+#define MAX_TRACKS 64
+#define MAX_WINDOW 48
+#define WAKEUPS 100000000u
+
+#define SIMCTRL(offset) (*(volatile uint32_t*)(SLAMVP_SIMCTRL_BASE + (offset)))
+
+struct track {
+  uint32_t id;
+  float x, y, vx, vy; /* position (px) and velocity (px per frame) */
+  uint8_t descriptor[16];
+  unsigned misses;
+};
+
+static struct track tracks[MAX_TRACKS];
+static unsigned track_count;
+static uint32_t next_id;
+static struct correlator_slot slots[MAX_TRACKS];
+static struct correlator_result results[MAX_TRACKS];
+static struct simctrl_track report_rows[2 * MAX_TRACKS];
+static struct simctrl_correlation correlation_rows[MAX_TRACKS];
+
+static unsigned capacity; /* list records, end record included */
+static volatile int vdma_frames, lists_done, correlations_done, errors;
+static volatile uint32_t list_frame[LISTS];
+
+static void on_vdma(unsigned id) {
+  (void)id;
+  const uint32_t status = vdma_s2mm_status();
+  vdma_s2mm_clear(status & (VDMA_SR_FRMCNT_IRQ | VDMA_SR_ERR_IRQ));
+  if (status & VDMA_SR_FRMCNT_IRQ) ++vdma_frames;
+}
+
+static void on_dma(unsigned id) {
+  (void)id;
+  const uint32_t status = dma_status(DMA_CHANNEL_S2MM);
+  dma_clear(DMA_CHANNEL_S2MM, status & (DMA_SR_IOC_IRQ | DMA_SR_ERR_IRQ));
+  if (status & DMA_SR_ERR_IRQ) ++errors;
+  if (!(status & DMA_SR_IOC_IRQ)) return;
+  const unsigned b = (unsigned)lists_done % LISTS;
+  const struct fast_brief_record* end = fast_brief_list_end(LIST_BASE + b * LIST_SPACING);
+  list_frame[b] = end ? end->u.end.frame : 0xFFFFFFFFu;
+  ++lists_done;
+  fast_brief_arm(LIST_BASE + ((unsigned)lists_done % LISTS) * LIST_SPACING, capacity);
+}
+
+static void on_correlator(unsigned id) {
+  (void)id;
+  correlator_clear_irq(correlator_irq_status());
+  ++correlations_done;
+}
+
+static uint32_t param(unsigned n) {
+  return SIMCTRL(SIMCTRL_PARAM(n));
+}
+
+/* The IP's list of `frame` in the ring, or 0. */
+static const struct fast_brief_record* list_of(unsigned frame, unsigned* count) {
+  for (unsigned b = 0; b < LISTS; ++b) {
+    if (list_frame[b] != frame) continue;
+    const struct fast_brief_record* list =
+        (const struct fast_brief_record*)(uintptr_t)(LIST_BASE + b * LIST_SPACING);
+    unsigned n = 0;
+    while (list[n].kind == FAST_BRIEF_KIND_FEATURE) ++n;
+    *count = n;
+    return list;
+  }
+  return 0;
+}
+
+static void frame_done(unsigned frame, int processed, unsigned matches) {
+  SIMCTRL(SIMCTRL_FRAME) = frame;
+  SIMCTRL(SIMCTRL_FRAME_MATCHES) = matches;
+  SIMCTRL(SIMCTRL_FRAME_DONE) = processed ? 1u : 0u;
+}
+
+static int round_px(float v) {
+  return (int)(v < 0 ? v - 0.5f : v + 0.5f);
+}
+
+/* The windows of the tracks `gap` frames on. */
+static void predict(unsigned gap, unsigned window) {
+  for (unsigned i = 0; i < track_count; ++i) {
+    const struct track* t = &tracks[i];
+    unsigned half = window * (1 + t->misses);
+    if (half > MAX_WINDOW) half = MAX_WINDOW;
+    const int px = round_px(t->x + t->vx * (float)gap), py = round_px(t->y + t->vy * (float)gap);
+    slots[i].x0 = px - (int)half;
+    slots[i].y0 = py - (int)half;
+    slots[i].x1 = px + (int)half;
+    slots[i].y1 = py + (int)half;
+    slots[i].enabled = 1;
+    memcpy(slots[i].descriptor, t->descriptor, 16);
+  }
+  for (unsigned i = track_count; i < MAX_TRACKS; ++i) slots[i].enabled = 0;
+}
+
+int main(void) {
+  const int correlate_sw = (SIMCTRL(SIMCTRL_MAPPING) & SIMCTRL_MAPPING_CORRELATE_SW) != 0;
+  unsigned max_tracks = param(SIMCTRL_PARAM_MAX_TRACKS);
+  const int drop_late = param(SIMCTRL_PARAM_DROP_LATE_FRAMES) != 0;
+  const unsigned window = param(SIMCTRL_PARAM_WINDOW);
+  const unsigned max_distance = param(SIMCTRL_PARAM_MAX_DISTANCE);
+  const unsigned max_misses = param(SIMCTRL_PARAM_MAX_MISSES);
+  const int separation = (int)param(SIMCTRL_PARAM_MIN_SEPARATION);
+  if (!fast_brief_present() || (!correlate_sw && !correlator_present())) {
+    printf("track: the FAST + BRIEF IP%s is missing\n", correlate_sw ? "" : " or the correlator");
+    return 1;
+  }
+  if (!correlate_sw && max_tracks > correlator_cores()) max_tracks = correlator_cores();
+  if (max_tracks > MAX_TRACKS) max_tracks = MAX_TRACKS;
+  struct fast_brief_config config;
+  fast_brief_read_config(&config);
+  capacity = config.max_features + 1;
+  printf("track: correlation on the %s, %u tracks, window %u, distance %u, %s\n",
+         correlate_sw ? "CPU" : "IP", max_tracks, window, max_distance,
+         drop_late ? "late frames dropped" : "every frame");
+
+  gic_init();
+  gic_register(SLAMVP_IRQ_VDMA_S2MM, on_vdma, 0x80);
+  gic_register(SLAMVP_IRQ_DMA_S2MM, on_dma, 0x40); /* re-arm before the next list comes */
+  gic_register(SLAMVP_IRQ_CORRELATOR, on_correlator, 0x80);
+  gic_enable(SLAMVP_IRQ_VDMA_S2MM);
+  gic_enable(SLAMVP_IRQ_DMA_S2MM);
+  gic_enable(SLAMVP_IRQ_CORRELATOR);
+  irq_enable();
+
+  static uint32_t buffers[FRAME_BUFFERS];
+  for (unsigned i = 0; i < FRAME_BUFFERS; ++i) buffers[i] = FRAME_BUFFER_BASE + i * FRAME_BUFFER_SPACING;
+  const struct vdma_s2mm_config capture = {buffers, FRAME_BUFFERS, WIDTH, HEIGHT, WIDTH, 1, 1, 1};
+  for (unsigned b = 0; b < LISTS; ++b) list_frame[b] = 0xFFFFFFFFu;
+  vdma_reset();
+  vdma_s2mm_start(&capture);
+  dma_reset();
+  dma_run(DMA_CHANNEL_S2MM, DMA_CR_IOC_IRQ_EN | DMA_CR_ERR_IRQ_EN, 0);
+  fast_brief_arm(LIST_BASE, capacity);
+  fast_brief_start(&config, 0);
+  int armed = 0; /* correlator armings: each ends with a DONE interrupt */
+  if (!correlate_sw) {
+    correlator_arm(CORR_CONTROL_IRQ_DONE); /* no slots yet: frame 0 only starts the loop */
+    ++armed;
+  }
+
+  unsigned frame = 0, previous = 0;
+  int first = 1;
+  for (;;) {
+    /* Wait for the frame: its correlation (hw) or its pixels in DDR (sw), and its corners. */
+    trace_begin(1, "wait");
+    if (!correlate_sw) {
+      wait_for_interrupt_count(&correlations_done, armed, WAKEUPS);
+      frame = correlator_frame();
+    } else {
+      wait_for_interrupt_count(&vdma_frames, (int)frame + 1, WAKEUPS);
+      if (drop_late && vdma_frames - 1 > (int)frame) frame = (unsigned)vdma_frames - 1;
+    }
+    unsigned corners = 0;
+    const struct fast_brief_record* list = 0;
+    while (!(list = list_of(frame, &corners)) && !errors)
+      wait_for_interrupt_count(&lists_done, lists_done + 1, WAKEUPS);
+    trace_end(1);
+    if (!list) {
+      printf("track: no feature list for frame %u\n", frame);
+      return 1;
+    }
+    const unsigned gap = first ? 1 : frame - previous;
+    if (!first && gap != 1 && !drop_late) {
+      printf("track: frame %u came after %u: a frame was missed\n", frame, previous);
+      return 1;
+    }
+    for (unsigned f = first ? 0 : previous + 1; f < frame; ++f) frame_done(f, 0, 0);
+
+    /* Correlate the predicted windows. */
+    predict(gap, window);
+    if (!correlate_sw) {
+      for (unsigned i = 0; i < track_count; ++i) correlator_result(i, &results[i]);
+    } else {
+      trace_begin(2, "correlate (CPU)");
+      correlator_sw_search((const uint8_t*)(uintptr_t)buffers[frame % FRAME_BUFFERS], WIDTH, HEIGHT,
+                           WIDTH, slots, track_count, results);
+      trace_end(2);
+      if (vdma_frames > (int)(frame + FRAME_BUFFERS - 1)) {
+        printf("track: frame %u was overwritten before its search ended (a deeper VDMA ring?)\n",
+               frame);
+        return 1;
+      }
+    }
+
+    const unsigned searched = track_count;
+    for (unsigned i = 0; i < searched; ++i)
+      correlation_rows[i] = (struct simctrl_correlation){(uint16_t)i, (uint16_t)results[i].distance,
+                                                         (int16_t)results[i].x, (int16_t)results[i].y,
+                                                         (uint32_t)results[i].valid};
+
+    /* Update: matches move their tracks, misses coast, lost tracks go. */
+    trace_begin(3, "update");
+    unsigned rows = 0, matches = 0, kept = 0;
+    for (unsigned i = 0; i < track_count; ++i) {
+      struct track t = tracks[i];
+      const float px = t.x + t.vx * (float)gap, py = t.y + t.vy * (float)gap;
+      if (results[i].valid && results[i].distance <= max_distance) {
+        t.vx = ((float)results[i].x - t.x) / (float)gap;
+        t.vy = ((float)results[i].y - t.y) / (float)gap;
+        t.x = (float)results[i].x;
+        t.y = (float)results[i].y;
+        t.misses = 0;
+        ++matches;
+        report_rows[rows++] = (struct simctrl_track){t.id, (int16_t)results[i].x,
+                                                     (int16_t)results[i].y,
+                                                     (uint16_t)results[i].distance, 0};
+      } else {
+        t.x = px;
+        t.y = py;
+        if (++t.misses > max_misses) continue;
+      }
+      if (t.x < 0 || t.y < 0 || t.x > WIDTH - 1 || t.y > HEIGHT - 1) continue; /* left the image */
+      tracks[kept++] = t;
+    }
+    track_count = kept;
+    trace_end(3);
+
+    /* Refill from the strongest corners away from every track. */
+    trace_begin(4, "refill");
+    static uint8_t taken[2048];
+    memset(taken, 0, sizeof taken);
+    while (track_count < max_tracks) {
+      int best = -1;
+      for (unsigned c = 0; c < corners && c < sizeof taken; ++c) {
+        if (taken[c] || (best >= 0 && list[c].score <= list[best].score)) continue;
+        int near = 0;
+        for (unsigned i = 0; i < track_count && !near; ++i) {
+          const float dx = tracks[i].x - (float)list[c].x, dy = tracks[i].y - (float)list[c].y;
+          near = dx * dx + dy * dy < (float)(separation * separation);
+        }
+        if (near) {
+          taken[c] = 1;
+          continue;
+        }
+        best = (int)c;
+      }
+      if (best < 0) break;
+      taken[best] = 1;
+      struct track* t = &tracks[track_count++];
+      t->id = next_id++;
+      t->x = (float)list[best].x;
+      t->y = (float)list[best].y;
+      t->vx = t->vy = 0;
+      t->misses = 0;
+      memcpy(t->descriptor, list[best].u.descriptor, 16);
+      report_rows[rows++] =
+          (struct simctrl_track){t->id, (int16_t)list[best].x, (int16_t)list[best].y, 0, 0};
+    }
+    trace_end(4);
+
+    /* Arm the correlator for the next frame the tracks can still reach. */
+    unsigned next = frame + 1;
+    if (!correlate_sw) {
+      if (fast_brief_status() & FAST_BRIEF_STATUS_BUSY) { /* frame + 1 has begun */
+        if (!drop_late) {
+          printf("track: too late to arm the correlator for frame %u\n", frame + 1);
+          return 1;
+        }
+        next = frame + 2;
+      }
+      predict(next - frame, window);
+      for (unsigned i = 0; i < MAX_TRACKS && i < correlator_cores(); ++i) correlator_load(i, &slots[i]);
+      correlator_arm(CORR_CONTROL_IRQ_DONE);
+      ++armed;
+    }
+
+    trace_begin(5, "report");
+    SIMCTRL(SIMCTRL_REPORT_FRAME) = frame;
+    SIMCTRL(SIMCTRL_REPORT_ADDRESS) = (uint32_t)(uintptr_t)correlation_rows;
+    SIMCTRL(SIMCTRL_REPORT_COUNT) = searched;
+    SIMCTRL(SIMCTRL_REPORT_COMMIT) = SIMCTRL_REPORT_CORRELATIONS;
+    SIMCTRL(SIMCTRL_REPORT_ADDRESS) = (uint32_t)(uintptr_t)report_rows;
+    SIMCTRL(SIMCTRL_REPORT_COUNT) = rows;
+    SIMCTRL(SIMCTRL_REPORT_COMMIT) = SIMCTRL_REPORT_TRACKS;
+    frame_done(frame, 1, matches);
+    trace_end(5);
+    printf("frame %u: %u tracks, %u matched\n", frame, track_count, matches);
+    previous = frame;
+    first = 0;
+    if (correlate_sw) frame = frame + 1;
+  }
+}

@@ -76,6 +76,7 @@ add_executable(slamvp_contention_tests
   integration/test_vdma.cpp
   integration/test_dma.cpp
   integration/test_features.cpp
+  integration/test_tracking.cpp
 )
 target_link_libraries(slamvp_contention_tests PRIVATE slamvp_core GTest::gtest slamvp_warnings)
 target_include_directories(slamvp_contention_tests PRIVATE ${PROJECT_SOURCE_DIR})

@@ -22,7 +22,7 @@ struct fast_brief_sw_result fast_brief_sw_extract(const uint8_t* image, unsigned
 
 /* The BRIEF-128 descriptor of pixel (x, y), patch pixels outside the image
  * read as the nearest edge pixel. */
-void fast_brief_sw_describe(const uint8_t* image, unsigned width, unsigned height,
-                            unsigned stride, int x, int y, uint8_t descriptor[16]);
+void fast_brief_sw_describe(const uint8_t* image, unsigned width, unsigned height, unsigned stride,
+                            int x, int y, uint8_t descriptor[16]);
 
 #endif

@@ -188,7 +188,7 @@ struct SoftwareConfig {
     uint64_t max_tracks = 20;
     bool drop_late_frames = true;  // behind the camera: take the newest frame, count the skipped
     uint64_t window = 12;          // search window half-size, px (grows with each miss)
-    uint64_t max_distance = 30;    // a match: Hamming distance at most this (of 128)
+    uint64_t max_distance = 20;    // a match: Hamming distance at most this (of 128)
     uint64_t max_misses = 3;       // a track missed more often in a row is dropped
     uint64_t min_separation = 16;  // new tracks start this far (px) from the others
   } track;

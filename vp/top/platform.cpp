@@ -155,8 +155,9 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
     cpu_bus = std::make_unique<Router>("cpu_bus");
     uart = std::make_unique<Uart>("uart1", stats, console);
     const SoftwareConfig::Track& t = s.software.track;
-    const uint32_t mapping = (s.software.mapping.extract == "sw" ? SIMCTRL_MAPPING_EXTRACT_SW : 0u) |
-                             (s.software.mapping.correlate == "sw" ? SIMCTRL_MAPPING_CORRELATE_SW : 0u);
+    const uint32_t mapping =
+        (s.software.mapping.extract == "sw" ? SIMCTRL_MAPPING_EXTRACT_SW : 0u) |
+        (s.software.mapping.correlate == "sw" ? SIMCTRL_MAPPING_CORRELATE_SW : 0u);
     simctrl = std::make_unique<SimControl>(
         "simctrl", mapping,
         std::array<uint32_t, SIMCTRL_PARAMS>{

@@ -117,6 +117,21 @@ static int round_px(float v) {
   return (int)(v < 0 ? v - 0.5f : v + 0.5f);
 }
 
+#define MARGIN 4 /* a track predicted this close to the border, or outside, has left */
+
+/* Drops the tracks whose prediction `gap` frames on leaves the image: near
+ * the border the window is cut and the best of what is left is no match. */
+static void drop_leaving(unsigned gap) {
+  unsigned kept = 0;
+  for (unsigned i = 0; i < track_count; ++i) {
+    const float px = tracks[i].x + tracks[i].vx * (float)gap,
+                py = tracks[i].y + tracks[i].vy * (float)gap;
+    if (px < MARGIN || py < MARGIN || px > WIDTH - 1 - MARGIN || py > HEIGHT - 1 - MARGIN) continue;
+    tracks[kept++] = tracks[i];
+  }
+  track_count = kept;
+}
+
 /* The windows of the tracks `gap` frames on. */
 static void predict(unsigned gap, unsigned window) {
   for (unsigned i = 0; i < track_count; ++i) {
@@ -165,7 +180,8 @@ int main(void) {
   irq_enable();
 
   static uint32_t buffers[FRAME_BUFFERS];
-  for (unsigned i = 0; i < FRAME_BUFFERS; ++i) buffers[i] = FRAME_BUFFER_BASE + i * FRAME_BUFFER_SPACING;
+  for (unsigned i = 0; i < FRAME_BUFFERS; ++i)
+    buffers[i] = FRAME_BUFFER_BASE + i * FRAME_BUFFER_SPACING;
   const struct vdma_s2mm_config capture = {buffers, FRAME_BUFFERS, WIDTH, HEIGHT, WIDTH, 1, 1, 1};
   for (unsigned b = 0; b < LISTS; ++b) list_frame[b] = 0xFFFFFFFFu;
   vdma_reset();
@@ -208,7 +224,8 @@ int main(void) {
     }
     for (unsigned f = first ? 0 : previous + 1; f < frame; ++f) frame_done(f, 0, 0);
 
-    /* Correlate the predicted windows. */
+    /* Correlate the predicted windows (hw: those armed for this frame). */
+    if (correlate_sw) drop_leaving(gap);
     predict(gap, window);
     if (!correlate_sw) {
       for (unsigned i = 0; i < track_count; ++i) correlator_result(i, &results[i]);
@@ -226,9 +243,9 @@ int main(void) {
 
     const unsigned searched = track_count;
     for (unsigned i = 0; i < searched; ++i)
-      correlation_rows[i] = (struct simctrl_correlation){(uint16_t)i, (uint16_t)results[i].distance,
-                                                         (int16_t)results[i].x, (int16_t)results[i].y,
-                                                         (uint32_t)results[i].valid};
+      correlation_rows[i] = (struct simctrl_correlation){
+          (uint16_t)i, (uint16_t)results[i].distance, (int16_t)results[i].x, (int16_t)results[i].y,
+          (uint32_t)results[i].valid};
 
     /* Update: matches move their tracks, misses coast, lost tracks go. */
     trace_begin(3, "update");
@@ -243,15 +260,13 @@ int main(void) {
         t.y = (float)results[i].y;
         t.misses = 0;
         ++matches;
-        report_rows[rows++] = (struct simctrl_track){t.id, (int16_t)results[i].x,
-                                                     (int16_t)results[i].y,
-                                                     (uint16_t)results[i].distance, 0};
+        report_rows[rows++] = (struct simctrl_track){
+            t.id, (int16_t)results[i].x, (int16_t)results[i].y, (uint16_t)results[i].distance, 0};
       } else {
         t.x = px;
         t.y = py;
         if (++t.misses > max_misses) continue;
       }
-      if (t.x < 0 || t.y < 0 || t.x > WIDTH - 1 || t.y > HEIGHT - 1) continue; /* left the image */
       tracks[kept++] = t;
     }
     track_count = kept;
@@ -300,8 +315,10 @@ int main(void) {
         }
         next = frame + 2;
       }
+      drop_leaving(next - frame);
       predict(next - frame, window);
-      for (unsigned i = 0; i < MAX_TRACKS && i < correlator_cores(); ++i) correlator_load(i, &slots[i]);
+      for (unsigned i = 0; i < MAX_TRACKS && i < correlator_cores(); ++i)
+        correlator_load(i, &slots[i]);
       correlator_arm(CORR_CONTROL_IRQ_DONE);
       ++armed;
     }

@@ -40,7 +40,7 @@
 #define SIMCTRL_MAPPING_EXTRACT_SW (1u << 0)   /* software.mapping.extract: sw */
 #define SIMCTRL_MAPPING_CORRELATE_SW (1u << 1) /* software.mapping.correlate: sw */
 #define SIMCTRL_REPORT_FEATURES 1u
-#define SIMCTRL_REPORT_TRACKS 2u /* COUNT struct simctrl_track records: tracks.csv */
+#define SIMCTRL_REPORT_TRACKS 2u       /* COUNT struct simctrl_track records: tracks.csv */
 #define SIMCTRL_REPORT_CORRELATIONS 3u /* COUNT struct simctrl_correlation: correlations.csv */
 
 #include <stdint.h>

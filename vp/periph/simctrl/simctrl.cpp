@@ -45,7 +45,8 @@ void SimControl::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& del
         std::string problem;
         try {
           if (on_frame_done)
-            problem = on_frame_done({done_frame_, matches_, v != 0, sc_core::sc_time_stamp() + delay});
+            problem =
+                on_frame_done({done_frame_, matches_, v != 0, sc_core::sc_time_stamp() + delay});
         } catch (const std::exception& e) {
           problem = std::string("simctrl: frame done: ") + e.what();
         }

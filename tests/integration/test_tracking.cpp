@@ -1,0 +1,158 @@
+// The tracker end to end (scenarios/track_*_corr.yaml): the correlator IP and
+// the CPU give the same results for every slot of every frame and the same
+// tracks when every frame is processed; the tracks follow the synthetic
+// ground truth; both runs report their frame rate and period.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "tests/support/process.h"
+
+namespace {
+
+std::string run(const std::string& scenario, const std::string& name,
+                std::vector<std::string> sets = {}) {
+  const std::string dir = test::fresh_directory(name);
+  std::vector<std::string> argv{
+      SLAMVP_BINARY, "run",        std::string(SLAMVP_SOURCE_DIR) + "/scenarios/" + scenario,
+      "--out",       dir + "/run", "-q"};
+  for (const auto& s : sets) {
+    argv.push_back("--set");
+    argv.push_back(s);
+  }
+  const auto r = test::run_process(argv);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return dir + "/run";
+}
+
+std::vector<std::vector<double>> csv_rows(const std::string& path) {
+  std::istringstream in(test::read_file(path));
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::stringstream cells(line);
+    for (std::string c; std::getline(cells, c, ',');) row.push_back(c.empty() ? NAN : std::stod(c));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+struct Pose {
+  double t[3], q[4];  // camera to world: translation, quaternion x y z w
+  void rotate(const double v[3], double out[3]) const {
+    const double x = q[0], y = q[1], z = q[2], w = q[3];
+    const double r[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)},
+                            {2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)},
+                            {2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)}};
+    for (int i = 0; i < 3; ++i) out[i] = r[i][0] * v[0] + r[i][1] * v[1] + r[i][2] * v[2];
+  }
+  void rotate_back(const double v[3], double out[3]) const {  // R^T v
+    const Pose inverse{{0, 0, 0}, {-q[0], -q[1], -q[2], q[3]}};
+    inverse.rotate(v, out);
+  }
+};
+
+}  // namespace
+
+TEST(Tracking, HwAndSwCorrelationGiveTheSameResultsForEverySlotOfEveryFrame) {
+  // Every frame in order (drop_late_frames: false) at 10 fps with the same
+  // motion per frame as at 30 fps, so the CPU keeps up.
+  const std::vector<std::string> sets = {"camera.fps=10", "camera.source.speed_mps=0.1",
+                                         "software.track.drop_late_frames=false", "run.frames=20"};
+  const std::string hw = run("track_hw_corr.yaml", "track-hw-every", sets);
+  std::vector<std::string> sw_sets = sets;
+  sw_sets.push_back("software.mapping.correlate=sw");
+  const std::string sw = run("track_hw_corr.yaml", "track-sw-every", sw_sets);
+  const std::string hw_correlations = test::read_file(hw + "/correlations.csv");
+  EXPECT_EQ(hw_correlations, test::read_file(sw + "/correlations.csv"));
+  EXPECT_EQ(test::read_file(hw + "/tracks.csv"), test::read_file(sw + "/tracks.csv"));
+  const auto slots = csv_rows(hw + "/correlations.csv");
+  EXPECT_GT(slots.size(), 19u * 15u);  // 19 frames with tracks to search, most of 20 slots
+  for (const auto& f : csv_rows(hw + "/frames.csv")) {
+    if (f[0] >= 20) continue;
+    EXPECT_EQ(f[7], 1) << "frame " << f[0] << " not processed";  // processed
+  }
+  EXPECT_NE(test::read_file(sw + "/console.log").find("correlation on the CPU"), std::string::npos);
+}
+
+TEST(Tracking, TracksFollowTheSyntheticGroundTruth) {
+  // Each track's point: back-projected from its first frame with the
+  // renderer's depth and pose; reprojected into every later frame it was
+  // matched in. The mean distance to the tracked position is under 1 px.
+  const std::string dir = run("track_hw_corr.yaml", "track-truth");
+  std::map<int, Pose> poses;
+  {
+    std::istringstream in(test::read_file(dir + "/groundtruth.tum"));
+    std::string line;
+    int frame = 0;
+    while (std::getline(in, line)) {
+      if (line.empty() || line[0] == '#') continue;
+      std::istringstream f(line);
+      double stamp;
+      Pose p;
+      f >> stamp >> p.t[0] >> p.t[1] >> p.t[2] >> p.q[0] >> p.q[1] >> p.q[2] >> p.q[3];
+      poses[frame++] = p;
+    }
+  }
+  const double fx = 554.256258422, cx = 319.5, cy = 239.5;  // intrinsics.yaml (60 deg, VGA)
+  EXPECT_NE(test::read_file(dir + "/intrinsics.yaml").find("fx: 554.256258422"), std::string::npos);
+  struct Start {
+    double world[3];
+  };
+  std::map<int, Start> starts;
+  double error_sum = 0;
+  size_t observations = 0;
+  for (const auto& row : csv_rows(dir + "/tracks.csv")) {
+    const int frame = static_cast<int>(row[0]), track = static_cast<int>(row[1]);
+    const double x = row[2], y = row[3];
+    if (!starts.count(track)) {
+      char name[32];
+      std::snprintf(name, sizeof name, "/depth/%06d.png", frame);
+      const cv::Mat depth = cv::imread(dir + name, cv::IMREAD_UNCHANGED);
+      ASSERT_FALSE(depth.empty()) << name;
+      const double z = depth.at<uint16_t>(static_cast<int>(y), static_cast<int>(x)) / 5000.0;
+      const double camera[3] = {(x - cx) / fx * z, (y - cy) / fx * z, z};
+      Start s;
+      poses.at(frame).rotate(camera, s.world);
+      for (int i = 0; i < 3; ++i) s.world[i] += poses.at(frame).t[i];
+      starts[track] = s;
+      continue;
+    }
+    const Pose& p = poses.at(frame);
+    const double rel[3] = {starts[track].world[0] - p.t[0], starts[track].world[1] - p.t[1],
+                           starts[track].world[2] - p.t[2]};
+    double camera[3];
+    p.rotate_back(rel, camera);
+    const double u = fx * camera[0] / camera[2] + cx, v = fx * camera[1] / camera[2] + cy;
+    error_sum += std::hypot(u - x, v - y);
+    ++observations;
+  }
+  ASSERT_GT(observations, 500u);
+  const double mean = error_sum / static_cast<double>(observations);
+  EXPECT_LT(mean, 1.0) << observations << " observations";
+  std::cout << "mean reprojection error " << mean << " px over " << observations
+            << " observations of " << starts.size() << " tracks\n";
+}
+
+TEST(Tracking, BothMappingsReportTheirFrameRateAndPeriod) {
+  const auto hw = nlohmann::json::parse(test::read_file(
+      run("track_hw_corr.yaml", "track-hw-fps", {"run.frames=20"}) + "/metrics.json"));
+  const auto sw = nlohmann::json::parse(test::read_file(
+      run("track_sw_corr.yaml", "track-sw-fps", {"run.frames=20"}) + "/metrics.json"));
+  // The IP keeps up with the 30 fps camera: a frame processed every frame period.
+  EXPECT_NEAR(hw["frames"]["fps"].get<double>(), 30.0, 0.1);
+  EXPECT_NEAR(hw["frames"]["period_ms"]["mean"].get<double>(), 1000.0 / 30, 0.1);
+  // The CPU's search takes longer than a frame: frames are skipped.
+  EXPECT_LT(sw["frames"]["fps"].get<double>(), 30.0);
+  EXPECT_GT(sw["frames"]["started"].get<int>(), sw["frames"]["count"].get<int>());
+  for (const char* k : {"mean", "std", "p99"})
+    EXPECT_TRUE(sw["frames"]["period_ms"][k].is_number()) << k;
+  EXPECT_EQ(hw["ips"]["correlator"]["variants"]["lut6"]["stages"], 5);
+}

@@ -156,3 +156,25 @@ TEST(Tracking, BothMappingsReportTheirFrameRateAndPeriod) {
     EXPECT_TRUE(sw["frames"]["period_ms"][k].is_number()) << k;
   EXPECT_EQ(hw["ips"]["correlator"]["variants"]["lut6"]["stages"], 5);
 }
+
+TEST(Tracking, CorrelatorPclkReportsWhatEachPopcountSustains) {
+  const auto m = nlohmann::json::parse(
+      test::read_file(run("correlator_pclk.yaml", "correlator-pclk") + "/metrics.json"));
+  const auto& v = m["ips"]["correlator"]["variants"];
+  // One pixel per clock: the VGA frame rate is fmax / (800 x 525).
+  const std::pair<const char*, double> fmax[] = {
+      {"adder_tree", 150.921e6}, {"lut6", 160.436e6}, {"bram", 140.0e6}};
+  for (const auto& [name, hz] : fmax) {
+    EXPECT_DOUBLE_EQ(v[name]["max_pclk_MHz"].get<double>(), hz / 1e6) << name;
+    EXPECT_NEAR(v[name]["max_fps"].get<double>(), hz / 420000.0, 1e-9) << name;
+  }
+  EXPECT_EQ(m["ips"]["correlator"]["pipeline_clocks"], 7);  // lut6: 1 + 5 + 1
+  // Above lut6's fmax: refused, unless allowed, then a warning.
+  const std::string dir = test::fresh_directory("correlator-overclock");
+  const auto r = test::run_process(
+      {SLAMVP_BINARY, "run", std::string(SLAMVP_SOURCE_DIR) + "/scenarios/correlator_pclk.yaml",
+       "--out", dir + "/run", "--set", "camera.pclk_hz=165 MHz", "--set",
+       "ips.correlator.allow_overclock=true", "--set", "run.sim_time=2 ms"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("above the correlator's fmax 160.436 MHz"), std::string::npos) << r.err;
+}

@@ -226,6 +226,17 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
     }
   }
 
+  if (!cpu) {
+    auto tie_off = [this](auto& target, const std::string& device) {
+      tie_offs_.push_back(std::make_unique<RegisterTieOff>(("no_cpu_" + device).c_str()));
+      tie_offs_.back()->socket.bind(target);
+    };
+    if (vdma) tie_off(vdma->socket, "vdma");
+    if (dma) tie_off(dma->socket, "dma");
+    if (fast_brief) tie_off(fast_brief->socket, "fast_brief");
+    if (correlator) tie_off(correlator->socket, "correlator");
+  }
+
   for (const TrafficConfig& t : s.traffic) {
     const int port = bus.port_index(t.port);
     traffic.push_back(std::make_unique<TrafficGenerator>(t.name.c_str(), t, s.run.seed, stats,

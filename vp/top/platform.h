@@ -89,6 +89,13 @@ class Platform : public sc_core::sc_module {
   std::string take_track_report(const SimControl::Report& r);
   std::string take_frame_done(const SimControl::FrameDone& f);
 
+  // Without a CPU nothing drives the devices' register sockets: each is tied off here.
+  struct RegisterTieOff : sc_core::sc_module {
+    tlm_utils::simple_initiator_socket<RegisterTieOff> socket;
+    explicit RegisterTieOff(sc_core::sc_module_name n) : sc_module(n), socket("socket") {}
+  };
+  std::vector<std::unique_ptr<RegisterTieOff>> tie_offs_;
+
   std::vector<SymbolDump> dumps_;
   uint64_t ddr_base_ = 0, ddr_size_ = 0;
   FrameTable& frames_;

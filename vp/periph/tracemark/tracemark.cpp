@@ -1,5 +1,6 @@
 #include "tracemark.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include "regs.h"
@@ -68,7 +69,10 @@ void TraceMarker::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& de
 
 void TraceMarker::finish(const sc_core::sc_time& end) {
   for (const auto& [id, open] : open_) {
-    tracer_.complete(TraceCategory::Firmware, track_, open.name, open.start, end,
+    // The CPU runs ahead of SystemC time by up to a quantum: a slice it opened
+    // after the run stopped ends where it began.
+    tracer_.complete(TraceCategory::Firmware, track_, open.name, open.start,
+                     std::max(open.start, end),
                      {{"id", static_cast<uint64_t>(id)}, {"unclosed", 1}});
   }
   open_.clear();

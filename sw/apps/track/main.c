@@ -196,7 +196,7 @@ int main(void) {
     ++armed;
   }
 
-  unsigned frame = 0, previous = 0;
+  unsigned frame = 0, previous = 0, skipped = 0;
   int first = 1;
   for (;;) {
     /* Wait for the frame: its correlation (hw) or its pixels in DDR (sw), and its corners. */
@@ -222,7 +222,9 @@ int main(void) {
       printf("track: frame %u came after %u: a frame was missed\n", frame, previous);
       return 1;
     }
-    for (unsigned f = first ? 0 : previous + 1; f < frame; ++f) frame_done(f, 0, 0);
+    unsigned skipped_now = 0;
+    for (unsigned f = first ? 0 : previous + 1; f < frame; ++f, ++skipped_now) frame_done(f, 0, 0);
+    skipped += skipped_now;
 
     /* Correlate the predicted windows (hw: those armed for this frame). */
     if (correlate_sw) drop_leaving(gap);
@@ -333,7 +335,8 @@ int main(void) {
     SIMCTRL(SIMCTRL_REPORT_COMMIT) = SIMCTRL_REPORT_TRACKS;
     frame_done(frame, 1, matches);
     trace_end(5);
-    printf("frame %u: %u tracks, %u matched\n", frame, track_count, matches);
+    printf("frame %u: %u tracks, %u matched, %u frames skipped so far\n", frame, track_count,
+           matches, skipped);
     previous = frame;
     first = 0;
     if (correlate_sw) frame = frame + 1;

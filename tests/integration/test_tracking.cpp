@@ -178,3 +178,18 @@ TEST(Tracking, CorrelatorPclkReportsWhatEachPopcountSustains) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("above the correlator's fmax 160.436 MHz"), std::string::npos) << r.err;
 }
+
+TEST(Tracking, EveryFrameInOrderOnATooSlowCpuEndsTheRunSayingWhy) {
+  // 30 fps, the search on the CPU, no frame dropped: the CPU falls ~30 ms
+  // further behind each frame until a frame's list or pixels are overwritten.
+  const std::string dir = test::fresh_directory("track-too-slow");
+  const auto r = test::run_process(
+      {SLAMVP_BINARY, "run", std::string(SLAMVP_SOURCE_DIR) + "/scenarios/track_sw_corr.yaml",
+       "--out", dir + "/run", "-q", "--set", "software.track.drop_late_frames=false"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("the firmware exited with code 1"), std::string::npos) << r.err;
+  const std::string console = test::read_file(dir + "/run.failed/console.log");
+  EXPECT_TRUE(console.find("was overwritten") != std::string::npos ||
+              console.find("(overwritten, or a DMA error)") != std::string::npos)
+      << console;
+}

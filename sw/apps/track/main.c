@@ -210,11 +210,12 @@ int main(void) {
     }
     unsigned corners = 0;
     const struct fast_brief_record* list = 0;
-    while (!(list = list_of(frame, &corners)) && !errors)
+    /* A list per frame, in turn: once LISTS later lists are in, this one is gone. */
+    while (!(list = list_of(frame, &corners)) && !errors && lists_done <= (int)(frame + LISTS))
       wait_for_interrupt_count(&lists_done, lists_done + 1, WAKEUPS);
     trace_end(1);
     if (!list) {
-      printf("track: no feature list for frame %u\n", frame);
+      printf("track: no feature list for frame %u (overwritten, or a DMA error)\n", frame);
       return 1;
     }
     const unsigned gap = first ? 1 : frame - previous;

@@ -86,10 +86,20 @@ std::vector<Corner> detect(const ImageView& image, int threshold, bool nms) {
 }
 
 Descriptor brief(const ImageView& image, int x, int y) {
+  Descriptor d{};
+  if (x >= 4 && y >= 4 && x < image.width - 4 && y < image.height - 4) {
+    // The whole patch is in the image: no clamping.
+    const uint8_t* centre = image.data + y * image.stride + x;
+    for (int m = 0; m < BRIEF_PAIRS; ++m) {
+      const signed char* p = brief_pattern[m];
+      const bool bit = centre[p[1] * image.stride + p[0]] < centre[p[3] * image.stride + p[2]];
+      d[static_cast<size_t>(m / 8)] |= static_cast<uint8_t>(bit << (m % 8));
+    }
+    return d;
+  }
   auto pixel = [&](int px, int py) {
     return image.at(std::clamp(px, 0, image.width - 1), std::clamp(py, 0, image.height - 1));
   };
-  Descriptor d{};
   for (int m = 0; m < BRIEF_PAIRS; ++m) {
     const signed char* p = brief_pattern[m];
     const bool bit = pixel(x + p[0], y + p[1]) < pixel(x + p[2], y + p[3]);

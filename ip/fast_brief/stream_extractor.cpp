@@ -23,23 +23,6 @@ bool has_arc_of_nine(uint32_t mask) {
   return run != 0;
 }
 
-// Calls f(x) for each x in [x0, x1] where p[x] is not 0, skipping 8 zero bytes at a time.
-template <typename F>
-void for_each_nonzero(const uint8_t* p, int x0, int x1, F f) {
-  int x = x0;
-  for (; x + 7 <= x1; x += 8) {
-    uint64_t word;
-    std::memcpy(&word, p + x, 8);
-    while (word) {  // little-endian host: byte i is bits 8i .. 8i + 7
-      const int i = __builtin_ctzll(word) / 8;
-      f(x + i);
-      word &= ~(uint64_t{0xFF} << (8 * i));
-    }
-  }
-  for (; x <= x1; ++x)
-    if (p[x]) f(x);
-}
-
 }  // namespace
 
 StreamExtractor::StreamExtractor(int width, int height)
@@ -47,7 +30,7 @@ StreamExtractor::StreamExtractor(int width, int height)
       height_(height),
       lines_(width, height),
       scores_(3 * static_cast<size_t>(width), 0),
-      corners_(3 * static_cast<size_t>(width), 0) {
+      corner_columns_(3) {
   if (width < 7 || height < 7)
     throw std::invalid_argument("FAST + BRIEF: the image must be at least 7 x 7 pixels");
 }
@@ -91,8 +74,10 @@ void StreamExtractor::score_until(int row, int col) {
     const int last = score_row_ < row ? width_ - 4 : std::min(col, width_ - 4);
     if (last < score_col_) return;
     if (score_col_ == 3) {  // a new row takes the slot of row - 3
-      std::memset(score_row(score_row_), 0, static_cast<size_t>(width_));
-      std::memset(corner_row(score_row_), 0, static_cast<size_t>(width_));
+      // Only the corners of row - 3 left scores behind.
+      uint8_t* scores = score_row(score_row_);
+      for (int x : corners_of(score_row_)) scores[x] = 0;
+      corners_of(score_row_).clear();
     }
     score_span(score_row_, score_col_, last);
     score_col_ = last + 1;
@@ -108,7 +93,7 @@ void StreamExtractor::score_span(int y, int x0, int x1) {
   for (int dy = -3; dy <= 3; ++dy) rows[dy + 3] = lines_.line(y + dy);
   const uint8_t *up = rows[0], *mid = rows[3], *down = rows[6];
   uint8_t* scores = score_row(y);
-  uint8_t* corners = corner_row(y);
+  std::vector<int>& corners = corners_of(y);
   const int t = threshold_;
   // The full test (9 contiguous circle pixels beyond the threshold) and, for a
   // corner, its score.
@@ -119,7 +104,7 @@ void StreamExtractor::score_span(int y, int x0, int x1) {
     int d[16];
     for (int k = 0; k < 16; ++k) d[k] = v - circle[k][x];
     scores[x] = static_cast<uint8_t>(fast_score_from_differences(d));
-    corners[x] = 1;
+    corners.push_back(x);  // in column order: spans come in order, and so do lanes
   };
   auto full_test = [&](int x) {
     const int v = mid[x];
@@ -214,16 +199,16 @@ void StreamExtractor::decide_until(int row, int col, std::vector<Feature>& decid
 void StreamExtractor::decide_span(int y, int x0, int x1, std::vector<Feature>& decided) {
   // NMS compares with the scores of the row below, up to the next column.
   score_until(y + 1, x1 + 1);
-  const uint8_t* corners = corner_row(y);
-  for_each_nonzero(corners, x0, x1, [&](int x) {
-    const int s = score_row(y)[x];
-    if (nms_) {
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx)
-          if ((dx || dy) && score_at(x + dx, y + dy) >= s) return;
-    }
-    decided.push_back({x, y, s, lines_.describe(x, y)});
-  });
+  const std::vector<int>& corners = corners_of(y);
+  for (auto it = std::lower_bound(corners.begin(), corners.end(), x0);
+       it != corners.end() && *it <= x1; ++it) {
+    const int x = *it, s = score_row(y)[x];
+    bool greatest = true;
+    for (int dy = -1; dy <= 1 && nms_ && greatest; ++dy)
+      for (int dx = -1; dx <= 1 && greatest; ++dx)
+        if ((dx || dy) && score_at(x + dx, y + dy) >= s) greatest = false;
+    if (greatest) decided.push_back({x, y, s, lines_.describe(x, y)});
+  }
 }
 
 }  // namespace fast_brief

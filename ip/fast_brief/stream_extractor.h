@@ -44,7 +44,7 @@ class StreamExtractor {
 
  private:
   uint8_t* score_row(int y) { return &scores_[static_cast<size_t>(y % 3) * width_]; }
-  uint8_t* corner_row(int y) { return &corners_[static_cast<size_t>(y % 3) * width_]; }
+  std::vector<int>& corners_of(int y) { return corner_columns_[static_cast<size_t>(y % 3)]; }
   int score_at(int x, int y);  // 0 outside the candidate area and for non-corners
   void score_until(int row, int col);
   void score_span(int y, int x0, int x1);
@@ -54,11 +54,12 @@ class StreamExtractor {
   int width_, height_;
   int threshold_ = 20;
   bool nms_ = true;
-  LineBuffers lines_;                      // the 9 x 9 window's lines
-  std::vector<uint8_t> scores_, corners_;  // 3 x width, row y in slot y % 3
-  int next_x_ = 0, next_y_ = 0;            // the next pixel expected
-  int score_row_ = 3, score_col_ = 3;      // the next candidate to score
-  int decide_row_ = 3, decide_col_ = 3;    // the next centre to decide
+  LineBuffers lines_;                             // the 9 x 9 window's lines
+  std::vector<uint8_t> scores_;                   // 3 x width, row y in slot y % 3 (0: no corner)
+  std::vector<std::vector<int>> corner_columns_;  // the corners of those rows, by column
+  int next_x_ = 0, next_y_ = 0;                   // the next pixel expected
+  int score_row_ = 3, score_col_ = 3;             // the next candidate to score
+  int decide_row_ = 3, decide_col_ = 3;           // the next centre to decide
 };
 
 }  // namespace fast_brief

@@ -193,3 +193,18 @@ TEST(Tracking, EveryFrameInOrderOnATooSlowCpuEndsTheRunSayingWhy) {
               console.find("(overwritten, or a DMA error)") != std::string::npos)
       << console;
 }
+
+TEST(Tracking, SameScenarioAndSeedGiveIdenticalOutputs) {
+  const std::vector<std::string> sets = {"run.frames=8"};
+  const std::string a = run("track_sw_corr.yaml", "track-repeat-a", sets);
+  const std::string b = run("track_sw_corr.yaml", "track-repeat-b", sets);
+  for (const char* f :
+       {"frames.csv", "trace.json", "tracks.csv", "correlations.csv", "console.log"})
+    EXPECT_EQ(test::read_file(a + "/" + f), test::read_file(b + "/" + f)) << f;
+  auto metrics = [](const std::string& dir) {
+    auto m = nlohmann::json::parse(test::read_file(dir + "/metrics.json"));
+    m.erase("host");  // wall-clock figures, and only those, differ
+    return m;
+  };
+  EXPECT_EQ(metrics(a), metrics(b));
+}

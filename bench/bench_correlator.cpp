@@ -4,23 +4,16 @@
 #include <benchmark/benchmark.h>
 
 #include "ip/correlator/core.h"
-#include "vp/camera/synthetic_scene.h"
+#include "synthetic_frame.h"
 
 namespace {
 
 const cv::Mat& frame() {
-  static const cv::Mat grey = [] {
-    cv::Mat g, depth;
-    vp::SyntheticScene("room_box", 1)
-        .render(vp::Trajectory("circle", 0.5, 1).at(0.5),
-                vp::PinholeIntrinsics::from_fov(640, 480, 60), g, depth);
-    return g;
-  }();
-  return grey;
+  return bench::synthetic_vga_frame();
 }
 
 fast_brief::ImageView view() {
-  return {frame().data, frame().cols, frame().rows, static_cast<std::ptrdiff_t>(frame().step)};
+  return bench::view(frame());
 }
 
 std::vector<correlator::Slot> slots(int overlap) {

@@ -14,24 +14,15 @@
 #include "ip/fast_brief/core.h"
 #include "ip/fast_brief/model.h"
 #include "ip/fast_brief/stream_extractor.h"
-#include "vp/camera/synthetic_scene.h"
+#include "synthetic_frame.h"
 
 namespace {
 
 const cv::Mat& frame() {
-  static const cv::Mat grey = [] {
-    cv::Mat g, depth;
-    vp::SyntheticScene("room_box", 1)
-        .render(vp::Trajectory("circle", 0.5, 1).at(0.5),
-                vp::PinholeIntrinsics::from_fov(640, 480, 60), g, depth);
-    return g;
-  }();
-  return grey;
+  return bench::synthetic_vga_frame();
 }
 
-fast_brief::ImageView view(const cv::Mat& m) {
-  return {m.data, m.cols, m.rows, static_cast<std::ptrdiff_t>(m.step)};
-}
+using bench::view;
 
 void BM_OpenCvFast(benchmark::State& state) {
   std::vector<cv::KeyPoint> kp;

@@ -21,6 +21,37 @@ namespace fs = std::filesystem;
 
 namespace {
 
+fs::path sample_images() {
+  return fs::path(SLAMVP_SOURCE_DIR) / ".." / "shared" / "data" / "images";
+}
+
+// Calls check(grey, name) for each readable image of ../shared/data/images;
+// returns how many.
+template <typename Check>
+size_t for_each_sample_image(Check check) {
+  size_t count = 0;
+  for (const auto& e : fs::directory_iterator(sample_images())) {
+    const cv::Mat grey = cv::imread(e.path().string(), cv::IMREAD_GRAYSCALE);
+    if (grey.empty()) continue;
+    check(grey, e.path().filename().string());
+    ++count;
+  }
+  return count;
+}
+
+// The 20 synthetic VGA frames the tests use (circle and shake, alternately).
+template <typename Check>
+void for_each_synthetic_frame(Check check) {
+  const vp::SyntheticScene scene("room_box", 3);
+  const auto k = vp::PinholeIntrinsics::from_fov(640, 480, 60);
+  for (int n = 0; n < 20; ++n) {
+    const vp::Pose pose = vp::Trajectory(n % 2 ? "shake" : "circle", 0.5, 3).at(0.1 * n);
+    cv::Mat grey, depth;
+    scene.render(pose, k, grey, depth);
+    check(grey, "synthetic frame " + std::to_string(n));
+  }
+}
+
 fast_brief::ImageView view(const cv::Mat& m) {
   return {m.data, m.cols, m.rows, static_cast<std::ptrdiff_t>(m.step)};
 }
@@ -47,27 +78,12 @@ void expect_same_as_opencv(const cv::Mat& grey, const std::string& what) {
 }  // namespace
 
 TEST(FastBriefCore, KeypointsEqualOpenCvOnTheSampleImages) {
-  const fs::path images = fs::path(SLAMVP_SOURCE_DIR) / ".." / "shared" / "data" / "images";
-  if (!fs::is_directory(images)) GTEST_SKIP() << images << " is absent: skipped";
-  size_t count = 0;
-  for (const auto& e : fs::directory_iterator(images)) {
-    const cv::Mat grey = cv::imread(e.path().string(), cv::IMREAD_GRAYSCALE);
-    if (grey.empty()) continue;
-    expect_same_as_opencv(grey, e.path().filename().string());
-    ++count;
-  }
-  EXPECT_GT(count, 0u);
+  if (!fs::is_directory(sample_images())) GTEST_SKIP() << sample_images() << " is absent: skipped";
+  EXPECT_GT(for_each_sample_image(expect_same_as_opencv), 0u);
 }
 
 TEST(FastBriefCore, KeypointsEqualOpenCvOnSyntheticFrames) {
-  const vp::SyntheticScene scene("room_box", 3);
-  const auto k = vp::PinholeIntrinsics::from_fov(640, 480, 60);
-  for (int n = 0; n < 20; ++n) {
-    const vp::Pose pose = vp::Trajectory(n % 2 ? "shake" : "circle", 0.5, 3).at(0.1 * n);
-    cv::Mat grey, depth;
-    scene.render(pose, k, grey, depth);
-    expect_same_as_opencv(grey, "synthetic frame " + std::to_string(n));
-  }
+  for_each_synthetic_frame(expect_same_as_opencv);
 }
 
 TEST(FastBriefCore, ScoreIsTheLargestThresholdThatKeepsTheCorner) {
@@ -169,27 +185,12 @@ void expect_stream_same_as_opencv(const cv::Mat& grey, const std::string& what) 
 }  // namespace
 
 TEST(FastBriefStream, EqualsOpenCvAndTheCoreOnTheSampleImages) {
-  const fs::path images = fs::path(SLAMVP_SOURCE_DIR) / ".." / "shared" / "data" / "images";
-  if (!fs::is_directory(images)) GTEST_SKIP() << images << " is absent: skipped";
-  size_t count = 0;
-  for (const auto& e : fs::directory_iterator(images)) {
-    const cv::Mat grey = cv::imread(e.path().string(), cv::IMREAD_GRAYSCALE);
-    if (grey.empty()) continue;
-    expect_stream_same_as_opencv(grey, e.path().filename().string());
-    ++count;
-  }
-  EXPECT_GT(count, 0u);
+  if (!fs::is_directory(sample_images())) GTEST_SKIP() << sample_images() << " is absent: skipped";
+  EXPECT_GT(for_each_sample_image(expect_stream_same_as_opencv), 0u);
 }
 
 TEST(FastBriefStream, EqualsOpenCvAndTheCoreOnSyntheticFrames) {
-  const vp::SyntheticScene scene("room_box", 3);
-  const auto k = vp::PinholeIntrinsics::from_fov(640, 480, 60);
-  for (int n = 0; n < 20; ++n) {
-    const vp::Pose pose = vp::Trajectory(n % 2 ? "shake" : "circle", 0.5, 3).at(0.1 * n);
-    cv::Mat grey, depth;
-    scene.render(pose, k, grey, depth);
-    expect_stream_same_as_opencv(grey, "synthetic frame " + std::to_string(n));
-  }
+  for_each_synthetic_frame(expect_stream_same_as_opencv);
 }
 
 TEST(FastBriefStream, DecidesEachCentreWhenItsWindowIsIn) {

@@ -1,0 +1,26 @@
+// The synthetic VGA frame the vision benchmarks share (room_box, circle at 0.5 s).
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include "ip/fast_brief/core.h"
+#include "vp/camera/synthetic_scene.h"
+
+namespace bench {
+
+inline const cv::Mat& synthetic_vga_frame() {
+  static const cv::Mat grey = [] {
+    cv::Mat g, depth;
+    vp::SyntheticScene("room_box", 1)
+        .render(vp::Trajectory("circle", 0.5, 1).at(0.5),
+                vp::PinholeIntrinsics::from_fov(640, 480, 60), g, depth);
+    return g;
+  }();
+  return grey;
+}
+
+inline fast_brief::ImageView view(const cv::Mat& m) {
+  return {m.data, m.cols, m.rows, static_cast<std::ptrdiff_t>(m.step)};
+}
+
+}  // namespace bench

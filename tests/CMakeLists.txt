@@ -86,3 +86,15 @@ target_compile_definitions(slamvp_contention_tests PRIVATE
   SLAMVP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 add_dependencies(slamvp_contention_tests slamvp firmware)
 gtest_discover_tests(slamvp_contention_tests TEST_PREFIX "contention." DISCOVERY_TIMEOUT 30)
+
+# Golden outputs: every scenario for a few frames, every output file (but
+# metrics.json's host) equal to tests/golden/<scenario>/ (tests/golden/README.md).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+file(GLOB SLAMVP_SCENARIOS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
+foreach(scenario_file ${SLAMVP_SCENARIOS})
+  get_filename_component(scenario ${scenario_file} NAME_WE)
+  add_test(NAME golden.${scenario}
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/golden/golden.py check
+                   --slamvp $<TARGET_FILE:slamvp> ${scenario})
+  set_tests_properties(golden.${scenario} PROPERTIES SKIP_RETURN_CODE 77)
+endforeach()

@@ -15,6 +15,7 @@
 #include "ip/fast_brief/model.h"
 #include "ip/fast_brief/stream_extractor.h"
 #include "synthetic_frame.h"
+#include "tests/support/services.h"
 
 namespace {
 
@@ -105,12 +106,13 @@ namespace {
 // same and the camera's own cost (bench_camera) is left out. Its output FIFO
 // is drained at once (no bus): only the model's own cost is timed.
 struct IpHarness : sc_core::sc_module {
-  vp::Tracer tracer;
-  vp::StatsRegistry stats;
-  vp::FrameTable frames{tracer};
+  test::ServiceSet shared;
+  vp::Tracer& tracer = shared.tracer;
+  vp::StatsRegistry& stats = shared.stats;
+  vp::FrameTable& frames = shared.frames;
   vp::CameraConfig camera;
   vp::ClockDomain pixel_clock{"pclk", camera.pclk_hz};
-  vp::FastBriefIp ip{"ip", config(), camera, frames, stats, tracer};
+  vp::FastBriefIp ip{"ip", shared.services, config(), camera};
   tlm_utils::simple_initiator_socket<IpHarness> regs{"regs"};
   uint64_t records = 0;
 

@@ -20,6 +20,9 @@ add_library(slamvp_core STATIC
   kernel/windowed.cpp
   kernel/report.cpp
   bus/router.cpp
+  bus/register_bank.cpp
+  bus/device.cpp
+  bus/stream_fifo.cpp
   mem/host_memory.cpp
   mem/payload_access.cpp
   mem/fixed_latency_memory.cpp
@@ -49,7 +52,8 @@ add_library(slamvp_core STATIC
   ${PROJECT_SOURCE_DIR}/ip/fast_brief/model.cpp
   ${PROJECT_SOURCE_DIR}/ip/correlator/model.cpp
   camera/camera.cpp
-  top/frame_table.cpp
+  kernel/frame_table.cpp
+  kernel/files.cpp
   top/platform.cpp
   top/run_directory.cpp
   top/run.cpp

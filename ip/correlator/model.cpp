@@ -13,33 +13,51 @@ int16_t low(uint32_t v) {
 int16_t high(uint32_t v) {
   return static_cast<int16_t>(v >> 16);
 }
+constexpr RegisterInfo kRegisters[] = {CORR_REGISTERS(SLAMVP_REGISTER)};
 }  // namespace
 
-CorrelatorIp::CorrelatorIp(sc_core::sc_module_name name, const CorrelatorConfig& config,
-                           const CameraConfig& camera, StatsRegistry& stats, Tracer& tracer)
-    : sc_module(name),
-      socket("socket"),
+CorrelatorIp::CorrelatorIp(sc_core::sc_module_name name, const Services& services,
+                           const CorrelatorConfig& config, const CameraConfig& camera)
+    : Device(name, services, kRegisters),
       config_(config),
       variant_(correlator::popcount_variant(config.popcount)),
       h_total_(camera.h_total),
       width_(static_cast<int>(camera.width)),
       height_(static_cast<int>(camera.height)),
       engine_(static_cast<int>(camera.width), static_cast<int>(camera.height)),
+      control_(regs_.at(CORR_CONTROL)),
+      irq_status_(regs_.at(CORR_IRQ_STATUS)),
+      frame_id_(regs_.at(CORR_FRAME_ID)),
+      active_(regs_.at(CORR_ACTIVE)),
       engine_index_(CORR_MAX_SLOTS, -1),
       core_(CORR_MAX_SLOTS, CORR_NO_CORE),
       ready_(CORR_MAX_SLOTS),
-      frames_(stats.counter("correlator.frames")),
-      active_per_frame_(stats.histogram("correlator.active_per_frame")),
-      window_pixels_(stats.histogram("correlator.window_pixels")),
-      result_time_(stats.histogram("correlator.result_time_ms", 1e-9)),
-      tracer_(tracer),
-      track_(tracer.track("correlator", "frames")) {
+      frames_counter_(stats_.counter(stat("frames"))),
+      active_per_frame_(stats_.histogram(stat("active_per_frame"))),
+      window_pixels_(stats_.histogram(stat("window_pixels"))),
+      result_time_(stats_.histogram(stat("result_time_ms"), 1e-9)),
+      track_(track("frames")) {
   if (!variant_) throw std::invalid_argument("correlator: unknown popcount " + config.popcount);
-  socket.register_b_transport(this, &CorrelatorIp::b_transport);
+  regs_.set_reset_value(CORR_CORES, static_cast<uint32_t>(config.n));
+  regs_.on_write(CORR_CONTROL, [this](const RegisterEvent& e) {
+    if (e.data & CORR_CONTROL_ARM) armed_ = true;
+  });
+  regs_.compute(CORR_CONTROL, [this](const RegisterEvent& e) {
+    return e.value | (armed_ ? CORR_CONTROL_ARM : 0u);
+  });
+  regs_.compute(CORR_STATUS, [this](const RegisterEvent&) {
+    return (armed_ ? CORR_STATUS_ARMED : 0u) | (busy_ ? CORR_STATUS_BUSY : 0u) |
+           (done_ ? CORR_STATUS_DONE : 0u) | (unscheduled_ ? CORR_STATUS_UNSCHEDULED : 0u);
+  });
+  regs_.compute(CORR_SLOT(0) + CORR_SLOT_CORE,
+                [this](const RegisterEvent& e) { return core_[e.index]; });
+  for (const uint32_t reg : {CORR_SLOT_RESULT, CORR_SLOT_RESULT_XY})
+    regs_.compute(CORR_SLOT(0) + reg,
+                  [this, reg](const RegisterEvent& e) { return result(e.index, reg, e.time); });
   // The synthesis figures behind the timing, and what each variant sustains
   // with this camera's timing (one pixel per clock).
   const double frame_clocks = static_cast<double>(camera.h_total * camera.v_total);
-  stats.value("ips.correlator", [this, frame_clocks] {
+  stats_.value("ips." + std::string(basename()), [this, frame_clocks] {
     nlohmann::json j;
     j["popcount"] = config_.popcount;
     j["cores"] = config_.n;
@@ -61,7 +79,8 @@ void CorrelatorIp::assign_cores(const std::vector<correlator::Window>& windows) 
   unscheduled_ = false;
   std::vector<unsigned> wanted;
   for (unsigned s = 0; s < CORR_MAX_SLOTS; ++s)
-    if ((slots_[s].control & CORR_SLOT_ENABLE) && !windows[s].empty()) wanted.push_back(s);
+    if ((slot_register(s, CORR_SLOT_CONTROL) & CORR_SLOT_ENABLE) && !windows[s].empty())
+      wanted.push_back(s);
   const auto cores = static_cast<unsigned>(config_.n);
   if (!config_.scheduler) {
     // A core per slot, in slot order.
@@ -97,10 +116,13 @@ void CorrelatorIp::start_frame(const VideoBeat& beat) {
   std::vector<correlator::Slot> slots(CORR_MAX_SLOTS);
   std::vector<correlator::Window> windows(CORR_MAX_SLOTS);
   for (unsigned s = 0; s < CORR_MAX_SLOTS; ++s) {
-    const SlotRegisters& r = slots_[s];
-    slots[s].window = {low(r.top_left), high(r.top_left), low(r.bottom_right),
-                       high(r.bottom_right)};
-    std::memcpy(slots[s].descriptor.data(), r.descriptor.data(), 16);
+    const uint32_t top_left = slot_register(s, CORR_SLOT_TOP_LEFT);
+    const uint32_t bottom_right = slot_register(s, CORR_SLOT_BOTTOM_RIGHT);
+    slots[s].window = {low(top_left), high(top_left), low(bottom_right), high(bottom_right)};
+    for (unsigned k = 0; k < 4; ++k) {
+      const uint32_t word = slot_register(s, CORR_SLOT_DESCRIPTOR(k));
+      std::memcpy(slots[s].descriptor.data() + 4 * k, &word, 4);
+    }
     windows[s] = correlator::clip(slots[s].window, width_, height_);
   }
   assign_cores(windows);
@@ -126,7 +148,7 @@ void CorrelatorIp::start_frame(const VideoBeat& beat) {
   busy_ = true;
   done_ = false;
   frame_id_ = static_cast<uint32_t>(beat.frame);
-  frames_.add();
+  frames_counter_.add();
   active_per_frame_.add(active_);
   window_pixels_.add(pixels);
   done_event_.cancel();
@@ -148,24 +170,10 @@ void CorrelatorIp::done() {
   result_time_.add(to_ps(last_ready_ - frame_start_));
   tracer_.complete(TraceCategory::Ip, track_, "frame " + std::to_string(frame_id_), frame_start_,
                    last_ready_, {{"slots", static_cast<uint64_t>(active_)}});
-  if ((control_ & CORR_CONTROL_IRQ_DONE) && on_interrupt) on_interrupt();
+  if (control_ & CORR_CONTROL_IRQ_DONE) irq.raise();
 }
 
-uint32_t CorrelatorIp::read_slot(unsigned s, uint32_t reg, const sc_core::sc_time& at) const {
-  const SlotRegisters& r = slots_[s];
-  if (reg < CORR_SLOT_TOP_LEFT) return r.descriptor[reg / 4];
-  switch (reg) {
-    case CORR_SLOT_TOP_LEFT:
-      return r.top_left;
-    case CORR_SLOT_BOTTOM_RIGHT:
-      return r.bottom_right;
-    case CORR_SLOT_CONTROL:
-      return r.control;
-    case CORR_SLOT_CORE:
-      return core_[s];
-    default:
-      break;
-  }
+uint32_t CorrelatorIp::result(unsigned s, uint32_t reg, const sc_core::sc_time& at) const {
   // Results: from the time the window's last pixel has gone through the pipeline.
   const int i = engine_index_[s];
   if (i < 0 || at < ready_[s]) return 0;
@@ -173,84 +181,6 @@ uint32_t CorrelatorIp::read_slot(unsigned s, uint32_t reg, const sc_core::sc_tim
   if (!res.valid) return 0;
   if (reg == CORR_SLOT_RESULT) return static_cast<uint32_t>(res.distance) | CORR_RESULT_VALID;
   return static_cast<uint32_t>(res.x) | (static_cast<uint32_t>(res.y) << 16);
-}
-
-void CorrelatorIp::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) {
-  const uint64_t offset = gp.get_address();
-  if (gp.get_data_length() != 4 || offset % 4 != 0) {
-    gp.set_response_status(tlm::TLM_BURST_ERROR_RESPONSE);
-    return;
-  }
-  uint32_t v = 0;
-  std::memcpy(&v, gp.get_data_ptr(), 4);
-  const bool slot = offset >= CORR_SLOT(0) && offset < CORR_SLOT(CORR_MAX_SLOTS);
-  const auto s = static_cast<unsigned>((offset - CORR_SLOT(0)) / 0x40);
-  const auto reg = static_cast<uint32_t>(offset % 0x40);
-  const bool result_reg =
-      reg == CORR_SLOT_RESULT || reg == CORR_SLOT_RESULT_XY || reg == CORR_SLOT_CORE;
-  if (slot && (reg > CORR_SLOT_CORE || (reg > CORR_SLOT_CONTROL && !result_reg))) {
-    gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
-    return;
-  }
-  if (gp.is_write()) {
-    if (slot) {
-      if (result_reg) {
-        gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);  // read only
-        return;
-      }
-      SlotRegisters& r = slots_[s];
-      if (reg < CORR_SLOT_TOP_LEFT)
-        r.descriptor[reg / 4] = v;
-      else if (reg == CORR_SLOT_TOP_LEFT)
-        r.top_left = v;
-      else if (reg == CORR_SLOT_BOTTOM_RIGHT)
-        r.bottom_right = v;
-      else
-        r.control = v & CORR_SLOT_ENABLE;
-    } else if (offset == CORR_CONTROL) {
-      control_ = v & CORR_CONTROL_IRQ_DONE;
-      if (v & CORR_CONTROL_ARM) armed_ = true;
-    } else if (offset == CORR_IRQ_STATUS) {
-      irq_status_ &= ~v;
-    } else {
-      gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
-      return;
-    }
-  } else {
-    if (slot) {
-      v = read_slot(s, reg, sc_core::sc_time_stamp() + delay);
-    } else {
-      switch (offset) {
-        case CORR_ID:
-          v = CORR_ID_VALUE;
-          break;
-        case CORR_CONTROL:
-          v = control_ | (armed_ ? CORR_CONTROL_ARM : 0u);
-          break;
-        case CORR_STATUS:
-          v = (armed_ ? CORR_STATUS_ARMED : 0u) | (busy_ ? CORR_STATUS_BUSY : 0u) |
-              (done_ ? CORR_STATUS_DONE : 0u) | (unscheduled_ ? CORR_STATUS_UNSCHEDULED : 0u);
-          break;
-        case CORR_CORES:
-          v = static_cast<uint32_t>(config_.n);
-          break;
-        case CORR_FRAME_ID:
-          v = frame_id_;
-          break;
-        case CORR_IRQ_STATUS:
-          v = irq_status_;
-          break;
-        case CORR_ACTIVE:
-          v = active_;
-          break;
-        default:
-          gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
-          return;
-      }
-    }
-    std::memcpy(gp.get_data_ptr(), &v, 4);
-  }
-  gp.set_response_status(tlm::TLM_OK_RESPONSE);
 }
 
 }  // namespace vp

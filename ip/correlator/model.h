@@ -10,8 +10,6 @@
 // several slots whose windows share no row.
 #pragma once
 
-#include <tlm_utils/simple_target_socket.h>
-
 #include <array>
 #include <functional>
 #include <systemc>
@@ -21,20 +19,17 @@
 #include "ip/correlator/popcount.h"
 #include "ip/correlator/regs.h"
 #include "ip/correlator/stream_correlator.h"
+#include "vp/bus/device.h"
 #include "vp/camera/video_stream.h"
 #include "vp/config/scenario.h"
-#include "vp/kernel/stats.h"
-#include "vp/kernel/trace.h"
 
 namespace vp {
 
-class CorrelatorIp : public sc_core::sc_module, public VideoSink {
+// irq: DONE, a rising edge per interrupt.
+class CorrelatorIp : public Device, public VideoSink {
  public:
-  tlm_utils::simple_target_socket<CorrelatorIp> socket;  // AXI4-Lite registers
-  std::function<void()> on_interrupt;
-
-  CorrelatorIp(sc_core::sc_module_name name, const CorrelatorConfig& config,
-               const CameraConfig& camera, StatsRegistry& stats, Tracer& tracer);
+  CorrelatorIp(sc_core::sc_module_name name, const Services& services,
+               const CorrelatorConfig& config, const CameraConfig& camera);
 
   void on_video(const VideoBeat& beat) override;
 
@@ -42,13 +37,10 @@ class CorrelatorIp : public sc_core::sc_module, public VideoSink {
   uint64_t latency_clocks() const { return 1 + static_cast<uint64_t>(variant_->stages) + 1; }
 
  private:
-  struct SlotRegisters {
-    std::array<uint32_t, 4> descriptor{};
-    uint32_t top_left = 0, bottom_right = 0, control = 0;
-  };
-
-  void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
-  uint32_t read_slot(unsigned slot, uint32_t reg, const sc_core::sc_time& at) const;
+  uint32_t slot_register(unsigned slot, uint32_t reg) const {
+    return regs_.get(CORR_SLOT(slot) + reg);
+  }
+  uint32_t result(unsigned slot, uint32_t reg, const sc_core::sc_time& at) const;
   void start_frame(const VideoBeat& beat);
   void assign_cores(const std::vector<correlator::Window>& windows);
   void done();
@@ -59,10 +51,9 @@ class CorrelatorIp : public sc_core::sc_module, public VideoSink {
   int width_, height_;
   correlator::StreamCorrelator engine_;
 
-  std::array<SlotRegisters, CORR_MAX_SLOTS> slots_{};
-  uint32_t control_ = 0, irq_status_ = 0;
+  // Registers (in the bank).
+  uint32_t &control_, &irq_status_, &frame_id_, &active_;
   bool armed_ = false, busy_ = false, done_ = false, unscheduled_ = false;
-  uint32_t frame_id_ = 0, active_ = 0;
 
   // The frame being searched: which slots it serves, their cores and result times.
   bool in_frame_ = false;
@@ -72,9 +63,8 @@ class CorrelatorIp : public sc_core::sc_module, public VideoSink {
   sc_core::sc_time frame_start_, last_ready_;
   sc_core::sc_event done_event_;
 
-  Counter& frames_;
+  Counter& frames_counter_;
   Histogram &active_per_frame_, &window_pixels_, &result_time_;
-  Tracer& tracer_;
   TraceTrack track_;
 };
 

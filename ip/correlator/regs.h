@@ -46,4 +46,31 @@
 #define CORR_RESULT_VALID (1u << 31)
 #define CORR_NO_CORE 0xFFu
 
+/* The register table: name, offset, count, stride, access, reset, mask,
+ * meaning (the columns and rules: vp/bus/register_bank.h). The slot
+ * registers are arrays of CORR_MAX_SLOTS, one element per slot. CORES resets
+ * to ips.correlator.n. */
+#define CORR_SLOT_REGISTER(R, NAME, reg, access, mask, meaning) \
+  R(SLOT_##NAME, CORR_SLOT(0) + (reg), CORR_MAX_SLOTS, 0x40u, access, 0, mask, meaning)
+#define CORR_REGISTERS(R)                                                                          \
+  R(ID, CORR_ID, 1, 0, RO, CORR_ID_VALUE, 0, "\"COR1\"")                                           \
+  R(CONTROL, CORR_CONTROL, 1, 0, RW, 0, CORR_CONTROL_IRQ_DONE,                                     \
+    "write ARM: take the enabled slots at the next frame (reads 1 until then); IRQ_DONE")          \
+  R(STATUS, CORR_STATUS, 1, 0, RO, 0, 0, "ARMED, BUSY, DONE, UNSCHEDULED")                         \
+  R(CORES, CORR_CORES, 1, 0, RO, 0, 0, "N, the correlator cores")                                  \
+  R(FRAME_ID, CORR_FRAME_ID, 1, 0, RO, 0, 0, "camera frame of the results")                        \
+  R(IRQ_STATUS, CORR_IRQ_STATUS, 1, 0, W1C, 0, 0xFFFFFFFFu, "DONE")                                \
+  R(ACTIVE, CORR_ACTIVE, 1, 0, RO, 0, 0, "slots served in the frame of the results")               \
+  CORR_SLOT_REGISTER(R, DESCRIPTOR0, CORR_SLOT_DESCRIPTOR(0), RW, 0xFFFFFFFFu, "bytes 0-3")        \
+  CORR_SLOT_REGISTER(R, DESCRIPTOR1, CORR_SLOT_DESCRIPTOR(1), RW, 0xFFFFFFFFu, "bytes 4-7")        \
+  CORR_SLOT_REGISTER(R, DESCRIPTOR2, CORR_SLOT_DESCRIPTOR(2), RW, 0xFFFFFFFFu, "bytes 8-11")       \
+  CORR_SLOT_REGISTER(R, DESCRIPTOR3, CORR_SLOT_DESCRIPTOR(3), RW, 0xFFFFFFFFu, "bytes 12-15")      \
+  CORR_SLOT_REGISTER(R, TOP_LEFT, CORR_SLOT_TOP_LEFT, RW, 0xFFFFFFFFu, "window x0 15:0, y0 31:16") \
+  CORR_SLOT_REGISTER(R, BOTTOM_RIGHT, CORR_SLOT_BOTTOM_RIGHT, RW, 0xFFFFFFFFu,                     \
+                     "window x1 15:0, y1 31:16 (inclusive)")                                       \
+  CORR_SLOT_REGISTER(R, CONTROL, CORR_SLOT_CONTROL, RW, CORR_SLOT_ENABLE, "bit 0: enable")         \
+  CORR_SLOT_REGISTER(R, RESULT, CORR_SLOT_RESULT, RO, 0, "distance 7:0, VALID 31 (once ready)")    \
+  CORR_SLOT_REGISTER(R, RESULT_XY, CORR_SLOT_RESULT_XY, RO, 0, "best match x 15:0, y 31:16")       \
+  CORR_SLOT_REGISTER(R, CORE, CORR_SLOT_CORE, RO, 0, "the core that served it (0xFF: none)")
+
 #endif

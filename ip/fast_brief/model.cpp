@@ -5,41 +5,49 @@
 namespace vp {
 
 namespace {
-constexpr uint32_t kControlBits = FAST_BRIEF_CONTROL_ENABLE | FAST_BRIEF_CONTROL_NMS |
-                                  FAST_BRIEF_CONTROL_IRQ_FRAME | FAST_BRIEF_CONTROL_IRQ_OVERFLOW;
+constexpr RegisterInfo kRegisters[] = {FAST_BRIEF_REGISTERS(SLAMVP_REGISTER)};
 }  // namespace
 
-FastBriefIp::FastBriefIp(sc_core::sc_module_name name, const FastBriefConfig& config,
-                         const CameraConfig& camera, FrameTable& frames, StatsRegistry& stats,
-                         Tracer& tracer)
-    : sc_module(name),
-      socket("socket"),
+FastBriefIp::FastBriefIp(sc_core::sc_module_name name, const Services& services,
+                         const FastBriefConfig& config, const CameraConfig& camera)
+    : Device(name, services, kRegisters),
       output(config.fifo.bytes),
       config_(config),
       h_total_(camera.h_total),
       extractor_(static_cast<int>(camera.width), static_cast<int>(camera.height)),
-      control_(config.nms ? FAST_BRIEF_CONTROL_NMS : 0u),
-      threshold_(static_cast<uint32_t>(config.threshold)),
-      max_features_(static_cast<uint32_t>(config.max_features)),
-      frames_(frames),
-      time_column_(frames.add_time_column("t_features_ns", true)),
-      count_column_(frames.add_count_column("features")),
-      frames_counter_(stats.counter("fast_brief.frames")),
-      features_(stats.counter("fast_brief.features")),
-      dropped_(stats.counter("fast_brief.dropped")),
-      lost_(stats.counter("fast_brief.lost")),
-      skipped_frames_(stats.counter("fast_brief.skipped_frames")),
-      features_per_frame_(stats.histogram("fast_brief.features_per_frame")),
-      list_latency_(stats.histogram("fast_brief.features_in_memory_ms", 1e-9)),
-      tracer_(tracer),
-      track_(tracer.track("fast_brief", "frames")) {
-  socket.register_b_transport(this, &FastBriefIp::b_transport);
+      control_(regs_.at(FAST_BRIEF_CONTROL)),
+      threshold_(regs_.at(FAST_BRIEF_THRESHOLD)),
+      max_features_(regs_.at(FAST_BRIEF_MAX_FEATURES)),
+      irq_status_(regs_.at(FAST_BRIEF_IRQ_STATUS)),
+      last_features_(regs_.at(FAST_BRIEF_FEATURES)),
+      last_dropped_(regs_.at(FAST_BRIEF_DROPPED)),
+      last_lost_(regs_.at(FAST_BRIEF_LOST)),
+      last_frame_(regs_.at(FAST_BRIEF_FRAME_ID)),
+      frames_done_(regs_.at(FAST_BRIEF_FRAMES)),
+      time_column_(frames_.add_time_column("t_features_ns", true)),
+      count_column_(frames_.add_count_column("features")),
+      frames_counter_(stats_.counter(stat("frames"))),
+      features_(stats_.counter(stat("features"))),
+      dropped_(stats_.counter(stat("dropped"))),
+      lost_(stats_.counter(stat("lost"))),
+      skipped_frames_(stats_.counter(stat("skipped_frames"))),
+      features_per_frame_(stats_.histogram(stat("features_per_frame"))),
+      list_latency_(stats_.histogram(stat("features_in_memory_ms"), 1e-9)),
+      track_(track("frames")) {
+  // The scenario's ips.fast_brief sets what the registers hold after reset.
+  regs_.set_reset_value(FAST_BRIEF_CONTROL, config.nms ? FAST_BRIEF_CONTROL_NMS : 0u);
+  regs_.set_reset_value(FAST_BRIEF_THRESHOLD, static_cast<uint32_t>(config.threshold));
+  regs_.set_reset_value(FAST_BRIEF_MAX_FEATURES, static_cast<uint32_t>(config.max_features));
+  regs_.compute(FAST_BRIEF_STATUS, [this](const RegisterEvent&) {
+    return status_flags_ | (frames_busy_ ? FAST_BRIEF_STATUS_BUSY : 0u) |
+           (skipped_ ? FAST_BRIEF_STATUS_SKIPPED : 0u);
+  });
   output.producer_paced = false;  // records go in whole; the DMA takes them at its beat rate
   output.on_delivered = [this](uint64_t position, const sc_core::sc_time& at) {
     delivered(position, at);
   };
-  stats.value("fast_brief.stream_bytes", [this] { return stream_bytes_; });
-  stats.value("fast_brief.max_fifo_bytes", [this] { return max_fifo_bytes_; });
+  stats_.value(stat("stream_bytes"), [this] { return stream_bytes_; });
+  stats_.value(stat("max_fifo_bytes"), [this] { return max_fifo_bytes_; });
   SC_HAS_PROCESS(FastBriefIp);
   SC_THREAD(emitter);
 }
@@ -49,78 +57,7 @@ void FastBriefIp::raise(uint32_t irq_bits) {
   const bool enabled =
       ((irq_bits & FAST_BRIEF_IRQ_FRAME) && (control_ & FAST_BRIEF_CONTROL_IRQ_FRAME)) ||
       ((irq_bits & FAST_BRIEF_IRQ_OVERFLOW) && (control_ & FAST_BRIEF_CONTROL_IRQ_OVERFLOW));
-  if (enabled && on_interrupt) on_interrupt();
-}
-
-void FastBriefIp::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&) {
-  const uint64_t offset = gp.get_address();
-  if (gp.get_data_length() != 4 || offset % 4 != 0) {
-    gp.set_response_status(tlm::TLM_BURST_ERROR_RESPONSE);
-    return;
-  }
-  uint32_t v = 0;
-  std::memcpy(&v, gp.get_data_ptr(), 4);
-  if (gp.is_write()) {
-    switch (offset) {
-      case FAST_BRIEF_CONTROL:
-        control_ = v & kControlBits;
-        break;
-      case FAST_BRIEF_THRESHOLD:
-        threshold_ = v & 0xFFu;
-        break;
-      case FAST_BRIEF_MAX_FEATURES:
-        max_features_ = v & 0xFFFFu;
-        break;
-      case FAST_BRIEF_IRQ_STATUS:
-        irq_status_ &= ~v;
-        break;
-      default:
-        gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
-        return;
-    }
-  } else {
-    switch (offset) {
-      case FAST_BRIEF_ID:
-        v = FAST_BRIEF_ID_VALUE;
-        break;
-      case FAST_BRIEF_CONTROL:
-        v = control_;
-        break;
-      case FAST_BRIEF_THRESHOLD:
-        v = threshold_;
-        break;
-      case FAST_BRIEF_MAX_FEATURES:
-        v = max_features_;
-        break;
-      case FAST_BRIEF_STATUS:
-        v = status_flags_ | (frames_busy_ ? FAST_BRIEF_STATUS_BUSY : 0u) |
-            (skipped_ ? FAST_BRIEF_STATUS_SKIPPED : 0u);
-        break;
-      case FAST_BRIEF_FEATURES:
-        v = last_features_;
-        break;
-      case FAST_BRIEF_DROPPED:
-        v = last_dropped_;
-        break;
-      case FAST_BRIEF_LOST:
-        v = last_lost_;
-        break;
-      case FAST_BRIEF_FRAME_ID:
-        v = last_frame_;
-        break;
-      case FAST_BRIEF_IRQ_STATUS:
-        v = irq_status_;
-        break;
-      case FAST_BRIEF_FRAMES:
-        v = frames_done_;
-        break;
-      default:
-        gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
-        return;
-    }
-    std::memcpy(gp.get_data_ptr(), &v, 4);
-  }
-  gp.set_response_status(tlm::TLM_OK_RESPONSE);
+  if (enabled) irq.raise();
 }
 
 void FastBriefIp::start_frame(const VideoBeat& beat) {

@@ -8,8 +8,6 @@
 // included); the end record follows the frame's last decision.
 #pragma once
 
-#include <tlm_utils/simple_target_socket.h>
-
 #include <deque>
 #include <functional>
 #include <memory>
@@ -19,20 +17,17 @@
 
 #include "ip/fast_brief/regs.h"
 #include "ip/fast_brief/stream_extractor.h"
+#include "vp/bus/device.h"
+#include "vp/bus/stream_fifo.h"
 #include "vp/camera/video_stream.h"
 #include "vp/config/scenario.h"
-#include "vp/kernel/stats.h"
-#include "vp/kernel/trace.h"
-#include "vp/periph/axi_dma/axi_dma.h"
-#include "vp/top/frame_table.h"
 
 namespace vp {
 
-class FastBriefIp : public sc_core::sc_module, public VideoSink {
+// irq: a rising edge per interrupt.
+class FastBriefIp : public Device, public VideoSink {
  public:
-  tlm_utils::simple_target_socket<FastBriefIp> socket;  // AXI4-Lite registers
-  StreamFifo output;                                    // the records, to the DMA's S2MM channel
-  std::function<void()> on_interrupt;                   // a rising edge per interrupt
+  StreamFifo output;  // the records, to the DMA's S2MM channel
 
   // Each record once the DMA has it in memory: when it entered the FIFO and
   // when its last byte's write was answered (for tests and tools).
@@ -43,8 +38,8 @@ class FastBriefIp : public sc_core::sc_module, public VideoSink {
   };
   std::function<void(const RecordTiming&)> on_record_in_memory;
 
-  FastBriefIp(sc_core::sc_module_name name, const FastBriefConfig& config,
-              const CameraConfig& camera, FrameTable& frames, StatsRegistry& stats, Tracer& tracer);
+  FastBriefIp(sc_core::sc_module_name name, const Services& services, const FastBriefConfig& config,
+              const CameraConfig& camera);
 
   void on_video(const VideoBeat& beat) override;
 
@@ -72,7 +67,6 @@ class FastBriefIp : public sc_core::sc_module, public VideoSink {
     std::shared_ptr<Frame> frame;
   };
 
-  void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
   void start_frame(const VideoBeat& beat);
   sc_core::sc_time decision_time(uint64_t x, uint64_t y) const;
   void emitter();
@@ -85,13 +79,12 @@ class FastBriefIp : public sc_core::sc_module, public VideoSink {
   fast_brief::StreamExtractor extractor_;
   std::vector<fast_brief::Feature> decided_;
 
-  // Registers.
-  uint32_t control_, threshold_, max_features_;
-  uint32_t irq_status_ = 0, status_flags_ = 0;
-  uint32_t last_features_ = 0, last_dropped_ = 0, last_lost_ = 0, last_frame_ = 0;
-  uint32_t frames_done_ = 0;
-  unsigned frames_busy_ = 0;  // frames started whose end record has not entered the FIFO
-  bool skipped_ = false;      // the last start of frame was skipped
+  // Registers (in the bank).
+  uint32_t &control_, &threshold_, &max_features_, &irq_status_;
+  uint32_t &last_features_, &last_dropped_, &last_lost_, &last_frame_, &frames_done_;
+  uint32_t status_flags_ = 0;  // STATUS's OVERFLOW and LOST
+  unsigned frames_busy_ = 0;   // frames started whose end record has not entered the FIFO
+  bool skipped_ = false;       // the last start of frame was skipped
 
   // The frame on the input.
   std::shared_ptr<Frame> in_frame_;
@@ -102,12 +95,10 @@ class FastBriefIp : public sc_core::sc_module, public VideoSink {
   sc_core::sc_event pending_event_;
   std::deque<InFlight> in_flight_;
 
-  FrameTable& frames_;
   int time_column_, count_column_;
   Counter &frames_counter_, &features_, &dropped_, &lost_, &skipped_frames_;
   Histogram &features_per_frame_, &list_latency_;
   uint64_t stream_bytes_ = 0, max_fifo_bytes_ = 0;
-  Tracer& tracer_;
   TraceTrack track_;
 };
 

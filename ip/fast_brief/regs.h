@@ -41,6 +41,28 @@
 #define FAST_BRIEF_IRQ_FRAME (1u << 0)
 #define FAST_BRIEF_IRQ_OVERFLOW (1u << 1)
 
+#define FAST_BRIEF_CONTROL_BITS                                                        \
+  (FAST_BRIEF_CONTROL_ENABLE | FAST_BRIEF_CONTROL_NMS | FAST_BRIEF_CONTROL_IRQ_FRAME | \
+   FAST_BRIEF_CONTROL_IRQ_OVERFLOW)
+
+/* The register table: name, offset, count, stride, access, reset, mask,
+ * meaning (the columns and rules: vp/bus/register_bank.h). CONTROL.NMS,
+ * THRESHOLD and MAX_FEATURES reset to ips.fast_brief's nms, threshold and
+ * max_features. */
+#define FAST_BRIEF_REGISTERS(R)                                                              \
+  R(ID, FAST_BRIEF_ID, 1, 0, RO, FAST_BRIEF_ID_VALUE, 0, "\"FBR1\"")                         \
+  R(CONTROL, FAST_BRIEF_CONTROL, 1, 0, RW, 0, FAST_BRIEF_CONTROL_BITS,                       \
+    "ENABLE, NMS, IRQ_FRAME, IRQ_OVERFLOW (taken at a frame's start)")                       \
+  R(THRESHOLD, FAST_BRIEF_THRESHOLD, 1, 0, RW, 0, 0xFFu, "the FAST threshold t")             \
+  R(MAX_FEATURES, FAST_BRIEF_MAX_FEATURES, 1, 0, RW, 0, 0xFFFFu, "features sent per frame")  \
+  R(STATUS, FAST_BRIEF_STATUS, 1, 0, RO, 0, 0, "BUSY, OVERFLOW, LOST, SKIPPED")              \
+  R(FEATURES, FAST_BRIEF_FEATURES, 1, 0, RO, 0, 0, "features sent in the last frame")        \
+  R(DROPPED, FAST_BRIEF_DROPPED, 1, 0, RO, 0, 0, "beyond MAX_FEATURES in the last frame")    \
+  R(LOST, FAST_BRIEF_LOST, 1, 0, RO, 0, 0, "lost to a full output FIFO in the last frame")   \
+  R(FRAME_ID, FAST_BRIEF_FRAME_ID, 1, 0, RO, 0, 0, "camera frame number of the last frame")  \
+  R(IRQ_STATUS, FAST_BRIEF_IRQ_STATUS, 1, 0, W1C, 0, 0xFFFFFFFFu, "IRQ_FRAME, IRQ_OVERFLOW") \
+  R(FRAMES, FAST_BRIEF_FRAMES, 1, 0, RO, 0, 0, "frames processed since reset")
+
 /* The output stream: one packet per frame, a 24-byte record per feature in
  * raster order, then an end record that carries tlast. Little-endian. */
 #define FAST_BRIEF_RECORD_BYTES 24u

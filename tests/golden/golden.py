@@ -193,7 +193,7 @@ def main():
     parser.add_argument("command", choices=["check", "update"])
     parser.add_argument("--slamvp", required=True, help="the slamvp binary")
     parser.add_argument("scenarios", nargs="*", help="scenario names (default: all)")
-    args = parser.parse_args()
+    args = parser.parse_intermixed_args()
     slamvp = os.path.abspath(args.slamvp)
     names = args.scenarios or all_scenarios()
     failed = 0

@@ -9,6 +9,7 @@
 #include "ip/correlator/core.h"
 #include "ip/correlator/model.h"
 #include "model_fixtures.h"
+#include "tests/support/services.h"
 #include "vp/camera/camera.h"
 #include "vp/camera/synthetic_scene.h"
 
@@ -54,9 +55,10 @@ vp::CameraConfig small_camera() {
 }
 
 struct Bench {
-  vp::Tracer tracer;
-  vp::StatsRegistry stats;
-  vp::FrameTable frames{tracer};
+  test::ServiceSet shared;
+  vp::Tracer& tracer = shared.tracer;
+  vp::StatsRegistry& stats = shared.stats;
+  vp::FrameTable& frames = shared.frames;
   vp::GroundTruthRecorder truth{{}};
   cv::Mat image;
   vp::Camera camera;
@@ -67,11 +69,11 @@ struct Bench {
       : image(img),
         camera((name + "_camera").c_str(), small_camera(), std::make_unique<OneImage>(img), truth,
                frames, stats, tracer),
-        ip((name + "_ip").c_str(), c, small_camera(), stats, tracer),
+        ip((name + "_ip").c_str(), shared.services, c, small_camera()),
         regs((name + "_regs").c_str()) {
     camera.subscribe(ip);
     regs.socket.bind(ip.socket);
-    ip.on_interrupt = [this] { ++interrupts; };
+    ip.irq.connect([this] { ++interrupts; });
   }
   uint32_t reg(bool write, uint32_t offset, uint32_t value = 0) {
     tlm::tlm_response_status status;

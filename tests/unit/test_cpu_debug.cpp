@@ -8,7 +8,7 @@
 #include "tests/support/process.h"
 #include "vp/config/loader.h"
 #include "vp/config/validate.h"
-#include "vp/top/frame_table.h"
+#include "vp/kernel/frame_table.h"
 #include "vp/top/platform.h"
 
 using Stop = vp::CortexA9::DebugStop;

@@ -12,8 +12,10 @@
 #include "ip/fast_brief/core.h"
 #include "ip/fast_brief/model.h"
 #include "model_fixtures.h"
+#include "tests/support/services.h"
 #include "vp/camera/camera.h"
 #include "vp/camera/synthetic_scene.h"
+#include "vp/periph/axi_dma/axi_dma.h"
 #include "vp/periph/axi_dma/regs.h"
 
 namespace fs = std::filesystem;
@@ -73,9 +75,10 @@ vp::FastBriefConfig ip_config(uint64_t max_features = 65535, uint64_t fifo = 204
 int drivers_running = 0;  // the simulation stops when the last armed driver is done
 
 struct Chain : sc_core::sc_module {
-  vp::Tracer tracer;
-  vp::StatsRegistry stats;
-  vp::FrameTable frames{tracer};
+  test::ServiceSet shared;
+  vp::Tracer& tracer = shared.tracer;
+  vp::StatsRegistry& stats = shared.stats;
+  vp::FrameTable& frames = shared.frames;
   vp::GroundTruthRecorder truth{{}};
   vp::Camera camera;
   vp::FastBriefIp ip;
@@ -94,8 +97,8 @@ struct Chain : sc_core::sc_module {
       : sc_module(n),
         camera("camera", cam, std::make_unique<Images>(std::move(images)), truth, frames, stats,
                tracer),
-        ip("ip", config, cam, frames, stats, tracer),
-        dma("dma", dma_config(), 8, stats, tracer),
+        ip("ip", shared.services, config, cam),
+        dma("dma", shared.services, dma_config(), 8),
         memory("memory", (config.max_features + 1) * FAST_BRIEF_RECORD_BYTES),
         settings(std::move(per_frame)) {
     camera.subscribe(ip);
@@ -103,8 +106,8 @@ struct Chain : sc_core::sc_module {
     dma.master.socket.bind(memory.socket);
     ip_regs.socket.bind(ip.socket);
     dma_regs.socket.bind(dma.socket);
-    dma.on_s2mm_interrupt = [this] { list_done.notify(sc_core::SC_ZERO_TIME); };
-    ip.on_interrupt = [this] { ++ip_interrupts; };
+    dma.irq_s2mm.connect([this] { list_done.notify(sc_core::SC_ZERO_TIME); });
+    ip.irq.connect([this] { ++ip_interrupts; });
     ip.on_record_in_memory = [this](const vp::FastBriefIp::RecordTiming& t) {
       timings.push_back(t);
     };
@@ -334,7 +337,8 @@ TEST(FastBriefModel, OverflowKeepsTheFirstFeaturesInRasterOrder) {
   EXPECT_EQ(chain.ip_reg(FAST_BRIEF_FRAMES), 1u);
   EXPECT_EQ(chain.ip_reg(FAST_BRIEF_IRQ_STATUS), FAST_BRIEF_IRQ_FRAME | FAST_BRIEF_IRQ_OVERFLOW);
   EXPECT_EQ(chain.ip_interrupts, 1);  // the overflow's (the frame interrupt is not enabled)
-  EXPECT_EQ(chain.stats.to_json()["fast_brief"]["dropped"], 6);
+  // The figures go under the instance's name.
+  EXPECT_EQ(chain.stats.to_json()["ip"]["dropped"], 6);
 }
 
 TEST(FastBriefModel, AFullFifoLosesFeaturesButKeepsRoomForTheEndRecord) {

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "model_fixtures.h"
+#include "tests/support/services.h"
 #include "vp/camera/camera.h"
 #include "vp/periph/vdma/regs.h"
 #include "vp/periph/vdma/vdma.h"
@@ -46,9 +47,10 @@ struct RegisterMaster : sc_core::sc_module {
 };
 
 struct Bench {
-  vp::Tracer tracer;
-  vp::StatsRegistry stats;
-  vp::FrameTable frames{tracer};
+  test::ServiceSet shared;
+  vp::Tracer& tracer = shared.tracer;
+  vp::StatsRegistry& stats = shared.stats;
+  vp::FrameTable& frames = shared.frames;
   vp::GroundTruthRecorder truth{{}};
   vp::Camera camera;
   vp::VdmaConfig config;
@@ -60,11 +62,11 @@ struct Bench {
   explicit Bench(vp::VdmaConfig c)
       : camera("camera", small_camera(), std::make_unique<Pattern>(), truth, frames, stats, tracer),
         config(c),
-        vdma("vdma", config, 8, frames, stats, tracer) {
+        vdma("vdma", shared.services, config, 8) {
     camera.subscribe(vdma);
     vdma.master.socket.bind(memory.socket);
     cpu.socket.bind(vdma.socket);
-    vdma.on_interrupt = [this] { ++interrupts; };
+    vdma.irq.connect([this] { ++interrupts; });
   }
   uint32_t access(bool write, uint32_t offset, uint32_t value = 0) {
     tlm::tlm_generic_payload gp;

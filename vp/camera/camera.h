@@ -18,9 +18,9 @@
 #include "video_timing.h"
 #include "vp/config/scenario.h"
 #include "vp/kernel/clock.h"
+#include "vp/kernel/frame_table.h"
 #include "vp/kernel/stats.h"
 #include "vp/kernel/trace.h"
-#include "vp/top/frame_table.h"
 
 namespace vp {
 

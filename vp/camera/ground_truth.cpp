@@ -4,7 +4,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 
-#include "vp/top/run_directory.h"
+#include "vp/kernel/files.h"
 
 namespace vp {
 

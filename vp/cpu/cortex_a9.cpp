@@ -270,7 +270,11 @@ uint64_t CortexA9::mmio(bool write, uint64_t address, unsigned size, uint64_t va
   gp.set_data_length(size);
   gp.set_streaming_width(size);
   gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+  // Room for a target's reason for an error; ours, so we remove it (the payload has no MM).
+  ErrorReason reason;
+  gp.set_extension(&reason);
   transport(gp);
+  gp.clear_extension(&reason);
   // Let what the access changed (the GIC's IRQ line after an acknowledge or an
   // end of interrupt) settle before the next instruction looks at it.
   wait(sc_core::SC_ZERO_TIME);
@@ -278,8 +282,7 @@ uint64_t CortexA9::mmio(bool write, uint64_t address, unsigned size, uint64_t va
     faulted_ = true;
     fault_ = std::string("bus error (") + gp.get_response_string() + ") on " +
              (write ? "write" : "read");
-    const std::string reason = error_reason(gp);
-    if (!reason.empty()) fault_ += " (" + reason + ")";
+    if (!reason.text.empty()) fault_ += " (" + reason.text + ")";
     fault_address_ = address;
     uc_emu_stop(uc_);
     return 0;

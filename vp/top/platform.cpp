@@ -35,6 +35,7 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
       truth(output_dir),
       camera("camera", s.camera, image_source(s), truth, frames, stats, tracer),
       debug_socket("debug_socket"),
+      services_{stats, tracer, frames},
       frames_(frames),
       dump_features_(s.run.dump_features),
       dump_tracks_(s.run.dump_tracks),
@@ -86,29 +87,27 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
 
   if (s.platform.vdma.enabled) {
     const int port = bus.port_index(s.platform.vdma.port);
-    vdma = std::make_unique<Vdma>("vdma", s.platform.vdma, bus.port_bytes(port), frames, stats,
-                                  tracer);
+    vdma = std::make_unique<Vdma>("vdma", services_, s.platform.vdma, bus.port_bytes(port));
     camera.subscribe(*vdma);
     attach_master(vdma->master.socket, s.platform.vdma.port, "vdma");
   }
 
   if (s.platform.dma.enabled) {
     const int port = bus.port_index(s.platform.dma.port);
-    dma = std::make_unique<AxiDma>("dma", s.platform.dma, bus.port_bytes(port), stats, tracer);
+    dma = std::make_unique<AxiDma>("dma", services_, s.platform.dma, bus.port_bytes(port));
     attach_master(dma->master.socket, s.platform.dma.port, "dma");
   }
 
   if (s.ips.fast_brief.enabled) {
     // Camera stream in; its record stream into the DMA's S2MM channel (validated: a DMA).
-    fast_brief = std::make_unique<FastBriefIp>("fast_brief", s.ips.fast_brief, s.camera, frames,
-                                               stats, tracer);
+    fast_brief = std::make_unique<FastBriefIp>("fast_brief", services_, s.ips.fast_brief, s.camera);
     camera.subscribe(*fast_brief);
     dma->take_s2mm_stream_from(fast_brief->output);
   }
 
   if (s.ips.correlator.enabled) {
     correlator =
-        std::make_unique<CorrelatorIp>("correlator", s.ips.correlator, s.camera, stats, tracer);
+        std::make_unique<CorrelatorIp>("correlator", services_, s.ips.correlator, s.camera);
     camera.subscribe(*correlator);
     const auto* v = correlator::popcount_variant(s.ips.correlator.popcount);
     if (static_cast<double>(s.camera.pclk_hz.hz) >
@@ -153,13 +152,13 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
     }
     cpu = std::make_unique<CortexA9>("cpu", s.platform.cpu, std::move(image), stats, tracer);
     cpu_bus = std::make_unique<Router>("cpu_bus");
-    uart = std::make_unique<Uart>("uart1", stats, console);
+    uart = std::make_unique<Uart>("uart", services_, console);
     const SoftwareConfig::Track& t = s.software.track;
     const uint32_t mapping =
         (s.software.mapping.extract == "sw" ? SIMCTRL_MAPPING_EXTRACT_SW : 0u) |
         (s.software.mapping.correlate == "sw" ? SIMCTRL_MAPPING_CORRELATE_SW : 0u);
     simctrl = std::make_unique<SimControl>(
-        "simctrl", mapping,
+        "simctrl", services_, mapping,
         std::array<uint32_t, SIMCTRL_PARAMS>{
             static_cast<uint32_t>(t.max_tracks), t.drop_late_frames ? 1u : 0u,
             static_cast<uint32_t>(t.window), static_cast<uint32_t>(t.max_distance),
@@ -174,13 +173,13 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
       processed_column_ = frames.add_count_column("processed");
       matches_column_ = frames.add_count_column("matches");
     }
-    tracemark =
-        std::make_unique<TraceMarker>("tracemark", tracer, tracer.track("cpu", "firmware"), stats);
-    gic = std::make_unique<GicLite>("gic");
+    tracemark = std::make_unique<TraceMarker>("tracemark", services_, "cpu");
+    gic = std::make_unique<GicLite>("gic", services_);
     // The MPCore's private timers run at PERIPHCLK = CPU clock / 2.
-    timer = std::make_unique<GlobalTimer>("global_timer", Frequency{s.platform.cpu.clock.hz / 2});
-    timer->on_interrupt = [this] { gic->raise(GTIMER_IRQ_ID); };
-    cpu->irq.bind(gic->irq);
+    timer = std::make_unique<GlobalTimer>("global_timer", services_,
+                                          Frequency{s.platform.cpu.clock.hz / 2});
+    timer->irq.connect([this] { gic->raise(GTIMER_IRQ_ID); });
+    cpu->irq.bind(gic->cpu_irq);
     simctrl->on_exit = [this](int code) { cpu->halt(code); };
     cpu->socket.bind(cpu_bus->target_socket);
     if (check) {
@@ -197,7 +196,7 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
     cpu_bus->initiator_socket.bind(gic->socket);
     cpu_bus->initiator_socket.bind(timer->socket);
     cpu_bus->map(0, d.base, d.size.bytes, "ddr");
-    cpu_bus->map(1, SLAMVP_UART1_BASE, 0x1000, "uart1");
+    cpu_bus->map(1, SLAMVP_UART1_BASE, 0x1000, "uart");
     cpu_bus->map(2, SLAMVP_SIMCTRL_BASE, 0x1000, "simctrl");
     cpu_bus->map(3, SLAMVP_TRACEMARK_BASE, 0x1000, "tracemark");
     cpu_bus->map(4, SLAMVP_GIC_BASE, 0x1000, "gic");
@@ -206,23 +205,23 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
     if (vdma) {
       cpu_bus->initiator_socket.bind(vdma->socket);
       cpu_bus->map(next_target++, SLAMVP_VDMA_BASE, 0x10000, "vdma");
-      vdma->on_interrupt = [this] { gic->raise(SLAMVP_IRQ_VDMA_S2MM); };
+      vdma->irq.connect([this] { gic->raise(SLAMVP_IRQ_VDMA_S2MM); });
     }
     if (fast_brief) {
       cpu_bus->initiator_socket.bind(fast_brief->socket);
       cpu_bus->map(next_target++, SLAMVP_FAST_BRIEF_BASE, 0x10000, "fast_brief");
-      fast_brief->on_interrupt = [this] { gic->raise(SLAMVP_IRQ_FAST_BRIEF); };
+      fast_brief->irq.connect([this] { gic->raise(SLAMVP_IRQ_FAST_BRIEF); });
     }
     if (correlator) {
       cpu_bus->initiator_socket.bind(correlator->socket);
       cpu_bus->map(next_target++, SLAMVP_CORRELATOR_BASE, 0x10000, "correlator");
-      correlator->on_interrupt = [this] { gic->raise(SLAMVP_IRQ_CORRELATOR); };
+      correlator->irq.connect([this] { gic->raise(SLAMVP_IRQ_CORRELATOR); });
     }
     if (dma) {
       cpu_bus->initiator_socket.bind(dma->socket);
       cpu_bus->map(next_target++, SLAMVP_AXI_DMA_BASE, 0x10000, "dma");
-      dma->on_mm2s_interrupt = [this] { gic->raise(SLAMVP_IRQ_DMA_MM2S); };
-      dma->on_s2mm_interrupt = [this] { gic->raise(SLAMVP_IRQ_DMA_S2MM); };
+      dma->irq.connect([this] { gic->raise(SLAMVP_IRQ_DMA_MM2S); });
+      dma->irq_s2mm.connect([this] { gic->raise(SLAMVP_IRQ_DMA_S2MM); });
     }
   }
 

@@ -11,7 +11,6 @@
 #include <systemc>
 #include <vector>
 
-#include "frame_table.h"
 #include "ip/correlator/model.h"
 #include "ip/fast_brief/model.h"
 #include "vp/bus/interconnect.h"
@@ -20,6 +19,7 @@
 #include "vp/camera/camera.h"
 #include "vp/config/scenario.h"
 #include "vp/cpu/cortex_a9.h"
+#include "vp/kernel/frame_table.h"
 #include "vp/kernel/stats.h"
 #include "vp/kernel/trace.h"
 #include "vp/mem/ddr3_controller.h"
@@ -96,6 +96,7 @@ class Platform : public sc_core::sc_module {
   };
   std::vector<std::unique_ptr<RegisterTieOff>> tie_offs_;
 
+  Services services_;
   std::vector<SymbolDump> dumps_;
   uint64_t ddr_base_ = 0, ddr_size_ = 0;
   FrameTable& frames_;

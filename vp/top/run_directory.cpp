@@ -69,11 +69,4 @@ fs::path RunDirectory::fail(const std::string& why) {
   return failed;
 }
 
-void write_text_file(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error(path.string() + ": cannot write: " + std::strerror(errno));
-}
-
 }  // namespace vp

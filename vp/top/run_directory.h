@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <string>
 
+#include "vp/kernel/files.h"
+
 namespace vp {
 
 class RunDirectory {
@@ -25,8 +27,5 @@ class RunDirectory {
   std::filesystem::path final_;
   std::filesystem::path work_;
 };
-
-// Writes `text` to `path`, throwing std::runtime_error naming the file on failure.
-void write_text_file(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace vp

@@ -10,7 +10,7 @@ namespace vp {
 namespace {
 constexpr uint32_t kErrorBits = DMA_SR_INT_ERR | DMA_SR_SLV_ERR | DMA_SR_DEC_ERR |
                                 DMA_SR_SG_INT_ERR | DMA_SR_SG_SLV_ERR | DMA_SR_SG_DEC_ERR;
-constexpr uint32_t kIrqBits = DMA_SR_IOC_IRQ | DMA_SR_DLY_IRQ | DMA_SR_ERR_IRQ;
+constexpr RegisterInfo kRegisters[] = {DMA_REGISTERS(SLAMVP_REGISTER)};
 
 // DECERR (no target at the address) or SLVERR (the target failed), as status bits.
 uint32_t error_bits(tlm::tlm_response_status status, uint32_t decode, uint32_t slave) {
@@ -24,57 +24,40 @@ uint32_t word(const uint8_t* p) {
 }
 }  // namespace
 
-// --- stream ------------------------------------------------------------------------------
-
-void StreamFifo::push(const uint8_t* in, size_t n, bool last) {
-  bytes_.insert(bytes_.end(), in, in + n);
-  if (last) packet_ends_.push_back(bytes_.size());
-  data_ready.notify(sc_core::SC_ZERO_TIME);
-}
-
-size_t StreamFifo::pop(uint8_t* out, size_t max, bool* last) {
-  size_t n = std::min(max, bytes_.size());
-  *last = false;
-  if (!packet_ends_.empty() && packet_ends_.front() <= n) {
-    n = packet_ends_.front();
-    *last = true;
-  }
-  std::copy_n(bytes_.begin(), n, out);
-  bytes_.erase(bytes_.begin(), bytes_.begin() + static_cast<std::ptrdiff_t>(n));
-  for (size_t& end : packet_ends_) end -= n;
-  if (*last) packet_ends_.pop_front();
-  popped_total_ += n;
-  if (n) space_freed.notify(sc_core::SC_ZERO_TIME);
-  return n;
-}
-
-void StreamFifo::clear() {
-  bytes_.clear();
-  packet_ends_.clear();
-  space_freed.notify(sc_core::SC_ZERO_TIME);
-}
-
 // --- the DMA -----------------------------------------------------------------------------
 
-AxiDma::AxiDma(sc_core::sc_module_name name, const DmaConfig& config, unsigned bus_bytes,
-               StatsRegistry& stats, Tracer& tracer)
-    : sc_module(name),
-      socket("socket"),
-      master("master", basename(), bus_bytes, static_cast<unsigned>(config.outstanding), stats,
-             tracer, "dma"),
+AxiDma::Channel::Channel(bool is_s2mm, RegisterBank& regs, uint32_t base_offset)
+    : s2mm(is_s2mm),
+      base(base_offset),
+      cr(regs.at(base_offset + DMA_CR)),
+      sr(regs.at(base_offset + DMA_SR)),
+      curdesc(regs.at(base_offset + DMA_CURDESC)),
+      taildesc(regs.at(base_offset + DMA_TAILDESC)),
+      addr(regs.at(base_offset + DMA_ADDR)),
+      length(regs.at(base_offset + DMA_LENGTH)) {}
+
+AxiDma::AxiDma(sc_core::sc_module_name name, const Services& services, const DmaConfig& config,
+               unsigned bus_bytes)
+    : Device(name, services, kRegisters),
+      master("master", basename(), bus_bytes, static_cast<unsigned>(config.outstanding),
+             services.stats, services.tracer, basename()),
       config_(config),
       burst_bytes_(static_cast<unsigned>(config.max_burst_beats) * bus_bytes),
       clock_(std::string(this->name()) + ".clock", config.clock),
+      mm2s_(false, regs_, DMA_MM2S),
+      s2mm_(true, regs_, DMA_S2MM),
       loopback_(config.loopback_fifo.bytes),
-      tracer_(tracer),
-      mm2s_track_(tracer.track("dma", "mm2s")),
-      s2mm_track_(tracer.track("dma", "s2mm")) {
-  socket.register_b_transport(this, &AxiDma::b_transport);
+      mm2s_track_(track("mm2s")),
+      s2mm_track_(track("s2mm")) {
   for (Channel* c : {&mm2s_, &s2mm_}) {
-    const std::string p = std::string("dma.") + (c->s2mm ? "s2mm" : "mm2s");
-    stats.value(p + ".bytes", [c] { return c->bytes; });
-    stats.value(p + ".transfers", [c] { return c->transfers; });
-    stats.value(p + ".status", [this, c] { return static_cast<uint64_t>(status(*c)); });
+    const std::string p = stat(c->s2mm ? "s2mm" : "mm2s");
+    stats_.value(p + ".bytes", [c] { return c->bytes; });
+    stats_.value(p + ".transfers", [c] { return c->transfers; });
+    stats_.value(p + ".status", [this, c] { return static_cast<uint64_t>(status(*c)); });
+    regs_.compute(c->base + DMA_SR, [this, c](const RegisterEvent&) { return status(*c); });
+    for (const uint32_t reg : {DMA_CR, DMA_CURDESC, DMA_TAILDESC, DMA_LENGTH})
+      regs_.on_write(c->base + reg,
+                     [this, c, reg](const RegisterEvent& e) { write_register(*c, reg, e); });
   }
   SC_HAS_PROCESS(AxiDma);
   SC_THREAD(mm2s_thread);
@@ -92,8 +75,8 @@ uint32_t AxiDma::status(const Channel& c) const {
 }
 
 void AxiDma::reset() {
+  regs_.reset();
   for (Channel* c : {&mm2s_, &s2mm_}) {
-    c->cr = c->sr = c->curdesc = c->taildesc = c->addr = c->length = 0;
     c->error_halt = c->tail_pending = c->resume_from_next = false;
     c->completions = 0;
   }
@@ -106,8 +89,7 @@ void AxiDma::raise(Channel& c, uint32_t irq_bits) {
                        ((irq_bits & DMA_SR_DLY_IRQ) && (c.cr & DMA_CR_DLY_IRQ_EN)) ||
                        ((irq_bits & DMA_SR_ERR_IRQ) && (c.cr & DMA_CR_ERR_IRQ_EN));
   if (!enabled) return;
-  const auto& line = c.s2mm ? on_s2mm_interrupt : on_mm2s_interrupt;
-  if (line) line();
+  (c.s2mm ? irq_s2mm : irq).raise();
 }
 
 void AxiDma::fail(Channel& c, uint32_t error_bits) {
@@ -153,109 +135,42 @@ void AxiDma::delay_thread(Channel& c) {
   }
 }
 
-void AxiDma::write_cr(Channel& c, uint32_t v) {
-  if (v & DMA_CR_RESET) {
+void AxiDma::write_cr(Channel& c, uint32_t old) {
+  if (c.cr & DMA_CR_RESET) {
     reset();
     return;
   }
-  const bool was_running = c.cr & DMA_CR_RS;
-  c.cr = v;
-  if (!(v & DMA_CR_RS)) c.tail_pending = false;  // stop after the transfer in progress
-  if (!was_running && (v & DMA_CR_RS)) c.resume_from_next = false;
+  if (!(c.cr & DMA_CR_RS)) c.tail_pending = false;  // stop after the transfer in progress
+  if (!(old & DMA_CR_RS) && (c.cr & DMA_CR_RS)) c.resume_from_next = false;
 }
 
-void AxiDma::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&) {
-  const uint64_t offset = gp.get_address();
-  if (gp.get_data_length() != 4 || offset % 4 != 0) {
-    gp.set_response_status(tlm::TLM_BURST_ERROR_RESPONSE);
-    return;
-  }
-  if (offset == DMA_SG_CTL) {  // cache and user bits: accepted, no effect
-    if (!gp.is_write()) std::memset(gp.get_data_ptr(), 0, 4);
-    gp.set_response_status(tlm::TLM_OK_RESPONSE);
-    return;
-  }
-  if (offset >= DMA_S2MM + 0x30) {
-    gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
-    return;
-  }
-  Channel& c = offset >= DMA_S2MM ? s2mm_ : mm2s_;
-  const uint64_t reg = offset - (offset >= DMA_S2MM ? DMA_S2MM : DMA_MM2S);
-  uint32_t v = 0;
-  std::memcpy(&v, gp.get_data_ptr(), 4);
-  const bool running = (c.cr & DMA_CR_RS) && !c.error_halt;
-  if (gp.is_write()) {
-    switch (reg) {
-      case DMA_CR:
-        write_cr(c, v);
-        break;
-      case DMA_SR:
-        c.sr &= ~(v & kIrqBits);
-        break;
-      case DMA_CURDESC:
-        if (!running) c.curdesc = v & ~0x3Fu;  // only while halted (PG021)
-        break;
-      case DMA_TAILDESC:
-        c.taildesc = v & ~0x3Fu;
-        if (running && config_.scatter_gather) {
-          c.tail_pending = true;
+void AxiDma::write_register(Channel& c, uint32_t reg, const RegisterEvent& e) {
+  // Running as the write found it (a CR write changes it only for what follows).
+  const bool running = ((reg == DMA_CR ? e.old : c.cr) & DMA_CR_RS) && !c.error_halt;
+  switch (reg) {
+    case DMA_CR:
+      write_cr(c, e.old);
+      break;
+    case DMA_CURDESC:
+      if (running) c.curdesc = e.old;  // only while halted (PG021)
+      break;
+    case DMA_TAILDESC:
+      if (running && config_.scatter_gather) {
+        c.tail_pending = true;
+        c.kick.notify(sc_core::SC_ZERO_TIME);
+      }
+      break;
+    case DMA_LENGTH:
+      if (running && !config_.scatter_gather) {
+        if (c.length == 0) {
+          fail(c, DMA_SR_INT_ERR);
+        } else {
+          c.busy = true;
           c.kick.notify(sc_core::SC_ZERO_TIME);
         }
-        break;
-      case DMA_ADDR:
-        c.addr = v;
-        break;
-      case DMA_LENGTH:
-        c.length = v & DMA_LENGTH_MASK;
-        if (running && !config_.scatter_gather) {
-          if (c.length == 0) {
-            fail(c, DMA_SR_INT_ERR);
-          } else {
-            c.busy = true;
-            c.kick.notify(sc_core::SC_ZERO_TIME);
-          }
-        }
-        break;
-      case DMA_CURDESC_MSB:
-      case DMA_TAILDESC_MSB:
-      case DMA_ADDR_MSB:
-        break;  // 32-bit addresses: the upper words read as zero
-      default:
-        gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
-        return;
-    }
-  } else {
-    switch (reg) {
-      case DMA_CR:
-        v = c.cr;
-        break;
-      case DMA_SR:
-        v = status(c);
-        break;
-      case DMA_CURDESC:
-        v = c.curdesc;
-        break;
-      case DMA_TAILDESC:
-        v = c.taildesc;
-        break;
-      case DMA_ADDR:
-        v = c.addr;
-        break;
-      case DMA_LENGTH:
-        v = c.length;  // S2MM simple mode: the bytes received, once done
-        break;
-      case DMA_CURDESC_MSB:
-      case DMA_TAILDESC_MSB:
-      case DMA_ADDR_MSB:
-        v = 0;
-        break;
-      default:
-        gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
-        return;
-    }
-    std::memcpy(gp.get_data_ptr(), &v, 4);
+      }
+      break;
   }
-  gp.set_response_status(tlm::TLM_OK_RESPONSE);
 }
 
 bool AxiDma::fetch(Channel& c, uint32_t address, Descriptor& d) {

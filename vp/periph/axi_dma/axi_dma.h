@@ -10,8 +10,6 @@
 // clock; a transfer completes at the response of its last write.
 #pragma once
 
-#include <tlm_utils/simple_target_socket.h>
-
 #include <deque>
 #include <functional>
 #include <memory>
@@ -20,53 +18,21 @@
 #include <vector>
 
 #include "vp/bus/axi_master.h"
+#include "vp/bus/device.h"
+#include "vp/bus/stream_fifo.h"
 #include "vp/config/scenario.h"
 #include "vp/kernel/clock.h"
-#include "vp/kernel/stats.h"
-#include "vp/kernel/trace.h"
 
 namespace vp {
 
-// An AXI4-Stream between a producer and a consumer: bytes with packet ends
-// (tlast), a capacity, and events for data and space.
-class StreamFifo {
+// irq: mm2s_introut; irq_s2mm: s2mm_introut (a rising edge per interrupt).
+class AxiDma : public Device {
  public:
-  explicit StreamFifo(size_t capacity) : capacity_(capacity) {}
-  size_t space() const { return capacity_ - bytes_.size(); }
-  bool empty() const { return bytes_.empty(); }
-  void push(const uint8_t* data, size_t n, bool last);
-  // Up to `max` bytes, never past a packet end; `*last`: they end a packet.
-  size_t pop(uint8_t* out, size_t max, bool* last);
-  void clear();
-  sc_core::sc_event data_ready, space_freed;
-
-  // Stream position: bytes popped since construction.
-  uint64_t popped_total() const { return popped_total_; }
-  uint64_t pushed_total() const { return popped_total_ + bytes_.size(); }
-  size_t size() const { return bytes_.size(); }
-  // true: the producer pushes bytes at the stream's beat rate (the DMA's MM2S);
-  // false: it pushes whole records at once and the consumer takes them at its
-  // beat rate (an IP's output FIFO).
-  bool producer_paced = true;
-  // The consumer reports that the stream up to `position` (popped_total
-  // terms) is in memory at `at`.
-  std::function<void(uint64_t position, const sc_core::sc_time& at)> on_delivered;
-
- private:
-  size_t capacity_;
-  uint64_t popped_total_ = 0;
-  std::deque<uint8_t> bytes_;
-  std::deque<size_t> packet_ends_;  // positions (from the front) just past each packet's last byte
-};
-
-class AxiDma : public sc_core::sc_module {
- public:
-  tlm_utils::simple_target_socket<AxiDma> socket;  // AXI4-Lite registers
   AxiMasterPort master;
-  std::function<void()> on_mm2s_interrupt, on_s2mm_interrupt;
+  InterruptLine irq_s2mm;
 
-  AxiDma(sc_core::sc_module_name name, const DmaConfig& config, unsigned bus_bytes,
-         StatsRegistry& stats, Tracer& tracer);
+  AxiDma(sc_core::sc_module_name name, const Services& services, const DmaConfig& config,
+         unsigned bus_bytes);
 
   // S2MM takes its stream from `source` (a vision IP's output) instead of the
   // MM2S loopback; MM2S's stream then goes to the loopback FIFO, unread.
@@ -74,10 +40,11 @@ class AxiDma : public sc_core::sc_module {
 
  private:
   struct Channel {
-    explicit Channel(bool is_s2mm) : s2mm(is_s2mm) {}
+    Channel(bool is_s2mm, RegisterBank& regs, uint32_t base);
     bool s2mm;
-    uint32_t cr = 0, sr = 0;  // sr: error and interrupt bits
-    uint32_t curdesc = 0, taildesc = 0, addr = 0, length = 0;
+    uint32_t base;      // its registers' offset: DMA_MM2S or DMA_S2MM
+    uint32_t &cr, &sr;  // sr: error and interrupt bits
+    uint32_t &curdesc, &taildesc, &addr, &length;
     bool busy = false;          // a transfer or descriptor chain in progress
     bool error_halt = false;    // halted by an error until reset
     bool tail_pending = false;  // SG: descriptors to process up to taildesc
@@ -96,10 +63,10 @@ class AxiDma : public sc_core::sc_module {
     tlm::tlm_response_status status = tlm::TLM_OK_RESPONSE;
   };
 
-  void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
   uint32_t status(const Channel& c) const;
   void reset();
-  void write_cr(Channel& c, uint32_t v);
+  void write_cr(Channel& c, uint32_t old);
+  void write_register(Channel& c, uint32_t reg, const RegisterEvent& e);
   void raise(Channel& c, uint32_t irq_bits);
   void fail(Channel& c, uint32_t error_bits);
   void completed(Channel& c);
@@ -121,7 +88,7 @@ class AxiDma : public sc_core::sc_module {
   DmaConfig config_;
   unsigned burst_bytes_;
   ClockDomain clock_;
-  Channel mm2s_{false}, s2mm_{true};
+  Channel mm2s_, s2mm_;
   StreamFifo loopback_;
   StreamFifo* s2mm_in_ = &loopback_;
   struct StreamWrite {  // an S2MM write, in issue order (AXI: same-ID responses in order)
@@ -136,7 +103,6 @@ class AxiDma : public sc_core::sc_module {
   sc_core::sc_event s2mm_write_done_;
   bool s2mm_write_error_ = false;
   tlm::tlm_response_status s2mm_error_status_ = tlm::TLM_OK_RESPONSE;
-  Tracer& tracer_;
   TraceTrack mm2s_track_, s2mm_track_;
 };
 

@@ -44,6 +44,29 @@
 #define DMA_SR_ERR_IRQ (1u << 14)
 
 #define DMA_LENGTH_MASK 0x03FFFFFFu /* 26-bit buffer length register */
+#define DMA_SR_W1C_BITS (DMA_SR_IOC_IRQ | DMA_SR_DLY_IRQ | DMA_SR_ERR_IRQ)
+
+/* The register table: name, offset, count, stride, access, reset, mask,
+ * meaning (the columns and rules: vp/bus/register_bank.h). The two channels
+ * have the same registers at DMA_MM2S and DMA_S2MM; SG_CTL is MM2S's only. */
+#define DMA_CHANNEL_REGISTERS(R, CH, base, ADDR)                                                \
+  R(CH##_DMACR, base + DMA_CR, 1, 0, RW, 0, 0xFFFFFFFFu,                                        \
+    "RS, Reset, Cyclic, interrupt enables, IRQThreshold 23:16, IRQDelay 31:24")                 \
+  R(CH##_DMASR, base + DMA_SR, 1, 0, W1C, 0, DMA_SR_W1C_BITS,                                   \
+    "Halted, Idle, SGIncld, error bits; IOC, Dly, Err interrupts (W1C)")                        \
+  R(CH##_CURDESC, base + DMA_CURDESC, 1, 0, RW, 0, ~0x3Fu,                                      \
+    "SG: the current descriptor (halted only)")                                                 \
+  R(CH##_CURDESC_MSB, base + DMA_CURDESC_MSB, 1, 0, RW, 0, 0, "upper address bits: 0")          \
+  R(CH##_TAILDESC, base + DMA_TAILDESC, 1, 0, RW, 0, ~0x3Fu, "SG: the last descriptor; starts") \
+  R(CH##_TAILDESC_MSB, base + DMA_TAILDESC_MSB, 1, 0, RW, 0, 0, "upper address bits: 0")        \
+  R(CH##_##ADDR, base + DMA_ADDR, 1, 0, RW, 0, 0xFFFFFFFFu, "simple mode: the buffer")          \
+  R(CH##_##ADDR##_MSB, base + DMA_ADDR_MSB, 1, 0, RW, 0, 0, "upper address bits: 0")            \
+  R(CH##_LENGTH, base + DMA_LENGTH, 1, 0, RW, 0, DMA_LENGTH_MASK,                               \
+    "simple mode: bytes; writing starts (S2MM: the bytes received)")
+#define DMA_REGISTERS(R)                                                               \
+  DMA_CHANNEL_REGISTERS(R, MM2S, DMA_MM2S, SA)                                         \
+  R(SG_CTL, DMA_SG_CTL, 1, 0, RW, 0, 0, "SG cache and user bits: accepted, no effect") \
+  DMA_CHANNEL_REGISTERS(R, S2MM, DMA_S2MM, DA)
 
 /* Scatter-gather descriptor: 0x40 bytes, 64-byte aligned. */
 #define DMA_BD_NXTDESC 0x00u
@@ -51,8 +74,9 @@
 #define DMA_BD_BUFFER 0x08u
 #define DMA_BD_BUFFER_MSB 0x0Cu
 #define DMA_BD_CONTROL 0x18u /* 25:0 buffer length, 26 TXEOF, 27 TXSOF */
-#define DMA_BD_STATUS 0x1Cu  /* 25:0 bytes transferred, 26 RXEOF, 27 RXSOF, 28-30 errors, 31 Cmplt \
-                              */
+#define DMA_BD_STATUS                                                         \
+  0x1Cu /* 25:0 bytes transferred, 26 RXEOF, 27 RXSOF, 28-30 errors, 31 Cmplt \
+         */
 #define DMA_BD_SIZE 0x40u
 
 #define DMA_BD_CONTROL_EOF (1u << 26)

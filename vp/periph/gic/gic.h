@@ -1,33 +1,27 @@
 // GIC-lite (regs.h): interrupt inputs from peripherals, one IRQ line to the CPU.
 #pragma once
 
-#include <tlm_utils/simple_target_socket.h>
-
-#include <array>
-#include <systemc>
-#include <tlm>
+#include "vp/bus/device.h"
 
 namespace vp {
 
-class GicLite : public sc_core::sc_module {
+class GicLite : public Device {
  public:
-  tlm_utils::simple_target_socket<GicLite> socket;
   // To the CPU: level, asserted while an interrupt is deliverable. Written from
   // the CPU thread (register accesses) and from peripherals: many writers.
-  sc_core::sc_signal<bool, sc_core::SC_MANY_WRITERS> irq;
+  sc_core::sc_signal<bool, sc_core::SC_MANY_WRITERS> cpu_irq;
 
-  explicit GicLite(sc_core::sc_module_name name);
+  GicLite(sc_core::sc_module_name name, const Services& services);
   // A peripheral's interrupt input goes pending (edge) on `input`.
   void raise(unsigned input);
 
  private:
-  void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
   int most_urgent_deliverable() const;
   void update();
 
-  bool enabled_ = false;
-  uint32_t enable_ = 0, pending_ = 0, active_ = 0;
-  std::array<uint8_t, 32> priority_{};
+  uint32_t& enable_;
+  uint32_t& pending_;
+  uint32_t& active_;
 };
 
 }  // namespace vp

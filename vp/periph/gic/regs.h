@@ -20,4 +20,18 @@
 #define GIC_INPUTS 32u
 #define GIC_SPURIOUS 1023u
 
+/* The register table: name, offset, count, stride, access, reset, mask,
+ * meaning (the columns and rules: vp/bus/register_bank.h). */
+#define GIC_REGISTERS(R)                                                                      \
+  R(CTRL, GIC_CTRL, 1, 0, RW, 0, 1u, "bit 0: deliver interrupts")                             \
+  R(ENABLE_SET, GIC_ENABLE_SET, 1, 0, RW, 0, 0, "write 1s: enable inputs; read: the enabled") \
+  R(ENABLE_CLR, GIC_ENABLE_CLR, 1, 0, WO, 0, 0, "write 1s: disable inputs")                   \
+  R(PENDING, GIC_PENDING, 1, 0, RO, 0, 0, "pending inputs")                                   \
+  R(ACTIVE, GIC_ACTIVE, 1, 0, RO, 0, 0, "active inputs (acknowledged, not ended)")            \
+  R(ACK, GIC_ACK, 1, 0, RO, GIC_SPURIOUS, 0,                                                  \
+    "read: the most urgent deliverable input, now active (1023: none)")                       \
+  R(EOI, GIC_EOI, 1, 0, WO, 0, 0, "write an input: the end of its interrupt")                 \
+  R(SET_PENDING, GIC_SET_PENDING, 1, 0, WO, 0, 0, "write 1s: make inputs pending")            \
+  R(PRIORITY, GIC_PRIORITY(0), GIC_INPUTS, 4, RW, 0, 0xFFu, "input n's priority (0: most urgent)")
+
 #endif

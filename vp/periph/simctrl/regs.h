@@ -43,6 +43,23 @@
 #define SIMCTRL_REPORT_TRACKS 2u       /* COUNT struct simctrl_track records: tracks.csv */
 #define SIMCTRL_REPORT_CORRELATIONS 3u /* COUNT struct simctrl_correlation: correlations.csv */
 
+/* The register table: name, offset, count, stride, access, reset, mask,
+ * meaning (the columns and rules: vp/bus/register_bank.h). MAPPING and PARAM
+ * take their reset values from the scenario. */
+#define SIMCTRL_REGISTERS(R)                                                                   \
+  R(EXIT, SIMCTRL_EXIT, 1, 0, RW, 0, 0, "write: end the run with this exit code; reads 0")     \
+  R(ID, SIMCTRL_ID, 1, 0, RO, SIMCTRL_ID_VALUE, 0, "\"SLVP\": the firmware runs on slamvp")    \
+  R(MAPPING, SIMCTRL_MAPPING, 1, 0, RO, 0, 0, "software.mapping: SIMCTRL_MAPPING_* bits")      \
+  R(REPORT_FRAME, SIMCTRL_REPORT_FRAME, 1, 0, WO, 0, 0xFFFFFFFFu, "report: the camera frame")  \
+  R(REPORT_ADDRESS, SIMCTRL_REPORT_ADDRESS, 1, 0, WO, 0, 0xFFFFFFFFu, "report: the list")      \
+  R(REPORT_COUNT, SIMCTRL_REPORT_COUNT, 1, 0, WO, 0, 0xFFFFFFFFu, "report: its records")       \
+  R(REPORT_COMMIT, SIMCTRL_REPORT_COMMIT, 1, 0, WO, 0, 0,                                      \
+    "write a SIMCTRL_REPORT_* kind: hand it over")                                             \
+  R(FRAME, SIMCTRL_FRAME, 1, 0, WO, 0, 0xFFFFFFFFu, "frame done: the camera frame")            \
+  R(FRAME_MATCHES, SIMCTRL_FRAME_MATCHES, 1, 0, WO, 0, 0xFFFFFFFFu, "frame done: its matches") \
+  R(FRAME_DONE, SIMCTRL_FRAME_DONE, 1, 0, WO, 0, 0, "write 1 (processed) or 0 (skipped)")      \
+  R(PARAM, SIMCTRL_PARAM(0), SIMCTRL_PARAMS, 4, RO, 0, 0, "software.track, SIMCTRL_PARAM_* order")
+
 #include <stdint.h>
 struct simctrl_track { /* 12 bytes, little-endian */
   uint32_t track;      /* the track's id */

@@ -6,33 +6,24 @@
 // the comparator match is an exactly timed event.
 #pragma once
 
-#include <tlm_utils/simple_target_socket.h>
-
-#include <functional>
-#include <systemc>
-#include <tlm>
-
+#include "vp/bus/device.h"
 #include "vp/kernel/clock.h"
 
 namespace vp {
 
-class GlobalTimer : public sc_core::sc_module {
+class GlobalTimer : public Device {
  public:
-  tlm_utils::simple_target_socket<GlobalTimer> socket;
-  std::function<void()> on_interrupt;  // the GIC input
-
-  GlobalTimer(sc_core::sc_module_name name, Frequency periphclk);
+  GlobalTimer(sc_core::sc_module_name name, const Services& services, Frequency periphclk);
 
  private:
-  void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
+  uint64_t counter_at(const sc_core::sc_time& t, uint32_t control) const;
   uint64_t counter_at(const sc_core::sc_time& t) const;
+  uint64_t compare() const;
   void restart_counting(const sc_core::sc_time& t, uint64_t value);
   void schedule_match(const sc_core::sc_time& now);
   void on_match();
 
   ClockDomain clock_;
-  uint32_t control_ = 0, status_ = 0, auto_increment_ = 0;
-  uint64_t compare_ = 0;
   uint64_t base_value_ = 0;  // counter value at base_edge_
   uint64_t base_edge_ = 0;   // PERIPHCLK edge when counting (re)started
   sc_core::sc_event match_;

@@ -18,4 +18,16 @@
 #define GTIMER_CONTROL_AUTO_INC (1u << 3)
 #define GTIMER_IRQ_ID 27u /* its interrupt on the GIC (a PPI on the A9) */
 
+/* The register table: name, offset, count, stride, access, reset, mask,
+ * meaning (the columns and rules: vp/bus/register_bank.h). */
+#define GTIMER_REGISTERS(R)                                                               \
+  R(COUNTER_LO, GTIMER_COUNTER_LO, 1, 0, RW, 0, 0xFFFFFFFFu, "counter, bits 31:0")        \
+  R(COUNTER_HI, GTIMER_COUNTER_HI, 1, 0, RW, 0, 0xFFFFFFFFu, "counter, bits 63:32")       \
+  R(CONTROL, GTIMER_CONTROL, 1, 0, RW, 0, 0xFFFFFFFFu,                                    \
+    "enable, comparator enable, IRQ enable, auto-increment, prescaler 15:8")              \
+  R(STATUS, GTIMER_STATUS, 1, 0, W1C, 0, 1u, "bit 0: the counter reached the comparator") \
+  R(COMPARE_LO, GTIMER_COMPARE_LO, 1, 0, RW, 0, 0xFFFFFFFFu, "comparator, bits 31:0")     \
+  R(COMPARE_HI, GTIMER_COMPARE_HI, 1, 0, RW, 0, 0xFFFFFFFFu, "comparator, bits 63:32")    \
+  R(AUTO_INC, GTIMER_AUTO_INC, 1, 0, RW, 0, 0xFFFFFFFFu, "added to the comparator at a match")
+
 #endif

@@ -10,4 +10,13 @@
 #define TRACEMARK_INSTANT 0x0Cu /* write id: an instant event named by the pending name */
 #define TRACEMARK_OPEN 0x10u    /* read: how many slices are open */
 
+/* The register table: name, offset, count, stride, access, reset, mask,
+ * meaning (the columns and rules: vp/bus/register_bank.h). */
+#define TRACEMARK_REGISTERS(R)                                                               \
+  R(NAME, TRACEMARK_NAME, 1, 0, WO, 0, 0, "append a character to the pending name")          \
+  R(BEGIN, TRACEMARK_BEGIN, 1, 0, WO, 0, 0, "open slice `id` named by the pending name")     \
+  R(END, TRACEMARK_END, 1, 0, WO, 0, 0, "close slice `id`")                                  \
+  R(INSTANT, TRACEMARK_INSTANT, 1, 0, WO, 0, 0, "an instant `id` named by the pending name") \
+  R(OPEN, TRACEMARK_OPEN, 1, 0, RO, 0, 0, "slices open")
+
 #endif

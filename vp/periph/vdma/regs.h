@@ -40,7 +40,29 @@
 #define VDMA_SR_EOL_LATE (1u << 15)      /* a line longer than HSIZE */
 #define VDMA_SR_IRQ_FRAME_COUNT_SHIFT 16 /* 23:16: frames left until the next interrupt */
 
+#define VDMA_SR_ERROR_BITS                                                                       \
+  (VDMA_SR_INT_ERR | VDMA_SR_SLV_ERR | VDMA_SR_DEC_ERR | VDMA_SR_SOF_EARLY | VDMA_SR_EOL_EARLY | \
+   VDMA_SR_SOF_LATE | VDMA_SR_EOL_LATE)
+#define VDMA_SR_W1C_BITS (VDMA_SR_ERROR_BITS | VDMA_SR_FRMCNT_IRQ | VDMA_SR_ERR_IRQ)
+
 #define VDMA_PARK_WR_REF_SHIFT 8
 #define VDMA_PARK_WR_STORE_SHIFT 24
+
+/* The register table: name, offset, count, stride, access, reset, mask,
+ * meaning (the columns and rules: vp/bus/register_bank.h). */
+#define VDMA_REGISTERS(R)                                                                         \
+  R(PARK_PTR, VDMA_PARK_PTR, 1, 0, RW, 0, 0x1Fu << VDMA_PARK_WR_REF_SHIFT,                        \
+    "12:8 WrFrmPtrRef (park mode's buffer); 28:24 WrFrmStore, the buffer being written")          \
+  R(VERSION, VDMA_VERSION, 1, 0, RO, VDMA_VERSION_VALUE, 0, "IP version (v6.3)")                  \
+  R(S2MM_CR, VDMA_S2MM_CR, 1, 0, RW, 0, 0xFFFFFFFFu,                                              \
+    "RS, Circular_Park, Reset, interrupt enables, IRQFrameCount 23:16")                           \
+  R(S2MM_SR, VDMA_S2MM_SR, 1, 0, W1C, 0, VDMA_SR_W1C_BITS,                                        \
+    "Halted, error and interrupt bits (W1C), frames to the next interrupt 23:16")                 \
+  R(S2MM_FRMSTORE, VDMA_S2MM_FRMSTORE, 1, 0, RW, 3, 0x3Fu, "frame buffers used (1..32)")          \
+  R(S2MM_VSIZE, VDMA_S2MM_VSIZE, 1, 0, RW, 0, 0x1FFFu, "lines per frame; starts the channel")     \
+  R(S2MM_HSIZE, VDMA_S2MM_HSIZE, 1, 0, RW, 0, 0xFFFFu, "bytes per line")                          \
+  R(S2MM_FRMDLY_STRIDE, VDMA_S2MM_FRMDLY_STRIDE, 1, 0, RW, 0, 0xFFFFu, "15:0 line stride, bytes") \
+  R(S2MM_START_ADDRESS, VDMA_S2MM_START_ADDRESS(0), VDMA_MAX_FRAMES, 4, RW, 0, 0xFFFFFFFFu,       \
+    "frame buffer n's address")
 
 #endif

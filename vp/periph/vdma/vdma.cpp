@@ -1,7 +1,6 @@
 #include "vdma.h"
 
 #include <algorithm>
-#include <cstring>
 
 #include "regs.h"
 #include "vp/kernel/clock.h"
@@ -9,30 +8,50 @@
 namespace vp {
 
 namespace {
-constexpr uint32_t kErrorBits = VDMA_SR_INT_ERR | VDMA_SR_SLV_ERR | VDMA_SR_DEC_ERR |
-                                VDMA_SR_SOF_EARLY | VDMA_SR_EOL_EARLY | VDMA_SR_SOF_LATE |
-                                VDMA_SR_EOL_LATE;
-constexpr uint32_t kClearableBits = kErrorBits | VDMA_SR_FRMCNT_IRQ | VDMA_SR_ERR_IRQ;
+constexpr RegisterInfo kRegisters[] = {VDMA_REGISTERS(SLAMVP_REGISTER)};
 }  // namespace
 
-Vdma::Vdma(sc_core::sc_module_name name, const VdmaConfig& config, unsigned bus_bytes,
-           FrameTable& frames, StatsRegistry& stats, Tracer& tracer)
-    : sc_module(name),
-      socket("socket"),
-      master("master", basename(), bus_bytes, static_cast<unsigned>(config.outstanding), stats,
-             tracer, "vdma"),
+Vdma::Vdma(sc_core::sc_module_name name, const Services& services, const VdmaConfig& config,
+           unsigned bus_bytes)
+    : Device(name, services, kRegisters),
+      master("master", basename(), bus_bytes, static_cast<unsigned>(config.outstanding),
+             services.stats, services.tracer, basename()),
       config_(config),
       burst_bytes_(static_cast<unsigned>(config.max_burst_beats) * bus_bytes),
-      frames_(frames),
-      vdma_column_(frames.add_time_column("t_vdma_ns", true)),
-      dropped_lines_(stats.counter("vdma.dropped_lines")),
-      frames_counter_(stats.counter("vdma.frames")),
-      tracer_(tracer),
-      track_(tracer.track("vdma", "frames")) {
-  socket.register_b_transport(this, &Vdma::b_transport);
-  stats.value("vdma.stall_ns", [this] { return static_cast<double>(stall_ps_) * 1e-3; });
-  stats.value("vdma.max_line_buffer_bytes", [this] { return max_fifo_; });
-  stats.value("vdma.status", [this] { return static_cast<uint64_t>(status()); });
+      cr_(regs_.at(VDMA_S2MM_CR)),
+      sr_(regs_.at(VDMA_S2MM_SR)),
+      frmstore_(regs_.at(VDMA_S2MM_FRMSTORE)),
+      vsize_(regs_.at(VDMA_S2MM_VSIZE)),
+      hsize_(regs_.at(VDMA_S2MM_HSIZE)),
+      stride_(regs_.at(VDMA_S2MM_FRMDLY_STRIDE)),
+      vdma_column_(frames_.add_time_column("t_vdma_ns", true)),
+      dropped_lines_(stats_.counter(stat("dropped_lines"))),
+      frames_counter_(stats_.counter(stat("frames"))),
+      track_(track("frames")) {
+  stats_.value(stat("stall_ns"), [this] { return static_cast<double>(stall_ps_) * 1e-3; });
+  stats_.value(stat("max_line_buffer_bytes"), [this] { return max_fifo_; });
+  stats_.value(stat("status"), [this] { return static_cast<uint64_t>(status()); });
+  regs_.on_write(VDMA_S2MM_CR, [this](const RegisterEvent&) {
+    if (cr_ & VDMA_CR_RESET) {
+      reset();
+      return;
+    }
+    if (!(cr_ & VDMA_CR_RS)) {
+      started_ = false;  // halt: no new lines; writes in flight complete
+      in_frame_ = false;
+    }
+    frames_to_irq_ = frames_per_interrupt();
+  });
+  regs_.compute(VDMA_S2MM_SR, [this](const RegisterEvent&) { return status(); });
+  regs_.on_write(VDMA_S2MM_FRMSTORE, [this](const RegisterEvent&) {
+    frmstore_ = std::clamp(frmstore_, 1u, VDMA_MAX_FRAMES);
+  });
+  regs_.on_write(VDMA_S2MM_VSIZE, [this](const RegisterEvent&) {
+    if (cr_ & VDMA_CR_RS) started_ = true;
+  });
+  regs_.compute(VDMA_PARK_PTR, [this](const RegisterEvent& e) {
+    return e.value | (buffer_ << VDMA_PARK_WR_STORE_SHIFT);
+  });
   SC_HAS_PROCESS(Vdma);
   SC_THREAD(writer);
   SC_THREAD(completions);
@@ -53,12 +72,16 @@ uint32_t Vdma::status() const {
   return sr_ | (halted ? VDMA_SR_HALTED : 0u) | (frames_to_irq_ << VDMA_SR_IRQ_FRAME_COUNT_SHIFT);
 }
 
+uint32_t Vdma::start_address(uint32_t buffer) const {
+  return regs_.get(VDMA_S2MM_START_ADDRESS(buffer));
+}
+
+uint32_t Vdma::park_ref() const {
+  return (regs_.get(VDMA_PARK_PTR) >> VDMA_PARK_WR_REF_SHIFT) & 0x1Fu;
+}
+
 void Vdma::reset() {
-  cr_ = 0;
-  sr_ = 0;
-  frmstore_ = 3;
-  vsize_ = hsize_ = stride_ = park_ref_ = 0;
-  start_.fill(0);
+  regs_.reset();
   started_ = false;
   in_frame_ = false;
   first_frame_ = true;
@@ -67,100 +90,10 @@ void Vdma::reset() {
 
 void Vdma::flag(uint32_t bits) {
   sr_ |= bits;
-  if ((bits & kErrorBits) && (cr_ & VDMA_CR_ERR_IRQ_EN)) {
+  if ((bits & VDMA_SR_ERROR_BITS) && (cr_ & VDMA_CR_ERR_IRQ_EN)) {
     sr_ |= VDMA_SR_ERR_IRQ;
-    if (on_interrupt) on_interrupt();
+    irq.raise();
   }
-}
-
-void Vdma::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&) {
-  const uint64_t offset = gp.get_address();
-  if (gp.get_data_length() != 4 || offset % 4 != 0) {
-    gp.set_response_status(tlm::TLM_BURST_ERROR_RESPONSE);  // AXI4-Lite: 32-bit accesses
-    return;
-  }
-  uint32_t v = 0;
-  std::memcpy(&v, gp.get_data_ptr(), 4);
-  const bool address_reg =
-      offset >= VDMA_S2MM_START_ADDRESS(0) && offset < VDMA_S2MM_START_ADDRESS(VDMA_MAX_FRAMES);
-  const auto frame_index = static_cast<unsigned>((offset - VDMA_S2MM_START_ADDRESS(0)) / 4);
-  if (gp.is_write()) {
-    switch (offset) {
-      case VDMA_S2MM_CR: {
-        if (v & VDMA_CR_RESET) {
-          reset();
-          break;
-        }
-        cr_ = v;
-        if (!(cr_ & VDMA_CR_RS)) {
-          started_ = false;  // halt: no new lines; writes in flight complete
-          in_frame_ = false;
-        }
-        frames_to_irq_ = frames_per_interrupt();
-        break;
-      }
-      case VDMA_S2MM_SR:
-        sr_ &= ~(v & kClearableBits);
-        break;
-      case VDMA_S2MM_FRMSTORE:
-        frmstore_ = std::clamp(v & 0x3Fu, 1u, VDMA_MAX_FRAMES);
-        break;
-      case VDMA_S2MM_VSIZE:
-        vsize_ = v & 0x1FFFu;
-        if (cr_ & VDMA_CR_RS) started_ = true;
-        break;
-      case VDMA_S2MM_HSIZE:
-        hsize_ = v & 0xFFFFu;
-        break;
-      case VDMA_S2MM_FRMDLY_STRIDE:
-        stride_ = v & 0xFFFFu;
-        break;
-      case VDMA_PARK_PTR:
-        park_ref_ = (v >> VDMA_PARK_WR_REF_SHIFT) & 0x1Fu;
-        break;
-      default:
-        if (!address_reg) {
-          gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
-          return;
-        }
-        start_[frame_index] = v;
-    }
-  } else {
-    switch (offset) {
-      case VDMA_S2MM_CR:
-        v = cr_;
-        break;
-      case VDMA_S2MM_SR:
-        v = status();
-        break;
-      case VDMA_S2MM_FRMSTORE:
-        v = frmstore_;
-        break;
-      case VDMA_S2MM_VSIZE:
-        v = vsize_;
-        break;
-      case VDMA_S2MM_HSIZE:
-        v = hsize_;
-        break;
-      case VDMA_S2MM_FRMDLY_STRIDE:
-        v = stride_;
-        break;
-      case VDMA_PARK_PTR:
-        v = (park_ref_ << VDMA_PARK_WR_REF_SHIFT) | (buffer_ << VDMA_PARK_WR_STORE_SHIFT);
-        break;
-      case VDMA_VERSION:
-        v = VDMA_VERSION_VALUE;
-        break;
-      default:
-        if (!address_reg) {
-          gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
-          return;
-        }
-        v = start_[frame_index];
-    }
-    std::memcpy(gp.get_data_ptr(), &v, 4);
-  }
-  gp.set_response_status(tlm::TLM_OK_RESPONSE);
 }
 
 void Vdma::start_frame(uint64_t frame) {
@@ -174,13 +107,13 @@ void Vdma::start_frame(uint64_t frame) {
   if (cr_ & VDMA_CR_CIRCULAR)
     buffer_ = first_frame_ ? 0 : (buffer_ + 1) % frmstore_;
   else
-    buffer_ = std::min(park_ref_, frmstore_ - 1);
+    buffer_ = std::min(park_ref(), frmstore_ - 1);
   first_frame_ = false;
   frame_ = frame;
   line_ = 0;
   late_flagged_ = false;
-  progress_[frame].buffer_address = start_[buffer_];
-  buffer_of_frame_[frame] = start_[buffer_];
+  progress_[frame].buffer_address = start_address(buffer_);
+  buffer_of_frame_[frame] = start_address(buffer_);
 }
 
 void Vdma::close_frame(uint64_t frame) {
@@ -227,7 +160,7 @@ void Vdma::on_video(const VideoBeat& beat) {
     const bool last_of_line = beat.end_of_line && i + 1 == beat.count;
     if (!line_dropped_ && x < hsize_) {
       if (assembling_.empty())
-        assembling_address_ = uint64_t{start_[buffer_]} + uint64_t{line_} * stride_ + x;
+        assembling_address_ = uint64_t{start_address(buffer_)} + uint64_t{line_} * stride_ + x;
       assembling_.push_back(beat.pixels[i]);
       ++line_bytes_;
       ++fifo_bytes_;
@@ -303,7 +236,7 @@ void Vdma::completions() {
       if (--frames_to_irq_ == 0) {
         frames_to_irq_ = frames_per_interrupt();
         sr_ |= VDMA_SR_FRMCNT_IRQ;
-        if ((cr_ & VDMA_CR_FRMCNT_IRQ_EN) && on_interrupt) on_interrupt();
+        if (cr_ & VDMA_CR_FRMCNT_IRQ_EN) irq.raise();
       }
     }
     if (!finishing_.empty())

@@ -9,8 +9,6 @@
 // stalled write path cannot take.
 #pragma once
 
-#include <tlm_utils/simple_target_socket.h>
-
 #include <array>
 #include <deque>
 #include <functional>
@@ -21,22 +19,19 @@
 #include <vector>
 
 #include "vp/bus/axi_master.h"
+#include "vp/bus/device.h"
 #include "vp/camera/video_stream.h"
 #include "vp/config/scenario.h"
-#include "vp/kernel/stats.h"
-#include "vp/kernel/trace.h"
-#include "vp/top/frame_table.h"
 
 namespace vp {
 
-class Vdma : public sc_core::sc_module, public VideoSink {
+// irq: s2mm_introut, a rising edge per interrupt.
+class Vdma : public Device, public VideoSink {
  public:
-  tlm_utils::simple_target_socket<Vdma> socket;  // AXI4-Lite registers
-  AxiMasterPort master;                          // S2MM writes: bind to a bus port
-  std::function<void()> on_interrupt;            // s2mm_introut: a rising edge per interrupt
+  AxiMasterPort master;  // S2MM writes: bind to a bus port
 
-  Vdma(sc_core::sc_module_name name, const VdmaConfig& config, unsigned bus_bytes,
-       FrameTable& frames, StatsRegistry& stats, Tracer& tracer);
+  Vdma(sc_core::sc_module_name name, const Services& services, const VdmaConfig& config,
+       unsigned bus_bytes);
 
   void on_video(const VideoBeat& beat) override;
 
@@ -59,8 +54,9 @@ class Vdma : public sc_core::sc_module, public VideoSink {
     uint64_t buffer_address = 0;
   };
 
-  void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
   uint32_t status() const;
+  uint32_t start_address(uint32_t buffer) const;
+  uint32_t park_ref() const;
   uint32_t frames_per_interrupt() const;
   void reset();
   void start_frame(uint64_t frame);
@@ -74,9 +70,8 @@ class Vdma : public sc_core::sc_module, public VideoSink {
   VdmaConfig config_;
   unsigned burst_bytes_;
 
-  // Registers.
-  uint32_t cr_ = 0, sr_ = 0, frmstore_ = 3, vsize_ = 0, hsize_ = 0, stride_ = 0, park_ref_ = 0;
-  std::array<uint32_t, 32> start_{};
+  // Registers (in the bank).
+  uint32_t &cr_, &sr_, &frmstore_, &vsize_, &hsize_, &stride_;
   bool started_ = false;  // VSIZE written while RS
 
   // The frame being received.
@@ -100,13 +95,11 @@ class Vdma : public sc_core::sc_module, public VideoSink {
   std::multimap<sc_core::sc_time, uint64_t> finishing_;  // frame done at a time
   sc_core::sc_event finishing_event_;
 
-  FrameTable& frames_;
   int vdma_column_;
   uint64_t frames_written_ = 0;
   Counter& dropped_lines_;
   Counter& frames_counter_;
   uint64_t stall_ps_ = 0, max_fifo_ = 0;  // summed wait for the bus; largest backlog
-  Tracer& tracer_;
   TraceTrack track_;
 };
 

@@ -42,6 +42,7 @@ add_library(slamvp_core STATIC
   cpu/elf_image.cpp
   cpu/cache_model.cpp
   cpu/cortex_a9.cpp
+  periph/platform_map.cpp
   periph/uart/uart.cpp
   periph/simctrl/simctrl.cpp
   periph/tracemark/tracemark.cpp

@@ -3,27 +3,26 @@
 #include <stdint.h>
 
 #include "gic/regs.h"
-#include "memory_map.h"
+#include "mmio.h"
 
-#define REG(offset) (*(volatile uint32_t*)(SLAMVP_GIC_BASE + (offset)))
 
 static gic_handler handlers[GIC_INPUTS];
 
 void gic_init(void) {
-  REG(GIC_CTRL) = 1;
+  MMIO32(SLAMVP_GIC_BASE, GIC_CTRL) = 1;
 }
 
 void gic_register(unsigned id, gic_handler handler, unsigned priority) {
   if (id >= GIC_INPUTS) return;
   handlers[id] = handler;
-  REG(GIC_PRIORITY(id)) = priority & 0xFF;
+  MMIO32(SLAMVP_GIC_BASE, GIC_PRIORITY(id)) = priority & 0xFF;
 }
 
 void gic_enable(unsigned id) {
-  REG(GIC_ENABLE_SET) = 1u << id;
+  MMIO32(SLAMVP_GIC_BASE, GIC_ENABLE_SET) = 1u << id;
 }
 void gic_disable(unsigned id) {
-  REG(GIC_ENABLE_CLR) = 1u << id;
+  MMIO32(SLAMVP_GIC_BASE, GIC_ENABLE_CLR) = 1u << id;
 }
 
 void irq_enable(void) {
@@ -55,15 +54,15 @@ unsigned wait_for_interrupt_count(volatile int* counter, int target, unsigned ma
 }
 
 void gic_set_pending(unsigned id) {
-  REG(GIC_SET_PENDING) = 1u << id;
+  MMIO32(SLAMVP_GIC_BASE, GIC_SET_PENDING) = 1u << id;
 }
 
 void gic_dispatch(void) {
-  const uint32_t id = REG(GIC_ACK);
+  const uint32_t id = MMIO32(SLAMVP_GIC_BASE, GIC_ACK);
   if (id >= GIC_INPUTS) return; /* spurious */
   /* The GIC now signals only inputs more urgent than this one: let them in. */
   irq_enable();
   if (handlers[id]) handlers[id](id);
   irq_disable();
-  REG(GIC_EOI) = id;
+  MMIO32(SLAMVP_GIC_BASE, GIC_EOI) = id;
 }

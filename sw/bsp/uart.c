@@ -3,17 +3,16 @@
 
 #include <stdint.h>
 
-#include "memory_map.h"
+#include "mmio.h"
 #include "uart/regs.h"
 
-#define REG(offset) (*(volatile uint32_t*)(SLAMVP_UART1_BASE + (offset)))
 
 void uart_init(void) {
-  REG(UART_CR) = UART_CR_TXEN;
+  MMIO32(SLAMVP_UART1_BASE, UART_CR) = UART_CR_TXEN;
 }
 
 void uart_putc(char c) {
-  while (REG(UART_SR) & UART_SR_TXFULL) {
+  while (MMIO32(SLAMVP_UART1_BASE, UART_SR) & UART_SR_TXFULL) {
   }
-  REG(UART_FIFO) = (uint8_t)c;
+  MMIO32(SLAMVP_UART1_BASE, UART_FIFO) = (uint8_t)c;
 }

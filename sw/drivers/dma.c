@@ -1,41 +1,40 @@
 #include "dma.h"
 
-#include "memory_map.h"
+#include "mmio.h"
 
-#define REG(ch, offset) (*(volatile uint32_t*)(SLAMVP_AXI_DMA_BASE + (unsigned)(ch) + (offset)))
 
 void dma_reset(void) {
-  REG(DMA_MM2S, DMA_CR) = DMA_CR_RESET; /* resets both channels */
+  MMIO32(SLAMVP_AXI_DMA_BASE + (unsigned)(DMA_MM2S), DMA_CR) = DMA_CR_RESET; /* resets both channels */
 }
 
 int dma_has_scatter_gather(void) {
-  return (REG(DMA_MM2S, DMA_SR) & DMA_SR_SG_INCLD) != 0;
+  return (MMIO32(SLAMVP_AXI_DMA_BASE + (unsigned)(DMA_MM2S), DMA_SR) & DMA_SR_SG_INCLD) != 0;
 }
 
 uint32_t dma_status(enum dma_channel ch) {
-  return REG(ch, DMA_SR);
+  return MMIO32(SLAMVP_AXI_DMA_BASE + (unsigned)(ch), DMA_SR);
 }
 
 void dma_clear(enum dma_channel ch, uint32_t bits) {
-  REG(ch, DMA_SR) = bits;
+  MMIO32(SLAMVP_AXI_DMA_BASE + (unsigned)(ch), DMA_SR) = bits;
 }
 
 void dma_run(enum dma_channel ch, uint32_t irq_enables, unsigned irq_threshold) {
-  REG(ch, DMA_CR) =
+  MMIO32(SLAMVP_AXI_DMA_BASE + (unsigned)(ch), DMA_CR) =
       DMA_CR_RS | irq_enables | ((irq_threshold & 0xFFu) << DMA_CR_IRQ_THRESHOLD_SHIFT);
 }
 
 void dma_halt(enum dma_channel ch) {
-  REG(ch, DMA_CR) = REG(ch, DMA_CR) & ~DMA_CR_RS;
+  MMIO32(SLAMVP_AXI_DMA_BASE + (unsigned)(ch), DMA_CR) = MMIO32(SLAMVP_AXI_DMA_BASE + (unsigned)(ch), DMA_CR) & ~DMA_CR_RS;
 }
 
 void dma_simple(enum dma_channel ch, uint32_t address, uint32_t length) {
-  REG(ch, DMA_ADDR) = address;
-  REG(ch, DMA_LENGTH) = length;
+  MMIO32(SLAMVP_AXI_DMA_BASE + (unsigned)(ch), DMA_ADDR) = address;
+  MMIO32(SLAMVP_AXI_DMA_BASE + (unsigned)(ch), DMA_LENGTH) = length;
 }
 
 uint32_t dma_simple_length(enum dma_channel ch) {
-  return REG(ch, DMA_LENGTH);
+  return MMIO32(SLAMVP_AXI_DMA_BASE + (unsigned)(ch), DMA_LENGTH);
 }
 
 void dma_chain(struct dma_descriptor* d, unsigned count, const uint32_t* buffers, uint32_t length,
@@ -52,7 +51,7 @@ void dma_chain(struct dma_descriptor* d, unsigned count, const uint32_t* buffers
 
 void dma_start_chain(enum dma_channel ch, struct dma_descriptor* first, struct dma_descriptor* last,
                      uint32_t irq_enables, unsigned irq_threshold) {
-  REG(ch, DMA_CURDESC) = (uint32_t)(uintptr_t)first;
+  MMIO32(SLAMVP_AXI_DMA_BASE + (unsigned)(ch), DMA_CURDESC) = (uint32_t)(uintptr_t)first;
   dma_run(ch, irq_enables, irq_threshold);
-  REG(ch, DMA_TAILDESC) = (uint32_t)(uintptr_t)last;
+  MMIO32(SLAMVP_AXI_DMA_BASE + (unsigned)(ch), DMA_TAILDESC) = (uint32_t)(uintptr_t)last;
 }

@@ -1,42 +1,41 @@
 #include "fast_brief.h"
 
 #include "dma.h"
-#include "memory_map.h"
+#include "mmio.h"
 
-#define REG(offset) (*(volatile uint32_t*)(SLAMVP_FAST_BRIEF_BASE + (offset)))
 
 int fast_brief_present(void) {
-  return REG(FAST_BRIEF_ID) == FAST_BRIEF_ID_VALUE;
+  return MMIO32(SLAMVP_FAST_BRIEF_BASE, FAST_BRIEF_ID) == FAST_BRIEF_ID_VALUE;
 }
 
 void fast_brief_read_config(struct fast_brief_config* config) {
-  config->threshold = REG(FAST_BRIEF_THRESHOLD);
-  config->nms = (REG(FAST_BRIEF_CONTROL) & FAST_BRIEF_CONTROL_NMS) != 0;
-  config->max_features = REG(FAST_BRIEF_MAX_FEATURES);
+  config->threshold = MMIO32(SLAMVP_FAST_BRIEF_BASE, FAST_BRIEF_THRESHOLD);
+  config->nms = (MMIO32(SLAMVP_FAST_BRIEF_BASE, FAST_BRIEF_CONTROL) & FAST_BRIEF_CONTROL_NMS) != 0;
+  config->max_features = MMIO32(SLAMVP_FAST_BRIEF_BASE, FAST_BRIEF_MAX_FEATURES);
 }
 
 void fast_brief_start(const struct fast_brief_config* config, uint32_t irq_enables) {
-  REG(FAST_BRIEF_THRESHOLD) = config->threshold;
-  REG(FAST_BRIEF_MAX_FEATURES) = config->max_features;
-  REG(FAST_BRIEF_IRQ_STATUS) = FAST_BRIEF_IRQ_FRAME | FAST_BRIEF_IRQ_OVERFLOW;
-  REG(FAST_BRIEF_CONTROL) =
+  MMIO32(SLAMVP_FAST_BRIEF_BASE, FAST_BRIEF_THRESHOLD) = config->threshold;
+  MMIO32(SLAMVP_FAST_BRIEF_BASE, FAST_BRIEF_MAX_FEATURES) = config->max_features;
+  MMIO32(SLAMVP_FAST_BRIEF_BASE, FAST_BRIEF_IRQ_STATUS) = FAST_BRIEF_IRQ_FRAME | FAST_BRIEF_IRQ_OVERFLOW;
+  MMIO32(SLAMVP_FAST_BRIEF_BASE, FAST_BRIEF_CONTROL) =
       FAST_BRIEF_CONTROL_ENABLE | (config->nms ? FAST_BRIEF_CONTROL_NMS : 0u) | irq_enables;
 }
 
 void fast_brief_stop(void) {
-  REG(FAST_BRIEF_CONTROL) = REG(FAST_BRIEF_CONTROL) & ~FAST_BRIEF_CONTROL_ENABLE;
+  MMIO32(SLAMVP_FAST_BRIEF_BASE, FAST_BRIEF_CONTROL) = MMIO32(SLAMVP_FAST_BRIEF_BASE, FAST_BRIEF_CONTROL) & ~FAST_BRIEF_CONTROL_ENABLE;
 }
 
 uint32_t fast_brief_status(void) {
-  return REG(FAST_BRIEF_STATUS);
+  return MMIO32(SLAMVP_FAST_BRIEF_BASE, FAST_BRIEF_STATUS);
 }
 
 uint32_t fast_brief_irq_status(void) {
-  return REG(FAST_BRIEF_IRQ_STATUS);
+  return MMIO32(SLAMVP_FAST_BRIEF_BASE, FAST_BRIEF_IRQ_STATUS);
 }
 
 void fast_brief_clear_irq(uint32_t bits) {
-  REG(FAST_BRIEF_IRQ_STATUS) = bits;
+  MMIO32(SLAMVP_FAST_BRIEF_BASE, FAST_BRIEF_IRQ_STATUS) = bits;
 }
 
 void fast_brief_arm(uint32_t buffer, unsigned capacity) {

@@ -11,6 +11,7 @@
 #include <string>
 #include <systemc>
 #include <tlm>
+#include <vector>
 
 #include "register_bank.h"
 #include "vp/kernel/frame_table.h"
@@ -47,6 +48,8 @@ class Device : public sc_core::sc_module {
 
   RegisterBank& registers() { return regs_; }
   const RegisterBank& registers() const { return regs_; }
+  // Its interrupt outputs in order (irq first), as the memory map numbers them.
+  const std::vector<InterruptLine*>& interrupt_outputs() const { return interrupts_; }
 
  protected:
   template <size_t N>
@@ -60,12 +63,16 @@ class Device : public sc_core::sc_module {
   // A track of the device's own process in trace.json.
   TraceTrack track(const std::string& thread) { return tracer_.track(basename(), thread); }
 
+  // A further interrupt output (after irq), in the memory map's order.
+  void add_interrupt_output(InterruptLine& line) { interrupts_.push_back(&line); }
+
   RegisterBank regs_;
   StatsRegistry& stats_;
   Tracer& tracer_;
   FrameTable& frames_;
 
  private:
+  std::vector<InterruptLine*> interrupts_{&irq};
   void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
   unsigned transport_dbg(tlm::tlm_generic_payload& gp);
 };

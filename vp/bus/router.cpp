@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "error_reason.h"
 #include "vp/config/units.h"
 
 namespace vp {
@@ -22,7 +23,14 @@ void Router::map(unsigned port, uint64_t base, uint64_t size, const std::string&
                                   format_hex(r.base) + ", " + format_hex(r.base + r.size) + ")");
     }
   }
-  regions_.push_back(Region{port, base, size, target_name});
+  regions_.push_back(Region{static_cast<int>(port), {}, base, size, target_name});
+}
+
+void Router::reserve(uint64_t base, uint64_t size, const std::string& name,
+                     const std::string& why) {
+  map(0, base, size, name);
+  regions_.back().port = -1;
+  regions_.back().why = why;
 }
 
 const Router::Region* Router::decode(uint64_t address) const {
@@ -40,20 +48,26 @@ void Router::b_transport(int, tlm::tlm_generic_payload& gp, sc_core::sc_time& de
     gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
     return;
   }
+  if (r->port < 0) {
+    fail_with_reason(
+        gp, tlm::TLM_ADDRESS_ERROR_RESPONSE,
+        "no " + r->name + " at " + format_hex(r->base) + " in this platform (" + r->why + ")");
+    return;
+  }
   gp.set_address(address - r->base);
-  initiator_socket[r->port]->b_transport(gp, delay);
+  initiator_socket[static_cast<unsigned>(r->port)]->b_transport(gp, delay);
   gp.set_address(address);
 }
 
 unsigned Router::transport_dbg(int, tlm::tlm_generic_payload& gp) {
   const uint64_t address = gp.get_address();
   const Region* r = decode(address);
-  if (!r) {
+  if (!r || r->port < 0) {
     gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
     return 0;
   }
   gp.set_address(address - r->base);
-  const unsigned n = initiator_socket[r->port]->transport_dbg(gp);
+  const unsigned n = initiator_socket[static_cast<unsigned>(r->port)]->transport_dbg(gp);
   gp.set_address(address);
   return n;
 }
@@ -61,13 +75,14 @@ unsigned Router::transport_dbg(int, tlm::tlm_generic_payload& gp) {
 bool Router::get_direct_mem_ptr(int, tlm::tlm_generic_payload& gp, tlm::tlm_dmi& dmi) {
   const uint64_t address = gp.get_address();
   const Region* r = decode(address);
-  if (!r) {
+  if (!r || r->port < 0) {
     dmi.set_start_address(0);
     dmi.set_end_address(~sc_dt::uint64(0));
     return false;
   }
   gp.set_address(address - r->base);
-  const bool granted = initiator_socket[r->port]->get_direct_mem_ptr(gp, dmi);
+  const bool granted =
+      initiator_socket[static_cast<unsigned>(r->port)]->get_direct_mem_ptr(gp, dmi);
   gp.set_address(address);
   // Back to global addresses, clipped to the region.
   const uint64_t end = std::min<uint64_t>(dmi.get_end_address(), r->size - 1);
@@ -78,7 +93,7 @@ bool Router::get_direct_mem_ptr(int, tlm::tlm_generic_payload& gp, tlm::tlm_dmi&
 
 void Router::invalidate_direct_mem_ptr(int port, sc_dt::uint64 start, sc_dt::uint64 end) {
   for (const Region& r : regions_) {
-    if (static_cast<int>(r.port) != port) continue;
+    if (r.port != port) continue;
     const uint64_t last = std::min<uint64_t>(end, r.size - 1);
     for (unsigned i = 0; i < target_socket.size(); ++i) {
       target_socket[i]->invalidate_direct_mem_ptr(start + r.base, last + r.base);

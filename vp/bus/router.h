@@ -27,8 +27,27 @@ class Router : public sc_core::sc_module {
   // must not overlap (throws std::invalid_argument naming both).
   void map(unsigned port, uint64_t base, uint64_t size, const std::string& target_name);
 
+  // Binds `target` to the next initiator port and maps it at [base, base + size).
+  template <typename TargetSocket>
+  void attach(TargetSocket& target, uint64_t base, uint64_t size, const std::string& name) {
+    initiator_socket.bind(target);
+    map(bound_++, base, size, name);
+  }
+
+  // Maps the target its owner has bound to the next initiator port.
+  void map_bound(uint64_t base, uint64_t size, const std::string& name) {
+    map(bound_++, base, size, name);
+  }
+
+  // A window with no target in this platform (a device the scenario leaves
+  // out): an access gets TLM_ADDRESS_ERROR_RESPONSE, with a reason naming the
+  // window and `why`, as a real interconnect answers DECERR for a slave that
+  // is not there.
+  void reserve(uint64_t base, uint64_t size, const std::string& name, const std::string& why);
+
   struct Region {
-    unsigned port;
+    int port;  // -1: reserved, nothing bound
+    std::string why;
     uint64_t base;
     uint64_t size;
     std::string name;
@@ -42,6 +61,7 @@ class Router : public sc_core::sc_module {
   void invalidate_direct_mem_ptr(int port, sc_dt::uint64 start, sc_dt::uint64 end);
 
   std::vector<Region> regions_;
+  unsigned bound_ = 0;  // initiator ports bound by attach()
 };
 
 }  // namespace vp

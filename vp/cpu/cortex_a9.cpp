@@ -8,14 +8,11 @@
 #include "vp/bus/error_reason.h"
 #include "vp/config/units.h"
 #include "vp/kernel/report.h"
+#include "vp/periph/platform_map.h"
 
 namespace vp {
 
 namespace {
-// Device windows: the programmable logic behind M_AXI_GP0, and the Zynq's
-// IOP and private-bus range. Accesses there are b_transport on the socket.
-constexpr uint64_t kMmioBases[2] = {0x40000000ull, 0xE0000000ull};
-constexpr uint64_t kMmioSizes[2] = {0x40000000ull, 0x20000000ull};
 const char* kMsgCpu = "slamvp/cpu";
 
 void check(uc_err err, const char* what) {
@@ -87,9 +84,11 @@ void CortexA9::map_memory() {
   ram_base_ = dmi.get_start_address();
   ram_size_ = dmi.get_end_address() - dmi.get_start_address() + 1;
   check(uc_mem_map_ptr(uc_, ram_base_, ram_size_, UC_PROT_ALL, ram_), "map RAM");
+  // The memory map's bus windows: accesses there are b_transport on the socket.
   for (size_t i = 0; i < mmio_windows_.size(); ++i) {
-    mmio_windows_[i] = MmioWindow{this, kMmioBases[i]};
-    check(uc_mmio_map(uc_, kMmioBases[i], kMmioSizes[i], &CortexA9::on_mmio_read, &mmio_windows_[i],
+    const BusWindow& w = kBusWindows[i];
+    mmio_windows_[i] = MmioWindow{this, w.base};
+    check(uc_mmio_map(uc_, w.base, w.size, &CortexA9::on_mmio_read, &mmio_windows_[i],
                       &CortexA9::on_mmio_write, &mmio_windows_[i]),
           "map a device window");
   }

@@ -40,6 +40,7 @@
 #include "vp/kernel/clock.h"
 #include "vp/kernel/stats.h"
 #include "vp/kernel/trace.h"
+#include "vp/periph/platform_map.h"
 
 namespace vp {
 
@@ -124,7 +125,7 @@ class CortexA9 : public sc_core::sc_module {
     CortexA9* cpu;
     uint64_t base;
   };
-  std::array<MmioWindow, 2> mmio_windows_{};
+  std::array<MmioWindow, std::size(kBusWindows)> mmio_windows_{};
   std::unique_ptr<CacheModel> cache_;  // memory_model: cache
   std::vector<uint8_t> line_buffer_;
   std::unique_ptr<MasterStats> bus_stats_;  // bus.masters.cpu: the cache's line transfers

@@ -8,9 +8,8 @@
 #include "run_directory.h"
 #include "vp/config/validate.h"
 #include "vp/kernel/report.h"
-#include "vp/periph/memory_map.h"
+#include "vp/periph/platform_map.h"
 #include "vp/periph/simctrl/regs.h"
-#include "vp/periph/timer/regs.h"
 
 namespace vp {
 
@@ -178,10 +177,10 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
     // The MPCore's private timers run at PERIPHCLK = CPU clock / 2.
     timer = std::make_unique<GlobalTimer>("global_timer", services_,
                                           Frequency{s.platform.cpu.clock.hz / 2});
-    timer->irq.connect([this] { gic->raise(GTIMER_IRQ_ID); });
     cpu->irq.bind(gic->cpu_irq);
     simctrl->on_exit = [this](int code) { cpu->halt(code); };
     cpu->socket.bind(cpu_bus->target_socket);
+    // The DDR window: through the interconnect's cpu port (and a checker).
     if (check) {
       checkers.push_back(std::make_unique<ProtocolChecker>("check_cpu", 8, max_beats,
                                                            ProtocolChecker::Mode::Report, false));
@@ -190,50 +189,27 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
     } else {
       bus.attach(cpu_bus->initiator_socket, "cpu");
     }
-    cpu_bus->initiator_socket.bind(uart->socket);
-    cpu_bus->initiator_socket.bind(simctrl->socket);
-    cpu_bus->initiator_socket.bind(tracemark->socket);
-    cpu_bus->initiator_socket.bind(gic->socket);
-    cpu_bus->initiator_socket.bind(timer->socket);
-    cpu_bus->map(0, d.base, d.size.bytes, "ddr");
-    cpu_bus->map(1, SLAMVP_UART1_BASE, 0x1000, "uart");
-    cpu_bus->map(2, SLAMVP_SIMCTRL_BASE, 0x1000, "simctrl");
-    cpu_bus->map(3, SLAMVP_TRACEMARK_BASE, 0x1000, "tracemark");
-    cpu_bus->map(4, SLAMVP_GIC_BASE, 0x1000, "gic");
-    cpu_bus->map(5, SLAMVP_GTIMER_BASE, 0x100, "global_timer");
-    int next_target = 6;  // the router's targets are numbered in binding order
-    if (vdma) {
-      cpu_bus->initiator_socket.bind(vdma->socket);
-      cpu_bus->map(next_target++, SLAMVP_VDMA_BASE, 0x10000, "vdma");
-      vdma->irq.connect([this] { gic->raise(SLAMVP_IRQ_VDMA_S2MM); });
-    }
-    if (fast_brief) {
-      cpu_bus->initiator_socket.bind(fast_brief->socket);
-      cpu_bus->map(next_target++, SLAMVP_FAST_BRIEF_BASE, 0x10000, "fast_brief");
-      fast_brief->irq.connect([this] { gic->raise(SLAMVP_IRQ_FAST_BRIEF); });
-    }
-    if (correlator) {
-      cpu_bus->initiator_socket.bind(correlator->socket);
-      cpu_bus->map(next_target++, SLAMVP_CORRELATOR_BASE, 0x10000, "correlator");
-      correlator->irq.connect([this] { gic->raise(SLAMVP_IRQ_CORRELATOR); });
-    }
-    if (dma) {
-      cpu_bus->initiator_socket.bind(dma->socket);
-      cpu_bus->map(next_target++, SLAMVP_AXI_DMA_BASE, 0x10000, "dma");
-      dma->irq.connect([this] { gic->raise(SLAMVP_IRQ_DMA_MM2S); });
-      dma->irq_s2mm.connect([this] { gic->raise(SLAMVP_IRQ_DMA_S2MM); });
-    }
+    cpu_bus->map_bound(d.base, d.size.bytes, "ddr");
+    // Every device of the memory map: its window, and its interrupts into the
+    // GIC; a device the scenario leaves out answers with a decode error.
+    for (Device* device : std::initializer_list<Device*>{
+             uart.get(), simctrl.get(), tracemark.get(), gic.get(), timer.get(), vdma.get(),
+             fast_brief.get(), correlator.get(), dma.get()})
+      if (device) attach_device(*device);
+    for (const DeviceWindow& w : kDeviceWindows)
+      if (!cpu_bus->decode(w.base))
+        cpu_bus->reserve(w.base, w.size, w.name, "not enabled in this scenario");
   }
 
   if (!cpu) {
-    auto tie_off = [this](auto& target, const std::string& device) {
-      tie_offs_.push_back(std::make_unique<RegisterTieOff>(("no_cpu_" + device).c_str()));
-      tie_offs_.back()->socket.bind(target);
-    };
-    if (vdma) tie_off(vdma->socket, "vdma");
-    if (dma) tie_off(dma->socket, "dma");
-    if (fast_brief) tie_off(fast_brief->socket, "fast_brief");
-    if (correlator) tie_off(correlator->socket, "correlator");
+    // Without a CPU nothing drives the devices' register sockets: each is tied off here.
+    for (Device* device : std::initializer_list<Device*>{vdma.get(), dma.get(), fast_brief.get(),
+                                                         correlator.get()}) {
+      if (!device) continue;
+      tie_offs_.push_back(
+          std::make_unique<RegisterTieOff>(("no_cpu_" + std::string(device->basename())).c_str()));
+      tie_offs_.back()->socket.bind(device->socket);
+    }
   }
 
   for (const TrafficConfig& t : s.traffic) {
@@ -241,6 +217,17 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
     traffic.push_back(std::make_unique<TrafficGenerator>(t.name.c_str(), t, s.run.seed, stats,
                                                          tracer, bus.port_bytes(port)));
     attach_master(traffic.back()->socket, t.port, t.name);
+  }
+}
+
+void Platform::attach_device(Device& device) {
+  const DeviceWindow& w = device_window(device.basename());
+  cpu_bus->attach(device.socket, w.base, w.size, w.name);
+  const int inputs[] = {w.irq, w.irq2};
+  const auto& outputs = device.interrupt_outputs();
+  for (size_t i = 0; i < outputs.size() && i < 2; ++i) {
+    if (inputs[i] == SLAMVP_NO_IRQ) continue;
+    outputs[i]->connect([this, input = static_cast<unsigned>(inputs[i])] { gic->raise(input); });
   }
 }
 

@@ -85,11 +85,13 @@ class Platform : public sc_core::sc_module {
     uint32_t size;
   };
   // What the firmware hands over through sim control: frames.csv, dumps.
+  // A device onto the CPU's bus at its memory-map window, its interrupts into the GIC.
+  void attach_device(Device& device);
   std::string take_feature_report(const SimControl::Report& r);
   std::string take_track_report(const SimControl::Report& r);
   std::string take_frame_done(const SimControl::FrameDone& f);
 
-  // Without a CPU nothing drives the devices' register sockets: each is tied off here.
+  // Without a CPU nothing drives the devices' register sockets: each is tied off.
   struct RegisterTieOff : sc_core::sc_module {
     tlm_utils::simple_initiator_socket<RegisterTieOff> socket;
     explicit RegisterTieOff(sc_core::sc_module_name n) : sc_module(n), socket("socket") {}

@@ -4,17 +4,16 @@
 #include <stdint.h>
 #include <stdio.h>
 
-#include "memory_map.h"
+#include "mmio.h"
 #include "simctrl/regs.h"
 
-#define SIMCTRL(offset) (*(volatile uint32_t*)(SLAMVP_SIMCTRL_BASE + (offset)))
 
 int main(void) {
   printf("reporting a list at 30000000\n");
-  SIMCTRL(SIMCTRL_REPORT_FRAME) = 0;
-  SIMCTRL(SIMCTRL_REPORT_ADDRESS) = 0x30000000u;
-  SIMCTRL(SIMCTRL_REPORT_COUNT) = 1;
-  SIMCTRL(SIMCTRL_REPORT_COMMIT) = SIMCTRL_REPORT_FEATURES;
+  MMIO32(SLAMVP_SIMCTRL_BASE, SIMCTRL_REPORT_FRAME) = 0;
+  MMIO32(SLAMVP_SIMCTRL_BASE, SIMCTRL_REPORT_ADDRESS) = 0x30000000u;
+  MMIO32(SLAMVP_SIMCTRL_BASE, SIMCTRL_REPORT_COUNT) = 1;
+  MMIO32(SLAMVP_SIMCTRL_BASE, SIMCTRL_REPORT_COMMIT) = SIMCTRL_REPORT_FEATURES;
   printf("reported: not reached\n");
   return 1;
 }

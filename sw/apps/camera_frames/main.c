@@ -42,8 +42,8 @@ int main(void) {
                                             FRAME_BUFFER_BASE + 2 * FRAME_BUFFER_SPACING};
   timer_start();
   gic_init();
-  gic_register(SLAMVP_IRQ_VDMA_S2MM, on_vdma, 0x80);
-  gic_enable(SLAMVP_IRQ_VDMA_S2MM);
+  gic_register(SLAMVP_IRQ_VDMA, on_vdma, 0x80);
+  gic_enable(SLAMVP_IRQ_VDMA);
   irq_enable();
   r->version = vdma_version();
   vdma_reset();

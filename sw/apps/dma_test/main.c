@@ -22,7 +22,7 @@ static struct dma_descriptor mm2s_chain[DMA_TEST_DESCRIPTORS], s2mm_chain[DMA_TE
 static volatile int ioc_count, err_count, delay_count;
 
 static void on_dma(unsigned id) {
-  const enum dma_channel ch = id == SLAMVP_IRQ_DMA_MM2S ? DMA_CHANNEL_MM2S : DMA_CHANNEL_S2MM;
+  const enum dma_channel ch = id == SLAMVP_IRQ_AXI_DMA ? DMA_CHANNEL_MM2S : DMA_CHANNEL_S2MM;
   const uint32_t sr = dma_status(ch);
   if (sr & DMA_SR_IOC_IRQ) ++ioc_count;
   if (sr & DMA_SR_ERR_IRQ) ++err_count;
@@ -43,10 +43,10 @@ int main(void) {
   struct dma_test_results* r = &dma_test_results;
   const uint32_t enables = DMA_CR_IOC_IRQ_EN | DMA_CR_ERR_IRQ_EN;
   gic_init();
-  gic_register(SLAMVP_IRQ_DMA_MM2S, on_dma, 0x80);
-  gic_register(SLAMVP_IRQ_DMA_S2MM, on_dma, 0x80);
-  gic_enable(SLAMVP_IRQ_DMA_MM2S);
-  gic_enable(SLAMVP_IRQ_DMA_S2MM);
+  gic_register(SLAMVP_IRQ_AXI_DMA, on_dma, 0x80);
+  gic_register(SLAMVP_IRQ_AXI_DMA_2, on_dma, 0x80);
+  gic_enable(SLAMVP_IRQ_AXI_DMA);
+  gic_enable(SLAMVP_IRQ_AXI_DMA_2);
   irq_enable();
 
   uint8_t* src = (uint8_t*)SOURCE;

@@ -17,7 +17,7 @@
 #include "fast_brief.h"
 #include "fast_brief_sw.h"
 #include "gic.h"
-#include "memory_map.h"
+#include "mmio.h"
 #include "simctrl/regs.h"
 #include "trace.h"
 #include "vdma.h"
@@ -34,7 +34,6 @@
 #define SW_SCRATCH 0x09600000u /* WIDTH x HEIGHT 16-bit scores */
 #define WAKEUPS 100000000u
 
-#define SIMCTRL(offset) (*(volatile uint32_t*)(SLAMVP_SIMCTRL_BASE + (offset)))
 
 static volatile int vdma_frames, lists_done, dma_errors, overflows;
 
@@ -61,18 +60,18 @@ static void on_fast_brief(unsigned id) {
 }
 
 static void report(unsigned frame, uint32_t list, unsigned count) {
-  SIMCTRL(SIMCTRL_REPORT_FRAME) = frame;
-  SIMCTRL(SIMCTRL_REPORT_ADDRESS) = list;
-  SIMCTRL(SIMCTRL_REPORT_COUNT) = count;
-  SIMCTRL(SIMCTRL_REPORT_COMMIT) = SIMCTRL_REPORT_FEATURES;
+  MMIO32(SLAMVP_SIMCTRL_BASE, SIMCTRL_REPORT_FRAME) = frame;
+  MMIO32(SLAMVP_SIMCTRL_BASE, SIMCTRL_REPORT_ADDRESS) = list;
+  MMIO32(SLAMVP_SIMCTRL_BASE, SIMCTRL_REPORT_COUNT) = count;
+  MMIO32(SLAMVP_SIMCTRL_BASE, SIMCTRL_REPORT_COMMIT) = SIMCTRL_REPORT_FEATURES;
   /* The frame's processing ends with its list handed over. */
-  SIMCTRL(SIMCTRL_FRAME) = frame;
-  SIMCTRL(SIMCTRL_FRAME_MATCHES) = 0;
-  SIMCTRL(SIMCTRL_FRAME_DONE) = 1;
+  MMIO32(SLAMVP_SIMCTRL_BASE, SIMCTRL_FRAME) = frame;
+  MMIO32(SLAMVP_SIMCTRL_BASE, SIMCTRL_FRAME_MATCHES) = 0;
+  MMIO32(SLAMVP_SIMCTRL_BASE, SIMCTRL_FRAME_DONE) = 1;
 }
 
 int main(void) {
-  const int software = (SIMCTRL(SIMCTRL_MAPPING) & SIMCTRL_MAPPING_EXTRACT_SW) != 0;
+  const int software = (MMIO32(SLAMVP_SIMCTRL_BASE, SIMCTRL_MAPPING) & SIMCTRL_MAPPING_EXTRACT_SW) != 0;
   if (!fast_brief_present()) {
     printf("features: no FAST + BRIEF IP at 0x%08x\n", (unsigned)SLAMVP_FAST_BRIEF_BASE);
     return 1;
@@ -84,11 +83,11 @@ int main(void) {
          software ? "CPU" : "IP", config.threshold, config.nms, config.max_features);
 
   gic_init();
-  gic_register(SLAMVP_IRQ_VDMA_S2MM, on_vdma, 0x80);
-  gic_register(SLAMVP_IRQ_DMA_S2MM, on_dma, 0x80);
+  gic_register(SLAMVP_IRQ_VDMA, on_vdma, 0x80);
+  gic_register(SLAMVP_IRQ_AXI_DMA_2, on_dma, 0x80);
   gic_register(SLAMVP_IRQ_FAST_BRIEF, on_fast_brief, 0x80);
-  gic_enable(SLAMVP_IRQ_VDMA_S2MM);
-  gic_enable(SLAMVP_IRQ_DMA_S2MM);
+  gic_enable(SLAMVP_IRQ_VDMA);
+  gic_enable(SLAMVP_IRQ_AXI_DMA_2);
   gic_enable(SLAMVP_IRQ_FAST_BRIEF);
   irq_enable();
 

@@ -10,7 +10,7 @@
 
 #include "gic.h"
 #include "gic/regs.h"
-#include "memory_map.h"
+#include "mmio.h"
 #include "results.h"
 #include "simctrl/regs.h"
 #include "timer.h"
@@ -19,7 +19,6 @@
 #include "tracemark/regs.h"
 #include "uart/regs.h"
 
-#define MMIO(base, offset) (*(volatile uint32_t*)((base) + (offset)))
 
 #define IRQ_URGENT 1u /* software-generated, priority 0x40 */
 #define IRQ_LAZY 2u   /* software-generated, priority 0xC0 */
@@ -200,16 +199,16 @@ static int check_nested(struct selftest_results* r) {
 
 /* --- MMIO ------------------------------------------------------------------ */
 static int check_mmio(struct selftest_results* r) {
-  r->simctrl_id = MMIO(SLAMVP_SIMCTRL_BASE, SIMCTRL_ID);
-  r->uart_cr = MMIO(SLAMVP_UART1_BASE, UART_CR);
-  MMIO(SLAMVP_GIC_BASE, GIC_PRIORITY(5)) = 0xA5u;
-  r->gic_priority = MMIO(SLAMVP_GIC_BASE, GIC_PRIORITY(5));
+  r->simctrl_id = MMIO32(SLAMVP_SIMCTRL_BASE, SIMCTRL_ID);
+  r->uart_cr = MMIO32(SLAMVP_UART1_BASE, UART_CR);
+  MMIO32(SLAMVP_GIC_BASE, GIC_PRIORITY(5)) = 0xA5u;
+  r->gic_priority = MMIO32(SLAMVP_GIC_BASE, GIC_PRIORITY(5));
   trace_begin(100, "mmio-open");
-  r->tracemark_open = MMIO(SLAMVP_TRACEMARK_BASE, TRACEMARK_OPEN);
+  r->tracemark_open = MMIO32(SLAMVP_TRACEMARK_BASE, TRACEMARK_OPEN);
   trace_end(100);
   timer_stop_irq(); /* the comparator is off: a new value cannot fire */
-  MMIO(SLAMVP_GTIMER_BASE, GTIMER_COMPARE_LO) = 0x12345678u;
-  r->timer_compare_lo = MMIO(SLAMVP_GTIMER_BASE, GTIMER_COMPARE_LO);
+  MMIO32(SLAMVP_GTIMER_BASE, GTIMER_COMPARE_LO) = 0x12345678u;
+  r->timer_compare_lo = MMIO32(SLAMVP_GTIMER_BASE, GTIMER_COMPARE_LO);
   return r->simctrl_id == SIMCTRL_ID_VALUE && (r->uart_cr & UART_CR_TXEN) &&
          r->gic_priority == 0xA5u && r->tracemark_open == 2u && r->timer_compare_lo == 0x12345678u;
 }
@@ -224,10 +223,10 @@ int main(void) {
   struct selftest_results* r = &selftest_results;
   r->checks = CHECK_COUNT;
   gic_init();
-  gic_register(GTIMER_IRQ_ID, on_timer, PRIORITY_TIMER);
+  gic_register(SLAMVP_IRQ_GTIMER, on_timer, PRIORITY_TIMER);
   gic_register(IRQ_URGENT, on_urgent, PRIORITY_URGENT);
   gic_register(IRQ_LAZY, on_lazy, PRIORITY_LAZY);
-  gic_enable(GTIMER_IRQ_ID);
+  gic_enable(SLAMVP_IRQ_GTIMER);
   gic_enable(IRQ_URGENT);
   gic_enable(IRQ_LAZY);
   timer_start();

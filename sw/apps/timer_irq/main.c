@@ -6,6 +6,7 @@
 
 #include "gic.h"
 #include "timer.h"
+#include "memory_map.h"
 #include "timer/regs.h"
 
 #define PERIOD 33333u /* ticks of PERIPHCLK: 100 us at 333.33 MHz */
@@ -28,8 +29,8 @@ static void on_timer(unsigned id) {
 
 int main(void) {
   gic_init();
-  gic_register(GTIMER_IRQ_ID, on_timer, 0x80);
-  gic_enable(GTIMER_IRQ_ID);
+  gic_register(SLAMVP_IRQ_GTIMER, on_timer, 0x80);
+  gic_enable(SLAMVP_IRQ_GTIMER);
   timer_start();
   timer_periodic_irq(PERIOD);
   irq_enable();

@@ -24,7 +24,7 @@
 #include "dma.h"
 #include "fast_brief.h"
 #include "gic.h"
-#include "memory_map.h"
+#include "mmio.h"
 #include "simctrl/regs.h"
 #include "trace.h"
 #include "vdma.h"
@@ -42,7 +42,6 @@
 #define MAX_WINDOW 48
 #define WAKEUPS 100000000u
 
-#define SIMCTRL(offset) (*(volatile uint32_t*)(SLAMVP_SIMCTRL_BASE + (offset)))
 
 struct track {
   uint32_t id;
@@ -90,7 +89,7 @@ static void on_correlator(unsigned id) {
 }
 
 static uint32_t param(unsigned n) {
-  return SIMCTRL(SIMCTRL_PARAM(n));
+  return MMIO32(SLAMVP_SIMCTRL_BASE, SIMCTRL_PARAM(n));
 }
 
 /* The IP's list of `frame` in the ring, or 0. */
@@ -108,9 +107,9 @@ static const struct fast_brief_record* list_of(unsigned frame, unsigned* count) 
 }
 
 static void frame_done(unsigned frame, int processed, unsigned matches) {
-  SIMCTRL(SIMCTRL_FRAME) = frame;
-  SIMCTRL(SIMCTRL_FRAME_MATCHES) = matches;
-  SIMCTRL(SIMCTRL_FRAME_DONE) = processed ? 1u : 0u;
+  MMIO32(SLAMVP_SIMCTRL_BASE, SIMCTRL_FRAME) = frame;
+  MMIO32(SLAMVP_SIMCTRL_BASE, SIMCTRL_FRAME_MATCHES) = matches;
+  MMIO32(SLAMVP_SIMCTRL_BASE, SIMCTRL_FRAME_DONE) = processed ? 1u : 0u;
 }
 
 static int round_px(float v) {
@@ -150,7 +149,7 @@ static void predict(unsigned gap, unsigned window) {
 }
 
 int main(void) {
-  const int correlate_sw = (SIMCTRL(SIMCTRL_MAPPING) & SIMCTRL_MAPPING_CORRELATE_SW) != 0;
+  const int correlate_sw = (MMIO32(SLAMVP_SIMCTRL_BASE, SIMCTRL_MAPPING) & SIMCTRL_MAPPING_CORRELATE_SW) != 0;
   unsigned max_tracks = param(SIMCTRL_PARAM_MAX_TRACKS);
   const int drop_late = param(SIMCTRL_PARAM_DROP_LATE_FRAMES) != 0;
   const unsigned window = param(SIMCTRL_PARAM_WINDOW);
@@ -171,11 +170,11 @@ int main(void) {
          drop_late ? "late frames dropped" : "every frame");
 
   gic_init();
-  gic_register(SLAMVP_IRQ_VDMA_S2MM, on_vdma, 0x80);
-  gic_register(SLAMVP_IRQ_DMA_S2MM, on_dma, 0x40); /* re-arm before the next list comes */
+  gic_register(SLAMVP_IRQ_VDMA, on_vdma, 0x80);
+  gic_register(SLAMVP_IRQ_AXI_DMA_2, on_dma, 0x40); /* re-arm before the next list comes */
   gic_register(SLAMVP_IRQ_CORRELATOR, on_correlator, 0x80);
-  gic_enable(SLAMVP_IRQ_VDMA_S2MM);
-  gic_enable(SLAMVP_IRQ_DMA_S2MM);
+  gic_enable(SLAMVP_IRQ_VDMA);
+  gic_enable(SLAMVP_IRQ_AXI_DMA_2);
   gic_enable(SLAMVP_IRQ_CORRELATOR);
   irq_enable();
 
@@ -327,13 +326,13 @@ int main(void) {
     }
 
     trace_begin(5, "report");
-    SIMCTRL(SIMCTRL_REPORT_FRAME) = frame;
-    SIMCTRL(SIMCTRL_REPORT_ADDRESS) = (uint32_t)(uintptr_t)correlation_rows;
-    SIMCTRL(SIMCTRL_REPORT_COUNT) = searched;
-    SIMCTRL(SIMCTRL_REPORT_COMMIT) = SIMCTRL_REPORT_CORRELATIONS;
-    SIMCTRL(SIMCTRL_REPORT_ADDRESS) = (uint32_t)(uintptr_t)report_rows;
-    SIMCTRL(SIMCTRL_REPORT_COUNT) = rows;
-    SIMCTRL(SIMCTRL_REPORT_COMMIT) = SIMCTRL_REPORT_TRACKS;
+    MMIO32(SLAMVP_SIMCTRL_BASE, SIMCTRL_REPORT_FRAME) = frame;
+    MMIO32(SLAMVP_SIMCTRL_BASE, SIMCTRL_REPORT_ADDRESS) = (uint32_t)(uintptr_t)correlation_rows;
+    MMIO32(SLAMVP_SIMCTRL_BASE, SIMCTRL_REPORT_COUNT) = searched;
+    MMIO32(SLAMVP_SIMCTRL_BASE, SIMCTRL_REPORT_COMMIT) = SIMCTRL_REPORT_CORRELATIONS;
+    MMIO32(SLAMVP_SIMCTRL_BASE, SIMCTRL_REPORT_ADDRESS) = (uint32_t)(uintptr_t)report_rows;
+    MMIO32(SLAMVP_SIMCTRL_BASE, SIMCTRL_REPORT_COUNT) = rows;
+    MMIO32(SLAMVP_SIMCTRL_BASE, SIMCTRL_REPORT_COMMIT) = SIMCTRL_REPORT_TRACKS;
     frame_done(frame, 1, matches);
     trace_end(5);
     printf("frame %u: %u tracks, %u matched, %u frames skipped so far\n", frame, track_count,

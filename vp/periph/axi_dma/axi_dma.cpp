@@ -49,6 +49,7 @@ AxiDma::AxiDma(sc_core::sc_module_name name, const Services& services, const Dma
       loopback_(config.loopback_fifo.bytes),
       mm2s_track_(track("mm2s")),
       s2mm_track_(track("s2mm")) {
+  add_interrupt_output(irq_s2mm);
   for (Channel* c : {&mm2s_, &s2mm_}) {
     const std::string p = stat(c->s2mm ? "s2mm" : "mm2s");
     stats_.value(p + ".bytes", [c] { return c->bytes; });

@@ -16,7 +16,6 @@
 #define GTIMER_CONTROL_COMP_ENABLE (1u << 1)
 #define GTIMER_CONTROL_IRQ_ENABLE (1u << 2)
 #define GTIMER_CONTROL_AUTO_INC (1u << 3)
-#define GTIMER_IRQ_ID 27u /* its interrupt on the GIC (a PPI on the A9) */
 
 /* The register table: name, offset, count, stride, access, reset, mask,
  * meaning (the columns and rules: vp/bus/register_bank.h). */

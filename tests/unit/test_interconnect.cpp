@@ -158,3 +158,56 @@ TEST(Interconnect, APortHoldsBackRequestsBeyondItsOutstandingLimit) {
   const double port_limit_transactions = 100e-6 * 150e6 / 8;  // one 64-byte read per 8 beats
   EXPECT_LT(a, 0.9 * port_limit_transactions);
 }
+
+namespace {
+// A DDR-side target that answers every BEGIN_REQ on the return path
+// (TLM_UPDATED with BEGIN_RESP) and counts the END_RESPs it is sent.
+struct ReturnPathTarget : sc_core::sc_module {
+  tlm_utils::simple_target_socket<ReturnPathTarget> socket;
+  unsigned requests = 0, end_responses = 0;
+  explicit ReturnPathTarget(sc_core::sc_module_name n) : sc_module(n), socket("socket") {
+    socket.register_nb_transport_fw(this, &ReturnPathTarget::nb_transport_fw);
+  }
+  tlm::tlm_sync_enum nb_transport_fw(tlm::tlm_generic_payload& gp, tlm::tlm_phase& phase,
+                                     sc_core::sc_time& delay) {
+    if (phase == tlm::END_RESP) {
+      ++end_responses;
+      return tlm::TLM_COMPLETED;
+    }
+    ++requests;
+    gp.set_response_status(tlm::TLM_OK_RESPONSE);
+    phase = tlm::BEGIN_RESP;
+    delay += sc_core::sc_time(10, sc_core::SC_NS);
+    return tlm::TLM_UPDATED;
+  }
+};
+}  // namespace
+
+TEST(Interconnect, EndsAResponseGivenOnTheReturnPathWithEndResp) {
+  vp::Scenario s;
+  vp::StatsRegistry stats;
+  vp::Tracer tracer;
+  vp::Interconnect bus("bus", s.platform.bus, s.platform.ddr, stats, tracer,
+                       vp::Duration::from_us(1));
+  std::vector<std::unique_ptr<ReturnPathTarget>> ddr;  // one per DDR port
+  std::vector<std::unique_ptr<vp::ProtocolChecker>> checkers;
+  for (size_t i = 0; i < bus.ddr_sockets.size(); ++i) {
+    ddr.push_back(std::make_unique<ReturnPathTarget>(("ddr" + std::to_string(i)).c_str()));
+    checkers.push_back(std::make_unique<vp::ProtocolChecker>(
+        ("check" + std::to_string(i)).c_str(), 8, 16, vp::ProtocolChecker::Mode::Record));
+    bus.ddr_sockets[i]->bind(checkers.back()->target_socket);
+    checkers.back()->initiator_socket.bind(ddr.back()->socket);
+  }
+  LtMaster cpu("cpu");  // 300 bytes written, then read: three pieces each way
+  bus.attach(cpu.socket, "cpu");
+  sc_core::sc_start(sc_core::sc_time(10, sc_core::SC_US));
+  EXPECT_EQ(cpu.status, tlm::TLM_OK_RESPONSE);
+  unsigned requests = 0, end_responses = 0;
+  for (const auto& d : ddr) {
+    requests += d->requests;
+    end_responses += d->end_responses;
+  }
+  EXPECT_EQ(requests, 6u);
+  EXPECT_EQ(end_responses, 6u);  // each piece's response ended before the piece went back to the pool
+  for (const auto& c : checkers) EXPECT_TRUE(c->violations().empty()) << c->violations()[0].what;
+}

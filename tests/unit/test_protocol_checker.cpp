@@ -5,6 +5,7 @@
 #include <tlm_utils/simple_target_socket.h>
 
 #include "vp/bus/axi.h"
+#include "vp/bus/error_reason.h"
 #include "vp/bus/protocol_checker.h"
 
 using vp::ProtocolChecker;
@@ -246,4 +247,69 @@ TEST(ProtocolChecker, AWellBehavedExchangePassesEveryRule) {
   }
   EXPECT_TRUE(b.checker.violations().empty()) << b.checker.violations().front().rule;
   EXPECT_EQ(b.checker.checked_transactions(), 4u);
+}
+
+namespace {
+// A target that fails every access with a reason, the old way (an extension of
+// its own on whatever payload it gets) or the fail_with_reason way.
+struct ReasoningTarget : sc_core::sc_module {
+  tlm_utils::simple_target_socket<ReasoningTarget> socket;
+  bool own_extension = false;
+  explicit ReasoningTarget(sc_core::sc_module_name n) : sc_module(n), socket("socket") {
+    socket.register_b_transport(this, &ReasoningTarget::b_transport);
+  }
+  void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&) {
+    if (own_extension) {
+      auto* reason = new vp::ErrorReason;
+      reason->text = "refused";
+      gp.set_extension(reason);
+      gp.set_response_status(tlm::TLM_GENERIC_ERROR_RESPONSE);
+    } else {
+      vp::fail_with_reason(gp, tlm::TLM_GENERIC_ERROR_RESPONSE, "refused");
+    }
+  }
+};
+
+struct ReasonBench : sc_core::sc_module {
+  tlm_utils::simple_initiator_socket<ReasonBench> socket{"initiator"};
+  ProtocolChecker checker{"checker", 8, 16, ProtocolChecker::Mode::Record};
+  ReasoningTarget target{"target"};
+  uint8_t data[4] = {};
+  ReasonBench() : sc_module("bench") {
+    socket.bind(checker.target_socket);
+    checker.initiator_socket.bind(target.socket);
+  }
+  // One write without memory manager; `reason`: the initiator's own room for a reason.
+  tlm::tlm_response_status write(vp::ErrorReason* reason) {
+    tlm::tlm_generic_payload gp;
+    gp.set_command(tlm::TLM_WRITE_COMMAND);
+    gp.set_data_ptr(data);
+    gp.set_data_length(4);
+    gp.set_streaming_width(4);
+    gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+    if (reason) gp.set_extension(reason);
+    sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
+    socket->b_transport(gp, delay);
+    if (reason) gp.clear_extension(reason);
+    return gp.get_response_status();  // an extension left by the target is freed with gp
+  }
+};
+}  // namespace
+
+TEST(ProtocolChecker, CatchesAnExtensionATargetLeavesOnAPayloadWithoutMemoryManager) {
+  ReasonBench b;
+  b.target.own_extension = true;
+  b.write(nullptr);
+  EXPECT_TRUE(b.checker.violated("gp.extension_left"));
+}
+
+TEST(ProtocolChecker, FailWithReasonFillsOnlyTheInitiatorsOwnExtension) {
+  ReasonBench b;
+  // No room given: the error, no reason, nothing left on the payload.
+  EXPECT_EQ(b.write(nullptr), tlm::TLM_GENERIC_ERROR_RESPONSE);
+  // The initiator's own extension: the reason arrives in it.
+  vp::ErrorReason reason;
+  EXPECT_EQ(b.write(&reason), tlm::TLM_GENERIC_ERROR_RESPONSE);
+  EXPECT_EQ(reason.text, "refused");
+  EXPECT_TRUE(b.checker.violations().empty()) << b.checker.violations()[0].what;
 }

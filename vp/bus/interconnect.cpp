@@ -393,6 +393,14 @@ void Interconnect::channel_thread(size_t index) {
     if (status != tlm::TLM_ACCEPTED) {
       c.busy = false;
       c.in_request = nullptr;
+      if (status == tlm::TLM_UPDATED && phase == tlm::BEGIN_RESP) {
+        // The response came on the return path: the initiator ends it with
+        // END_RESP on the forward path (IEEE 1666-2011 15.2.4) before the
+        // piece goes back to the pool.
+        tlm::tlm_phase end = tlm::END_RESP;
+        sc_core::sc_time end_delay = delay;
+        (*ddr_sockets[index])->nb_transport_fw(*piece->gp, end, end_delay);
+      }
       if (phase == tlm::BEGIN_RESP || status == tlm::TLM_COMPLETED)
         piece_done(piece, sc_core::sc_time_stamp() + delay);
     }

@@ -264,7 +264,21 @@ void ProtocolChecker::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time
   s.command = gp.get_command();
   s.length = gp.get_data_length();
   s.data = gp.get_data_ptr();
+  // Whoever sets an extension on a payload without a memory manager removes
+  // it again: one the target side added must be gone when it returns.
+  std::vector<tlm::tlm_extension_base*> extensions;
+  if (!gp.has_mm())
+    for (unsigned i = 0; i < tlm::max_num_extensions(); ++i)
+      extensions.push_back(gp.get_extension(i));
   initiator_socket->b_transport(gp, delay);
+  for (unsigned i = 0; i < extensions.size(); ++i) {
+    if (!extensions[i] && gp.get_extension(i)) {
+      fail(gp, "gp.extension_left", "14.5 aa)",
+           "the target side set an extension on a payload without memory manager and left it "
+           "there");
+      break;
+    }
+  }
   check_unmodified(gp, states_[&gp], "b_transport");
   finished(gp, "the return from b_transport");
 }

@@ -11,6 +11,8 @@
 //   gp.response_initial    14.17 e)   request sent with a response status set
 //   gp.response_final      14.17      response delivered still INCOMPLETE
 //   gp.modified            14.7       command, length or data pointer changed in flight
+//   gp.extension_left      14.5 aa)   an extension set on a payload without memory manager
+//                                     by the target side, still there after b_transport
 //   bp.memory_manager      14.5 i)    nb_transport with no memory manager
 //   bp.phase_path          15.2.3 c)  a phase sent on the wrong path
 //   bp.phase_sequence      15.2.4     a phase out of sequence

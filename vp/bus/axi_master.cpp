@@ -44,19 +44,23 @@ void AxiMasterPort::read(uint64_t address, uint8_t* read_into, unsigned length, 
   issue(false, address, read_into, length, std::move(done));
 }
 
+bool AxiMasterPort::can_issue() const {
+  return in_flight_.size() < outstanding_ && !pending_request_ &&
+         request_free_at_ <= sc_core::sc_time_stamp();
+}
+
+void AxiMasterPort::wait_for_room() {
+  if (in_flight_.size() >= outstanding_)
+    wait(response_);
+  else if (pending_request_)
+    wait(end_req_);
+  else if (request_free_at_ > sc_core::sc_time_stamp())
+    wait(request_free_at_ - sc_core::sc_time_stamp());
+}
+
 void AxiMasterPort::issue(bool is_write, uint64_t address, uint8_t* data, unsigned length,
                           Done done) {
-  while (true) {
-    if (in_flight_.size() >= outstanding_) {
-      wait(response_);
-    } else if (pending_request_) {
-      wait(end_req_);
-    } else if (request_free_at_ > sc_core::sc_time_stamp()) {
-      wait(request_free_at_ - sc_core::sc_time_stamp());
-    } else {
-      break;
-    }
-  }
+  while (!can_issue()) wait_for_room();
   if (free_list_.empty()) {
     auto gp = std::make_unique<tlm::tlm_generic_payload>(this);
     gp->set_extension(new AxiExtension);  // owned by the payload
@@ -85,6 +89,7 @@ void AxiMasterPort::issue(bool is_write, uint64_t address, uint8_t* data, unsign
   AxiExtension* axi = gp->get_extension<AxiExtension>();
   *axi = axi_attributes(*gp, bus_bytes_);
   axi->id = next_id_++ % outstanding_;
+  axi->qos = qos_;
   gp->get_extension<TransactionTiming>()->wait = sc_core::SC_ZERO_TIME;
   unsigned slot = 0;
   while (slot_busy_[slot]) ++slot;
@@ -100,11 +105,17 @@ void AxiMasterPort::issue(bool is_write, uint64_t address, uint8_t* data, unsign
     end_of_request(*gp, delay);
   } else if (status == tlm::TLM_COMPLETED ||
              (status == tlm::TLM_UPDATED && phase == tlm::BEGIN_RESP)) {
+    if (status == tlm::TLM_UPDATED) {
+      // A response on the return path ends with END_RESP on the forward path.
+      tlm::tlm_phase end = tlm::END_RESP;
+      sc_core::sc_time end_delay = delay;
+      socket->nb_transport_fw(*gp, end, end_delay);
+    }
     end_of_request(*gp, delay);
     complete(*gp, sc_core::sc_time_stamp() + delay);
   }
   // This request is accepted before the caller goes on (it may reuse its data).
-  while (pending_request_ == gp) wait(end_req_);
+  while (wait_for_acceptance && pending_request_ == gp) wait(end_req_);
 }
 
 tlm::tlm_sync_enum AxiMasterPort::nb_transport_bw(tlm::tlm_generic_payload& gp,
@@ -143,12 +154,19 @@ void AxiMasterPort::complete(tlm::tlm_generic_payload& gp, const sc_core::sc_tim
   else
     stats_.error();
   if (tracer_.on(TraceCategory::Bus)) {
-    tracer_.complete(TraceCategory::Bus, slot_tracks_[f.slot], gp.is_read() ? "read" : "write",
-                     f.issued, at,
-                     {{"addr", format_hex(gp.get_address())},
-                      {"bytes", static_cast<uint64_t>(gp.get_data_length())},
-                      {"wait_ns", static_cast<double>(to_ps(waited)) * 1e-3},
-                      {"status", gp.get_response_string()}});
+    const std::string address = format_hex(gp.get_address());
+    const uint64_t bytes = gp.get_data_length();
+    const double wait_ns = static_cast<double>(to_ps(waited)) * 1e-3;
+    const char* what = gp.is_read() ? "read" : "write";
+    if (trace_status)
+      tracer_.complete(TraceCategory::Bus, slot_tracks_[f.slot], what, f.issued, at,
+                       {{"addr", address},
+                        {"bytes", bytes},
+                        {"wait_ns", wait_ns},
+                        {"status", gp.get_response_string()}});
+    else
+      tracer_.complete(TraceCategory::Bus, slot_tracks_[f.slot], what, f.issued, at,
+                       {{"addr", address}, {"bytes", bytes}, {"wait_ns", wait_ns}});
   }
   if (f.done) f.done(gp, at);
   response_.notify(at - sc_core::sc_time_stamp());

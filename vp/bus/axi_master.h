@@ -46,6 +46,19 @@ class AxiMasterPort : public sc_core::sc_module, public tlm::tlm_mm_interface {
 
   unsigned in_flight() const { return static_cast<unsigned>(in_flight_.size()); }
 
+  // Whether a request could go out now (a slot free, the request channel
+  // free); else wait_for_room() waits for the next change that may allow it.
+  // For masters with a schedule of their own (traffic generators).
+  bool can_issue() const;
+  void wait_for_room();
+
+  void set_qos(uint8_t qos) { qos_ = qos; }  // AxQOS of the requests from now on
+  // false: bus slices without the response status (the traffic generators' form).
+  bool trace_status = true;
+  // false: write() and read() return once the request is sent, not accepted
+  // (for a master that schedules itself with can_issue and wait_for_room).
+  bool wait_for_acceptance = true;
+
   void free(tlm::tlm_generic_payload* gp) override;  // tlm_mm_interface
 
  private:
@@ -74,6 +87,7 @@ class AxiMasterPort : public sc_core::sc_module, public tlm::tlm_mm_interface {
   sc_core::sc_time request_free_at_;
   sc_core::sc_event end_req_, response_;
   uint32_t next_id_ = 0;
+  uint8_t qos_ = 0;
   MasterStats stats_;
   Tracer& tracer_;
   std::vector<TraceTrack> slot_tracks_;

@@ -375,13 +375,9 @@ unsigned Ddr3Controller::transport_dbg(int, tlm::tlm_generic_payload& gp) {
 bool Ddr3Controller::get_direct_mem_ptr(int, tlm::tlm_generic_payload&, tlm::tlm_dmi& dmi) {
   // DMI bypasses the controller's queues and the DRAM timing: the unloaded
   // row-hit read latency is what DMI users are told.
-  dmi.allow_read_write();
-  dmi.set_dmi_ptr(storage_.data());
-  dmi.set_start_address(0);
-  dmi.set_end_address(storage_.size() - 1);
-  dmi.set_read_latency(clock_.cycles(device_.params().cl + device_.params().burst_clocks()));
-  dmi.set_write_latency(clock_.cycles(device_.params().cwl + device_.params().burst_clocks()));
-  return true;
+  return grant_dmi(storage_, dmi,
+                   clock_.cycles(device_.params().cl + device_.params().burst_clocks()),
+                   clock_.cycles(device_.params().cwl + device_.params().burst_clocks()));
 }
 
 void Ddr3Controller::finish(const sc_core::sc_time& end) {

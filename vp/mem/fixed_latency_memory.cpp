@@ -127,13 +127,8 @@ unsigned FixedLatencyMemory::transport_dbg(int, tlm::tlm_generic_payload& gp) {
 bool FixedLatencyMemory::get_direct_mem_ptr(int, tlm::tlm_generic_payload&, tlm::tlm_dmi& dmi) {
   // Plain memory: the whole range, read and write. DMI accesses bypass the
   // data-bus model (no contention), at the unloaded latency.
-  dmi.allow_read_write();
-  dmi.set_dmi_ptr(storage_.data());
-  dmi.set_start_address(0);
-  dmi.set_end_address(storage_.size() - 1);
-  dmi.set_read_latency(clock_.cycles(config_.read_latency_cycles + 1));
-  dmi.set_write_latency(clock_.cycles(config_.write_latency_cycles + 1));
-  return true;
+  return grant_dmi(storage_, dmi, clock_.cycles(config_.read_latency_cycles + 1),
+                   clock_.cycles(config_.write_latency_cycles + 1));
 }
 
 void FixedLatencyMemory::finish_trace(const sc_core::sc_time& end) {

@@ -41,4 +41,15 @@ unsigned debug_transport(HostMemory& storage, tlm::tlm_generic_payload& gp) {
   return n;
 }
 
+bool grant_dmi(HostMemory& storage, tlm::tlm_dmi& dmi, const sc_core::sc_time& read_latency,
+               const sc_core::sc_time& write_latency) {
+  dmi.allow_read_write();
+  dmi.set_dmi_ptr(storage.data());
+  dmi.set_start_address(0);
+  dmi.set_end_address(storage.size() - 1);
+  dmi.set_read_latency(read_latency);
+  dmi.set_write_latency(write_latency);
+  return true;
+}
+
 }  // namespace vp

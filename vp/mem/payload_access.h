@@ -3,6 +3,7 @@
 // IEEE 1666-2011 (14.13-14.15, 11.3).
 #pragma once
 
+#include <systemc>
 #include <tlm>
 
 #include "host_memory.h"
@@ -17,5 +18,10 @@ bool apply_payload(HostMemory& storage, tlm::tlm_generic_payload& gp);
 // transport_dbg: copies up to the payload's length from or to `storage` with
 // no time, sets the response status, returns the bytes moved.
 unsigned debug_transport(HostMemory& storage, tlm::tlm_generic_payload& gp);
+
+// get_direct_mem_ptr of a memory model: the whole of `storage`, read and write,
+// at the latencies DMI users are told (the model's unloaded ones). Returns true.
+bool grant_dmi(HostMemory& storage, tlm::tlm_dmi& dmi, const sc_core::sc_time& read_latency,
+               const sc_core::sc_time& write_latency);
 
 }  // namespace vp

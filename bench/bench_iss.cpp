@@ -11,12 +11,12 @@
 #include <systemc>
 #include <vector>
 
-#include "vp/config/loader.h"
 #include "vp/cpu/elf_image.h"
 #include "vp/cpu/instruction_count.h"
 #include "vp/kernel/report.h"
 #include "vp/periph/memory_map.h"
 #include "vp/periph/simctrl/regs.h"
+#include "vp/scenario/scenario.h"
 #include "vp/top/platform.h"
 
 namespace {

@@ -9,9 +9,9 @@
 #include <memory>
 #include <systemc>
 
-#include "vp/config/loader.h"
 #include "vp/kernel/report.h"
 #include "vp/kernel/trace.h"
+#include "vp/scenario/scenario.h"
 #include "vp/top/platform.h"
 
 namespace {

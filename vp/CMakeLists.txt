@@ -1,16 +1,33 @@
-# Scenario layer: plain C++, no SystemC, usable by tools and tests.
+# The configuration layer: keys, units, the YAML loader; no component in it.
 add_library(slamvp_config STATIC
   config/units.cpp
   config/binder.cpp
-  config/scenario.cpp
+  config/document.cpp
   config/loader.cpp
-  config/validate.cpp
-  kernel/trace_categories.cpp
 )
 target_include_directories(slamvp_config PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slamvp_config PUBLIC yaml-cpp PRIVATE slamvp_warnings)
+
+# The scenario: each component's config struct and keys (from its own folder),
+# the registered components' sections, the cross-key rules. No SystemC.
+add_library(slamvp_scenario STATIC
+  scenario/scenario.cpp
+  scenario/components.cpp
+  scenario/validate.cpp
+  kernel/trace_categories.cpp
+  bus/bus_config.cpp
+  mem/ddr_config.cpp
+  cpu/cpu_config.cpp
+  camera/camera_config.cpp
+  traffic/traffic_config.cpp
+  periph/vdma/vdma_config.cpp
+  periph/axi_dma/dma_config.cpp
+  ${PROJECT_SOURCE_DIR}/ip/fast_brief/config.cpp
+  ${PROJECT_SOURCE_DIR}/ip/correlator/config.cpp
+)
+target_link_libraries(slamvp_scenario PUBLIC slamvp_config PRIVATE slamvp_warnings)
 # Where `software.firmware: NAME` finds NAME.elf.
-target_compile_definitions(slamvp_config PUBLIC SLAMVP_FIRMWARE_DIR="${SLAMVP_FIRMWARE_DIR}")
+target_compile_definitions(slamvp_scenario PUBLIC SLAMVP_FIRMWARE_DIR="${SLAMVP_FIRMWARE_DIR}")
 
 # The platform: kernel helpers and component models (SystemC/TLM).
 add_library(slamvp_core STATIC
@@ -55,12 +72,13 @@ add_library(slamvp_core STATIC
   camera/camera.cpp
   kernel/frame_table.cpp
   kernel/files.cpp
+  top/firmware_reports.cpp
   top/platform.cpp
   top/run_directory.cpp
   top/run.cpp
 )
 pkg_check_modules(Unicorn REQUIRED IMPORTED_TARGET unicorn)
-target_link_libraries(slamvp_core PUBLIC slamvp_config slamvp_systemc nlohmann_json::nlohmann_json PkgConfig::Unicorn fast_brief_core correlator_core ${OpenCV_LIBS}
+target_link_libraries(slamvp_core PUBLIC slamvp_scenario slamvp_systemc nlohmann_json::nlohmann_json PkgConfig::Unicorn fast_brief_core correlator_core ${OpenCV_LIBS}
                                   PRIVATE slamvp_warnings)
 
 add_executable(slamvp cli/main.cpp)

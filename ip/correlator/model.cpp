@@ -4,6 +4,9 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "vp/kernel/report.h"
+#include "vp/periph/component.h"
+
 namespace vp {
 
 namespace {
@@ -181,6 +184,25 @@ uint32_t CorrelatorIp::result(unsigned s, uint32_t reg, const sc_core::sc_time& 
   if (!res.valid) return 0;
   if (reg == CORR_SLOT_RESULT) return static_cast<uint32_t>(res.distance) | CORR_RESULT_VALID;
   return static_cast<uint32_t>(res.x) | (static_cast<uint32_t>(res.y) << 16);
+}
+
+}  // namespace vp
+
+namespace vp {
+
+std::unique_ptr<Device> make_correlator(PlatformContext& platform,
+                                        const config::ComponentConfig& c) {
+  const CorrelatorConfig& config = config_of<CorrelatorConfig>(c);
+  const CameraConfig& camera = platform.scenario().camera;
+  auto ip = std::make_unique<CorrelatorIp>("correlator", platform.services(), config, camera);
+  platform.subscribe_to_camera(*ip);
+  const auto* v = correlator::popcount_variant(config.popcount);
+  if (static_cast<double>(camera.pclk_hz.hz) > v->fmax_hz)  // allowed by allow_overclock
+    report_warning(kMsgRun, "the pixel clock " + format_frequency(camera.pclk_hz) +
+                                " is above the correlator's fmax " +
+                                format_frequency(Frequency{static_cast<uint64_t>(v->fmax_hz)}) +
+                                " (popcount " + v->name + "): the hardware would not meet timing");
+  return ip;
 }
 
 }  // namespace vp

@@ -16,12 +16,13 @@
 #include <tlm>
 #include <vector>
 
+#include "ip/correlator/config.h"
 #include "ip/correlator/popcount.h"
 #include "ip/correlator/regs.h"
 #include "ip/correlator/stream_correlator.h"
 #include "vp/bus/device.h"
+#include "vp/camera/camera_config.h"
 #include "vp/camera/video_stream.h"
-#include "vp/config/scenario.h"
 
 namespace vp {
 

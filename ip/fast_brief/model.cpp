@@ -2,6 +2,9 @@
 
 #include <cstring>
 
+#include "vp/periph/axi_dma/axi_dma.h"
+#include "vp/periph/component.h"
+
 namespace vp {
 
 namespace {
@@ -206,6 +209,20 @@ void FastBriefIp::delivered(uint64_t position, const sc_core::sc_time& at) {
                       {"dropped", static_cast<uint64_t>(f.dropped)},
                       {"lost", static_cast<uint64_t>(f.lost)}});
   }
+}
+
+}  // namespace vp
+
+namespace vp {
+
+std::unique_ptr<Device> make_fast_brief(PlatformContext& platform,
+                                        const config::ComponentConfig& c) {
+  auto ip = std::make_unique<FastBriefIp>(
+      "fast_brief", platform.services(), config_of<FastBriefConfig>(c), platform.scenario().camera);
+  // Camera stream in; its record stream into the DMA's S2MM channel (validated: a DMA).
+  platform.subscribe_to_camera(*ip);
+  static_cast<AxiDma*>(platform.device("dma"))->take_s2mm_stream_from(ip->output);
+  return ip;
 }
 
 }  // namespace vp

@@ -15,12 +15,13 @@
 #include <tlm>
 #include <vector>
 
+#include "ip/fast_brief/config.h"
 #include "ip/fast_brief/regs.h"
 #include "ip/fast_brief/stream_extractor.h"
 #include "vp/bus/device.h"
 #include "vp/bus/stream_fifo.h"
+#include "vp/camera/camera_config.h"
 #include "vp/camera/video_stream.h"
-#include "vp/config/scenario.h"
 
 namespace vp {
 

@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "tests/support/process.h"
-#include "vp/config/loader.h"
+#include "vp/scenario/scenario.h"
 
 TEST(CameraTiming, FramePeriodIsHtotalTimesVtotalOverThePixelClock) {
   const std::string scenario = std::string(SLAMVP_SOURCE_DIR) + "/scenarios/default.yaml";

@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/support/process.h"
-#include "vp/config/loader.h"
 #include "vp/kernel/clock.h"
+#include "vp/scenario/scenario.h"
 
 using nlohmann::json;
 using vp::ClockDomain;

@@ -11,7 +11,7 @@
 
 #include "sw/apps/selftest/results.h"
 #include "tests/support/process.h"
-#include "vp/config/loader.h"
+#include "vp/scenario/scenario.h"
 
 namespace {
 

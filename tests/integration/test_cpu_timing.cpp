@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/support/process.h"
-#include "vp/config/loader.h"
+#include "vp/scenario/scenario.h"
 
 TEST(CpuTiming, TimerInterruptLatencyAndPeriodAreWithinOneQuantum) {
   const std::string scenario = std::string(SLAMVP_SOURCE_DIR) + "/scenarios/cpu_timer_irq.yaml";

@@ -11,7 +11,8 @@
 
 #include "sw/apps/camera_frames/results.h"
 #include "tests/support/process.h"
-#include "vp/config/loader.h"
+#include "vp/periph/vdma/vdma.h"
+#include "vp/scenario/scenario.h"
 #include "vp/top/platform.h"
 
 TEST(Vdma, EveryFrameInDdrIsTheSourceImage) {
@@ -26,7 +27,7 @@ TEST(Vdma, EveryFrameInDdrIsTheSourceImage) {
   const int w = static_cast<int>(s.camera.width), h = static_cast<int>(s.camera.height);
   std::vector<uint64_t> checked, buffers;
   frames.on_done = [&](uint64_t frame, const sc_core::sc_time&) {
-    const auto buffer = platform.vdma->buffer_of(frame);
+    const auto buffer = platform.component<vp::Vdma>("vdma")->buffer_of(frame);
     ASSERT_TRUE(buffer) << "frame " << frame;
     cv::Mat in_ddr(h, w, CV_8UC1);
     platform.debug_read(*buffer, in_ddr.data, static_cast<unsigned>(w * h));

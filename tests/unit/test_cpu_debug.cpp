@@ -6,9 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/support/process.h"
-#include "vp/config/loader.h"
-#include "vp/config/validate.h"
 #include "vp/kernel/frame_table.h"
+#include "vp/scenario/scenario.h"
 #include "vp/top/platform.h"
 
 using Stop = vp::CortexA9::DebugStop;

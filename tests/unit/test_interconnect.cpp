@@ -7,6 +7,7 @@
 #include "vp/bus/interconnect.h"
 #include "vp/bus/protocol_checker.h"
 #include "vp/mem/ddr3_controller.h"
+#include "vp/scenario/scenario.h"
 #include "vp/traffic/traffic_generator.h"
 
 using vp::ps_time;
@@ -208,6 +209,7 @@ TEST(Interconnect, EndsAResponseGivenOnTheReturnPathWithEndResp) {
     end_responses += d->end_responses;
   }
   EXPECT_EQ(requests, 6u);
-  EXPECT_EQ(end_responses, 6u);  // each piece's response ended before the piece went back to the pool
+  EXPECT_EQ(end_responses,
+            6u);  // each piece's response ended before the piece went back to the pool
   for (const auto& c : checkers) EXPECT_TRUE(c->violations().empty()) << c->violations()[0].what;
 }

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "vp/config/loader.h"
+#include "vp/scenario/scenario.h"
 
 using vp::Scenario;
 using vp::config::load_scenario;

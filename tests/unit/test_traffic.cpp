@@ -7,6 +7,7 @@
 
 #include "vp/bus/interconnect.h"
 #include "vp/mem/fixed_latency_memory.h"
+#include "vp/scenario/scenario.h"
 #include "vp/traffic/traffic_generator.h"
 
 using vp::ps_time;

@@ -38,11 +38,12 @@
 #include <vector>
 
 #include "axi.h"
-#include "vp/config/scenario.h"
+#include "vp/bus/bus_config.h"
 #include "vp/kernel/clock.h"
 #include "vp/kernel/stats.h"
 #include "vp/kernel/trace.h"
 #include "vp/kernel/windowed.h"
+#include "vp/mem/ddr_config.h"
 
 namespace vp {
 

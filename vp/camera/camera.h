@@ -16,7 +16,7 @@
 #include "image_source.h"
 #include "video_stream.h"
 #include "video_timing.h"
-#include "vp/config/scenario.h"
+#include "vp/camera/camera_config.h"
 #include "vp/kernel/clock.h"
 #include "vp/kernel/frame_table.h"
 #include "vp/kernel/stats.h"

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "geometry.h"
-#include "vp/config/scenario.h"
+#include "vp/camera/camera_config.h"
 
 namespace vp {
 

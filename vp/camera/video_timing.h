@@ -8,7 +8,7 @@
 
 #include <cstdint>
 
-#include "vp/config/scenario.h"
+#include "vp/camera/camera_config.h"
 
 namespace vp {
 

@@ -10,7 +10,7 @@
 #include <iostream>
 #include <systemc>
 
-#include "vp/config/loader.h"
+#include "vp/scenario/scenario.h"
 #include "vp/top/run.h"
 
 namespace {

@@ -10,7 +10,6 @@
 #include <sstream>
 
 #include "binder.h"
-#include "validate.h"
 
 namespace vp::config {
 
@@ -49,6 +48,7 @@ struct LoadContext {
   fs::path base_dir;                             // referenced files are relative to it
   std::map<std::string, std::string> overrides;  // path -> "--set path=value"
   YAML::Node defaults;                           // the default scenario, when an override needs it
+  const Document* document = nullptr;            // what is being loaded
   SourceMap* source = nullptr;
   std::vector<std::string> problems;
   std::vector<std::pair<int, int>> positions;  // (line, column) of each problem; (-1, -1) for --set
@@ -385,8 +385,7 @@ class Loader : public Binder {
 // The node at dotted `path` in the default scenario written as YAML (undefined if none).
 YAML::Node default_node(LoadContext& ctx, const std::string& path) {
   if (ctx.defaults.IsNull()) {
-    const Scenario defaults;
-    ctx.defaults = YAML::Load(resolved_yaml(defaults));
+    ctx.defaults = YAML::Load(resolved_yaml(*ctx.document->fresh()));
   }
   YAML::Node cur;
   cur.reset(ctx.defaults);
@@ -652,8 +651,8 @@ class Reference : public Binder {
 
 }  // namespace
 
-Scenario load_scenario(const std::string& file, const std::vector<std::string>& overrides) {
-  Scenario scenario;
+void load_document(Document& scenario, const std::string& file,
+                   const std::vector<std::string>& overrides) {
   scenario.file = file;
   scenario.name = fs::path(file).stem().string();
   scenario.source.set_file(file);
@@ -661,6 +660,7 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
   LoadContext ctx;
   ctx.file = file;
   ctx.base_dir = fs::absolute(fs::path(file)).parent_path();
+  ctx.document = &scenario;
   ctx.source = &scenario.source;
 
   std::error_code ec;
@@ -691,32 +691,31 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
   for (const auto& assignment : overrides) apply_override(root, assignment, ctx);
 
   Loader loader(ctx, root, "", YAML::Mark());
-  bind(loader, scenario);
+  scenario.bind(loader);
   loader.finish();
   if (!ctx.problems.empty()) throw ScenarioError(ctx.sorted());
 
-  auto cross = validate(scenario);
+  auto cross = scenario.validate();
   if (!cross.empty()) throw ScenarioError(cross);
-  return scenario;
 }
 
-std::string resolved_yaml(const Scenario& scenario) {
-  Scenario copy = scenario;  // the binder interface takes mutable references
+std::string resolved_yaml(const Document& scenario) {
+  const std::unique_ptr<Document> copy = scenario.copy();  // binders take mutable references
   YAML::Emitter out;
   out.SetIndent(2);
   out << YAML::Comment("scenario '" + scenario.name + "' as run: every key, defaults filled in");
   out << YAML::BeginMap;
   Emitter emitter(out);
-  bind(emitter, copy);
+  copy->bind(emitter);
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }
 
-std::string key_reference() {
-  Scenario defaults;
+std::string key_reference(const Document& document) {
+  const std::unique_ptr<Document> defaults = document.fresh();
   std::ostringstream out;
   Reference ref(out);
-  bind(ref, defaults);
+  defaults->bind(ref);
   return out.str();
 }
 

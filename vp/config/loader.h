@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "scenario.h"
+#include "document.h"
 
 namespace vp::config {
 
@@ -22,17 +22,19 @@ class ScenarioError : public std::runtime_error {
   std::vector<std::string> lines_;
 };
 
-// Reads `file`, applies each "path.to.key=value" of `overrides` in order,
-// checks every key, type, range and referenced file, then the cross-key rules
-// (validate.cpp). Throws ScenarioError listing every problem found.
-Scenario load_scenario(const std::string& file, const std::vector<std::string>& overrides = {});
+// Reads `file` into `document`, applies each "path.to.key=value" of
+// `overrides` in order, checks every key, type, range and referenced file,
+// then the document's cross-key rules. Throws ScenarioError listing every
+// problem found.
+void load_document(Document& document, const std::string& file,
+                   const std::vector<std::string>& overrides = {});
 
-// The scenario as YAML with every default filled in, keys in declaration
+// The document as YAML with every default filled in, keys in declaration
 // order, each with its documentation as a comment. Loading it gives the same
-// scenario back.
-std::string resolved_yaml(const Scenario& scenario);
+// document back.
+std::string resolved_yaml(const Document& document);
 
-// A reference of every key: path, kind, default, limits, meaning.
-std::string key_reference();
+// A reference of every key of documents like `document`: path, kind, default, limits, meaning.
+std::string key_reference(const Document& document);
 
 }  // namespace vp::config

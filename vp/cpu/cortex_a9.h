@@ -36,7 +36,7 @@
 #include "elf_image.h"
 #include "vp/bus/master_stats.h"
 #include "vp/bus/transaction_timing.h"
-#include "vp/config/scenario.h"
+#include "vp/cpu/cpu_config.h"
 #include "vp/kernel/clock.h"
 #include "vp/kernel/stats.h"
 #include "vp/kernel/trace.h"

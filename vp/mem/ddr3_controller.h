@@ -28,11 +28,11 @@
 
 #include "ddr3_timing.h"
 #include "host_memory.h"
-#include "vp/config/scenario.h"
 #include "vp/kernel/clock.h"
 #include "vp/kernel/stats.h"
 #include "vp/kernel/trace.h"
 #include "vp/kernel/windowed.h"
+#include "vp/mem/ddr_config.h"
 
 namespace vp {
 

@@ -1,7 +1,9 @@
 // The platform as the scenario describes it: the AXI interconnect in front of
-// the DDR (the ddr3 controller or the fixed-latency model), the camera and the
-// traffic generators. Each later issue adds its blocks here (CPU, DMA, vision
-// IPs) from its scenario section.
+// the DDR (the ddr3 controller or the fixed-latency model), the camera, the
+// registered components the scenario enables (vp/scenario/component_list.h:
+// DMA engines, vision IPs), the traffic generators and, with a firmware, the
+// CPU with its peripherals. Every device sits at its memory-map window
+// (vp/periph/memory_map.h) with its interrupts on the GIC.
 #pragma once
 
 #include <tlm_utils/simple_initiator_socket.h>
@@ -11,31 +13,31 @@
 #include <systemc>
 #include <vector>
 
+#include "firmware_reports.h"
 #include "ip/correlator/model.h"
 #include "ip/fast_brief/model.h"
 #include "vp/bus/interconnect.h"
 #include "vp/bus/protocol_checker.h"
 #include "vp/bus/router.h"
 #include "vp/camera/camera.h"
-#include "vp/config/scenario.h"
 #include "vp/cpu/cortex_a9.h"
 #include "vp/kernel/frame_table.h"
 #include "vp/kernel/stats.h"
 #include "vp/kernel/trace.h"
 #include "vp/mem/ddr3_controller.h"
 #include "vp/mem/fixed_latency_memory.h"
-#include "vp/periph/axi_dma/axi_dma.h"
+#include "vp/periph/component.h"
 #include "vp/periph/gic/gic.h"
 #include "vp/periph/simctrl/simctrl.h"
 #include "vp/periph/timer/global_timer.h"
 #include "vp/periph/tracemark/tracemark.h"
 #include "vp/periph/uart/uart.h"
-#include "vp/periph/vdma/vdma.h"
+#include "vp/scenario/scenario.h"
 #include "vp/traffic/traffic_generator.h"
 
 namespace vp {
 
-class Platform : public sc_core::sc_module {
+class Platform : public sc_core::sc_module, private PlatformContext {
  public:
   // `console`: echo the UART to stdout as the firmware writes it. `output_dir`:
   // where the camera's ground truth goes (empty: nowhere).
@@ -55,7 +57,7 @@ class Platform : public sc_core::sc_module {
   // software.dump_symbols: each symbol's bytes, as they are in memory now, to DIR/NAME.bin.
   void dump_symbols(const std::filesystem::path& dir);
   // run.dump_tracks: tracks.csv in `dir`.
-  void write_dumps(const std::filesystem::path& dir);
+  void write_dumps(const std::filesystem::path& dir) const;
 
   Interconnect bus;
   GroundTruthRecorder truth;
@@ -72,10 +74,11 @@ class Platform : public sc_core::sc_module {
   std::unique_ptr<TraceMarker> tracemark;
   std::unique_ptr<GicLite> gic;
   std::unique_ptr<GlobalTimer> timer;
-  std::unique_ptr<Vdma> vdma;                                 // with platform.vdma.enabled
-  std::unique_ptr<AxiDma> dma;                                // with platform.dma.enabled
-  std::unique_ptr<FastBriefIp> fast_brief;                    // with ips.fast_brief.enabled
-  std::unique_ptr<CorrelatorIp> correlator;                   // with ips.correlator.enabled
+  // The registered component `name` if the scenario enables it, else nullptr.
+  template <class T>
+  T* component(const std::string& name) const {
+    return dynamic_cast<T*>(device(name));
+  }
   tlm_utils::simple_initiator_socket<Platform> debug_socket;  // to the DDR, debug transport only
 
  private:
@@ -84,12 +87,18 @@ class Platform : public sc_core::sc_module {
     uint64_t offset;  // in the DDR's storage
     uint32_t size;
   };
-  // What the firmware hands over through sim control: frames.csv, dumps.
+  // PlatformContext: what a component's factory may use.
+  const Services& services() const override { return services_; }
+  const Scenario& scenario() const override { return scenario_; }
+  void subscribe_to_camera(VideoSink& sink) override { camera.subscribe(sink); }
+  void attach_master(tlm::tlm_initiator_socket<>& socket, const std::string& port,
+                     const std::string& master) override;
+  unsigned port_bytes(const std::string& port) const override;
+  Device* device(const std::string& name) const override;
+
+  void build_cpu(const Scenario& s, bool console);
   // A device onto the CPU's bus at its memory-map window, its interrupts into the GIC.
   void attach_device(Device& device);
-  std::string take_feature_report(const SimControl::Report& r);
-  std::string take_track_report(const SimControl::Report& r);
-  std::string take_frame_done(const SimControl::FrameDone& f);
 
   // Without a CPU nothing drives the devices' register sockets: each is tied off.
   struct RegisterTieOff : sc_core::sc_module {
@@ -98,14 +107,12 @@ class Platform : public sc_core::sc_module {
   };
   std::vector<std::unique_ptr<RegisterTieOff>> tie_offs_;
 
+  const Scenario& scenario_;
   Services services_;
+  std::vector<std::pair<std::string, std::unique_ptr<Device>>> components_;  // in build order
+  std::unique_ptr<FirmwareReports> reports_;
   std::vector<SymbolDump> dumps_;
   uint64_t ddr_base_ = 0, ddr_size_ = 0;
-  FrameTable& frames_;
-  int pose_column_ = -1;  // t_pose_ns: the firmware has processed the frame
-  int processed_column_ = -1, matches_column_ = -1;
-  bool dump_features_, dump_tracks_;
-  std::string tracks_csv_, correlations_csv_;
   std::filesystem::path output_dir_;
 };
 

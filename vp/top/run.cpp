@@ -11,12 +11,12 @@
 
 #include "platform.h"
 #include "run_directory.h"
-#include "vp/config/loader.h"
 #include "vp/kernel/clock.h"
 #include "vp/kernel/frame_table.h"
 #include "vp/kernel/report.h"
 #include "vp/kernel/stats.h"
 #include "vp/kernel/trace.h"
+#include "vp/scenario/scenario.h"
 
 namespace vp {
 

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "vp/config/scenario.h"
+#include "vp/scenario/scenario.h"
 
 namespace vp {
 

@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "vp/bus/axi_master.h"
-#include "vp/config/scenario.h"
 #include "vp/kernel/random.h"
+#include "vp/traffic/traffic_config.h"
 
 namespace vp {
 

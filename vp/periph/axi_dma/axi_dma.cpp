@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "regs.h"
+#include "vp/periph/component.h"
 
 namespace vp {
 
@@ -388,6 +389,18 @@ void AxiDma::channel_thread(Channel& c) {
     }
     c.busy = false;
   }
+}
+
+}  // namespace vp
+
+namespace vp {
+
+std::unique_ptr<Device> make_dma(PlatformContext& platform, const config::ComponentConfig& c) {
+  const DmaConfig& config = config_of<DmaConfig>(c);
+  auto dma = std::make_unique<AxiDma>("dma", platform.services(), config,
+                                      platform.port_bytes(config.port));
+  platform.attach_master(dma->master.socket, config.port, "dma");
+  return dma;
 }
 
 }  // namespace vp

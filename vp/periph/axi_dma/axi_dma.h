@@ -20,8 +20,8 @@
 #include "vp/bus/axi_master.h"
 #include "vp/bus/device.h"
 #include "vp/bus/stream_fifo.h"
-#include "vp/config/scenario.h"
 #include "vp/kernel/clock.h"
+#include "vp/periph/axi_dma/dma_config.h"
 
 namespace vp {
 

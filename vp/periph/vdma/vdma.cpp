@@ -4,6 +4,7 @@
 
 #include "regs.h"
 #include "vp/kernel/clock.h"
+#include "vp/periph/component.h"
 
 namespace vp {
 
@@ -242,6 +243,19 @@ void Vdma::completions() {
     if (!finishing_.empty())
       finishing_event_.notify(finishing_.begin()->first - sc_core::sc_time_stamp());
   }
+}
+
+}  // namespace vp
+
+namespace vp {
+
+std::unique_ptr<Device> make_vdma(PlatformContext& platform, const config::ComponentConfig& c) {
+  const VdmaConfig& config = config_of<VdmaConfig>(c);
+  auto vdma =
+      std::make_unique<Vdma>("vdma", platform.services(), config, platform.port_bytes(config.port));
+  platform.subscribe_to_camera(*vdma);
+  platform.attach_master(vdma->master.socket, config.port, "vdma");
+  return vdma;
 }
 
 }  // namespace vp

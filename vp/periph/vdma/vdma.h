@@ -21,7 +21,7 @@
 #include "vp/bus/axi_master.h"
 #include "vp/bus/device.h"
 #include "vp/camera/video_stream.h"
-#include "vp/config/scenario.h"
+#include "vp/periph/vdma/vdma_config.h"
 
 namespace vp {
 

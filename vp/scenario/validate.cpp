@@ -1,28 +1,20 @@
-#include "validate.h"
-
+// The scenario's cross-key rules (a traffic region must lie in DDR, a frame
+// rate must fit the video timing, one master per bus port, ...), then each
+// enabled component's own. Each problem is a line in the loader's format,
+// located at the key that has to change.
 #include <cmath>
 #include <filesystem>
 #include <map>
 #include <set>
 
-#include "ip/correlator/popcount.h"
+#include "components.h"
+#include "scenario.h"
 
-namespace vp::config {
+namespace vp {
+
+using config::Problems;
 
 namespace {
-
-class Problems {
- public:
-  explicit Problems(const Scenario& s) : s_(s) {}
-  void add(const std::string& path, const std::string& what) {
-    lines_.push_back(s_.source.where(path) + ": " + path + ": " + what);
-  }
-  std::vector<std::string> take() { return std::move(lines_); }
-
- private:
-  const Scenario& s_;
-  std::vector<std::string> lines_;
-};
 
 bool is_identifier(const std::string& name) {
   if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) return false;
@@ -34,7 +26,7 @@ bool is_identifier(const std::string& name) {
 
 }  // namespace
 
-std::string firmware_path(const Scenario& s) {
+std::string config::firmware_path(const Scenario& s) {
   const std::string& f = s.software.firmware;
   if (f.empty()) return {};
   namespace fs = std::filesystem;
@@ -47,11 +39,12 @@ std::string firmware_path(const Scenario& s) {
       .string();
 }
 
-std::vector<std::string> validate(const Scenario& s) {
-  Problems p(s);
+std::vector<std::string> Scenario::validate() const {
+  const Scenario& s = *this;
+  Problems p(s.source);
 
   if (!s.software.firmware.empty()) {
-    const std::string path = firmware_path(s);
+    const std::string path = config::firmware_path(s);
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) {
       p.add("software.firmware",
@@ -169,47 +162,22 @@ std::vector<std::string> validate(const Scenario& s) {
   // Traffic generators, and the other masters (one per port).
   std::set<std::string> names;
   std::map<std::string, std::string> port_user;
-  if (s.platform.vdma.enabled) {
-    if (!bus_ports.count(s.platform.vdma.port))
-      p.add("platform.vdma.port", "no bus port is named '" + s.platform.vdma.port + "'");
+  // The registered components' masters, then their own rules.
+  for (const ComponentSection& c : component_sections()) {
+    if (!c.bus_port || !s.devices.enabled(c.name)) continue;
+    const std::string port = c.bus_port(*s.devices.find(c.name));
+    const std::string key = std::string(c.parent) + "." + c.name + ".port";
+    if (!bus_ports.count(port))
+      p.add(key, "no bus port is named '" + port + "'");
+    else if (port_user.count(port))
+      p.add(key, "bus port '" + port + "' already has a master ('" + port_user[port] +
+                     "'): one master per port");
     else
-      port_user[s.platform.vdma.port] = "vdma";
-    names.insert("vdma");  // its name in bus.masters
+      port_user[port] = c.name;
+    names.insert(c.name);  // its name in bus.masters
   }
-  if (s.platform.dma.enabled) {
-    if (!bus_ports.count(s.platform.dma.port))
-      p.add("platform.dma.port", "no bus port is named '" + s.platform.dma.port + "'");
-    else if (port_user.count(s.platform.dma.port))
-      p.add("platform.dma.port", "bus port '" + s.platform.dma.port + "' already has a master ('" +
-                                     port_user[s.platform.dma.port] + "'): one master per port");
-    else
-      port_user[s.platform.dma.port] = "dma";
-    names.insert("dma");
-  }
-  if (s.ips.fast_brief.enabled) {
-    if (!s.platform.dma.enabled)
-      p.add("ips.fast_brief.enabled",
-            "the FAST + BRIEF IP sends its features into the AXI DMA's S2MM channel: set "
-            "platform.dma.enabled");
-    // The last centre column and row are decided in the blanking after them.
-    if (cam.h_total <= cam.width)
-      p.add("camera.h_total", "the FAST + BRIEF IP needs a blanking pixel after each line");
-    if (cam.v_total <= cam.height)
-      p.add("camera.v_total", "the FAST + BRIEF IP needs a blanking line after each frame");
-  }
-  if (s.ips.correlator.enabled) {
-    // Descriptors of the last columns and lines are formed in the blanking.
-    if (cam.h_total < cam.width + 4)
-      p.add("camera.h_total", "the correlator needs 4 blanking pixels after each line");
-    if (cam.v_total < cam.height + 4)
-      p.add("camera.v_total", "the correlator needs 4 blanking lines after each frame");
-    const correlator::PopcountVariant* v = correlator::popcount_variant(s.ips.correlator.popcount);
-    if (v && static_cast<double>(cam.pclk_hz.hz) > v->fmax_hz && !s.ips.correlator.allow_overclock)
-      p.add("camera.pclk_hz", format_frequency(cam.pclk_hz) + " is above the correlator's fmax " +
-                                  format_frequency(Frequency{static_cast<uint64_t>(v->fmax_hz)}) +
-                                  " (ips.correlator.popcount: " + v->name +
-                                  "); ips.correlator.allow_overclock makes it a warning");
-  }
+  for (const ComponentSection& c : component_sections())
+    if (c.validate && s.devices.enabled(c.name)) c.validate(s, p);
   if (!s.software.firmware.empty() && s.platform.cpu.memory_model == "cache") {
     if (port_user.count("cpu"))
       p.add("platform.cpu.memory_model", "bus port 'cpu' already has a master ('" +
@@ -258,4 +226,4 @@ std::vector<std::string> validate(const Scenario& s) {
   return p.take();
 }
 
-}  // namespace vp::config
+}  // namespace vp

@@ -1,0 +1,45 @@
+#include "camera_config.h"
+
+namespace vp::config {
+
+void bind(Binder& b, CameraConfig& c) {
+  b.value(field("width", c.width, "active pixels per line").range(16, 8192));
+  b.value(field("height", c.height, "active lines per frame").range(16, 8192));
+  b.value(field("h_total", c.h_total, "pixel clocks per line, active + horizontal blanking")
+              .range(16, 16384));
+  b.value(
+      field("v_total", c.v_total, "lines per frame, active + vertical blanking").range(16, 16384));
+  b.value(field("pclk_hz", c.pclk_hz, "pixel clock, with its unit (25.175 MHz)").range(1e5, 1e9));
+  b.value(field("fps", c.fps,
+                "frame rate; 0 = free-running at pclk_hz / (h_total * v_total); otherwise "
+                "extra vertical blanking stretches each frame to round(pclk_hz / fps) clocks")
+              .range(0, 10000));
+  b.value(field("start", c.start, "time of the first pixel of frame 0"));
+  b.value(choice("mode", c.mode, {"line", "pixel"},
+                 "line: a stream transaction per active line, carrying each pixel's time; pixel: "
+                 "one per pixel clock (slow; proves line mode exact)"));
+  b.value(choice("format", c.format, {"grey8"}, "pixel format: 8-bit grey"));
+  bind_section(b, "source", "where the images come from", c.source);
+}
+
+void bind(Binder& b, CameraSourceConfig& c) {
+  b.value(choice("kind", c.kind, {"synthetic", "folder", "tum", "euroc", "kitti"},
+                 "synthetic: a rendered 3-D room with exact ground truth; folder: images in name "
+                 "order; tum, euroc, kitti: those data sets' layouts, with their ground truth"));
+  b.value(field("path", c.path, "the folder or data-set root (relative to the scenario file)"));
+  b.value(choice("size_policy", c.size_policy, {"error", "resize", "crop"},
+                 "an image whose size is not the camera's: error, resize (area), or crop "
+                 "(centred)"));
+  b.value(choice("scene", c.scene, {"room", "room_box"},
+                 "synthetic: a textured room; room_box adds a textured box on the floor"));
+  b.value(choice("trajectory", c.trajectory, {"circle", "line", "shake", "rotation"},
+                 "synthetic: circle (looking outwards), line (back and forth), shake (hand-held "
+                 "jitter around a point), rotation (turning on the spot)"));
+  b.value(field("fov_deg", c.fov_deg, "synthetic: horizontal field of view").range(10, 150));
+  b.value(field("speed_mps", c.speed_mps, "synthetic: speed along the trajectory").range(0, 10));
+  b.value(field("noise_sigma", c.noise_sigma, "synthetic: Gaussian noise, grey levels (seeded)")
+              .range(0, 100));
+  b.value(field("blur_sigma", c.blur_sigma, "synthetic: Gaussian blur, pixels").range(0, 20));
+}
+
+}  // namespace vp::config

@@ -1,0 +1,31 @@
+#include "vdma_config.h"
+
+#include "vp/scenario/components.h"
+
+namespace vp::config {
+
+void bind(Binder& b, VdmaConfig& c) {
+  b.value(field("enabled", c.enabled, "put the VDMA in the platform, fed by the camera"));
+  b.value(field("port", c.port, "the bus port (platform.bus.ports.N.name) its AXI master drives"));
+  b.value(field("line_buffer", c.line_buffer,
+                "stream FIFO in front of the AXI master; a line that does not fit is dropped")
+              .range(64, 1 << 20));
+  b.value(field("max_burst_beats", c.max_burst_beats, "longest write burst, in data beats")
+              .range(1, 256));
+  b.value(field("outstanding", c.outstanding, "writes in flight at most").range(1, 64));
+}
+
+}  // namespace vp::config
+
+namespace vp {
+
+const ComponentSection& vdma_section() {
+  static const ComponentSection section{
+      "vdma", "platform", "the AXI VDMA write channel: camera frames into DDR",
+      default_config<VdmaConfig>, [](const config::ComponentConfig& c) {
+        return static_cast<const config::ConfigOf<VdmaConfig>&>(c).value.port;
+      }};
+  return section;
+}
+
+}  // namespace vp

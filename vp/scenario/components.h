@@ -1,0 +1,42 @@
+// A registered component's scenario side (no SystemC): its section, where
+// the section sits, its defaults, the bus port its master drives, and the
+// rules it adds. Its model side is in vp/periph/component.h. Each component
+// defines NAME_section() in its folder; component_list.h lists them.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "component_list.h"
+#include "vp/config/document.h"
+
+namespace vp {
+
+struct Scenario;
+
+struct ComponentSection {
+  const char* name;    // its section key, device instance and memory-map name
+  const char* parent;  // the scenario section it sits in: "platform" or "ips"
+  const char* doc;
+  std::unique_ptr<config::ComponentConfig> (*make_config)();
+  // The bus port its AXI master drives (one master per port), or nullptr: no master.
+  std::string (*bus_port)(const config::ComponentConfig& config) = nullptr;
+  // Rules involving other sections (the camera's blanking, another device), or nullptr.
+  void (*validate)(const Scenario& scenario, config::Problems& problems) = nullptr;
+};
+
+#define SLAMVP_DECLARE_SECTION(name) const ComponentSection& name##_section();
+SLAMVP_COMPONENTS(SLAMVP_DECLARE_SECTION)
+#undef SLAMVP_DECLARE_SECTION
+
+// Every registered component, in component_list.h's order.
+const std::vector<ComponentSection>& component_sections();
+
+// For a section's make_config: a config struct T at its defaults.
+template <class T>
+std::unique_ptr<config::ComponentConfig> default_config() {
+  return std::make_unique<config::ConfigOf<T>>();
+}
+
+}  // namespace vp

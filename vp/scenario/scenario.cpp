@@ -1,0 +1,121 @@
+#include "scenario.h"
+
+#include "components.h"
+#include "vp/kernel/trace_categories.h"
+
+namespace vp {
+
+Scenario::Scenario() {
+  for (const ComponentSection& c : component_sections()) devices.add(c.name, c.make_config());
+}
+
+void Scenario::bind(config::Binder& b) {
+  config::bind(b, *this);
+}
+
+namespace config {
+
+void bind(Binder& b, TraceConfig& c) {
+  b.value(
+      choice_list("categories", c.categories, trace_category_choices(),
+                  "trace categories written to trace.json; [] traces nothing, [all] everything"));
+  b.value(field("counter_window", c.counter_window,
+                "window over which counter tracks (bandwidth, utilisation) are averaged")
+              .at_least(1000));
+}
+
+void bind(Binder& b, RunConfig& c) {
+  b.value(field("frames", c.frames, "stop after this many frames are done; 0 = no frame limit")
+              .at_most(1000000));
+  b.value(field("sim_time", c.sim_time, "stop at this simulated time; 0 s = no time limit")
+              .at_most(3600.0L * 1e12L));
+  b.value(field("seed", c.seed, "seed of every random choice in the run"));
+  b.value(field(
+      "protocol_checks", c.protocol_checks,
+      "check TLM-2.0 base-protocol and AXI rules on every bus socket; a violation ends the run"));
+  b.value(field("dump_features", c.dump_features,
+                "write features/frame_NNNNNN.csv: each feature list the firmware reports"));
+  b.value(field("dump_tracks", c.dump_tracks,
+                "write tracks.csv (frame,track,x,y,distance): the tracks the firmware reports"));
+  bind_section(b, "trace", "what trace.json records", c.trace);
+}
+
+void bind(Binder& b, PlatformConfig& c) {
+  bind_section(b, "cpu",
+               "the Cortex-A9 instruction-set simulator (used when software.firmware is set)",
+               c.cpu);
+  bind_section(b, "bus", "the AXI interconnect in front of the DDR", c.bus);
+  bind_section(b, "ddr", "external DDR memory", c.ddr);
+}
+
+void bind(Binder& b, SoftwareConfig& c) {
+  b.value(
+      field("firmware", c.firmware,
+            "the firmware the CPU runs: an app name (hello) or a path to an ELF; unset: no CPU"));
+  b.value(name_list("dump_symbols", c.dump_symbols,
+                    "firmware symbols (data objects) whose memory is written to symbols/NAME.bin "
+                    "when the run ends, as the CPU sees it"));
+  bind_section(b, "mapping", "where each vision stage runs: hw (its IP) or sw (the CPU)",
+               c.mapping);
+  bind_section(b, "track", "the feature tracker (the track app)", c.track);
+}
+
+void bind(Binder& b, SoftwareConfig::Track& c) {
+  b.value(field("max_tracks", c.max_tracks, "tracks kept at most").range(1, 64));
+  b.value(field("drop_late_frames", c.drop_late_frames,
+                "behind the camera, take the newest complete frame and count the skipped; false: "
+                "every frame in order (the VDMA ring must be deep enough)"));
+  b.value(field("window", c.window, "search window half-size in pixels (grows with each miss)")
+              .range(1, 64));
+  b.value(field("max_distance", c.max_distance, "a match's Hamming distance at most (of 128)")
+              .at_most(128));
+  b.value(field("max_misses", c.max_misses, "misses in a row after which a track is dropped")
+              .range(0, 100));
+  b.value(field("min_separation", c.min_separation,
+                "new tracks start at least this many pixels from existing ones")
+              .range(0, 1000));
+}
+
+void bind(Binder& b, SoftwareConfig::Mapping& c) {
+  b.value(choice("extract", c.extract, {"hw", "sw"},
+                 "feature extraction: hw (the FAST + BRIEF IP) or sw (the same algorithm on the "
+                 "CPU, over the frame the VDMA wrote)"));
+  b.value(choice("correlate", c.correlate, {"hw", "sw"},
+                 "descriptor search in windows: hw (the correlator IP) or sw (the CPU, over the "
+                 "frame the VDMA wrote)"));
+}
+
+namespace {
+// The registered components whose section sits under `parent`, in registration order.
+void bind_components(Binder& b, Scenario& s, const std::string& parent) {
+  for (const ComponentSection& c : component_sections())
+    if (parent == c.parent)
+      b.section(c.name, c.doc, [&](Binder& inner) { s.devices.find(c.name)->bind(inner); });
+}
+}  // namespace
+
+void bind(Binder& b, Scenario& c) {
+  b.section("platform", "processor, bus and memory", [&](Binder& p) {
+    bind(p, c.platform);
+    bind_components(p, c, "platform");
+  });
+  b.section("ips", "the vision IPs in the programmable logic",
+            [&](Binder& p) { bind_components(p, c, "ips"); });
+  bind_section(b, "camera", "the camera's video timing", c.camera);
+  bind_list(b, "traffic", "traffic generators: AXI masters that load the bus", c.traffic);
+  bind_section(b, "software", "what the CPU runs", c.software);
+  bind_section(b, "run", "how long to run, the seed and the trace", c.run);
+}
+
+Scenario load_scenario(const std::string& file, const std::vector<std::string>& overrides) {
+  Scenario scenario;
+  load_document(scenario, file, overrides);
+  return scenario;
+}
+
+std::string key_reference() {
+  return key_reference(Scenario());
+}
+
+}  // namespace config
+}  // namespace vp

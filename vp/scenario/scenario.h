@@ -1,0 +1,115 @@
+// The scenario: every parameter of a run. The platform's core (CPU, bus,
+// DDR), the camera, the traffic, the software and the run are typed
+// sections; the devices a platform registers (components.h: the VDMA, the
+// DMA, the vision IPs) keep their own config structs, found by name in
+// `devices`. Member initialisers are THE defaults (one place); each bind()
+// declares a key's name, range and meaning once.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "vp/bus/bus_config.h"
+#include "vp/camera/camera_config.h"
+#include "vp/config/document.h"
+#include "vp/config/loader.h"
+#include "vp/cpu/cpu_config.h"
+#include "vp/mem/ddr_config.h"
+#include "vp/traffic/traffic_config.h"
+
+namespace vp {
+
+using config::SourceMap;
+
+struct TraceConfig {
+  std::vector<std::string> categories{"all"};
+  Duration counter_window = Duration::from_us(10);
+};
+
+struct RunConfig {
+  uint64_t frames = 10;
+  Duration sim_time{0};
+  uint64_t seed = 1;
+  bool protocol_checks = true;  // a ProtocolChecker on every socket pair of the bus
+  bool dump_features = false;   // features/frame_NNNNNN.csv: the lists the firmware reports
+  bool dump_tracks = false;     // tracks.csv: the tracks the firmware reports
+  TraceConfig trace;
+};
+
+struct PlatformConfig {
+  CpuConfig cpu;
+  BusConfig bus;
+  DdrConfig ddr;
+};
+
+struct SoftwareConfig {
+  std::string
+      firmware;  // an app name from sw/apps (build/firmware/NAME.elf) or an ELF path; empty: no CPU
+  std::vector<std::string>
+      dump_symbols;  // firmware data objects written to DIR/symbols/NAME.bin at the end
+  // Where each stage of the vision pipeline runs: hw (its IP) or sw (the CPU).
+  struct Mapping {
+    std::string extract = "hw";
+    std::string correlate = "hw";
+  } mapping;
+  // The feature tracker (sw/apps/track).
+  struct Track {
+    uint64_t max_tracks = 20;
+    bool drop_late_frames = true;  // behind the camera: take the newest frame, count the skipped
+    uint64_t window = 12;          // search window half-size, px (grows with each miss)
+    uint64_t max_distance = 20;    // a match: Hamming distance at most this (of 128)
+    uint64_t max_misses = 3;       // a track missed more often in a row is dropped
+    uint64_t min_separation = 16;  // new tracks start this far (px) from the others
+  } track;
+};
+
+struct Scenario : config::Document {
+  Scenario();  // every registered component's section, at its defaults
+  PlatformConfig platform;
+  config::ComponentConfigs devices;  // by component name: "vdma", "fast_brief", ...
+  CameraConfig camera;
+  std::vector<TrafficConfig> traffic;
+  SoftwareConfig software;
+  RunConfig run;
+
+  // The config struct of the registered component `name`.
+  template <class T>
+  const T& device(const std::string& component) const {
+    return devices.get<T>(component);
+  }
+  template <class T>
+  T& device(const std::string& component) {
+    return devices.get<T>(component);
+  }
+
+  void bind(config::Binder& b) override;
+  std::unique_ptr<config::Document> fresh() const override { return std::make_unique<Scenario>(); }
+  std::unique_ptr<config::Document> copy() const override {
+    return std::make_unique<Scenario>(*this);
+  }
+  std::vector<std::string> validate() const override;
+};
+
+namespace config {
+void bind(Binder& b, TraceConfig& c);
+void bind(Binder& b, RunConfig& c);
+void bind(Binder& b, PlatformConfig& c);
+void bind(Binder& b, SoftwareConfig& c);
+void bind(Binder& b, SoftwareConfig::Mapping& c);
+void bind(Binder& b, SoftwareConfig::Track& c);
+void bind(Binder& b, Scenario& c);
+
+// Reads a scenario file (loader.h's rules), then the cross-key rules.
+Scenario load_scenario(const std::string& file, const std::vector<std::string>& overrides = {});
+// A reference of every scenario key: path, kind, default, limits, meaning.
+std::string key_reference();
+
+// software.firmware as a file: an app name is SLAMVP_FIRMWARE_DIR/NAME.elf,
+// anything with a '/' or ending in .elf a path relative to the scenario file.
+// Empty when no firmware is set.
+std::string firmware_path(const Scenario& scenario);
+}  // namespace config
+
+}  // namespace vp

@@ -1,0 +1,130 @@
+#include "firmware_reports.h"
+
+#include <cstdio>
+#include <cstring>
+#include <vector>
+
+#include "ip/fast_brief/model.h"
+#include "vp/config/units.h"
+#include "vp/kernel/files.h"
+
+namespace vp {
+
+FirmwareReports::FirmwareReports(FrameTable& frames, uint64_t ddr_base, uint64_t ddr_size,
+                                 DebugRead read, const FastBriefIp* fast_brief, bool has_vision_ip,
+                                 bool dump_features, bool dump_tracks,
+                                 std::filesystem::path output_dir)
+    : frames_(frames),
+      ddr_base_(ddr_base),
+      ddr_size_(ddr_size),
+      read_(std::move(read)),
+      fast_brief_(fast_brief),
+      dump_features_(dump_features),
+      dump_tracks_(dump_tracks),
+      output_dir_(std::move(output_dir)) {
+  if (has_vision_ip) {
+    pose_column_ = frames.add_time_column("t_pose_ns", true);
+    processed_column_ = frames.add_count_column("processed");
+    matches_column_ = frames.add_count_column("matches");
+  }
+}
+
+std::string FirmwareReports::take_report(const SimControl::Report& r) {
+  return r.kind == SIMCTRL_REPORT_FEATURES ? take_feature_report(r) : take_track_report(r);
+}
+
+std::string FirmwareReports::outside_ddr(uint64_t address, uint64_t bytes) const {
+  if (address >= ddr_base_ && address + bytes <= ddr_base_ + ddr_size_) return {};
+  return "the list at " + format_hex(address) + " (" + std::to_string(bytes) +
+         " bytes) is not inside the DDR";
+}
+
+std::string FirmwareReports::take_feature_report(const SimControl::Report& r) {
+  const std::string what = "feature report for frame " + std::to_string(r.frame) + ": ";
+  const uint64_t bytes = uint64_t{r.count} * FAST_BRIEF_RECORD_BYTES;
+  if (r.count > 65535) return what + std::to_string(r.count) + " records, more than 65535";
+  if (!frames_.has_started(r.frame)) return what + "the camera has not started that frame";
+  if (const std::string problem = outside_ddr(r.address, bytes); !problem.empty())
+    return what + problem;
+  std::vector<fast_brief_record> records(r.count);
+  if (r.count)
+    read_(r.address, reinterpret_cast<uint8_t*>(records.data()), static_cast<unsigned>(bytes));
+  std::string csv = "x,y,score,descriptor\n";
+  static const char* const hex = "0123456789abcdef";
+  for (size_t i = 0; i < records.size(); ++i) {
+    const fast_brief_record& f = records[i];
+    if (f.kind != FAST_BRIEF_KIND_FEATURE)
+      return what + "record " + std::to_string(i) + " at " +
+             format_hex(r.address + i * FAST_BRIEF_RECORD_BYTES) +
+             " is not a feature record (kind " + std::to_string(f.kind) + ")";
+    csv += std::to_string(f.x) + "," + std::to_string(f.y) + "," + std::to_string(f.score) + ",";
+    for (uint8_t b : f.u.descriptor) {
+      csv += hex[b >> 4];
+      csv += hex[b & 15];
+    }
+    csv += "\n";
+  }
+  // With the IP, frames.csv has the frame's list in memory as the IP's DMA
+  // put it there; a list the firmware made itself is in memory when reported.
+  if (fast_brief_ && !frames_.is_set(r.frame, fast_brief_->time_column())) {
+    frames_.set_count(r.frame, fast_brief_->count_column(), r.count);
+    frames_.set_time(r.frame, fast_brief_->time_column(), r.at);
+  }
+  if (dump_features_ && !output_dir_.empty()) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06u.csv", static_cast<unsigned>(r.frame));
+    std::filesystem::create_directories(output_dir_ / "features");
+    write_text_file(output_dir_ / "features" / name, csv);
+  }
+  return {};
+}
+
+std::string FirmwareReports::take_track_report(const SimControl::Report& r) {
+  // Tracks and correlations: 12-byte records each (simctrl/regs.h).
+  static_assert(sizeof(simctrl_track) == 12 && sizeof(simctrl_correlation) == 12);
+  const bool tracks = r.kind == SIMCTRL_REPORT_TRACKS;
+  const std::string what = std::string(tracks ? "track" : "correlation") + " report for frame " +
+                           std::to_string(r.frame) + ": ";
+  const uint64_t bytes = uint64_t{r.count} * sizeof(simctrl_track);
+  if (r.count > 4096) return what + std::to_string(r.count) + " records, more than 4096";
+  if (const std::string problem = outside_ddr(r.address, bytes); !problem.empty())
+    return what + problem;
+  std::vector<uint8_t> bytes_read(bytes);
+  if (r.count) read_(r.address, bytes_read.data(), static_cast<unsigned>(bytes));
+  for (uint32_t i = 0; i < r.count; ++i) {
+    const uint8_t* p = bytes_read.data() + 12 * i;
+    if (tracks) {
+      simctrl_track t;
+      std::memcpy(&t, p, sizeof t);
+      tracks_csv_ += std::to_string(r.frame) + "," + std::to_string(t.track) + "," +
+                     std::to_string(t.x) + "," + std::to_string(t.y) + "," +
+                     std::to_string(t.distance) + "\n";
+    } else {
+      simctrl_correlation c;
+      std::memcpy(&c, p, sizeof c);
+      correlations_csv_ += std::to_string(r.frame) + "," + std::to_string(c.slot) + "," +
+                           std::to_string(c.valid ? 1 : 0) + "," + std::to_string(c.distance) +
+                           "," + std::to_string(c.x) + "," + std::to_string(c.y) + "\n";
+    }
+  }
+  return {};
+}
+
+std::string FirmwareReports::take_frame_done(const SimControl::FrameDone& f) {
+  if (!frames_.has_started(f.frame))
+    return "frame done for frame " + std::to_string(f.frame) + ": the camera has not started it";
+  if (pose_column_ < 0) return {};
+  frames_.set_count(f.frame, processed_column_, f.processed ? 1 : 0);
+  if (!f.processed) return {};
+  frames_.set_count(f.frame, matches_column_, f.matches);
+  frames_.set_time(f.frame, pose_column_, f.at);
+  return {};
+}
+
+void FirmwareReports::write_dumps(const std::filesystem::path& dir) const {
+  if (!dump_tracks_) return;
+  write_text_file(dir / "tracks.csv", "frame,track,x,y,distance\n" + tracks_csv_);
+  write_text_file(dir / "correlations.csv", "frame,slot,valid,distance,x,y\n" + correlations_csv_);
+}
+
+}  // namespace vp

@@ -1,0 +1,53 @@
+// What the firmware hands over through sim control (vp/periph/simctrl): the
+// feature, track and correlation lists it reports and the end of each
+// frame's processing. Decoded here from DDR into frames.csv's columns and
+// the run's dumps (features/frame_NNNNNN.csv, tracks.csv, correlations.csv).
+// A list that cannot be read names the frame and why; sim control turns it
+// into the firmware's bus error.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "vp/kernel/frame_table.h"
+#include "vp/periph/simctrl/simctrl.h"
+
+namespace vp {
+
+class FastBriefIp;
+
+class FirmwareReports {
+ public:
+  // `read`: a debug read of the DDR at a physical address (throws on failure).
+  using DebugRead = std::function<void(uint64_t address, uint8_t* data, unsigned length)>;
+
+  // With a vision IP (`fast_brief`, `has_vision_ip`), a frame is done when the
+  // firmware has processed it: frames.csv gains t_pose_ns, processed, matches.
+  FirmwareReports(FrameTable& frames, uint64_t ddr_base, uint64_t ddr_size, DebugRead read,
+                  const FastBriefIp* fast_brief, bool has_vision_ip, bool dump_features,
+                  bool dump_tracks, std::filesystem::path output_dir);
+
+  // Each returns why the report cannot be taken (empty: taken).
+  std::string take_report(const SimControl::Report& r);
+  std::string take_frame_done(const SimControl::FrameDone& f);
+  // run.dump_tracks: tracks.csv and correlations.csv in `dir`.
+  void write_dumps(const std::filesystem::path& dir) const;
+
+ private:
+  std::string take_feature_report(const SimControl::Report& r);
+  std::string take_track_report(const SimControl::Report& r);
+  std::string outside_ddr(uint64_t address, uint64_t bytes) const;
+
+  FrameTable& frames_;
+  uint64_t ddr_base_, ddr_size_;
+  DebugRead read_;
+  const FastBriefIp* fast_brief_;
+  int pose_column_ = -1;  // t_pose_ns: the firmware has processed the frame
+  int processed_column_ = -1, matches_column_ = -1;
+  bool dump_features_, dump_tracks_;
+  std::string tracks_csv_, correlations_csv_;
+  std::filesystem::path output_dir_;
+};
+
+}  // namespace vp

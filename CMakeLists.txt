@@ -57,8 +57,8 @@ ExternalProject_Add(firmware
   BUILD_ALWAYS ON
   INSTALL_COMMAND "")
 
-add_subdirectory(ip)
 add_subdirectory(vp)
+add_subdirectory(ip)  # after vp: each IP adds its sources to vp's libraries
 
 enable_testing()
 add_subdirectory(tests)

@@ -1,8 +1,10 @@
-# The vision IPs' algorithm cores: plain C++, no SystemC (models link them; so do tests and tools).
-add_library(fast_brief_core STATIC fast_brief/core.cpp fast_brief/stream_extractor.cpp fast_brief/line_buffers.cpp)
-target_include_directories(fast_brief_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fast_brief_core PRIVATE slamvp_warnings)
-
-add_library(correlator_core STATIC correlator/core.cpp correlator/stream_correlator.cpp)
-target_include_directories(correlator_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(correlator_core PUBLIC fast_brief_core PRIVATE slamvp_warnings)
+# One folder per vision IP, each with a CMakeLists.txt of its own: its
+# algorithm core (a library of plain C++, no SystemC, that models, tests and
+# tools link), its scenario section (into slamvp_scenario) and its model
+# (into slamvp_core). A new IP's folder is picked up here by itself.
+file(GLOB SLAMVP_IP_FOLDERS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(folder ${SLAMVP_IP_FOLDERS})
+  if(EXISTS ${folder}/CMakeLists.txt)
+    add_subdirectory(${folder})
+  endif()
+endforeach()

@@ -8,7 +8,8 @@ add_library(slamvp_config STATIC
 target_include_directories(slamvp_config PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slamvp_config PUBLIC yaml-cpp PRIVATE slamvp_warnings)
 
-# The scenario: each component's config struct and keys (from its own folder),
+# The scenario: each component's config struct and keys (from its own folder;
+# the IPs' folders add theirs, ip/CMakeLists.txt),
 # the registered components' sections, the cross-key rules. No SystemC.
 add_library(slamvp_scenario STATIC
   scenario/scenario.cpp
@@ -22,8 +23,6 @@ add_library(slamvp_scenario STATIC
   traffic/traffic_config.cpp
   periph/vdma/vdma_config.cpp
   periph/axi_dma/dma_config.cpp
-  ${PROJECT_SOURCE_DIR}/ip/fast_brief/config.cpp
-  ${PROJECT_SOURCE_DIR}/ip/correlator/config.cpp
 )
 target_link_libraries(slamvp_scenario PUBLIC slamvp_config PRIVATE slamvp_warnings)
 # Where `software.firmware: NAME` finds NAME.elf.
@@ -67,8 +66,6 @@ add_library(slamvp_core STATIC
   periph/timer/global_timer.cpp
   periph/vdma/vdma.cpp
   periph/axi_dma/axi_dma.cpp
-  ${PROJECT_SOURCE_DIR}/ip/fast_brief/model.cpp
-  ${PROJECT_SOURCE_DIR}/ip/correlator/model.cpp
   camera/camera.cpp
   kernel/frame_table.cpp
   kernel/files.cpp
@@ -78,7 +75,7 @@ add_library(slamvp_core STATIC
   top/run.cpp
 )
 pkg_check_modules(Unicorn REQUIRED IMPORTED_TARGET unicorn)
-target_link_libraries(slamvp_core PUBLIC slamvp_scenario slamvp_systemc nlohmann_json::nlohmann_json PkgConfig::Unicorn fast_brief_core correlator_core ${OpenCV_LIBS}
+target_link_libraries(slamvp_core PUBLIC slamvp_scenario slamvp_systemc nlohmann_json::nlohmann_json PkgConfig::Unicorn ${OpenCV_LIBS}
                                   PRIVATE slamvp_warnings)
 
 add_executable(slamvp cli/main.cpp)

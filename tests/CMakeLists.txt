@@ -34,6 +34,12 @@ add_executable(slamvp_model_tests
   unit/test_fast_brief_model.cpp
   unit/test_correlator_core.cpp
   unit/test_correlator_model.cpp
+  unit/test_axi_dma.cpp
+  unit/test_uart.cpp
+  unit/test_gic.cpp
+  unit/test_global_timer.cpp
+  unit/test_simctrl.cpp
+  unit/test_tracemark.cpp
   support/process.cpp
 )
 target_link_libraries(slamvp_model_tests PRIVATE slamvp_core fast_brief_core correlator_core GTest::gtest slamvp_warnings)

@@ -9,6 +9,7 @@
 #include "ip/correlator/core.h"
 #include "ip/correlator/model.h"
 #include "model_fixtures.h"
+#include "tests/support/device_bench.h"
 #include "tests/support/services.h"
 #include "vp/camera/camera.h"
 #include "vp/camera/synthetic_scene.h"
@@ -239,4 +240,17 @@ TEST(CorrelatorModel, WithoutTheSchedulerTheFirstNEnabledSlotsAreServed) {
   EXPECT_FALSE(b.result(2).valid);
   EXPECT_EQ(b.reg(false, CORR_SLOT(2) + CORR_SLOT_CORE), CORR_NO_CORE);
   EXPECT_EQ(b.reg(false, CORR_STATUS) & CORR_STATUS_UNSCHEDULED, CORR_STATUS_UNSCHEDULED);
+}
+
+TEST(CorrelatorModel, RegistersFollowTheirTable) {
+  test::ServiceSet shared;
+  vp::CorrelatorConfig config;
+  config.n = 12;
+  vp::CorrelatorIp ip("correlator", shared.services, config, small_camera());
+  test::RegisterPort cpu(ip);
+  sc_core::sc_start(sc_core::SC_ZERO_TIME);
+  std::map<uint32_t, uint32_t> at_reset{{CORR_CORES, 12}};
+  for (unsigned s = 0; s < CORR_MAX_SLOTS; ++s)
+    at_reset[CORR_SLOT(s) + CORR_SLOT_CORE] = CORR_NO_CORE;  // no slot served yet
+  test::expect_register_table_behaviour(ip, cpu, at_reset);
 }

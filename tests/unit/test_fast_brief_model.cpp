@@ -12,6 +12,7 @@
 #include "ip/fast_brief/core.h"
 #include "ip/fast_brief/model.h"
 #include "model_fixtures.h"
+#include "tests/support/device_bench.h"
 #include "tests/support/services.h"
 #include "vp/camera/camera.h"
 #include "vp/camera/synthetic_scene.h"
@@ -377,4 +378,17 @@ TEST(FastBriefModel, PixelModeGivesTheSameRecordsAtTheSameTimes) {
     EXPECT_EQ(line.timings[i].entered, pixel.timings[i].entered) << i;
     EXPECT_EQ(line.timings[i].in_memory, pixel.timings[i].in_memory) << i;
   }
+}
+
+TEST(FastBriefModel, RegistersFollowTheirTableWithTheScenariosResetValues) {
+  test::ServiceSet shared;
+  vp::FastBriefConfig config = ip_config(700);
+  config.threshold = 33;
+  vp::FastBriefIp ip("ip", shared.services, config, vp::CameraConfig{});
+  test::RegisterPort cpu(ip);
+  sc_core::sc_start(sc_core::SC_ZERO_TIME);
+  test::expect_register_table_behaviour(ip, cpu,
+                                        {{FAST_BRIEF_CONTROL, FAST_BRIEF_CONTROL_NMS},
+                                         {FAST_BRIEF_THRESHOLD, 33},
+                                         {FAST_BRIEF_MAX_FEATURES, 700}});
 }

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "model_fixtures.h"
+#include "tests/support/device_bench.h"
 #include "tests/support/services.h"
 #include "vp/camera/camera.h"
 #include "vp/periph/vdma/regs.h"
@@ -178,4 +179,16 @@ TEST(VdmaModel, ParkModeWritesEveryFrameIntoTheParkedBuffer) {
   EXPECT_EQ(b.access(false, VDMA_PARK_PTR) >> VDMA_PARK_WR_STORE_SHIFT & 0x1Fu, 1u);
   EXPECT_EQ(b.memory.bytes[0x3000 + 100 * 7 + 63], static_cast<uint8_t>(63 + 21 + 7));  // frame 1
   EXPECT_EQ(b.memory.bytes[0x1000], 0);  // buffer 0 untouched
+}
+
+TEST(Vdma, RegistersFollowTheirTable) {
+  test::ServiceSet shared;
+  vp::Vdma vdma("vdma", shared.services, vp::VdmaConfig{}, 8);
+  test::AtMemory memory("memory");
+  vdma.master.socket.bind(memory.socket);
+  test::RegisterPort cpu(vdma);
+  sc_core::sc_start(sc_core::SC_ZERO_TIME);
+  // Halted, and one frame to the next frame-count interrupt (IRQFrameCount 0 acts as 1).
+  test::expect_register_table_behaviour(
+      vdma, cpu, {{VDMA_S2MM_SR, VDMA_SR_HALTED | (1u << VDMA_SR_IRQ_FRAME_COUNT_SHIFT)}});
 }

@@ -133,6 +133,15 @@ bool RegisterBank::peek(uint32_t offset, uint32_t& value) const {
   return true;
 }
 
+bool RegisterBank::has_side_effects(uint32_t offset) const {
+  const Hooks& h = hooks_[slot(offset).entry];
+  return h.on_read || h.on_write;
+}
+
+bool RegisterBank::is_computed(uint32_t offset) const {
+  return static_cast<bool>(hooks_[slot(offset).entry].compute);
+}
+
 void RegisterBank::transport(tlm::tlm_generic_payload& gp, const sc_core::sc_time& time) {
   if (gp.get_command() == tlm::TLM_IGNORE_COMMAND) {
     gp.set_response_status(tlm::TLM_OK_RESPONSE);

@@ -107,6 +107,10 @@ class RegisterBank {
   unsigned transport_dbg(tlm::tlm_generic_payload& gp);
   // What a debug read of one register returns (false: no register there).
   bool peek(uint32_t offset, uint32_t& value) const;
+  // Whether the device acts on a bus read or write of the register at
+  // `offset` (its compute, on_read or on_write callbacks), beyond the table's rule.
+  bool has_side_effects(uint32_t offset) const;
+  bool is_computed(uint32_t offset) const;
 
   // The table, for tests and documentation.
   const RegisterInfo* table() const { return table_; }

@@ -1,0 +1,67 @@
+// GIC-lite (vp/periph/gic): its register table, priorities, preemption,
+// acknowledge and end of interrupt, and a debugger's read of ACK.
+#include <gtest/gtest.h>
+
+#include "tests/support/device_bench.h"
+#include "tests/support/services.h"
+#include "vp/periph/gic/gic.h"
+#include "vp/periph/gic/regs.h"
+
+namespace {
+struct Bench {
+  test::ServiceSet shared;
+  vp::GicLite gic{"gic", shared.services};
+  test::RegisterPort cpu{gic};
+  Bench() { sc_core::sc_start(sc_core::SC_ZERO_TIME); }
+  bool irq() {
+    sc_core::sc_start(sc_core::SC_ZERO_TIME);  // let the signal settle
+    return gic.cpu_irq.read();
+  }
+};
+}  // namespace
+
+TEST(Gic, RegistersFollowTheirTable) {
+  Bench b;
+  test::expect_register_table_behaviour(b.gic, b.cpu);
+}
+
+TEST(Gic, TheMostUrgentEnabledInputInterruptsAndAMoreUrgentOnePreemptsItsHandler) {
+  Bench b;
+  b.cpu.write(GIC_PRIORITY(4), 0x80);
+  b.cpu.write(GIC_PRIORITY(7), 0x40);  // more urgent
+  b.cpu.write(GIC_ENABLE_SET, (1u << 4) | (1u << 7));
+  b.gic.raise(4);
+  EXPECT_FALSE(b.irq());  // delivery off
+  b.cpu.write(GIC_CTRL, 1);
+  EXPECT_TRUE(b.irq());
+  EXPECT_EQ(b.cpu.read(GIC_ACK), 4u);
+  EXPECT_EQ(b.cpu.read(GIC_ACTIVE), 1u << 4);
+  EXPECT_FALSE(b.irq());  // 4 is active: nothing else pending
+  b.gic.raise(7);
+  EXPECT_TRUE(b.irq());  // 0x40 < 0x80: preempts
+  EXPECT_EQ(b.cpu.read(GIC_ACK), 7u);
+  b.gic.raise(4);
+  EXPECT_FALSE(b.irq());  // 4 again pending, but not more urgent than the running 7
+  b.cpu.write(GIC_EOI, 7);
+  EXPECT_FALSE(b.irq());  // 4 is still active
+  b.cpu.write(GIC_EOI, 4);
+  EXPECT_TRUE(b.irq());  // its second edge
+  b.cpu.write(GIC_ENABLE_CLR, 1u << 4);
+  EXPECT_FALSE(b.irq());
+  EXPECT_EQ(b.cpu.read(GIC_ACK), GIC_SPURIOUS);
+}
+
+TEST(Gic, ADebuggerReadingAckAcknowledgesNothing) {
+  Bench b;
+  b.cpu.write(GIC_CTRL, 1);
+  b.cpu.write(GIC_ENABLE_SET, 1u << 5);
+  b.cpu.write(GIC_SET_PENDING, 1u << 5);
+  uint32_t v = 0;
+  ASSERT_EQ(b.cpu.debug_read(GIC_ACK, &v), 4u);
+  EXPECT_EQ(v, 5u);                             // what a read would return...
+  EXPECT_EQ(b.cpu.read(GIC_PENDING), 1u << 5);  // ...without taking it
+  EXPECT_EQ(b.cpu.read(GIC_ACTIVE), 0u);
+  EXPECT_TRUE(b.irq());
+  EXPECT_EQ(b.cpu.read(GIC_ACK), 5u);  // the bus read does
+  EXPECT_EQ(b.cpu.read(GIC_PENDING), 0u);
+}

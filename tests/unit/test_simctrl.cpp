@@ -1,0 +1,74 @@
+// Sim control (vp/periph/simctrl): its register table, the software settings
+// it serves, the exit, and reports handed over or refused with a reason.
+#include <gtest/gtest.h>
+
+#include "tests/support/device_bench.h"
+#include "tests/support/services.h"
+#include "vp/periph/simctrl/regs.h"
+#include "vp/periph/simctrl/simctrl.h"
+
+namespace {
+struct Bench {
+  test::ServiceSet shared;
+  vp::SimControl simctrl{"simctrl", shared.services, SIMCTRL_MAPPING_CORRELATE_SW,
+                         std::array<uint32_t, SIMCTRL_PARAMS>{20, 1, 12, 30, 3, 16}};
+  test::RegisterPort cpu{simctrl};
+  Bench() { sc_core::sc_start(sc_core::SC_ZERO_TIME); }
+};
+}  // namespace
+
+TEST(SimControl, RegistersFollowTheirTableWithTheScenariosSettings) {
+  Bench b;
+  std::map<uint32_t, uint32_t> settings{{SIMCTRL_MAPPING, SIMCTRL_MAPPING_CORRELATE_SW}};
+  const uint32_t params[] = {20, 1, 12, 30, 3, 16};
+  for (unsigned i = 0; i < SIMCTRL_PARAMS; ++i) settings[SIMCTRL_PARAM(i)] = params[i];
+  test::expect_register_table_behaviour(b.simctrl, b.cpu, settings);
+}
+
+TEST(SimControl, ExitEndsTheRunWithTheWrittenCode) {
+  Bench b;
+  int code = 0;
+  b.simctrl.on_exit = [&](int c) { code = c; };
+  b.cpu.write(SIMCTRL_EXIT, static_cast<uint32_t>(-3));
+  EXPECT_EQ(code, -3);
+}
+
+TEST(SimControl, AReportCarriesItsRegistersAndTheFirmwaresTime) {
+  Bench b;
+  vp::SimControl::Report got{};
+  b.simctrl.on_report = [&](const vp::SimControl::Report& r) {
+    got = r;
+    return std::string();
+  };
+  b.cpu.write(SIMCTRL_REPORT_FRAME, 7);
+  b.cpu.write(SIMCTRL_REPORT_ADDRESS, 0x1000);
+  b.cpu.write(SIMCTRL_REPORT_COUNT, 42);
+  b.cpu.write(SIMCTRL_REPORT_COMMIT, SIMCTRL_REPORT_TRACKS, sc_core::sc_time(5, sc_core::SC_US));
+  EXPECT_EQ(got.kind, SIMCTRL_REPORT_TRACKS);
+  EXPECT_EQ(got.frame, 7u);
+  EXPECT_EQ(got.address, 0x1000u);
+  EXPECT_EQ(got.count, 42u);
+  EXPECT_EQ(got.at, sc_core::sc_time(5, sc_core::SC_US));
+}
+
+TEST(SimControl, ARefusedReportIsABusErrorWhoseReasonReachesTheInitiator) {
+  Bench b;
+  b.simctrl.on_report = [](const vp::SimControl::Report& r) {
+    return "frame " + std::to_string(r.frame) + " has not started";
+  };
+  b.simctrl.on_frame_done = [](const vp::SimControl::FrameDone&) -> std::string {
+    throw std::runtime_error("disk full");
+  };
+  uint32_t kind = SIMCTRL_REPORT_FEATURES;
+  EXPECT_EQ(b.cpu.access(tlm::TLM_WRITE_COMMAND, SIMCTRL_REPORT_COMMIT, kind),
+            tlm::TLM_GENERIC_ERROR_RESPONSE);
+  EXPECT_EQ(b.cpu.reason, "frame 0 has not started");
+  uint32_t unknown = 9;
+  EXPECT_EQ(b.cpu.access(tlm::TLM_WRITE_COMMAND, SIMCTRL_REPORT_COMMIT, unknown),
+            tlm::TLM_GENERIC_ERROR_RESPONSE);
+  EXPECT_EQ(b.cpu.reason, "simctrl: unknown report kind 9");
+  uint32_t processed = 1;
+  EXPECT_EQ(b.cpu.access(tlm::TLM_WRITE_COMMAND, SIMCTRL_FRAME_DONE, processed),
+            tlm::TLM_GENERIC_ERROR_RESPONSE);
+  EXPECT_EQ(b.cpu.reason, "simctrl: frame done: disk full");
+}

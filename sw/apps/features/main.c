@@ -13,6 +13,7 @@
 #include <stdint.h>
 #include <stdio.h>
 
+#include "capture.h"
 #include "dma.h"
 #include "fast_brief.h"
 #include "fast_brief_sw.h"
@@ -39,15 +40,12 @@ static volatile int vdma_frames, lists_done, dma_errors, overflows;
 
 static void on_vdma(unsigned id) {
   (void)id;
-  const uint32_t status = vdma_s2mm_status();
-  vdma_s2mm_clear(status & (VDMA_SR_FRMCNT_IRQ | VDMA_SR_ERR_IRQ));
-  if (status & VDMA_SR_FRMCNT_IRQ) ++vdma_frames;
+  if (capture_vdma_interrupt() & VDMA_SR_FRMCNT_IRQ) ++vdma_frames;
 }
 
 static void on_dma(unsigned id) {
   (void)id;
-  const uint32_t status = dma_status(DMA_CHANNEL_S2MM);
-  dma_clear(DMA_CHANNEL_S2MM, status & (DMA_SR_IOC_IRQ | DMA_SR_ERR_IRQ));
+  const uint32_t status = capture_list_interrupt();
   if (status & DMA_SR_IOC_IRQ) ++lists_done;
   if (status & DMA_SR_ERR_IRQ) ++dma_errors;
 }
@@ -95,14 +93,8 @@ int main(void) {
                                                   FRAME_BUFFER_BASE + FRAME_BUFFER_SPACING,
                                                   FRAME_BUFFER_BASE + 2 * FRAME_BUFFER_SPACING};
   const struct vdma_s2mm_config capture = {buffers, FRAME_BUFFERS, WIDTH, HEIGHT, WIDTH, 1, 1, 1};
-  vdma_reset();
-  vdma_s2mm_start(&capture);
-  if (!software) {
-    dma_reset();
-    dma_run(DMA_CHANNEL_S2MM, DMA_CR_IOC_IRQ_EN | DMA_CR_ERR_IRQ_EN, 0);
-    fast_brief_arm(LIST_BASE, capacity);
-    fast_brief_start(&config, FAST_BRIEF_CONTROL_IRQ_OVERFLOW);
-  }
+  capture_start_frames(&capture);
+  if (!software) CAPTURE_START_LISTS(LIST_BASE, capacity, &config, FAST_BRIEF_CONTROL_IRQ_OVERFLOW);
 
   for (unsigned k = 0;; ++k) {
     unsigned frame = k, count = 0, dropped = 0;

@@ -21,6 +21,7 @@
 
 #include "correlator.h"
 #include "correlator_sw.h"
+#include "capture.h"
 #include "dma.h"
 #include "fast_brief.h"
 #include "gic.h"
@@ -64,15 +65,12 @@ static volatile uint32_t list_frame[LISTS];
 
 static void on_vdma(unsigned id) {
   (void)id;
-  const uint32_t status = vdma_s2mm_status();
-  vdma_s2mm_clear(status & (VDMA_SR_FRMCNT_IRQ | VDMA_SR_ERR_IRQ));
-  if (status & VDMA_SR_FRMCNT_IRQ) ++vdma_frames;
+  if (capture_vdma_interrupt() & VDMA_SR_FRMCNT_IRQ) ++vdma_frames;
 }
 
 static void on_dma(unsigned id) {
   (void)id;
-  const uint32_t status = dma_status(DMA_CHANNEL_S2MM);
-  dma_clear(DMA_CHANNEL_S2MM, status & (DMA_SR_IOC_IRQ | DMA_SR_ERR_IRQ));
+  const uint32_t status = capture_list_interrupt();
   if (status & DMA_SR_ERR_IRQ) ++errors;
   if (!(status & DMA_SR_IOC_IRQ)) return;
   const unsigned b = (unsigned)lists_done % LISTS;
@@ -183,12 +181,8 @@ int main(void) {
     buffers[i] = FRAME_BUFFER_BASE + i * FRAME_BUFFER_SPACING;
   const struct vdma_s2mm_config capture = {buffers, FRAME_BUFFERS, WIDTH, HEIGHT, WIDTH, 1, 1, 1};
   for (unsigned b = 0; b < LISTS; ++b) list_frame[b] = 0xFFFFFFFFu;
-  vdma_reset();
-  vdma_s2mm_start(&capture);
-  dma_reset();
-  dma_run(DMA_CHANNEL_S2MM, DMA_CR_IOC_IRQ_EN | DMA_CR_ERR_IRQ_EN, 0);
-  fast_brief_arm(LIST_BASE, capacity);
-  fast_brief_start(&config, 0);
+  capture_start_frames(&capture);
+  CAPTURE_START_LISTS(LIST_BASE, capacity, &config, 0);
   int armed = 0; /* correlator armings: each ends with a DONE interrupt */
   if (!correlate_sw) {
     correlator_arm(CORR_CONTROL_IRQ_DONE); /* no slots yet: frame 0 only starts the loop */

@@ -10,6 +10,8 @@
 #include <tlm>
 #include <vector>
 
+#include "tests/support/device_bench.h"
+#include "tests/support/services.h"
 #include "vp/bus/transaction_timing.h"
 
 namespace test {
@@ -83,6 +85,21 @@ struct AtMemory : sc_core::sc_module {
     phase = tlm::BEGIN_RESP;
     delay = sc_core::sc_time(10, sc_core::SC_NS);
     return tlm::TLM_UPDATED;
+  }
+};
+
+// A DMA engine (VDMA, AXI DMA) on the shared services, its AXI master on an
+// AtMemory of 64 KiB, its registers on a port; elaborated.
+template <class Engine, class Config>
+struct EngineBench {
+  ServiceSet shared;
+  Engine engine;
+  AtMemory memory{"memory"};
+  RegisterPort cpu;
+  explicit EngineBench(const Config& config, const char* name = "engine")
+      : engine(name, shared.services, config, 8), cpu(engine) {
+    engine.master.socket.bind(memory.socket);
+    sc_core::sc_start(sc_core::SC_ZERO_TIME);
   }
 };
 

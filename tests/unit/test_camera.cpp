@@ -5,44 +5,20 @@
 #include <map>
 #include <tuple>
 
+#include "tests/support/image_sources.h"
 #include "vp/camera/camera.h"
 
 using vp::ps_time;
 
 namespace {
-// A known image per frame: pixel (x, y) of frame n is (x + 3y + 7n) mod 256.
-class PatternSource : public vp::ImageSource {
- public:
-  PatternSource(int width, int height, std::optional<uint64_t> frames = std::nullopt)
-      : width_(width), height_(height), frames_(frames) {}
-  vp::SourceFrame frame(uint64_t n, double start_s) override {
-    vp::SourceFrame f;
-    f.grey.create(height_, width_, CV_8UC1);
-    for (int y = 0; y < height_; ++y)
-      for (int x = 0; x < width_; ++x)
-        f.grey.at<uint8_t>(y, x) = static_cast<uint8_t>(x + 3 * y + 7 * static_cast<int>(n));
-    f.stamp = start_s;
-    return f;
-  }
-  std::optional<uint64_t> count() const override { return frames_; }
+using PatternSource = test::RampSource;  // pixel (x, y) of frame n: (x + 3y + 7n) mod 256
 
- private:
-  int width_, height_;
-  std::optional<uint64_t> frames_;
-};
-
-struct CameraBench {
-  vp::Tracer tracer;
-  vp::StatsRegistry stats;
-  vp::FrameTable frames{tracer};
-  vp::GroundTruthRecorder truth{{}};
-  vp::Camera camera;
+struct CameraBench : test::CameraRig {
   explicit CameraBench(const vp::CameraConfig& c = {},
                        std::optional<uint64_t> source_frames = std::nullopt)
-      : camera("camera", c,
-               std::make_unique<PatternSource>(static_cast<int>(c.width),
-                                               static_cast<int>(c.height), source_frames),
-               truth, frames, stats, tracer) {}
+      : CameraRig("camera", c,
+                  std::make_unique<PatternSource>(static_cast<int>(c.width),
+                                                  static_cast<int>(c.height), source_frames)) {}
 };
 }  // namespace
 

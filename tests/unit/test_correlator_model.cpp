@@ -10,26 +10,11 @@
 #include "ip/correlator/model.h"
 #include "model_fixtures.h"
 #include "tests/support/device_bench.h"
-#include "tests/support/services.h"
+#include "tests/support/image_sources.h"
 #include "vp/camera/camera.h"
 #include "vp/camera/synthetic_scene.h"
 
 namespace {
-
-class OneImage : public vp::ImageSource {
- public:
-  explicit OneImage(cv::Mat m) : image_(std::move(m)) {}
-  vp::SourceFrame frame(uint64_t, double s) override {
-    vp::SourceFrame f;
-    f.grey = image_.clone();
-    f.stamp = s;
-    return f;
-  }
-  std::optional<uint64_t> count() const override { return std::nullopt; }
-
- private:
-  cv::Mat image_;
-};
 
 fast_brief::ImageView view(const cv::Mat& m) {
   return {m.data, m.cols, m.rows, static_cast<std::ptrdiff_t>(m.step)};
@@ -56,20 +41,15 @@ vp::CameraConfig small_camera() {
 }
 
 struct Bench {
-  test::ServiceSet shared;
-  vp::Tracer& tracer = shared.tracer;
-  vp::StatsRegistry& stats = shared.stats;
-  vp::FrameTable& frames = shared.frames;
-  vp::GroundTruthRecorder truth{{}};
   cv::Mat image;
-  vp::Camera camera;
+  test::CameraRig shared;
+  vp::Camera& camera = shared.camera;
   vp::CorrelatorIp ip;
   test::TestInitiator regs;
   int interrupts = 0;
   Bench(const std::string& name, const vp::CorrelatorConfig& c, cv::Mat img)
       : image(img),
-        camera((name + "_camera").c_str(), small_camera(), std::make_unique<OneImage>(img), truth,
-               frames, stats, tracer),
+        shared(name + "_camera", small_camera(), std::make_unique<test::ImageList>(img)),
         ip((name + "_ip").c_str(), shared.services, c, small_camera()),
         regs((name + "_regs").c_str()) {
     camera.subscribe(ip);

@@ -13,7 +13,7 @@
 #include "ip/fast_brief/model.h"
 #include "model_fixtures.h"
 #include "tests/support/device_bench.h"
-#include "tests/support/services.h"
+#include "tests/support/image_sources.h"
 #include "vp/camera/camera.h"
 #include "vp/camera/synthetic_scene.h"
 #include "vp/periph/axi_dma/axi_dma.h"
@@ -24,20 +24,6 @@ namespace fs = std::filesystem;
 namespace {
 
 // Frame n is images[n % size].
-class Images : public vp::ImageSource {
- public:
-  explicit Images(std::vector<cv::Mat> images) : images_(std::move(images)) {}
-  vp::SourceFrame frame(uint64_t n, double s) override {
-    vp::SourceFrame f;
-    f.grey = images_[n % images_.size()].clone();
-    f.stamp = s;
-    return f;
-  }
-  std::optional<uint64_t> count() const override { return std::nullopt; }
-
- private:
-  std::vector<cv::Mat> images_;
-};
 
 struct Setting {
   int threshold;
@@ -76,12 +62,10 @@ vp::FastBriefConfig ip_config(uint64_t max_features = 65535, uint64_t fifo = 204
 int drivers_running = 0;  // the simulation stops when the last armed driver is done
 
 struct Chain : sc_core::sc_module {
-  test::ServiceSet shared;
-  vp::Tracer& tracer = shared.tracer;
+  test::CameraRig shared;
   vp::StatsRegistry& stats = shared.stats;
   vp::FrameTable& frames = shared.frames;
-  vp::GroundTruthRecorder truth{{}};
-  vp::Camera camera;
+  vp::Camera& camera = shared.camera;
   vp::FastBriefIp ip;
   vp::AxiDma dma;
   test::AtMemory memory;
@@ -96,8 +80,7 @@ struct Chain : sc_core::sc_module {
   Chain(sc_core::sc_module_name n, const vp::CameraConfig& cam, std::vector<cv::Mat> images,
         std::vector<Setting> per_frame, const vp::FastBriefConfig& config = ip_config())
       : sc_module(n),
-        camera("camera", cam, std::make_unique<Images>(std::move(images)), truth, frames, stats,
-               tracer),
+        shared("camera", cam, std::make_unique<test::ImageList>(std::move(images))),
         ip("ip", shared.services, config, cam),
         dma("dma", shared.services, dma_config(), 8),
         memory("memory", (config.max_features + 1) * FAST_BRIEF_RECORD_BYTES),

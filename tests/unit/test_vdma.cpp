@@ -9,7 +9,7 @@
 
 #include "model_fixtures.h"
 #include "tests/support/device_bench.h"
-#include "tests/support/services.h"
+#include "tests/support/image_sources.h"
 #include "vp/camera/camera.h"
 #include "vp/periph/vdma/regs.h"
 #include "vp/periph/vdma/vdma.h"
@@ -17,19 +17,6 @@
 namespace {
 
 // A small camera: 64 x 8 active in 80 x 10 clocks; pixel (x, y) of frame n = x + 3y + 7n.
-class Pattern : public vp::ImageSource {
- public:
-  vp::SourceFrame frame(uint64_t n, double s) override {
-    vp::SourceFrame f;
-    f.grey.create(8, 64, CV_8UC1);
-    for (int y = 0; y < 8; ++y)
-      for (int x = 0; x < 64; ++x)
-        f.grey.at<uint8_t>(y, x) = static_cast<uint8_t>(x + 3 * y + 7 * static_cast<int>(n));
-    f.stamp = s;
-    return f;
-  }
-  std::optional<uint64_t> count() const override { return std::nullopt; }
-};
 
 vp::CameraConfig small_camera() {
   vp::CameraConfig c;
@@ -48,12 +35,10 @@ struct RegisterMaster : sc_core::sc_module {
 };
 
 struct Bench {
-  test::ServiceSet shared;
-  vp::Tracer& tracer = shared.tracer;
+  test::CameraRig shared;
   vp::StatsRegistry& stats = shared.stats;
   vp::FrameTable& frames = shared.frames;
-  vp::GroundTruthRecorder truth{{}};
-  vp::Camera camera;
+  vp::Camera& camera = shared.camera;
   vp::VdmaConfig config;
   vp::Vdma vdma;
   test::AtMemory memory{"memory"};
@@ -61,7 +46,7 @@ struct Bench {
   int interrupts = 0;
 
   explicit Bench(vp::VdmaConfig c)
-      : camera("camera", small_camera(), std::make_unique<Pattern>(), truth, frames, stats, tracer),
+      : shared("camera", small_camera(), std::make_unique<test::RampSource>(64, 8)),
         config(c),
         vdma("vdma", shared.services, config, 8) {
     camera.subscribe(vdma);
@@ -182,13 +167,8 @@ TEST(VdmaModel, ParkModeWritesEveryFrameIntoTheParkedBuffer) {
 }
 
 TEST(Vdma, RegistersFollowTheirTable) {
-  test::ServiceSet shared;
-  vp::Vdma vdma("vdma", shared.services, vp::VdmaConfig{}, 8);
-  test::AtMemory memory("memory");
-  vdma.master.socket.bind(memory.socket);
-  test::RegisterPort cpu(vdma);
-  sc_core::sc_start(sc_core::SC_ZERO_TIME);
+  test::EngineBench<vp::Vdma, vp::VdmaConfig> b(vp::VdmaConfig{}, "vdma");
   // Halted, and one frame to the next frame-count interrupt (IRQFrameCount 0 acts as 1).
   test::expect_register_table_behaviour(
-      vdma, cpu, {{VDMA_S2MM_SR, VDMA_SR_HALTED | (1u << VDMA_SR_IRQ_FRAME_COUNT_SHIFT)}});
+      b.engine, b.cpu, {{VDMA_S2MM_SR, VDMA_SR_HALTED | (1u << VDMA_SR_IRQ_FRAME_COUNT_SHIFT)}});
 }

@@ -1,0 +1,75 @@
+// Image sources for tests that feed a camera by hand, and a camera with its
+// services and ground truth ready to subscribe models to.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tests/support/services.h"
+#include "vp/camera/camera.h"
+#include "vp/camera/ground_truth.h"
+#include "vp/camera/image_source.h"
+
+namespace test {
+
+// Frame n is images[n % size] (one image: every frame the same); unbounded
+// unless `frames` says how many there are.
+class ImageList : public vp::ImageSource {
+ public:
+  explicit ImageList(std::vector<cv::Mat> images, std::optional<uint64_t> frames = std::nullopt)
+      : images_(std::move(images)), frames_(frames) {}
+  explicit ImageList(cv::Mat image) : ImageList(std::vector<cv::Mat>{std::move(image)}) {}
+  vp::SourceFrame frame(uint64_t n, double start_s) override {
+    vp::SourceFrame f;
+    f.grey = images_[n % images_.size()].clone();
+    f.stamp = start_s;
+    return f;
+  }
+  std::optional<uint64_t> count() const override { return frames_; }
+
+ private:
+  std::vector<cv::Mat> images_;
+  std::optional<uint64_t> frames_;
+};
+
+// A width x height ramp that differs in every frame: pixel (x, y) of frame n
+// is x + 3 y + 7 n (mod 256), so a test can tell every byte's origin.
+class RampSource : public vp::ImageSource {
+ public:
+  RampSource(int width, int height, std::optional<uint64_t> frames = std::nullopt)
+      : width_(width), height_(height), frames_(frames) {}
+  static uint8_t pixel(int x, int y, uint64_t n) {
+    return static_cast<uint8_t>(x + 3 * y + 7 * static_cast<int>(n));
+  }
+  vp::SourceFrame frame(uint64_t n, double start_s) override {
+    vp::SourceFrame f;
+    f.grey.create(height_, width_, CV_8UC1);
+    for (int y = 0; y < height_; ++y)
+      for (int x = 0; x < width_; ++x) f.grey.at<uint8_t>(y, x) = pixel(x, y, n);
+    f.stamp = start_s;
+    return f;
+  }
+  std::optional<uint64_t> count() const override { return frames_; }
+
+ private:
+  int width_, height_;
+  std::optional<uint64_t> frames_;
+};
+
+// The platform's services, ground truth kept nowhere, and a camera streaming `source`.
+struct CameraRig : ServiceSet {
+  vp::Tracer& tracer = ServiceSet::tracer;
+  vp::StatsRegistry& stats = ServiceSet::stats;
+  vp::FrameTable& frames = ServiceSet::frames;
+  vp::GroundTruthRecorder truth{{}};
+  vp::Camera camera;
+  CameraRig(const std::string& name, const vp::CameraConfig& config,
+            std::unique_ptr<vp::ImageSource> source)
+      : camera(name.c_str(), config, std::move(source), truth, frames, stats, tracer) {}
+};
+
+}  // namespace test

@@ -9,10 +9,26 @@ target_link_libraries(slamvp_config_tests PRIVATE slamvp_scenario GTest::gtest_m
 target_compile_definitions(slamvp_config_tests PRIVATE SLAMVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(slamvp_config_tests TEST_PREFIX "config." DISCOVERY_TIMEOUT 30)
 
+# A test binary that runs the command line or builds models: it knows where
+# the slamvp binary, the sources and its scratch space are, and waits for the
+# platform and the firmware to be built. `prefix` names its tests under ctest.
+function(slamvp_test_binary name prefix)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    SLAMVP_FIRMWARE_DIR="${SLAMVP_FIRMWARE_DIR}"
+    SLAMVP_BINARY="$<TARGET_FILE:slamvp>"
+    SLAMVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SLAMVP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+  add_dependencies(${name} firmware slamvp)
+  gtest_discover_tests(${name} TEST_PREFIX "${prefix}." DISCOVERY_TIMEOUT 30
+                       PROPERTIES ENVIRONMENT "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1")
+endfunction()
+
 # Component models: libsystemc provides main() and calls sc_main, which runs
 # the tests. SystemC allows one elaboration per process, so every test runs
 # in a process of its own (gtest_discover_tests does that under ctest).
-add_executable(slamvp_model_tests
+slamvp_test_binary(slamvp_model_tests model
   support/sc_main.cpp
   unit/test_clock.cpp
   unit/test_stats.cpp
@@ -42,36 +58,20 @@ add_executable(slamvp_model_tests
   unit/test_tracemark.cpp
   support/process.cpp
 )
-target_link_libraries(slamvp_model_tests PRIVATE slamvp_core fast_brief_core correlator_core GTest::gtest slamvp_warnings)
-target_compile_definitions(slamvp_model_tests PRIVATE
-  SLAMVP_FIRMWARE_DIR="${SLAMVP_FIRMWARE_DIR}"
-  SLAMVP_BINARY="$<TARGET_FILE:slamvp>"
-  SLAMVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  SLAMVP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
-target_include_directories(slamvp_model_tests PRIVATE ${PROJECT_SOURCE_DIR})
-add_dependencies(slamvp_model_tests firmware slamvp)
-gtest_discover_tests(slamvp_model_tests TEST_PREFIX "model." DISCOVERY_TIMEOUT 30
-                     PROPERTIES ENVIRONMENT "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1")
+target_link_libraries(slamvp_model_tests PRIVATE slamvp_core GTest::gtest slamvp_warnings)
 
 # The command line, run as a user runs it: exit codes, messages, run directories.
-add_executable(slamvp_cli_tests
+slamvp_test_binary(slamvp_cli_tests cli
   support/process.cpp
   integration/test_bad_scenarios.cpp
   integration/test_run_outputs.cpp
   integration/test_cpu.cpp
 )
 target_link_libraries(slamvp_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json slamvp_warnings)
-target_include_directories(slamvp_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(slamvp_cli_tests PRIVATE
-  SLAMVP_BINARY="$<TARGET_FILE:slamvp>"
-  SLAMVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  SLAMVP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
-add_dependencies(slamvp_cli_tests slamvp firmware)
-gtest_discover_tests(slamvp_cli_tests TEST_PREFIX "cli." DISCOVERY_TIMEOUT 30)
 
-# Issue 3's acceptance: the named scenarios run through the CLI, expected
-# figures derived from their parameters (needs the kernel's clock domains).
-add_executable(slamvp_contention_tests
+# The named scenarios run through the CLI, expected figures derived from
+# their parameters (needs the kernel's clock domains).
+slamvp_test_binary(slamvp_contention_tests contention
   support/sc_main.cpp
   support/process.cpp
   integration/test_contention.cpp
@@ -85,13 +85,6 @@ add_executable(slamvp_contention_tests
   integration/test_tracking.cpp
 )
 target_link_libraries(slamvp_contention_tests PRIVATE slamvp_core GTest::gtest slamvp_warnings)
-target_include_directories(slamvp_contention_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(slamvp_contention_tests PRIVATE
-  SLAMVP_BINARY="$<TARGET_FILE:slamvp>"
-  SLAMVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  SLAMVP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
-add_dependencies(slamvp_contention_tests slamvp firmware)
-gtest_discover_tests(slamvp_contention_tests TEST_PREFIX "contention." DISCOVERY_TIMEOUT 30)
 
 # Golden outputs: every scenario for a few frames, every output file (but
 # metrics.json's host) equal to tests/golden/<scenario>/ (tests/golden/README.md).

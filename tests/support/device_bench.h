@@ -13,8 +13,10 @@
 #include <string>
 #include <systemc>
 #include <tlm>
+#include <utility>
 #include <vector>
 
+#include "tests/support/services.h"
 #include "vp/bus/device.h"
 #include "vp/bus/error_reason.h"
 
@@ -73,6 +75,20 @@ struct RegisterPort : sc_core::sc_module {
     gp.set_data_length(4 * words);
     gp.set_streaming_width(4 * words);
     return socket->transport_dbg(gp);
+  }
+};
+
+// A device built on its own shared services, its registers on a port;
+// elaborated. `extra`: the constructor's arguments after the services.
+template <class D>
+struct DeviceBench {
+  ServiceSet shared;
+  D device;
+  RegisterPort cpu;
+  template <class... Extra>
+  explicit DeviceBench(const char* name, Extra&&... extra)
+      : device(name, shared.services, std::forward<Extra>(extra)...), cpu(device) {
+    sc_core::sc_start(sc_core::SC_ZERO_TIME);
   }
 };
 

@@ -60,6 +60,22 @@ class RampSource : public vp::ImageSource {
   std::optional<uint64_t> frames_;
 };
 
+// A small camera for model tests: width x height active in h_total x v_total
+// clocks (25 MHz unless told), frame 0 from `start` (after the registers are
+// written at time 0).
+inline vp::CameraConfig small_camera(uint64_t width, uint64_t height, uint64_t h_total,
+                                     uint64_t v_total, vp::Frequency pclk = vp::Frequency{25000000},
+                                     vp::Duration start = vp::Duration::from_us(1)) {
+  vp::CameraConfig c;
+  c.width = width;
+  c.height = height;
+  c.h_total = h_total;
+  c.v_total = v_total;
+  c.pclk_hz = pclk;
+  c.start = start;
+  return c;
+}
+
 // The platform's services, ground truth kept nowhere, and a camera streaming `source`.
 struct CameraRig : ServiceSet {
   vp::Tracer& tracer = ServiceSet::tracer;

@@ -30,14 +30,7 @@ cv::Mat scene_image() {
 
 // 64 x 48 in 80 x 56 clocks of 40 ns, from 1 us.
 vp::CameraConfig small_camera() {
-  vp::CameraConfig c;
-  c.width = 64;
-  c.height = 48;
-  c.h_total = 80;
-  c.v_total = 56;
-  c.pclk_hz = vp::Frequency{25000000};
-  c.start = vp::Duration::from_us(1);
-  return c;
+  return test::small_camera(64, 48, 80, 56);
 }
 
 struct Bench {

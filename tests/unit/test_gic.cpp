@@ -8,11 +8,9 @@
 #include "vp/periph/gic/regs.h"
 
 namespace {
-struct Bench {
-  test::ServiceSet shared;
-  vp::GicLite gic{"gic", shared.services};
-  test::RegisterPort cpu{gic};
-  Bench() { sc_core::sc_start(sc_core::SC_ZERO_TIME); }
+struct Bench : test::DeviceBench<vp::GicLite> {
+  vp::GicLite& gic = device;
+  Bench() : DeviceBench("gic") {}
   bool irq() {
     sc_core::sc_start(sc_core::SC_ZERO_TIME);  // let the signal settle
     return gic.cpu_irq.read();

@@ -10,14 +10,11 @@
 
 namespace {
 constexpr uint64_t kPeriphHz = 100'000'000;  // 10 ns a tick
-struct Bench {
-  test::ServiceSet shared;
-  vp::GlobalTimer timer{"timer", shared.services, vp::Frequency{kPeriphHz}};
-  test::RegisterPort cpu{timer};
+struct Bench : test::DeviceBench<vp::GlobalTimer> {
+  vp::GlobalTimer& timer = device;
   std::vector<sc_core::sc_time> interrupts;
-  Bench() {
+  Bench() : DeviceBench("timer", vp::Frequency{kPeriphHz}) {
     timer.irq.connect([this] { interrupts.push_back(sc_core::sc_time_stamp()); });
-    sc_core::sc_start(sc_core::SC_ZERO_TIME);
   }
 };
 sc_core::sc_time ns(double v) {

@@ -175,26 +175,18 @@ TEST(ProtocolChecker, CatchesEachRuleABrokenInitiatorBreaks) {
   seen = b.checker.violations().size();
 
   // AXI A3.4.1: a burst across 4 KiB, 32 beats, 16-byte beats on an 8-byte bus, a misaligned WRAP.
-  gp = fresh(0x0ff0, 32);
-  b.axi(*gp, vp::AxiBurst::Incr, 4, 3);
-  b.initiator.socket->b_transport(*gp, delay);
-  expect_only("axi.4k", seen);
-  gp = fresh(0x5000, 256);
-  b.axi(*gp, vp::AxiBurst::Incr, 32, 3);
-  b.initiator.socket->b_transport(*gp, delay);
-  expect_only("axi.burst_length", seen);
-  gp = fresh(0x6000, 32);
-  b.axi(*gp, vp::AxiBurst::Incr, 2, 4);
-  b.initiator.socket->b_transport(*gp, delay);
-  expect_only("axi.size", seen);
-  gp = fresh(0x7004, 32);
-  b.axi(*gp, vp::AxiBurst::Wrap, 4, 3);
-  b.initiator.socket->b_transport(*gp, delay);
-  expect_only("axi.wrap_alignment", seen);
-  gp = fresh(0x8000, 64);
-  b.axi(*gp, vp::AxiBurst::Incr, 4, 3);  // 64 bytes in 4 beats of 8
-  b.initiator.socket->b_transport(*gp, delay);
-  expect_only("axi.data_length", seen);
+  const auto burst = [&](uint64_t address, unsigned length, vp::AxiBurst kind, unsigned beats,
+                         unsigned size_log2, const char* rule) {
+    gp = fresh(address, length);
+    b.axi(*gp, kind, beats, size_log2);
+    b.initiator.socket->b_transport(*gp, delay);
+    expect_only(rule, seen);
+  };
+  burst(0x0ff0, 32, vp::AxiBurst::Incr, 4, 3, "axi.4k");
+  burst(0x5000, 256, vp::AxiBurst::Incr, 32, 3, "axi.burst_length");
+  burst(0x6000, 32, vp::AxiBurst::Incr, 2, 4, "axi.size");
+  burst(0x7004, 32, vp::AxiBurst::Wrap, 4, 3, "axi.wrap_alignment");
+  burst(0x8000, 64, vp::AxiBurst::Incr, 4, 3, "axi.data_length");  // 64 bytes in 4 beats of 8
   // A7.2.4: an exclusive access of 24 bytes (not a power of two).
   gp = fresh(0x9000, 24);
   b.axi(*gp, vp::AxiBurst::Incr, 3, 3, vp::AxiLock::Exclusive);

@@ -8,12 +8,11 @@
 #include "vp/periph/simctrl/simctrl.h"
 
 namespace {
-struct Bench {
-  test::ServiceSet shared;
-  vp::SimControl simctrl{"simctrl", shared.services, SIMCTRL_MAPPING_CORRELATE_SW,
-                         std::array<uint32_t, SIMCTRL_PARAMS>{20, 1, 12, 30, 3, 16}};
-  test::RegisterPort cpu{simctrl};
-  Bench() { sc_core::sc_start(sc_core::SC_ZERO_TIME); }
+struct Bench : test::DeviceBench<vp::SimControl> {
+  vp::SimControl& simctrl = device;
+  Bench()
+      : DeviceBench("simctrl", SIMCTRL_MAPPING_CORRELATE_SW,
+                    std::array<uint32_t, SIMCTRL_PARAMS>{20, 1, 12, 30, 3, 16}) {}
 };
 }  // namespace
 

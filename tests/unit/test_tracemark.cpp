@@ -13,14 +13,11 @@
 #include "vp/periph/tracemark/tracemark.h"
 
 namespace {
-struct Bench {
-  test::ServiceSet shared;
-  vp::TraceMarker marker{"tracemark", shared.services, "cpu"};
-  test::RegisterPort cpu{marker};
+struct Bench : test::DeviceBench<vp::TraceMarker> {
+  vp::TraceMarker& marker = device;
   std::string path = (std::filesystem::temp_directory_path() / "slamvp-tracemark.json").string();
-  Bench() {
+  Bench() : DeviceBench("tracemark", "cpu") {
     shared.tracer.open(path, static_cast<uint32_t>(vp::TraceCategory::Firmware));
-    sc_core::sc_start(sc_core::SC_ZERO_TIME);
   }
   void name(const std::string& text) {
     for (const char c : text) cpu.write(TRACEMARK_NAME, static_cast<uint8_t>(c));

@@ -33,6 +33,14 @@ vp::DdrConfig simple_memory() {
   return c;
 }
 
+// The statistics, the tracer and the hand-timed memory above.
+struct MemoryBench {
+  vp::StatsRegistry stats;
+  vp::Tracer tracer;
+  vp::FixedLatencyMemory mem{"ddr", simple_memory(), stats,
+                             "ddr", tracer,          vp::Duration::from_us(1)};
+};
+
 }  // namespace
 
 TEST(TrafficGenerator, ScheduleFollowsTheTargetBandwidthFromStart) {
@@ -93,10 +101,10 @@ TEST(TrafficGenerator, RandomAddressesAreAlignedInRangeAndSeeded) {
 }
 
 TEST(TrafficGenerator, RateLimitedWritesHaveTheUnloadedLatency) {
-  vp::StatsRegistry stats;
-  vp::Tracer tracer;
-  vp::FixedLatencyMemory mem("ddr", simple_memory(), stats, "ddr", tracer,
-                             vp::Duration::from_us(1));
+  MemoryBench bench;
+  vp::StatsRegistry& stats = bench.stats;
+  vp::Tracer& tracer = bench.tracer;
+  vp::FixedLatencyMemory& mem = bench.mem;
   vp::TrafficConfig t = generator("w");
   t.read_fraction = 0;
   t.bandwidth_MBps = 320;                // 64 B every 200 ns = 100 clocks
@@ -120,10 +128,10 @@ TEST(TrafficGenerator, RateLimitedWritesHaveTheUnloadedLatency) {
 }
 
 TEST(TrafficGenerator, TwoBackToBackReadersContendForTheDataBus) {
-  vp::StatsRegistry stats;
-  vp::Tracer tracer;
-  vp::FixedLatencyMemory mem("ddr", simple_memory(), stats, "ddr", tracer,
-                             vp::Duration::from_us(1));
+  MemoryBench bench;
+  vp::StatsRegistry& stats = bench.stats;
+  vp::Tracer& tracer = bench.tracer;
+  vp::FixedLatencyMemory& mem = bench.mem;
   vp::TrafficConfig a = generator("a"), b = generator("b");
   a.stop = b.stop = vp::Duration::from_ns(1);  // one transaction each, both at t = 0
   vp::TrafficGenerator ga("a", a, 1, stats, tracer), gb("b", b, 1, stats, tracer);
@@ -145,10 +153,10 @@ TEST(TrafficGenerator, TwoBackToBackReadersContendForTheDataBus) {
 }
 
 TEST(TrafficGenerator, KeepsUpToItsOutstandingLimitInFlight) {
-  vp::StatsRegistry stats;
-  vp::Tracer tracer;
-  vp::FixedLatencyMemory mem("ddr", simple_memory(), stats, "ddr", tracer,
-                             vp::Duration::from_us(1));
+  MemoryBench bench;
+  vp::StatsRegistry& stats = bench.stats;
+  vp::Tracer& tracer = bench.tracer;
+  vp::FixedLatencyMemory& mem = bench.mem;
   vp::TrafficConfig t = generator("g");
   t.outstanding = 4;
   t.stop = vp::Duration::from_ns(1);  // everything that issues at t = 0

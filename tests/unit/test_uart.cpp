@@ -7,26 +7,18 @@
 #include "vp/periph/uart/regs.h"
 #include "vp/periph/uart/uart.h"
 
-namespace {
-struct Bench {
-  test::ServiceSet shared;
-  vp::Uart uart{"uart", shared.services, false};
-  test::RegisterPort cpu{uart};
-};
-}  // namespace
+using Bench = test::DeviceBench<vp::Uart>;
 
 TEST(Uart, RegistersFollowTheirTable) {
-  Bench b;
-  sc_core::sc_start(sc_core::SC_ZERO_TIME);
-  test::expect_register_table_behaviour(b.uart, b.cpu);
+  Bench b("uart", false);
+  test::expect_register_table_behaviour(b.device, b.cpu);
 }
 
 TEST(Uart, EveryByteWrittenToTheFifoGoesToTheConsoleButCarriageReturns) {
-  Bench b;
-  sc_core::sc_start(sc_core::SC_ZERO_TIME);
+  Bench b("uart", false);
   for (const char c : std::string("ok\r\n"))
     b.cpu.write(UART_FIFO, 0x100u | static_cast<uint8_t>(c));
-  EXPECT_EQ(b.uart.text(), "ok\n");  // the low byte only; '\r' dropped
+  EXPECT_EQ(b.device.text(), "ok\n");  // the low byte only; '\r' dropped
   EXPECT_EQ(b.shared.stats.to_json()["uart"]["bytes"], 4);
   EXPECT_EQ(b.cpu.read(UART_SR) & UART_SR_TXFULL, 0u);  // never full
   EXPECT_EQ(b.cpu.read(UART_FIFO), 0u);

@@ -19,13 +19,7 @@ namespace {
 // A small camera: 64 x 8 active in 80 x 10 clocks; pixel (x, y) of frame n = x + 3y + 7n.
 
 vp::CameraConfig small_camera() {
-  vp::CameraConfig c;
-  c.width = 64;
-  c.height = 8;
-  c.h_total = 80;
-  c.v_total = 10;
-  c.start = vp::Duration::from_us(1);  // after the registers are written at time 0
-  return c;
+  return test::small_camera(64, 8, 80, 10, vp::CameraConfig{}.pclk_hz);
 }
 
 // The register side: an initiator module for the AXI4-Lite accesses.

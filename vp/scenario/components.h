@@ -39,4 +39,10 @@ std::unique_ptr<config::ComponentConfig> default_config() {
   return std::make_unique<config::ConfigOf<T>>();
 }
 
+// For a section's bus_port: the `port` key of config struct T.
+template <class T>
+std::string bus_port_of(const config::ComponentConfig& c) {
+  return static_cast<const config::ConfigOf<T>&>(c).value.port;
+}
+
 }  // namespace vp

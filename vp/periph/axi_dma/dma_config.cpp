@@ -26,11 +26,9 @@ void bind(Binder& b, DmaConfig& c) {
 namespace vp {
 
 const ComponentSection& dma_section() {
-  static const ComponentSection section{
-      "dma", "platform", "the AXI DMA: memory to stream and stream to memory",
-      default_config<DmaConfig>, [](const config::ComponentConfig& c) {
-        return static_cast<const config::ConfigOf<DmaConfig>&>(c).value.port;
-      }};
+  static const ComponentSection section{"dma", "platform",
+                                        "the AXI DMA: memory to stream and stream to memory",
+                                        default_config<DmaConfig>, bus_port_of<DmaConfig>};
   return section;
 }
 

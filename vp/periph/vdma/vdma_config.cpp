@@ -20,11 +20,9 @@ void bind(Binder& b, VdmaConfig& c) {
 namespace vp {
 
 const ComponentSection& vdma_section() {
-  static const ComponentSection section{
-      "vdma", "platform", "the AXI VDMA write channel: camera frames into DDR",
-      default_config<VdmaConfig>, [](const config::ComponentConfig& c) {
-        return static_cast<const config::ConfigOf<VdmaConfig>&>(c).value.port;
-      }};
+  static const ComponentSection section{"vdma", "platform",
+                                        "the AXI VDMA write channel: camera frames into DDR",
+                                        default_config<VdmaConfig>, bus_port_of<VdmaConfig>};
   return section;
 }
 

@@ -22,6 +22,13 @@
 
 namespace test {
 
+inline sc_core::sc_time ns(double v) {
+  return sc_core::sc_time(v, sc_core::SC_NS);
+}
+inline sc_core::sc_time us(double v) {
+  return sc_core::sc_time(v, sc_core::SC_US);
+}
+
 struct RegisterPort : sc_core::sc_module {
   tlm_utils::simple_initiator_socket<RegisterPort> socket{"socket"};
   std::string reason;  // the target's reason for the last error, if it gave one

@@ -17,10 +17,9 @@ struct Bench : test::DeviceBench<vp::GlobalTimer> {
     timer.irq.connect([this] { interrupts.push_back(sc_core::sc_time_stamp()); });
   }
 };
-sc_core::sc_time ns(double v) {
-  return sc_core::sc_time(v, sc_core::SC_NS);
-}
 }  // namespace
+
+using test::ns;
 
 TEST(GlobalTimer, RegistersFollowTheirTable) {
   Bench b;

@@ -31,10 +31,9 @@ struct Bench : test::DeviceBench<vp::TraceMarker> {
     return out;
   }
 };
-sc_core::sc_time us(double v) {
-  return sc_core::sc_time(v, sc_core::SC_US);
-}
 }  // namespace
+
+using test::us;
 
 TEST(TraceMarker, RegistersFollowTheirTable) {
   Bench b;

@@ -34,7 +34,8 @@ vp::DdrConfig simple_memory() {
 }
 
 // The statistics, the tracer and the hand-timed memory above.
-struct MemoryBench {
+class TrafficOnMemory : public ::testing::Test {
+ protected:
   vp::StatsRegistry stats;
   vp::Tracer tracer;
   vp::FixedLatencyMemory mem{"ddr", simple_memory(), stats,
@@ -100,11 +101,7 @@ TEST(TrafficGenerator, RandomAddressesAreAlignedInRangeAndSeeded) {
   EXPECT_GT(distinct.size(), 500u);  // 1024 positions: a spread, not a constant
 }
 
-TEST(TrafficGenerator, RateLimitedWritesHaveTheUnloadedLatency) {
-  MemoryBench bench;
-  vp::StatsRegistry& stats = bench.stats;
-  vp::Tracer& tracer = bench.tracer;
-  vp::FixedLatencyMemory& mem = bench.mem;
+TEST_F(TrafficOnMemory, RateLimitedWritesHaveTheUnloadedLatency) {
   vp::TrafficConfig t = generator("w");
   t.read_fraction = 0;
   t.bandwidth_MBps = 320;                // 64 B every 200 ns = 100 clocks
@@ -127,11 +124,7 @@ TEST(TrafficGenerator, RateLimitedWritesHaveTheUnloadedLatency) {
   EXPECT_EQ(mem.storage().data()[0x10ff], 0xff);
 }
 
-TEST(TrafficGenerator, TwoBackToBackReadersContendForTheDataBus) {
-  MemoryBench bench;
-  vp::StatsRegistry& stats = bench.stats;
-  vp::Tracer& tracer = bench.tracer;
-  vp::FixedLatencyMemory& mem = bench.mem;
+TEST_F(TrafficOnMemory, TwoBackToBackReadersContendForTheDataBus) {
   vp::TrafficConfig a = generator("a"), b = generator("b");
   a.stop = b.stop = vp::Duration::from_ns(1);  // one transaction each, both at t = 0
   vp::TrafficGenerator ga("a", a, 1, stats, tracer), gb("b", b, 1, stats, tracer);
@@ -152,11 +145,7 @@ TEST(TrafficGenerator, TwoBackToBackReadersContendForTheDataBus) {
   EXPECT_EQ(stats.to_json()["ddr"]["busy_cycles"], 16);
 }
 
-TEST(TrafficGenerator, KeepsUpToItsOutstandingLimitInFlight) {
-  MemoryBench bench;
-  vp::StatsRegistry& stats = bench.stats;
-  vp::Tracer& tracer = bench.tracer;
-  vp::FixedLatencyMemory& mem = bench.mem;
+TEST_F(TrafficOnMemory, KeepsUpToItsOutstandingLimitInFlight) {
   vp::TrafficConfig t = generator("g");
   t.outstanding = 4;
   t.stop = vp::Duration::from_ns(1);  // everything that issues at t = 0

@@ -30,6 +30,13 @@ AxiMasterPort::AxiMasterPort(sc_core::sc_module_name name, const std::string& ma
         tracer.track(process, i == 0 ? master : master + " [" + std::to_string(i) + "]"));
 }
 
+AxiMasterPort::AxiMasterPort(const Services& services, const std::string& engine,
+                             unsigned bus_bytes, uint64_t outstanding, uint64_t max_burst_beats)
+    : AxiMasterPort("master", engine, bus_bytes, static_cast<unsigned>(outstanding), services.stats,
+                    services.tracer, engine) {
+  burst_bytes_ = static_cast<unsigned>(max_burst_beats) * bus_bytes;
+}
+
 AxiMasterPort::~AxiMasterPort() = default;
 
 void AxiMasterPort::free(tlm::tlm_generic_payload* gp) {

@@ -15,6 +15,7 @@
 #include <tlm>
 #include <vector>
 
+#include "vp/bus/device.h"
 #include "vp/bus/master_stats.h"
 #include "vp/kernel/stats.h"
 #include "vp/kernel/trace.h"
@@ -35,7 +36,14 @@ class AxiMasterPort : public sc_core::sc_module, public tlm::tlm_mm_interface {
   AxiMasterPort(sc_core::sc_module_name name, const std::string& master, unsigned bus_bytes,
                 unsigned outstanding, StatsRegistry& stats, Tracer& tracer,
                 const std::string& process);
+  // A DMA engine's port: named "master", the engine's instance name in
+  // bus.masters and as its trace process, bursts of up to `max_burst_beats`.
+  AxiMasterPort(const Services& services, const std::string& engine, unsigned bus_bytes,
+                uint64_t outstanding, uint64_t max_burst_beats);
   ~AxiMasterPort() override;
+
+  // The longest burst the engine issues, in bytes (max_burst_beats x bus width).
+  unsigned burst_bytes() const { return burst_bytes_; }
 
   // Issue one INCR transaction; from an SC_THREAD. Waits while `outstanding`
   // are in flight or the previous request is not yet accepted, then until
@@ -80,6 +88,7 @@ class AxiMasterPort : public sc_core::sc_module, public tlm::tlm_mm_interface {
   void complete(tlm::tlm_generic_payload& gp, const sc_core::sc_time& at);
 
   unsigned bus_bytes_, outstanding_;
+  unsigned burst_bytes_ = 0;
   std::vector<std::unique_ptr<tlm::tlm_generic_payload>> pool_;
   std::vector<tlm::tlm_generic_payload*> free_list_;
   std::map<tlm::tlm_generic_payload*, InFlight> in_flight_;

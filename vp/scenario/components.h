@@ -45,4 +45,12 @@ std::string bus_port_of(const config::ComponentConfig& c) {
   return static_cast<const config::ConfigOf<T>&>(c).value.port;
 }
 
+// The section of a component whose AXI master drives the bus port in its
+// config struct T's `port` (one section per T).
+template <class T>
+const ComponentSection& master_section(const char* name, const char* parent, const char* doc) {
+  static const ComponentSection section{name, parent, doc, default_config<T>, bus_port_of<T>};
+  return section;
+}
+
 }  // namespace vp

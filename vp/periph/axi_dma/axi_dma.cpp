@@ -40,10 +40,8 @@ AxiDma::Channel::Channel(bool is_s2mm, RegisterBank& regs, uint32_t base_offset)
 AxiDma::AxiDma(sc_core::sc_module_name name, const Services& services, const DmaConfig& config,
                unsigned bus_bytes)
     : Device(name, services, kRegisters),
-      master("master", basename(), bus_bytes, static_cast<unsigned>(config.outstanding),
-             services.stats, services.tracer, basename()),
+      master(services, basename(), bus_bytes, config.outstanding, config.max_burst_beats),
       config_(config),
-      burst_bytes_(static_cast<unsigned>(config.max_burst_beats) * bus_bytes),
       clock_(std::string(this->name()) + ".clock", config.clock),
       mm2s_(false, regs_, DMA_MM2S),
       s2mm_(true, regs_, DMA_S2MM),
@@ -221,7 +219,7 @@ bool AxiDma::mm2s_buffer(Channel& c, uint32_t addr, uint32_t length, bool end_of
   for (uint32_t done = 0; done < length;) {
     // A burst at most, and never across a 4 KiB boundary.
     const uint32_t to_boundary = 4096 - ((addr + done) & 4095u);
-    const uint32_t n = std::min({burst_bytes_, length - done, to_boundary});
+    const uint32_t n = std::min({master.burst_bytes(), length - done, to_boundary});
     while (staged_.size() >= config_.outstanding) wait(staged_event_);  // read-data buffer full
     auto burst = std::make_shared<ReadBurst>();
     burst->data.resize(n);
@@ -268,7 +266,7 @@ bool AxiDma::s2mm_buffer(Channel& c, uint32_t addr, uint32_t length, uint32_t* r
                          bool* eof) {
   *received = 0;
   *eof = false;
-  std::vector<uint8_t> chunk(burst_bytes_);
+  std::vector<uint8_t> chunk(master.burst_bytes());
   StreamFifo& in = *s2mm_in_;
   while (*received < length && !*eof) {
     while (in.empty()) wait(in.data_ready);
@@ -276,7 +274,7 @@ bool AxiDma::s2mm_buffer(Channel& c, uint32_t addr, uint32_t length, uint32_t* r
     // of this instant's in before taking them, whatever order the processes ran in.
     if (!in.producer_paced) wait(sc_core::SC_ZERO_TIME);
     const uint32_t to_boundary = 4096 - ((addr + *received) & 4095u);
-    const uint32_t want = std::min({burst_bytes_, length - *received, to_boundary});
+    const uint32_t want = std::min({master.burst_bytes(), length - *received, to_boundary});
     bool last = false;
     const auto n = static_cast<uint32_t>(in.pop(chunk.data(), want, &last));
     const uint64_t stream_end = in.popped_total();

@@ -86,7 +86,6 @@ class AxiDma : public Device {
   void s2mm_delay() { delay_thread(s2mm_); }
 
   DmaConfig config_;
-  unsigned burst_bytes_;
   ClockDomain clock_;
   Channel mm2s_, s2mm_;
   StreamFifo loopback_;

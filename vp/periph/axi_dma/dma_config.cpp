@@ -23,13 +23,7 @@ void bind(Binder& b, DmaConfig& c) {
 
 }  // namespace vp::config
 
-namespace vp {
-
-const ComponentSection& dma_section() {
-  static const ComponentSection section{"dma", "platform",
-                                        "the AXI DMA: memory to stream and stream to memory",
-                                        default_config<DmaConfig>, bus_port_of<DmaConfig>};
-  return section;
+const vp::ComponentSection& vp::dma_section() {
+  return master_section<DmaConfig>("dma", "platform",
+                                   "the AXI DMA: memory to stream and stream to memory");
 }
-
-}  // namespace vp

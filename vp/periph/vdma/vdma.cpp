@@ -15,10 +15,8 @@ constexpr RegisterInfo kRegisters[] = {VDMA_REGISTERS(SLAMVP_REGISTER)};
 Vdma::Vdma(sc_core::sc_module_name name, const Services& services, const VdmaConfig& config,
            unsigned bus_bytes)
     : Device(name, services, kRegisters),
-      master("master", basename(), bus_bytes, static_cast<unsigned>(config.outstanding),
-             services.stats, services.tracer, basename()),
+      master(services, basename(), bus_bytes, config.outstanding, config.max_burst_beats),
       config_(config),
-      burst_bytes_(static_cast<unsigned>(config.max_burst_beats) * bus_bytes),
       cr_(regs_.at(VDMA_S2MM_CR)),
       sr_(regs_.at(VDMA_S2MM_SR)),
       frmstore_(regs_.at(VDMA_S2MM_FRMSTORE)),
@@ -165,7 +163,7 @@ void Vdma::on_video(const VideoBeat& beat) {
       assembling_.push_back(beat.pixels[i]);
       ++line_bytes_;
       ++fifo_bytes_;
-      if (assembling_.size() == burst_bytes_ || x + 1 == hsize_ || last_of_line)
+      if (assembling_.size() == master.burst_bytes() || x + 1 == hsize_ || last_of_line)
         queue_burst(beat, i);
     }
     if (last_of_line) {

@@ -68,7 +68,6 @@ class Vdma : public Device, public VideoSink {
   void completions();
 
   VdmaConfig config_;
-  unsigned burst_bytes_;
 
   // Registers (in the bank).
   uint32_t &cr_, &sr_, &frmstore_, &vsize_, &hsize_, &stride_;

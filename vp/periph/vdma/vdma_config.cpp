@@ -17,13 +17,7 @@ void bind(Binder& b, VdmaConfig& c) {
 
 }  // namespace vp::config
 
-namespace vp {
-
-const ComponentSection& vdma_section() {
-  static const ComponentSection section{"vdma", "platform",
-                                        "the AXI VDMA write channel: camera frames into DDR",
-                                        default_config<VdmaConfig>, bus_port_of<VdmaConfig>};
-  return section;
+const vp::ComponentSection& vp::vdma_section() {
+  return master_section<VdmaConfig>("vdma", "platform",
+                                    "the AXI VDMA write channel: camera frames into DDR");
 }
-
-}  // namespace vp

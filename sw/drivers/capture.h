@@ -29,6 +29,14 @@ static inline uint32_t capture_list_interrupt(void) {
   return status;
 }
 
+/* Defines `handler`, the VDMA's interrupt handler for gic_register: it counts
+ * each frame written in `frames` (a volatile int). */
+#define CAPTURE_VDMA_HANDLER(handler, frames)                      \
+  static void handler(unsigned id) {                               \
+    (void)id;                                                      \
+    if (capture_vdma_interrupt() & VDMA_SR_FRMCNT_IRQ) ++(frames); \
+  }
+
 /* Frames into the ring `frames` describes. */
 static inline void capture_start_frames(const struct vdma_s2mm_config* frames) {
   vdma_reset();
@@ -40,11 +48,11 @@ static inline void capture_start_frames(const struct vdma_s2mm_config* frames) {
  * interrupt enables `irqs`. A macro: its arguments are read where the
  * channel is armed, after the DMA's reset. */
 #define CAPTURE_START_LISTS(first_list, capacity, config, irqs)          \
-  do {                                                                    \
-    dma_reset();                                                          \
+  do {                                                                   \
+    dma_reset();                                                         \
     dma_run(DMA_CHANNEL_S2MM, DMA_CR_IOC_IRQ_EN | DMA_CR_ERR_IRQ_EN, 0); \
-    fast_brief_arm((first_list), (capacity));                             \
-    fast_brief_start((config), (irqs));                                   \
+    fast_brief_arm((first_list), (capacity));                            \
+    fast_brief_start((config), (irqs));                                  \
   } while (0)
 
 #endif

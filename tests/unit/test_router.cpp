@@ -11,40 +11,44 @@ struct RouterBench {
   vp::Router router{"bus"};
   test::RecordingTarget a{"a"};
   test::RecordingTarget b{"b"};
-  test::TestInitiator cpu{"cpu"};
+  test::RegisterPort cpu{"cpu"};
   RouterBench() {
-    router.initiator_socket.bind(a.socket);
-    router.initiator_socket.bind(b.socket);
+    router.attach(a.socket, 0x10000000, 0x1000, "a");
+    router.attach(b.socket, 0x20000000, 0x100, "b");
+    router.reserve(0x40000000, 0x10000, "vdma", "not enabled in this scenario");
     cpu.socket.bind(router.target_socket);
-    router.map(0, 0x10000000, 0x1000, "a");
-    router.map(1, 0x20000000, 0x100, "b");
     sc_core::sc_start(sc_core::SC_ZERO_TIME);
+  }
+  tlm::tlm_response_status access(tlm::tlm_command command, uint64_t address, unsigned length) {
+    uint32_t data = 0;
+    return cpu.access(command, address, data, length);
   }
 };
 }  // namespace
 
 TEST(Router, RoutesByAddressWithTargetRelativeOffsets) {
   RouterBench r;
-  uint8_t data[4];
-  tlm::tlm_response_status status;
-  r.cpu.access(tlm::TLM_READ_COMMAND, 0x10000010, data, 4, &status);
-  EXPECT_EQ(status, tlm::TLM_OK_RESPONSE);
-  r.cpu.access(tlm::TLM_WRITE_COMMAND, 0x200000fc, data, 4, &status);
-  EXPECT_EQ(status, tlm::TLM_OK_RESPONSE);
+  EXPECT_EQ(r.access(tlm::TLM_READ_COMMAND, 0x10000010, 4), tlm::TLM_OK_RESPONSE);
+  EXPECT_EQ(r.access(tlm::TLM_WRITE_COMMAND, 0x200000fc, 4), tlm::TLM_OK_RESPONSE);
   EXPECT_EQ(r.a.addresses, std::vector<uint64_t>{0x10});
   EXPECT_EQ(r.b.addresses, std::vector<uint64_t>{0xfc});
 }
 
 TEST(Router, UnmappedOrStraddlingAccessIsADecodeError) {
   RouterBench r;
-  uint8_t data[8];
-  tlm::tlm_response_status status;
-  r.cpu.access(tlm::TLM_READ_COMMAND, 0x30000000, data, 4, &status);
-  EXPECT_EQ(status, tlm::TLM_ADDRESS_ERROR_RESPONSE);
-  r.cpu.access(tlm::TLM_READ_COMMAND, 0x200000fc, data, 8, &status);  // runs past b's end
-  EXPECT_EQ(status, tlm::TLM_ADDRESS_ERROR_RESPONSE);
+  EXPECT_EQ(r.access(tlm::TLM_READ_COMMAND, 0x30000000, 4), tlm::TLM_ADDRESS_ERROR_RESPONSE);
+  // Runs past b's end.
+  EXPECT_EQ(r.access(tlm::TLM_READ_COMMAND, 0x200000fc, 8), tlm::TLM_ADDRESS_ERROR_RESPONSE);
   EXPECT_TRUE(r.a.addresses.empty());
   EXPECT_TRUE(r.b.addresses.empty());
+}
+
+TEST(Router, AWindowWithNothingBoundIsADecodeErrorThatNamesIt) {
+  RouterBench r;
+  EXPECT_EQ(r.access(tlm::TLM_WRITE_COMMAND, 0x40000030, 4), tlm::TLM_ADDRESS_ERROR_RESPONSE);
+  EXPECT_EQ(r.cpu.reason, "no vdma at 0x40000000 in this platform (not enabled in this scenario)");
+  uint32_t v = 0;
+  EXPECT_EQ(r.cpu.debug_read(0x40000030, &v), 0u);  // nothing there for a debugger either
 }
 
 TEST(Router, OverlappingRangesAreRejected) {

@@ -38,10 +38,7 @@
 
 static volatile int vdma_frames, lists_done, dma_errors, overflows;
 
-static void on_vdma(unsigned id) {
-  (void)id;
-  if (capture_vdma_interrupt() & VDMA_SR_FRMCNT_IRQ) ++vdma_frames;
-}
+CAPTURE_VDMA_HANDLER(on_vdma, vdma_frames)
 
 static void on_dma(unsigned id) {
   (void)id;

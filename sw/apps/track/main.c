@@ -63,10 +63,7 @@ static unsigned capacity; /* list records, end record included */
 static volatile int vdma_frames, lists_done, correlations_done, errors;
 static volatile uint32_t list_frame[LISTS];
 
-static void on_vdma(unsigned id) {
-  (void)id;
-  if (capture_vdma_interrupt() & VDMA_SR_FRMCNT_IRQ) ++vdma_frames;
-}
+CAPTURE_VDMA_HANDLER(on_vdma, vdma_frames)
 
 static void on_dma(unsigned id) {
   (void)id;

@@ -63,6 +63,10 @@ struct RegisterInfo {
 
 const char* to_string(RegisterAccess a);
 
+// The table as a Markdown table (register, offset, access, reset, mask,
+// meaning), for the device READMEs; a test keeps those equal to it.
+std::string markdown_table(const RegisterInfo* table, size_t entries);
+
 // Thrown by a side effect that cannot be carried out; the access fails with the reason.
 struct RegisterError : std::runtime_error {
   using std::runtime_error::runtime_error;

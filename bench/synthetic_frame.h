@@ -4,6 +4,7 @@
 #include <opencv2/core.hpp>
 
 #include "ip/fast_brief/core.h"
+#include "tests/support/image_view.h"
 #include "vp/camera/synthetic_scene.h"
 
 namespace bench {
@@ -19,8 +20,6 @@ inline const cv::Mat& synthetic_vga_frame() {
   return grey;
 }
 
-inline fast_brief::ImageView view(const cv::Mat& m) {
-  return {m.data, m.cols, m.rows, static_cast<std::ptrdiff_t>(m.step)};
-}
+using test::view;
 
 }  // namespace bench

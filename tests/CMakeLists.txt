@@ -51,6 +51,7 @@ slamvp_test_binary(slamvp_model_tests model
   unit/test_correlator_core.cpp
   unit/test_correlator_model.cpp
   unit/test_axi_dma.cpp
+  unit/test_register_bank.cpp
   unit/test_register_tables.cpp
   unit/test_uart.cpp
   unit/test_gic.cpp

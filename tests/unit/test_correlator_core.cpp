@@ -8,13 +8,12 @@
 
 #include "ip/correlator/core.h"
 #include "ip/correlator/stream_correlator.h"
+#include "tests/support/image_view.h"
 #include "vp/camera/synthetic_scene.h"
 
 namespace {
 
-fast_brief::ImageView view(const cv::Mat& m) {
-  return {m.data, m.cols, m.rows, static_cast<std::ptrdiff_t>(m.step)};
-}
+using test::view;
 
 int bit_by_bit(const fast_brief::Descriptor& a, const fast_brief::Descriptor& b) {
   int n = 0;

@@ -11,14 +11,13 @@
 #include "model_fixtures.h"
 #include "tests/support/device_bench.h"
 #include "tests/support/image_sources.h"
+#include "tests/support/image_view.h"
 #include "vp/camera/camera.h"
 #include "vp/camera/synthetic_scene.h"
 
 namespace {
 
-fast_brief::ImageView view(const cv::Mat& m) {
-  return {m.data, m.cols, m.rows, static_cast<std::ptrdiff_t>(m.step)};
-}
+using test::view;
 
 cv::Mat scene_image() {
   cv::Mat grey, depth;

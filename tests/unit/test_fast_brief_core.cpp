@@ -15,11 +15,14 @@
 #include "ip/fast_brief/brief_pattern.h"
 #include "ip/fast_brief/core.h"
 #include "ip/fast_brief/stream_extractor.h"
+#include "tests/support/image_view.h"
 #include "vp/camera/synthetic_scene.h"
 
 namespace fs = std::filesystem;
 
 namespace {
+
+using test::view;
 
 fs::path sample_images() {
   return fs::path(SLAMVP_SOURCE_DIR) / ".." / "shared" / "data" / "images";
@@ -50,10 +53,6 @@ void for_each_synthetic_frame(Check check) {
     scene.render(pose, k, grey, depth);
     check(grey, "synthetic frame " + std::to_string(n));
   }
-}
-
-fast_brief::ImageView view(const cv::Mat& m) {
-  return {m.data, m.cols, m.rows, static_cast<std::ptrdiff_t>(m.step)};
 }
 
 void expect_same_as_opencv(const cv::Mat& grey, const std::string& what) {

@@ -14,6 +14,7 @@
 #include "model_fixtures.h"
 #include "tests/support/device_bench.h"
 #include "tests/support/image_sources.h"
+#include "tests/support/image_view.h"
 #include "vp/camera/camera.h"
 #include "vp/camera/synthetic_scene.h"
 #include "vp/periph/axi_dma/axi_dma.h"
@@ -22,6 +23,8 @@
 namespace fs = std::filesystem;
 
 namespace {
+
+using test::view;
 
 // Frame n is images[n % size].
 
@@ -137,10 +140,6 @@ struct Chain : sc_core::sc_module {
     lists.push_back(std::move(list));
   }
 };
-
-fast_brief::ImageView view(const cv::Mat& m) {
-  return {m.data, m.cols, m.rows, static_cast<std::ptrdiff_t>(m.step)};
-}
 
 // The list of frame `n` against cv::FAST and the core's BRIEF.
 void expect_list_equals_opencv(const std::vector<fast_brief_record>& list, const cv::Mat& image,

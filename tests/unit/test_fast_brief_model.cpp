@@ -374,3 +374,12 @@ TEST(FastBriefModel, RegistersFollowTheirTableWithTheScenariosResetValues) {
                                          {FAST_BRIEF_THRESHOLD, 33},
                                          {FAST_BRIEF_MAX_FEATURES, 700}});
 }
+
+TEST(FastBriefModel, TwoInstancesKeepTheirFiguresApart) {
+  test::ServiceSet shared;
+  vp::FastBriefIp left("left", shared.services, ip_config(), vp::CameraConfig{});
+  vp::FastBriefIp right("right", shared.services, ip_config(), vp::CameraConfig{});
+  const nlohmann::json j = shared.stats.to_json();
+  EXPECT_TRUE(j.contains("left") && j["left"].contains("features"));
+  EXPECT_TRUE(j.contains("right") && j["right"].contains("features"));
+}

@@ -101,6 +101,20 @@ TEST(Contention, SequentialSixteenBeatReadsReachThePathLimit) {
   EXPECT_NEAR(m["bus"]["ports"]["hp0"]["utilization"].get<double>(), 1.0, 0.02);
 }
 
+// Random single-burst reads each need an ACT: at most four ACTs in any tFAW,
+// so at most 4 bursts per tFAW clocks of the DDR.
+double tfaw_bound_MBps(const vp::Scenario& s) {
+  const vp::Ddr3Params& t = s.platform.ddr.timing;
+  const double burst_bytes = static_cast<double>(t.burst_length * (s.platform.ddr.width_bits / 8));
+  const double tfaw_s = static_cast<double>(t.t_faw) / static_cast<double>(s.platform.ddr.clock.hz);
+  return 4.0 * burst_bytes / tfaw_s / 1e6;
+}
+
+double port_limit_MBps(const vp::Scenario& s, const std::string& port) {
+  const vp::BusPortConfig& p = bus_port(s, port);
+  return static_cast<double>(p.width_bits / 8) * static_cast<double>(p.clock.hz) / 1e6;
+}
+
 TEST(Contention, RoundRobinSplitsASaturatedDdrPortEvenly) {
   const std::string dir = test::fresh_directory("contention-rr");
   const vp::Scenario s = vp::config::load_scenario(kScenarios + "contention_rr.yaml");
@@ -113,6 +127,36 @@ TEST(Contention, RoundRobinSplitsASaturatedDdrPortEvenly) {
   const double port_limit =
       static_cast<double>(p.width_bits / 8) * static_cast<double>(p.clock.hz) / 1e6;
   EXPECT_LT(a, 0.8 * port_limit);
+}
+
+TEST(Contention, SaturatedRandomReadsBehindAFastInterconnectReachTheTfawBound) {
+  // The two masters on ports four times as fast as an HP port, with 32 reads
+  // in flight each: the interconnect cannot limit, the activate rate can.
+  const std::string dir = test::fresh_directory("contention-tfaw");
+  std::vector<std::string> sets{"platform.ddr.scheduler=fr_fcfs_banks"};
+  for (int i = 0; i < 2; ++i) {
+    sets.push_back("platform.bus.ports." + std::to_string(i) + ".clock=600 MHz");
+    sets.push_back("traffic." + std::to_string(i) + ".outstanding=32");
+  }
+  const vp::Scenario s = vp::config::load_scenario(kScenarios + "contention_rr.yaml", sets);
+  const json m = run("contention_rr.yaml", dir + "/run", sets);
+  const double total = mbps(m, "tg0") + mbps(m, "tg1");
+  EXPECT_LT(total, port_limit_MBps(s, "hp0"));  // well inside what the ports carry
+  EXPECT_GT(total, 0.9 * tfaw_bound_MBps(s));
+  EXPECT_LE(m["ddr"]["bandwidth_MBps"].get<double>(), tfaw_bound_MBps(s));
+}
+
+TEST(Contention, TheInOrderSchedulerLetsABankInTrasHoldBackTheOthers) {
+  // The scheduler before bank parallelism (one request at a time): the same
+  // streams get much less than the tFAW bound.
+  const std::string dir = test::fresh_directory("contention-in-order");
+  const vp::Scenario s = vp::config::load_scenario(kScenarios + "contention_rr.yaml");
+  const json in_order = run("contention_rr.yaml", dir + "/in_order");
+  const json parallel =
+      run("contention_rr.yaml", dir + "/parallel", {"platform.ddr.scheduler=fr_fcfs_banks"});
+  const double slow = mbps(in_order, "tg0") + mbps(in_order, "tg1");
+  EXPECT_LT(slow, 0.7 * tfaw_bound_MBps(s));
+  EXPECT_GT(mbps(parallel, "tg0") + mbps(parallel, "tg1"), 1.3 * slow);
 }
 
 TEST(Contention, FixedPriorityGivesTheHighMasterItsBandwidthAndTheOtherTheRest) {

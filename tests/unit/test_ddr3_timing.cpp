@@ -109,3 +109,19 @@ TEST(Ddr3Device, RefreshEveryTrefiClosesAllBanksForTrfc) {
   d.refresh_until(4 * 4160);
   EXPECT_EQ(d.refreshes(), 4u);
 }
+
+TEST(Ddr3Device, TellsWhenEachBanksNextCommandCanIssue) {
+  const Ddr3Params p;
+  Ddr3Device d(p);
+  // A closed device: an ACT can go at once.
+  EXPECT_EQ(d.first_command_ready(at(0, 5), false), 0u);
+  d.access(0, at(0, 5), 1, false);  // ACT bank 0 at 0, RD at tRCD
+  // Bank 0, its open row: the next RD after tCCD; another row: its PRE after tRAS.
+  EXPECT_EQ(d.first_command_ready(at(0, 5), false), p.t_rcd + p.t_ccd);
+  EXPECT_EQ(d.first_command_ready(at(0, 6), false), p.t_ras);
+  // Bank 1, closed: its ACT after tRRD from bank 0's.
+  EXPECT_EQ(d.first_command_ready(at(1, 0), false), p.t_rrd);
+  // Four ACTs in banks 1..3 at tRRD spacing: the fifth waits for tFAW after the first.
+  for (uint64_t b = 1; b <= 3; ++b) d.access(b * p.t_rrd, at(b, 0), 1, false);
+  EXPECT_EQ(d.first_command_ready(at(4, 0), false), std::max(p.t_faw, 4 * p.t_rrd));
+}

@@ -214,6 +214,11 @@ void Ddr3Controller::arbiter_thread() {
 
 // --- scheduling ----------------------------------------------------------------------------
 
+unsigned Ddr3Controller::qos_of(const Request& r) {
+  const auto* axi = r.gp->get_extension<AxiExtension>();
+  return axi ? axi->qos : 0;
+}
+
 bool Ddr3Controller::conflicts_with_older(size_t index) const {
   const auto& r = *queue_[index].gp;
   const uint64_t lo = r.get_address(), hi = lo + r.get_data_length();
@@ -225,29 +230,54 @@ bool Ddr3Controller::conflicts_with_older(size_t index) const {
   return false;
 }
 
+unsigned Ddr3Controller::qos_level() const {
+  // With qos_first only the highest AxQOS present competes.
+  unsigned level = 0;
+  if (config_.qos_first)
+    for (const Request& r : queue_) level = std::max(level, qos_of(r));
+  return level;
+}
+
+bool Ddr3Controller::eligible(size_t i, unsigned level) const {
+  return (!config_.qos_first || qos_of(queue_[i]) == level) && !conflicts_with_older(i);
+}
+
 size_t Ddr3Controller::pick_request() {
   // The queue is in arrival order at the controller: index 0 is the oldest.
-  // With qos_first only the highest AxQOS present competes.
-  auto qos_of = [](const Request& r) -> unsigned {
-    const auto* axi = r.gp->get_extension<AxiExtension>();
-    return axi ? axi->qos : 0;
-  };
-  unsigned level = 0;
-  if (config_.qos_first) {
-    for (const Request& r : queue_) level = std::max(level, qos_of(r));
-  }
-  auto eligible = [&](size_t i) { return !config_.qos_first || qos_of(queue_[i]) == level; };
+  const unsigned level = qos_level();
   if (config_.scheduler == "fr_fcfs") {
     for (size_t i = 0; i < queue_.size(); ++i) {
-      if (!eligible(i)) continue;
+      if (!eligible(i, level)) continue;
       const Ddr3Location where = ddr3_map(device_.params(), queue_[i].gp->get_address());
-      if (device_.is_row_hit(where) && !conflicts_with_older(i)) return i;
+      if (device_.is_row_hit(where)) return i;
     }
   }
   for (size_t i = 0; i < queue_.size(); ++i) {
-    if (eligible(i) && !conflicts_with_older(i)) return i;
+    if (eligible(i, level)) return i;
   }
   return 0;  // the oldest always may go
+}
+
+long Ddr3Controller::pick_ready(uint64_t cycle, uint64_t* next) const {
+  const unsigned level = qos_level();
+  long oldest_ready = -1;
+  *next = UINT64_MAX;
+  for (size_t i = 0; i < queue_.size(); ++i) {
+    if (!eligible(i, level)) continue;
+    const tlm::tlm_generic_payload& gp = *queue_[i].gp;
+    const Ddr3Location where = ddr3_map(device_.params(), gp.get_address());
+    const uint64_t ready = device_.first_command_ready(where, gp.is_write());
+    if (ready > cycle) {
+      *next = std::min(*next, ready);
+      continue;
+    }
+    if (device_.is_row_hit(where)) return static_cast<long>(i);  // the oldest ready row hit
+    if (oldest_ready < 0) oldest_ready = static_cast<long>(i);
+  }
+  // No hit can take its column command now: the oldest request whose bank
+  // can take its PRE or ACT (an older one waiting for tRAS or tRP does not
+  // hold back the other banks).
+  return oldest_ready;
 }
 
 void Ddr3Controller::execute(const Request& r, uint64_t now, uint64_t* first_command,
@@ -293,6 +323,7 @@ void Ddr3Controller::execute(const Request& r, uint64_t now, uint64_t* first_com
 }
 
 void Ddr3Controller::scheduler_thread() {
+  const bool bank_parallel = config_.scheduler == "fr_fcfs_banks";
   while (true) {
     if (queue_.empty()) {
       wait(scheduler_wake_);
@@ -300,7 +331,20 @@ void Ddr3Controller::scheduler_thread() {
     }
     const uint64_t now = clock_.edge_at_or_after(sc_core::sc_time_stamp());
     wait_until_cycle(now);
-    const size_t index = pick_request();
+    size_t index = 0;
+    if (bank_parallel) {
+      uint64_t next = 0;
+      const long ready = pick_ready(now, &next);
+      if (ready < 0) {
+        // Nothing can take a command this clock: wait for the first that can, or a new request.
+        const uint64_t at = next == UINT64_MAX ? now + 1 : std::max(next, now + 1);
+        wait(clock_.edge(at) - sc_core::sc_time_stamp(), scheduler_wake_);
+        continue;
+      }
+      index = static_cast<size_t>(ready);
+    } else {
+      index = pick_request();
+    }
     const Request r = queue_[index];
     queue_.erase(queue_.begin() + static_cast<std::ptrdiff_t>(index));
     ++in_banks_;
@@ -326,8 +370,9 @@ void Ddr3Controller::scheduler_thread() {
     } else {
       port.responses->notify(*r.gp, clock_.edge(data_end) - sc_core::sc_time_stamp());
     }
-    // The next request can issue its first command one clock after this one's.
-    wait_until_cycle(std::max(now, first_command) + 1);
+    // One decision per clock. In order, the next request waits until one
+    // clock after this one's first command; bank-parallel, the next clock.
+    wait_until_cycle(bank_parallel ? now + 1 : std::max(now, first_command) + 1);
   }
 }
 

@@ -83,7 +83,13 @@ class Ddr3Controller : public sc_core::sc_module {
   void admit(Request r);           // into its port queue, or waiting
   void enqueue(const Request& r);  // into its port queue, with END_REQ
   int pick_port();                 // port arbitration
-  size_t pick_request();           // scheduling policy, index into queue_
+  size_t pick_request();           // in-order policies: index into queue_
+  // fr_fcfs: the request to take a command at `cycle` (index into queue_),
+  // or -1 and in `*next` the earliest cycle one could.
+  long pick_ready(uint64_t cycle, uint64_t* next) const;
+  bool eligible(size_t index, unsigned qos_level) const;
+  unsigned qos_level() const;
+  static unsigned qos_of(const Request& r);
   bool conflicts_with_older(size_t index) const;
   void execute(const Request& r, uint64_t now_cycle, uint64_t* first_command, uint64_t* last_cas,
                uint64_t* data_end);

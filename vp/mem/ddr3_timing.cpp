@@ -69,6 +69,17 @@ bool Ddr3Device::is_row_hit(const Ddr3Location& where) const {
   return b.open && b.row == where.row;
 }
 
+uint64_t Ddr3Device::first_command_ready(const Ddr3Location& where, bool write) const {
+  const Bank& b = banks_.at(where.bank);
+  if (b.open && b.row == where.row)
+    return std::max(b.cas_ready, write ? next_write_cas_ : next_read_cas_);
+  if (b.open) return b.pre_ready;
+  uint64_t c = b.act_ready;
+  if (any_act_) c = std::max(c, last_act_ + p_.t_rrd);
+  if (recent_acts_.size() == 4) c = std::max(c, recent_acts_.front() + p_.t_faw);
+  return c;
+}
+
 Ddr3Schedule Ddr3Device::access(uint64_t now, const Ddr3Location& where, uint64_t bursts,
                                 bool write) {
   refresh_until(now);

@@ -87,6 +87,12 @@ class Ddr3Device {
 
   // Would an access to `where` hit the open row right now?
   bool is_row_hit(const Ddr3Location& where) const;
+  // The earliest cycle the first command of an access to `where` could issue
+  // given the bank and the device as they are: RD/WR for a row hit (tRCD, tCCD,
+  // the turnarounds), PRE for another open row (tRAS, tRTP, tWR), ACT for a
+  // closed bank (tRP, tRFC, tRRD, tFAW). The command bus and a refresh due
+  // first are left out (access() accounts for both).
+  uint64_t first_command_ready(const Ddr3Location& where, bool write) const;
   // Performs every refresh due at or before `cycle` (call at the end of a run).
   void refresh_until(uint64_t cycle);
 

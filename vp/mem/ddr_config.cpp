@@ -60,7 +60,7 @@ void bind(Binder& b, DdrConfig& c) {
   b.value(choice("port_arbitration", c.port_arbitration, {"round_robin", "fixed_priority"},
                  "ddr3: how port queues take turns to enter the request queue"));
   b.value(choice(
-      "scheduler", c.scheduler, {"fr_fcfs", "fcfs"},
+      "scheduler", c.scheduler, {"fr_fcfs", "fcfs", "fr_fcfs_banks"},
       "ddr3: request queue order: fr_fcfs = oldest row hit first, then oldest; fcfs = oldest"));
   b.value(field(
       "qos_first", c.qos_first,

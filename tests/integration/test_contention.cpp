@@ -122,18 +122,17 @@ TEST(Contention, RoundRobinSplitsASaturatedDdrPortEvenly) {
   const double a = mbps(m, "tg0"), b = mbps(m, "tg1"), total = a + b;
   EXPECT_NEAR(a / total, 0.5, 0.02);
   EXPECT_NEAR(b / total, 0.5, 0.02);
-  // It is contention: each master gets well below what its own port could carry.
-  const vp::BusPortConfig& p = bus_port(s, "hp0");
-  const double port_limit =
-      static_cast<double>(p.width_bits / 8) * static_cast<double>(p.clock.hz) / 1e6;
-  EXPECT_LT(a, 0.8 * port_limit);
+  // Two HP ports of random 32-byte reads: the banks work in parallel, and the
+  // DRAM delivers at least 90 % of what tFAW allows (each port near its own limit).
+  EXPECT_GT(total, 0.9 * tfaw_bound_MBps(s));
+  EXPECT_LT(a, port_limit_MBps(s, "hp0"));
 }
 
 TEST(Contention, SaturatedRandomReadsBehindAFastInterconnectReachTheTfawBound) {
   // The two masters on ports four times as fast as an HP port, with 32 reads
   // in flight each: the interconnect cannot limit, the activate rate can.
   const std::string dir = test::fresh_directory("contention-tfaw");
-  std::vector<std::string> sets{"platform.ddr.scheduler=fr_fcfs_banks"};
+  std::vector<std::string> sets;
   for (int i = 0; i < 2; ++i) {
     sets.push_back("platform.bus.ports." + std::to_string(i) + ".clock=600 MHz");
     sets.push_back("traffic." + std::to_string(i) + ".outstanding=32");
@@ -151,9 +150,9 @@ TEST(Contention, TheInOrderSchedulerLetsABankInTrasHoldBackTheOthers) {
   // streams get much less than the tFAW bound.
   const std::string dir = test::fresh_directory("contention-in-order");
   const vp::Scenario s = vp::config::load_scenario(kScenarios + "contention_rr.yaml");
-  const json in_order = run("contention_rr.yaml", dir + "/in_order");
-  const json parallel =
-      run("contention_rr.yaml", dir + "/parallel", {"platform.ddr.scheduler=fr_fcfs_banks"});
+  const json in_order =
+      run("contention_rr.yaml", dir + "/in_order", {"platform.ddr.scheduler=fr_fcfs_in_order"});
+  const json parallel = run("contention_rr.yaml", dir + "/parallel");
   const double slow = mbps(in_order, "tg0") + mbps(in_order, "tg1");
   EXPECT_LT(slow, 0.7 * tfaw_bound_MBps(s));
   EXPECT_GT(mbps(parallel, "tg0") + mbps(parallel, "tg1"), 1.3 * slow);
@@ -167,7 +166,9 @@ TEST(Contention, FixedPriorityGivesTheHighMasterItsBandwidthAndTheOtherTheRest) 
   const json rr = run("contention_rr.yaml", dir + "/rr");
   const double capacity = mbps(rr, "tg0") + mbps(rr, "tg1");  // what the saturated path delivers
   EXPECT_NEAR(mbps(prio, "tg0"), requested, 0.02 * requested);
-  EXPECT_NEAR(mbps(prio, "tg1"), capacity - requested, 0.02 * (capacity - requested));
+  // tg1 takes the rest, up to what its own port carries for it (its share in rr, port-bound).
+  const double rest = std::min(capacity - requested, mbps(rr, "tg1"));
+  EXPECT_NEAR(mbps(prio, "tg1"), rest, 0.02 * rest);
 }
 
 TEST(Contention, HigherQosHasLowerP99LatencyUnderSaturation) {
@@ -183,7 +184,7 @@ TEST(Contention, HigherQosHasLowerP99LatencyUnderSaturation) {
 TEST(Contention, LatencyGrowsWithOfferedLoad) {
   const std::string dir = test::fresh_directory("contention-sweep");
   std::vector<double> latency;
-  for (int load : {100, 400, 550, 650, 750, 850}) {
+  for (int load : {100, 400, 700, 900, 1000, 1100}) {
     const std::string bw = std::to_string(load);
     const json m = run(
         "contention_rr.yaml", dir + "/" + bw,

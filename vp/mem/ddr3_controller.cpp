@@ -245,7 +245,7 @@ bool Ddr3Controller::eligible(size_t i, unsigned level) const {
 size_t Ddr3Controller::pick_request() {
   // The queue is in arrival order at the controller: index 0 is the oldest.
   const unsigned level = qos_level();
-  if (config_.scheduler == "fr_fcfs") {
+  if (config_.scheduler == "fr_fcfs_in_order") {
     for (size_t i = 0; i < queue_.size(); ++i) {
       if (!eligible(i, level)) continue;
       const Ddr3Location where = ddr3_map(device_.params(), queue_[i].gp->get_address());
@@ -323,7 +323,7 @@ void Ddr3Controller::execute(const Request& r, uint64_t now, uint64_t* first_com
 }
 
 void Ddr3Controller::scheduler_thread() {
-  const bool bank_parallel = config_.scheduler == "fr_fcfs_banks";
+  const bool bank_parallel = config_.scheduler == "fr_fcfs";
   while (true) {
     if (queue_.empty()) {
       wait(scheduler_wake_);

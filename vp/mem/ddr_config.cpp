@@ -59,9 +59,11 @@ void bind(Binder& b, DdrConfig& c) {
   bind_list(b, "ports", "ddr3: controller ports, each with its own queue", c.ports);
   b.value(choice("port_arbitration", c.port_arbitration, {"round_robin", "fixed_priority"},
                  "ddr3: how port queues take turns to enter the request queue"));
-  b.value(choice(
-      "scheduler", c.scheduler, {"fr_fcfs", "fcfs", "fr_fcfs_banks"},
-      "ddr3: request queue order: fr_fcfs = oldest row hit first, then oldest; fcfs = oldest"));
+  b.value(choice("scheduler", c.scheduler, {"fr_fcfs", "fr_fcfs_in_order", "fcfs"},
+                 "ddr3: fr_fcfs = each clock, the oldest row hit whose column command can issue, "
+                 "else the oldest request whose bank can take its next command (banks work in "
+                 "parallel); fr_fcfs_in_order = oldest row hit, else oldest, one request at a "
+                 "time (the scheduler before bank parallelism); fcfs = oldest, one at a time"));
   b.value(field(
       "qos_first", c.qos_first,
       "ddr3: requests with a higher AxQOS are scheduled first (the policy orders each level)"));

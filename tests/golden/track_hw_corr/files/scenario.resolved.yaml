@@ -108,7 +108,7 @@ platform:  # processor, bus and memory
         queue_depth: 8  # requests the port queue holds
         priority: 0  # fixed_priority port arbitration: higher goes first
     port_arbitration: "round_robin"  # ddr3: how port queues take turns to enter the request queue
-    scheduler: "fr_fcfs"  # ddr3: request queue order: fr_fcfs = oldest row hit first, then oldest; fcfs = oldest
+    scheduler: "fr_fcfs"  # ddr3: fr_fcfs = each clock, the oldest row hit whose column command can issue, else the oldest request whose bank can take its next command (banks work in parallel); fr_fcfs_in_order = oldest row hit, else oldest, one request at a time (the scheduler before bank parallelism); fcfs = oldest, one at a time
     qos_first: true  # ddr3: requests with a higher AxQOS are scheduled first (the policy orders each level)
     queue_depth: 16  # ddr3: request queue entries (a request holds one until its last column command)
     preload: []  # files copied into DDR before the run starts

@@ -232,3 +232,35 @@ TEST(Contention, FrFcfsTurnsTwoStreamsConflictingInOneBankIntoRowHits) {
   EXPECT_GT(fr["ddr"]["bandwidth_MBps"].get<double>(),
             2.0 * fc["ddr"]["bandwidth_MBps"].get<double>());
 }
+
+TEST(Contention, FixedPriorityServesTheHighMasterFirstWhenBothAskForMoreThanTheirShare) {
+  // The DRAM as the bottleneck (one request at a time: about 1,556 MB/s for
+  // two HP ports of about 1,200 MB/s each), both masters back-to-back with
+  // more reads in flight (32) than the DDR's queues hold (8 + 16), so the
+  // switch has both masters' requests to choose from. Fixed priority gives
+  // the high master (hp0) what it gets alone, the low one the rest; round
+  // robin splits evenly. A reversed priority fails both halves. (With 8 in
+  // flight every request of both sits in the DDR's queues, which serve them
+  // in arrival order: the switch's policy never decides.)
+  const std::string dir = test::fresh_directory("contention-priority-greedy");
+  std::vector<std::string> in_order{"platform.ddr.scheduler=fr_fcfs_in_order"};
+  for (const char* i : {"0", "1"}) {
+    in_order.push_back(std::string("traffic.") + i + ".outstanding=32");
+    in_order.push_back(std::string("platform.bus.ports.") + i + ".read_outstanding=32");
+  }
+  auto with = [&](const std::string& name, std::vector<std::string> sets) {
+    sets.insert(sets.end(), in_order.begin(), in_order.end());
+    return run("contention_rr.yaml", dir + "/" + name, sets);
+  };
+  const json alone = with("alone", {"traffic.1.stop=1ns"});
+  const json rr = with("rr", {});
+  const json prio =
+      with("prio", {"platform.bus.arbitration=fixed_priority", "platform.bus.ports.0.priority=1"});
+  const double capacity = mbps(rr, "tg0") + mbps(rr, "tg1");
+  const double high_alone = mbps(alone, "tg0");
+  ASSERT_GT(2 * high_alone, capacity) << "the masters must ask for more than the DRAM gives";
+  const double high = std::min(high_alone, capacity);
+  EXPECT_NEAR(mbps(prio, "tg0"), high, 0.03 * high);
+  EXPECT_NEAR(mbps(prio, "tg1"), capacity - high, 0.05 * (capacity - high));
+  EXPECT_NEAR(mbps(rr, "tg0") / capacity, 0.5, 0.02);
+}

@@ -213,3 +213,43 @@ TEST(Interconnect, EndsAResponseGivenOnTheReturnPathWithEndResp) {
             6u);  // each piece's response ended before the piece went back to the pool
   for (const auto& c : checkers) EXPECT_TRUE(c->violations().empty()) << c->violations()[0].what;
 }
+
+namespace {
+// Issues a read, a write and a read of the same 32 bytes without waiting for
+// responses (3 in flight), straight into the DDR controller (one socket, so
+// they arrive in that order; through the interconnect AXI's read and write
+// channels would not keep it): the younger read must return what the older
+// write wrote, whatever order the scheduler would like best.
+struct HazardMaster : sc_core::sc_module {
+  vp::StatsRegistry& stats;
+  vp::AxiMasterPort port;
+  std::vector<uint8_t> first, last;
+  explicit HazardMaster(sc_core::sc_module_name n, vp::StatsRegistry& s, vp::Tracer& t)
+      : sc_module(n), stats(s), port("port", "hazard", 8, 4, s, t, "hazard"), first(32), last(32) {
+    SC_HAS_PROCESS(HazardMaster);
+    SC_THREAD(run);
+  }
+  void run() {
+    std::vector<uint8_t> data(32);
+    for (size_t i = 0; i < data.size(); ++i) data[i] = static_cast<uint8_t>(0xA0 + i);
+    port.read(0x2000, first.data(), 32);  // opens the row; RD -> WR turnaround after it
+    port.write(0x2000, data.data(), 32);
+    port.read(0x2000, last.data(), 32);  // a row hit ready before the write's WR could go
+  }
+};
+}  // namespace
+
+TEST(Ddr3Controller, AYoungerReadNeverPassesAnOlderWriteToTheSameBytes) {
+  vp::StatsRegistry stats;
+  vp::Tracer tracer;
+  vp::DdrConfig config;
+  config.size = vp::ByteSize{1 << 20};
+  vp::Ddr3Controller ddr("ddr", config, stats, tracer, vp::Duration::from_us(1));
+  HazardMaster m("hazard", stats, tracer);
+  m.port.socket.bind(ddr.socket);
+  sc_core::sc_start(sc_core::sc_time(10, sc_core::SC_US));
+  for (size_t i = 0; i < 32; ++i) {
+    EXPECT_EQ(m.first[i], 0) << i;  // before the write
+    EXPECT_EQ(m.last[i], static_cast<uint8_t>(0xA0 + i)) << i;
+  }
+}

@@ -5,12 +5,16 @@
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/simple_target_socket.h>
 
+#include <algorithm>
 #include <cstring>
+#include <sstream>
 
 #include "model_fixtures.h"
 #include "tests/support/device_bench.h"
 #include "tests/support/image_sources.h"
 #include "vp/camera/camera.h"
+#include "vp/camera/video_timing.h"
+#include "vp/kernel/clock.h"
 #include "vp/periph/vdma/regs.h"
 #include "vp/periph/vdma/vdma.h"
 
@@ -165,4 +169,36 @@ TEST(Vdma, RegistersFollowTheirTable) {
   // Halted, and one frame to the next frame-count interrupt (IRQFrameCount 0 acts as 1).
   test::expect_register_table_behaviour(
       b.engine, b.cpu, {{VDMA_S2MM_SR, VDMA_SR_HALTED | (1u << VDMA_SR_IRQ_FRAME_COUNT_SHIFT)}});
+}
+
+TEST(VdmaModel, AFrameIsInDdrWhenItsLastBurstsWriteIsAnswered) {
+  // frames.csv t_vdma_ns of frame 0, derived by hand: one 64-byte burst per
+  // line (a 16-beat burst would hold 128 bytes), the last one ready one pixel
+  // clock after the frame's last pixel, issued at once (nothing in flight),
+  // answered by the test memory 10 ns after its BEGIN_REQ. The camera's pixel
+  // clock starts at camera.start.
+  Bench b(vdma_config(4096, 8, 16));
+  b.start(VDMA_CR_CIRCULAR);
+  sc_core::sc_start(sc_core::sc_time(40, sc_core::SC_US));
+  const vp::CameraConfig cam = small_camera();
+  const vp::VideoTiming timing = vp::VideoTiming::from(cam);
+  const vp::ClockDomain pclk("pclk", cam.pclk_hz);
+  const sc_core::sc_time ready = pclk.edge(timing.pixel_edge(0, cam.height - 1, cam.width - 1) + 1);
+  const double expected_ns =
+      (vp::ps_time(cam.start.ps) + ready + sc_core::sc_time(10, sc_core::SC_NS)).to_seconds() * 1e9;
+  // frames.csv: frame,t_start_ns,t_end_ns,t_vdma_ns,...
+  std::istringstream csv(b.frames.csv());
+  std::string header, row;
+  std::getline(csv, header);
+  std::getline(csv, row);
+  std::vector<std::string> cells, names;
+  for (std::stringstream r(row), h(header);;) {
+    std::string cell, name;
+    if (!std::getline(r, cell, ',') || !std::getline(h, name, ',')) break;
+    cells.push_back(cell);
+    names.push_back(name);
+  }
+  const auto column = std::find(names.begin(), names.end(), "t_vdma_ns") - names.begin();
+  ASSERT_LT(static_cast<size_t>(column), cells.size()) << header;
+  EXPECT_NEAR(std::stod(cells[static_cast<size_t>(column)]), expected_ns, 0.0005) << row;
 }

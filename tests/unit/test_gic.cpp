@@ -63,3 +63,20 @@ TEST(Gic, ADebuggerReadingAckAcknowledgesNothing) {
   EXPECT_EQ(b.cpu.read(GIC_ACK), 5u);  // the bus read does
   EXPECT_EQ(b.cpu.read(GIC_PENDING), 0u);
 }
+
+TEST(Gic, AnInputOfTheRunningPriorityWaitsForTheEndOfTheInterrupt) {
+  // Preemption needs a strictly more urgent priority: an equal one waits.
+  Bench b;
+  b.cpu.write(GIC_PRIORITY(2), 0x60);
+  b.cpu.write(GIC_PRIORITY(3), 0x60);
+  b.cpu.write(GIC_ENABLE_SET, (1u << 2) | (1u << 3));
+  b.cpu.write(GIC_CTRL, 1);
+  b.gic.raise(2);
+  EXPECT_EQ(b.cpu.read(GIC_ACK), 2u);
+  b.gic.raise(3);
+  EXPECT_FALSE(b.irq());
+  EXPECT_EQ(b.cpu.read(GIC_ACK), GIC_SPURIOUS);
+  b.cpu.write(GIC_EOI, 2);
+  EXPECT_TRUE(b.irq());
+  EXPECT_EQ(b.cpu.read(GIC_ACK), 3u);
+}

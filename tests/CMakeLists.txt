@@ -40,6 +40,8 @@ slamvp_test_binary(slamvp_model_tests model
   unit/test_ddr3_timing.cpp
   unit/test_protocol_checker.cpp
   unit/test_interconnect.cpp
+  unit/test_arbitration.cpp
+  unit/test_ddr3_controller.cpp
   unit/test_elf_image.cpp
   unit/test_cache_model.cpp
   unit/test_cpu_debug.cpp

@@ -12,6 +12,7 @@
 
 #include "tests/support/device_bench.h"
 #include "tests/support/services.h"
+#include "vp/bus/axi_master.h"
 #include "vp/bus/transaction_timing.h"
 
 namespace test {
@@ -100,6 +101,53 @@ struct EngineBench {
       : engine(name, shared.services, config, 8), cpu(engine) {
     engine.master.socket.bind(memory.socket);
     sc_core::sc_start(sc_core::SC_ZERO_TIME);
+  }
+};
+
+// An AT master on an AxiMasterPort that issues a script of equal accesses as
+// fast as its port accepts them: `count` accesses of `bytes`, reads and
+// writes in the order `ops` gives ("R", "W", "WR": alternating), from `base` on, `stride` apart and
+// back to `base` after `span` bytes (0: never), the first at `start`. Each completion appends `tag`
+// to a log shared by the masters of a test and records its time.
+struct ScriptedMaster : sc_core::sc_module {
+  struct Script {
+    char tag = 'A';
+    std::string ops = "R";
+    uint64_t base = 0, stride = 0x1000, span = 0;
+    unsigned count = 1, bytes = 32, outstanding = 8;
+    sc_core::sc_time start = sc_core::SC_ZERO_TIME;
+  };
+  Script script;
+  vp::AxiMasterPort port;
+  std::string* log;
+  std::vector<sc_core::sc_time> done_at;
+  std::vector<uint8_t> data;
+  ScriptedMaster(sc_core::sc_module_name n, const Script& s, vp::StatsRegistry& stats,
+                 vp::Tracer& tracer, std::string* shared_log)
+      : sc_module(n),
+        script(s),
+        port("port", std::string(1, s.tag), 8, s.outstanding, stats, tracer, std::string(1, s.tag)),
+        log(shared_log),
+        data(static_cast<size_t>(s.bytes) * s.count) {
+    SC_HAS_PROCESS(ScriptedMaster);
+    SC_THREAD(run);
+  }
+  void run() {
+    wait(script.start);
+    for (unsigned i = 0; i < script.count; ++i) {
+      uint64_t offset = i * script.stride;
+      if (script.span) offset %= script.span;
+      uint8_t* bytes = data.data() + static_cast<size_t>(i) * script.bytes;
+      auto done = [this](const tlm::tlm_generic_payload&, const sc_core::sc_time& at) {
+        if (log) *log += script.tag;
+        done_at.push_back(at);
+      };
+      if (script.ops[i % script.ops.size()] == 'W') {
+        port.write(script.base + offset, bytes, script.bytes, done);
+      } else {
+        port.read(script.base + offset, bytes, script.bytes, done);
+      }
+    }
   }
 };
 

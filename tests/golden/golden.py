@@ -203,6 +203,10 @@ def main():
             return 2
         data = needs_shared_data(name)
         if data and not os.path.isdir(data):
+            if os.environ.get("SLAMVP_REQUIRE_DATA") == "1":
+                print("golden: %s: it reads %s, which is absent, and SLAMVP_REQUIRE_DATA=1"
+                      % (name, data), file=sys.stderr)
+                return 1
             print("golden: %s: skipped, it reads %s, which is absent" % (name, data))
             if len(names) == 1 and args.command == "check":
                 return SKIPPED

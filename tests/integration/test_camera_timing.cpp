@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "tests/support/process.h"
+#include "tests/support/shared_data.h"
 #include "vp/scenario/scenario.h"
 
 TEST(CameraTiming, FramePeriodIsHtotalTimesVtotalOverThePixelClock) {
@@ -107,8 +108,8 @@ TEST(CameraSources, TheSyntheticSourceWritesItsGroundTruthNextToTheRun) {
 }
 
 TEST(CameraSources, AFolderSourceEndsTheRunWhenItRunsOut) {
-  const std::string images = std::string(SLAMVP_SOURCE_DIR) + "/../shared/data/images";
-  if (!std::ifstream(images + "/SOURCE.txt")) GTEST_SKIP() << images << " is absent: skipped";
+  const std::string images = test::shared_images().string();
+  SLAMVP_NEEDS_DIRECTORY(images);
   const std::string dir = test::fresh_directory("camera-folder");
   const auto r =
       run_default(dir + "/run", {"traffic=[]", "camera.source.kind=folder",

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "tests/support/process.h"
+#include "tests/support/shared_data.h"
 
 namespace fs = std::filesystem;
 
@@ -99,8 +100,8 @@ TEST(Features, HwAndSwMappingsGiveByteIdenticalDumps) {
 }
 
 TEST(Features, HwAndSwAgreeOnTheSampleImages) {
-  const fs::path images = fs::path(SLAMVP_SOURCE_DIR) / ".." / "shared" / "data" / "images";
-  if (!fs::is_directory(images)) GTEST_SKIP() << images << " is absent: skipped";
+  const fs::path images = test::shared_images();
+  SLAMVP_NEEDS_DIRECTORY(images);
   const std::string hw = run("features_image.yaml", "features-image-hw");
   const std::string sw =
       run("features_image.yaml", "features-image-sw", {"--set", "software.mapping.extract=sw"});
@@ -139,8 +140,8 @@ TEST(Features, AFrameTheIpMissedEndsTheRunWithTheFirmwaresMessage) {
 TEST(Features, ACpuTooSlowForTheFrameRateIsReported) {
   // Real images at 30 fps: the CPU's extraction of a busy image takes longer
   // than two frame periods, and the VDMA overwrites the frame it works on.
-  const fs::path images = fs::path(SLAMVP_SOURCE_DIR) / ".." / "shared" / "data" / "images";
-  if (!fs::is_directory(images)) GTEST_SKIP() << images << " is absent: skipped";
+  const fs::path images = test::shared_images();
+  SLAMVP_NEEDS_DIRECTORY(images);
   const std::string dir = test::fresh_directory("features-too-slow");
   const auto r = test::run_process(
       {SLAMVP_BINARY, "run", std::string(SLAMVP_SOURCE_DIR) + "/scenarios/features_image.yaml",

@@ -16,6 +16,7 @@
 #include "ip/fast_brief/core.h"
 #include "ip/fast_brief/stream_extractor.h"
 #include "tests/support/image_view.h"
+#include "tests/support/shared_data.h"
 #include "vp/camera/synthetic_scene.h"
 
 namespace fs = std::filesystem;
@@ -25,7 +26,7 @@ namespace {
 using test::view;
 
 fs::path sample_images() {
-  return fs::path(SLAMVP_SOURCE_DIR) / ".." / "shared" / "data" / "images";
+  return test::shared_images();
 }
 
 // Calls check(grey, name) for each readable image of ../shared/data/images;
@@ -77,7 +78,7 @@ void expect_same_as_opencv(const cv::Mat& grey, const std::string& what) {
 }  // namespace
 
 TEST(FastBriefCore, KeypointsEqualOpenCvOnTheSampleImages) {
-  if (!fs::is_directory(sample_images())) GTEST_SKIP() << sample_images() << " is absent: skipped";
+  SLAMVP_NEEDS_DIRECTORY(sample_images());
   EXPECT_GT(for_each_sample_image(expect_same_as_opencv), 0u);
 }
 
@@ -184,7 +185,7 @@ void expect_stream_same_as_opencv(const cv::Mat& grey, const std::string& what) 
 }  // namespace
 
 TEST(FastBriefStream, EqualsOpenCvAndTheCoreOnTheSampleImages) {
-  if (!fs::is_directory(sample_images())) GTEST_SKIP() << sample_images() << " is absent: skipped";
+  SLAMVP_NEEDS_DIRECTORY(sample_images());
   EXPECT_GT(for_each_sample_image(expect_stream_same_as_opencv), 0u);
 }
 

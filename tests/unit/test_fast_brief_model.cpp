@@ -12,9 +12,11 @@
 #include "ip/fast_brief/core.h"
 #include "ip/fast_brief/model.h"
 #include "model_fixtures.h"
+#include "tests/support/csv.h"
 #include "tests/support/device_bench.h"
 #include "tests/support/image_sources.h"
 #include "tests/support/image_view.h"
+#include "tests/support/shared_data.h"
 #include "vp/camera/camera.h"
 #include "vp/camera/synthetic_scene.h"
 #include "vp/periph/axi_dma/axi_dma.h"
@@ -201,8 +203,8 @@ void run_and_compare(const std::vector<cv::Mat>& images, const std::vector<std::
 }  // namespace
 
 TEST(FastBriefModel, ListsInMemoryEqualOpenCvOnTheSampleImages) {
-  const fs::path dir = fs::path(SLAMVP_SOURCE_DIR) / ".." / "shared" / "data" / "images";
-  if (!fs::is_directory(dir)) GTEST_SKIP() << dir << " is absent: skipped";
+  const fs::path dir = test::shared_images();
+  SLAMVP_NEEDS_DIRECTORY(dir);
   std::vector<fs::path> paths;
   for (const auto& e : fs::directory_iterator(dir)) paths.push_back(e.path());
   std::sort(paths.begin(), paths.end());
@@ -283,9 +285,13 @@ TEST(FastBriefModel, EachRecordEntersTheStreamAtItsWindowsLastPixelPlusThePipeli
   // (its last pixel at line 31, column 63).
   const sc_core::sc_time read_out = chain.camera.pixel_time(0, 31, 63);
   EXPECT_LT(chain.timings[0].in_memory, read_out);
-  // frames.csv: the last feature in memory, and the count.
+  // frames.csv: each frame's last feature in memory (derived above), and the count.
   const std::string csv = chain.frames.csv();
-  EXPECT_NE(csv.find(",t_features_ns,features,"), std::string::npos) << csv;
+  for (size_t n = 0; n < 2; ++n) {
+    const double last_feature_ns = chain.timings[4 * n + 2].in_memory.to_seconds() * 1e9;
+    EXPECT_NEAR(std::stod(test::csv_cell(csv, n, "t_features_ns")), last_feature_ns, 0.0005);
+    EXPECT_EQ(test::csv_cell(csv, n, "features"), "3");
+  }
 }
 
 TEST(FastBriefModel, OverflowKeepsTheFirstFeaturesInRasterOrder) {

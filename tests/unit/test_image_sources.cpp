@@ -8,6 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "tests/support/shared_data.h"
 #include "vp/camera/image_source.h"
 
 namespace fs = std::filesystem;
@@ -205,8 +206,8 @@ TEST(ImageSources, BadDataSetsAreErrorsNamingTheFile) {
 }
 
 TEST(ImageSources, TheSharedSampleImagesLoadAsAFolder) {
-  const fs::path images = fs::path(SLAMVP_SOURCE_DIR) / ".." / "shared" / "data" / "images";
-  if (!fs::is_directory(images)) GTEST_SKIP() << images << " is absent: skipped";
+  const fs::path images = test::shared_images();
+  SLAMVP_NEEDS_DIRECTORY(images);
   vp::CameraConfig c = camera("folder", images, 640, 480);
   c.source.size_policy = "resize";
   auto source = vp::make_image_source(c, "/", 1);

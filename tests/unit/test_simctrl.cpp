@@ -2,10 +2,12 @@
 // it serves, the exit, and reports handed over or refused with a reason.
 #include <gtest/gtest.h>
 
+#include "tests/support/csv.h"
 #include "tests/support/device_bench.h"
 #include "tests/support/services.h"
 #include "vp/periph/simctrl/regs.h"
 #include "vp/periph/simctrl/simctrl.h"
+#include "vp/top/firmware_reports.h"
 
 namespace {
 struct Bench : test::DeviceBench<vp::SimControl> {
@@ -70,4 +72,35 @@ TEST(SimControl, ARefusedReportIsABusErrorWhoseReasonReachesTheInitiator) {
   EXPECT_EQ(b.cpu.access(tlm::TLM_WRITE_COMMAND, SIMCTRL_FRAME_DONE, processed),
             tlm::TLM_GENERIC_ERROR_RESPONSE);
   EXPECT_EQ(b.cpu.reason, "simctrl: frame done: disk full");
+}
+
+TEST(SimControl, FrameDoneGivesFramesCsvThePoseTimeAtTheFirmwaresWrite) {
+  // frames.csv t_pose_ns is the time of the firmware's FRAME_DONE write: the
+  // CPU's local time, the bus access's annotated delay included. A frame
+  // with a vision IP is done then; a skipped one (FRAME_DONE 0) never is.
+  Bench b;
+  vp::FrameTable& frames = b.shared.frames;
+  vp::FirmwareReports reports(frames, 0, 1 << 20, [](uint64_t, uint8_t*, unsigned) {}, nullptr,
+                              true, false, false, {});
+  b.simctrl.on_frame_done = [&](const vp::SimControl::FrameDone& f) {
+    return reports.take_frame_done(f);
+  };
+  frames.start(0, sc_core::sc_time(1, sc_core::SC_US));
+  frames.start(1, sc_core::sc_time(2, sc_core::SC_US));
+  const sc_core::sc_time at = sc_core::sc_time(1234567, sc_core::SC_PS);
+  b.cpu.write(SIMCTRL_FRAME, 0);
+  b.cpu.write(SIMCTRL_FRAME_MATCHES, 17);
+  b.cpu.write(SIMCTRL_FRAME_DONE, 1, at);
+  b.cpu.write(SIMCTRL_FRAME, 1);
+  b.cpu.write(SIMCTRL_FRAME_MATCHES, 0);
+  b.cpu.write(SIMCTRL_FRAME_DONE, 0, at + at);
+  const std::string csv = frames.csv();
+  EXPECT_EQ(test::csv_cell(csv, 0, "t_pose_ns"), "1234.567");
+  EXPECT_EQ(test::csv_cell(csv, 0, "processed"), "1");
+  EXPECT_EQ(test::csv_cell(csv, 0, "matches"), "17");
+  EXPECT_EQ(test::csv_cell(csv, 0, "t_done_ns"), "1234.567");
+  EXPECT_EQ(test::csv_cell(csv, 0, "latency_ns"), "234.567");
+  EXPECT_EQ(test::csv_cell(csv, 1, "processed"), "0");
+  EXPECT_EQ(test::csv_cell(csv, 1, "t_done_ns"), "");
+  EXPECT_EQ(frames.done_count(), 1u);
 }

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "model_fixtures.h"
+#include "tests/support/csv.h"
 #include "tests/support/device_bench.h"
 #include "tests/support/image_sources.h"
 #include "vp/camera/camera.h"
@@ -186,19 +187,5 @@ TEST(VdmaModel, AFrameIsInDdrWhenItsLastBurstsWriteIsAnswered) {
   const sc_core::sc_time ready = pclk.edge(timing.pixel_edge(0, cam.height - 1, cam.width - 1) + 1);
   const double expected_ns =
       (vp::ps_time(cam.start.ps) + ready + sc_core::sc_time(10, sc_core::SC_NS)).to_seconds() * 1e9;
-  // frames.csv: frame,t_start_ns,t_end_ns,t_vdma_ns,...
-  std::istringstream csv(b.frames.csv());
-  std::string header, row;
-  std::getline(csv, header);
-  std::getline(csv, row);
-  std::vector<std::string> cells, names;
-  for (std::stringstream r(row), h(header);;) {
-    std::string cell, name;
-    if (!std::getline(r, cell, ',') || !std::getline(h, name, ',')) break;
-    cells.push_back(cell);
-    names.push_back(name);
-  }
-  const auto column = std::find(names.begin(), names.end(), "t_vdma_ns") - names.begin();
-  ASSERT_LT(static_cast<size_t>(column), cells.size()) << header;
-  EXPECT_NEAR(std::stod(cells[static_cast<size_t>(column)]), expected_ns, 0.0005) << row;
+  EXPECT_NEAR(std::stod(test::csv_cell(b.frames.csv(), 0, "t_vdma_ns")), expected_ns, 0.0005);
 }

@@ -6,10 +6,17 @@
 
 #include <filesystem>
 #include <map>
+#include <opencv2/features2d.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "ip/fast_brief/config.h"
+#include "tests/support/brief_reference.h"
+#include "tests/support/csv.h"
 #include "tests/support/process.h"
 #include "tests/support/shared_data.h"
+#include "vp/scenario/scenario.h"
 
 namespace fs = std::filesystem;
 
@@ -151,4 +158,70 @@ TEST(Features, ACpuTooSlowForTheFrameRateIsReported) {
   EXPECT_NE(test::read_file(dir + "/run.failed/console.log")
                 .find("was overwritten before its extraction ended"),
             std::string::npos);
+}
+
+TEST(Features, FirmwareDumpsEqualOpenCvFastAndAReferenceBriefOnCameraFrames) {
+  // End to end: camera frames the test made (the sample images at the
+  // camera's size: as they are, padded, or resized by the test), streamed
+  // by the camera through the IP and the DMA into DDR, handed over by the
+  // firmware; each frame's dump equals cv::FAST on that frame (positions,
+  // scores, raster order, the first max_features) with the descriptors of
+  // the test's own BRIEF — in both mappings.
+  const fs::path images = test::shared_images();
+  SLAMVP_NEEDS_DIRECTORY(images);
+  const std::string dir = test::fresh_directory("features-vs-opencv");
+  const vp::Scenario s =
+      vp::config::load_scenario(std::string(SLAMVP_SOURCE_DIR) + "/scenarios/features_image.yaml");
+  const cv::Size size(static_cast<int>(s.camera.width), static_cast<int>(s.camera.height));
+  std::vector<cv::Mat> frames;
+  for (const char* name : {"basketball1.png", "left01.jpg", "fruits.jpg", "building.jpg"}) {
+    const cv::Mat grey = cv::imread((images / name).string(), cv::IMREAD_GRAYSCALE);
+    ASSERT_FALSE(grey.empty()) << name;
+    cv::Mat frame;
+    if (grey.size() == size) {
+      frame = grey;
+    } else if (grey.cols <= size.width && grey.rows <= size.height) {
+      cv::copyMakeBorder(grey, frame, 0, size.height - grey.rows, 0, size.width - grey.cols,
+                         cv::BORDER_REFLECT_101);
+    } else {
+      cv::resize(grey, frame, size, 0, 0, cv::INTER_LINEAR);
+    }
+    frames.push_back(frame);
+  }
+  fs::create_directories(dir + "/frames");
+  for (size_t n = 0; n < frames.size(); ++n) {
+    char name[32];
+    std::snprintf(name, sizeof name, "%03u.png", static_cast<unsigned>(n));
+    ASSERT_TRUE(cv::imwrite(dir + "/frames/" + name, frames[n]));
+  }
+  const auto& ip = s.device<vp::FastBriefConfig>("fast_brief");
+  const int threshold = static_cast<int>(ip.threshold);
+  const bool nms = ip.nms;
+  const size_t max_features = ip.max_features;
+  const std::vector<test::BriefPair> pattern = test::regenerate_brief_pattern();
+  for (const char* mapping : {"hw", "sw"}) {
+    SCOPED_TRACE(mapping);
+    const std::string out = run("features_image.yaml", std::string("features-vs-opencv-") + mapping,
+                                {"--set", "camera.source.path=" + dir + "/frames", "--set",
+                                 std::string("software.mapping.extract=") + mapping});
+    size_t compared = 0;
+    for (size_t n = 0; n < frames.size(); ++n) {
+      std::vector<cv::KeyPoint> kp;
+      cv::FAST(frames[n], kp, threshold, nms, cv::FastFeatureDetector::TYPE_9_16);
+      std::string expected = "x,y,score,descriptor\n";
+      for (size_t i = 0; i < std::min(kp.size(), max_features); ++i) {
+        const int x = static_cast<int>(kp[i].pt.x), y = static_cast<int>(kp[i].pt.y);
+        expected += std::to_string(x) + "," + std::to_string(y) + "," +
+                    std::to_string(static_cast<int>(kp[i].response)) + "," +
+                    test::reference_brief_hex(frames[n], x, y, pattern) + "\n";
+      }
+      char name[48];
+      std::snprintf(name, sizeof name, "/features/frame_%06u.csv", static_cast<unsigned>(n));
+      ASSERT_EQ(test::read_file(out + name), expected) << "frame " << n;
+      EXPECT_EQ(test::csv_cell(test::read_file(out + "/frames.csv"), n, "features"),
+                std::to_string(std::min(kp.size(), max_features)));
+      compared += std::min(kp.size(), max_features);
+    }
+    EXPECT_GT(compared, 1000u);
+  }
 }

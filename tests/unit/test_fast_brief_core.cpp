@@ -15,6 +15,7 @@
 #include "ip/fast_brief/brief_pattern.h"
 #include "ip/fast_brief/core.h"
 #include "ip/fast_brief/stream_extractor.h"
+#include "tests/support/brief_reference.h"
 #include "tests/support/image_view.h"
 #include "tests/support/shared_data.h"
 #include "vp/camera/synthetic_scene.h"
@@ -100,30 +101,36 @@ TEST(FastBriefCore, ScoreIsTheLargestThresholdThatKeepsTheCorner) {
 }
 
 TEST(FastBriefCore, BriefPatternIsWhatItsGeneratorGives) {
-  uint64_t state = BRIEF_PATTERN_SEED;
-  auto next = [&] {
-    uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  };
-  auto uniform = [&] { return static_cast<double>(next() >> 11) * 0x1.0p-53; };
-  auto coord = [&] {
-    const double u1 = 1.0 - uniform(), u2 = uniform();
-    const long v = std::lround(1.8 * std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * M_PI * u2));
-    return static_cast<int>(std::clamp(v, -4L, 4L));
-  };
-  std::set<std::tuple<int, int, int, int>> seen;
-  for (int m = 0; m < BRIEF_PAIRS;) {
-    const int a = coord(), b = coord(), c = coord(), d = coord();
-    if ((a == c && b == d) || seen.count({a, b, c, d}) || seen.count({c, d, a, b})) continue;
-    seen.insert({a, b, c, d});
-    EXPECT_EQ(brief_pattern[m][0], a) << m;
-    EXPECT_EQ(brief_pattern[m][1], b) << m;
-    EXPECT_EQ(brief_pattern[m][2], c) << m;
-    EXPECT_EQ(brief_pattern[m][3], d) << m;
-    ++m;
+  const std::vector<test::BriefPair> table = test::regenerate_brief_pattern(BRIEF_PATTERN_SEED);
+  ASSERT_EQ(table.size(), static_cast<size_t>(BRIEF_PAIRS));
+  for (int m = 0; m < BRIEF_PAIRS; ++m) {
+    for (int k = 0; k < 4; ++k)
+      EXPECT_EQ(brief_pattern[m][k], table[static_cast<size_t>(m)][static_cast<size_t>(k)]) << m;
   }
+}
+
+TEST(FastBriefCore, DescriptorsEqualAReferenceWrittenFromTheDefinition) {
+  // Every corner of the 20 synthetic frames (and of the sample images when
+  // present), those 3 pixels from the border included: the core's
+  // descriptor equals the test's own BRIEF over the regenerated table.
+  const std::vector<test::BriefPair> pattern = test::regenerate_brief_pattern();
+  size_t checked = 0;
+  auto check = [&](const cv::Mat& grey, const std::string& what) {
+    for (const fast_brief::Corner& c : fast_brief::detect(view(grey), 20, true)) {
+      const fast_brief::Descriptor d = fast_brief::brief(view(grey), c.x, c.y);
+      std::string hex;
+      for (uint8_t b : d) {
+        hex += "0123456789abcdef"[b >> 4];
+        hex += "0123456789abcdef"[b & 15];
+      }
+      ASSERT_EQ(hex, test::reference_brief_hex(grey, c.x, c.y, pattern))
+          << what << " (" << c.x << ", " << c.y << ")";
+      ++checked;
+    }
+  };
+  for_each_synthetic_frame(check);
+  EXPECT_GT(checked, 200u);
+  if (fs::is_directory(sample_images())) for_each_sample_image(check);
 }
 
 TEST(FastBriefCore, BriefBitsFollowThePairsAndThePackingRule) {

@@ -71,7 +71,7 @@ slamvp_test_binary(slamvp_cli_tests cli
   integration/test_run_outputs.cpp
   integration/test_cpu.cpp
 )
-target_link_libraries(slamvp_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json slamvp_warnings)
+target_link_libraries(slamvp_cli_tests PRIVATE slamvp_scenario GTest::gtest_main nlohmann_json::nlohmann_json slamvp_warnings)
 
 # The named scenarios run through the CLI, expected figures derived from
 # their parameters (needs the kernel's clock domains).

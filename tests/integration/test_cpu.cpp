@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/support/process.h"
+#include "vp/scenario/scenario.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -48,8 +49,11 @@ TEST(Cpu, HelloPrintsOnTheUartAndItsExitEndsTheRun) {
   }
   EXPECT_EQ(slices, 1);
   EXPECT_EQ(m["cpu"]["markers"], 1);
-  // Simulated time is the instructions' cycles at the CPU clock (CPI 1, 666.666687 MHz).
-  EXPECT_NEAR(m["sim_time_s"].get<double>(), m["cpu"]["cycles"].get<double>() / 666666687.0, 1e-9);
+  // Simulated time is the instructions' cycles at the scenario's CPU clock.
+  const vp::Scenario s = vp::config::load_scenario(kScenarios + "cpu_hello.yaml");
+  EXPECT_NEAR(m["sim_time_s"].get<double>(),
+              m["cpu"]["cycles"].get<double>() / static_cast<double>(s.platform.cpu.clock.hz),
+              1e-9);
 }
 
 TEST(Cpu, AnUnmappedReadFailsTheRunNamingPcAddressAndInstruction) {

@@ -11,7 +11,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
+#include "ip/correlator/config.h"
+#include "ip/correlator/popcount.h"
 #include "tests/support/process.h"
+#include "vp/camera/video_timing.h"
+#include "vp/scenario/scenario.h"
 
 namespace {
 
@@ -146,29 +150,45 @@ TEST(Tracking, BothMappingsReportTheirFrameRateAndPeriod) {
       run("track_hw_corr.yaml", "track-hw-fps", {"run.frames=20"}) + "/metrics.json"));
   const auto sw = nlohmann::json::parse(test::read_file(
       run("track_sw_corr.yaml", "track-sw-fps", {"run.frames=20"}) + "/metrics.json"));
-  // The IP keeps up with the 30 fps camera: a frame processed every frame period.
-  EXPECT_NEAR(hw["frames"]["fps"].get<double>(), 30.0, 0.1);
-  EXPECT_NEAR(hw["frames"]["period_ms"]["mean"].get<double>(), 1000.0 / 30, 0.1);
+  // The IP keeps up with the camera: a frame processed every frame period
+  // (h_total x v_total pixel clocks), to within the firmware's jitter.
+  const vp::Scenario s =
+      vp::config::load_scenario(std::string(SLAMVP_SOURCE_DIR) + "/scenarios/track_hw_corr.yaml");
+  const vp::VideoTiming timing = vp::VideoTiming::from(s.camera);  // camera.fps sets the clock
+  const double period_ms =
+      static_cast<double>(timing.frame_clocks) / static_cast<double>(timing.pixel_clock_hz) * 1e3;
+  EXPECT_NEAR(hw["camera"]["frame_period_ns"].get<double>(), period_ms * 1e6, 1e-3);
+  EXPECT_NEAR(hw["frames"]["period_ms"]["mean"].get<double>(), period_ms, 1e-3 * period_ms);
+  EXPECT_NEAR(hw["frames"]["fps"].get<double>(), 1e3 / period_ms, 1e-3 * 1e3 / period_ms);
+  EXPECT_EQ(hw["frames"]["count"], hw["frames"]["started"]);
   // The CPU's search takes longer than a frame: frames are skipped.
-  EXPECT_LT(sw["frames"]["fps"].get<double>(), 30.0);
+  EXPECT_LT(sw["frames"]["fps"].get<double>(), 1e3 / period_ms);
   EXPECT_GT(sw["frames"]["started"].get<int>(), sw["frames"]["count"].get<int>());
   for (const char* k : {"mean", "std", "p99"})
     EXPECT_TRUE(sw["frames"]["period_ms"][k].is_number()) << k;
-  EXPECT_EQ(hw["ips"]["correlator"]["variants"]["lut6"]["stages"], 5);
 }
 
 TEST(Tracking, CorrelatorPclkReportsWhatEachPopcountSustains) {
   const auto m = nlohmann::json::parse(
       test::read_file(run("correlator_pclk.yaml", "correlator-pclk") + "/metrics.json"));
   const auto& v = m["ips"]["correlator"]["variants"];
-  // One pixel per clock: the VGA frame rate is fmax / (800 x 525).
-  const std::pair<const char*, double> fmax[] = {
-      {"adder_tree", 150.921e6}, {"lut6", 160.436e6}, {"bram", 140.0e6}};
-  for (const auto& [name, hz] : fmax) {
-    EXPECT_DOUBLE_EQ(v[name]["max_pclk_MHz"].get<double>(), hz / 1e6) << name;
-    EXPECT_NEAR(v[name]["max_fps"].get<double>(), hz / 420000.0, 1e-9) << name;
+  // One pixel per clock: a variant's frame rate is its fmax over the
+  // scenario's h_total x v_total clocks per frame.
+  const vp::Scenario s =
+      vp::config::load_scenario(std::string(SLAMVP_SOURCE_DIR) + "/scenarios/correlator_pclk.yaml");
+  const double frame_clocks = static_cast<double>(s.camera.h_total * s.camera.v_total);
+  const std::string chosen = s.device<vp::CorrelatorConfig>("correlator").popcount;
+  ASSERT_EQ(v.size(), std::size(correlator::kPopcountVariants));
+  for (const correlator::PopcountVariant& variant : correlator::kPopcountVariants) {
+    const auto& got = v[variant.name];
+    EXPECT_EQ(got["stages"], variant.stages) << variant.name;
+    EXPECT_DOUBLE_EQ(got["max_pclk_MHz"].get<double>(), variant.fmax_hz / 1e6) << variant.name;
+    EXPECT_NEAR(got["max_fps"].get<double>(), variant.fmax_hz / frame_clocks, 1e-9) << variant.name;
+    // Window taps, the popcount's stages, the compare-and-keep register.
+    if (chosen == variant.name) {
+      EXPECT_EQ(m["ips"]["correlator"]["pipeline_clocks"], 1 + variant.stages + 1);
+    }
   }
-  EXPECT_EQ(m["ips"]["correlator"]["pipeline_clocks"], 7);  // lut6: 1 + 5 + 1
   // Above lut6's fmax: refused, unless allowed, then a warning.
   const std::string dir = test::fresh_directory("correlator-overclock");
   const auto r = test::run_process(

@@ -59,10 +59,11 @@ TEST(Vdma, TheFirmwareCountsFramesByInterruptAtTheCameraPeriod) {
   EXPECT_EQ(res.frames, CAMERA_FRAMES_COUNT);
   EXPECT_EQ(res.version, 0x63000000u);
   EXPECT_EQ(res.status & 0xFFF0u & ~0x7000u, 0u);  // no error bits
-  // Interrupt to interrupt: the frame period, 420000 pixel clocks, in timer
+  // Interrupt to interrupt: the frame period, h_total x v_total pixel clocks, in timer
   // ticks (333.33 MHz), give or take the interrupt latency bound (a quantum: 5000 ticks).
   const vp::Scenario s = vp::config::load_scenario(file);
-  const double period_ticks = 420000.0 / static_cast<double>(s.camera.pclk_hz.hz) *
+  const double period_ticks = static_cast<double>(s.camera.h_total * s.camera.v_total) /
+                              static_cast<double>(s.camera.pclk_hz.hz) *
                               static_cast<double>(s.platform.cpu.clock.hz / 2);
   const double quantum_ticks = static_cast<double>(s.platform.cpu.quantum_instructions) / 2.0;
   for (unsigned i = 1; i < res.frames; ++i) {
@@ -74,7 +75,8 @@ TEST(Vdma, TheFirmwareCountsFramesByInterruptAtTheCameraPeriod) {
   const auto m = nlohmann::json::parse(test::read_file(dir + "/run/metrics.json"));
   EXPECT_EQ(m["vdma"]["frames"], CAMERA_FRAMES_COUNT);
   EXPECT_EQ(m["vdma"]["dropped_lines"], 0);
-  EXPECT_EQ(m["bus"]["masters"]["vdma"]["bytes"], CAMERA_FRAMES_COUNT * 640u * 480u);
+  EXPECT_EQ(m["bus"]["masters"]["vdma"]["bytes"],
+            CAMERA_FRAMES_COUNT * s.camera.width * s.camera.height);
   // Line mode and pixel mode: the same frames at the same times.
   const auto p = test::run_process(
       {SLAMVP_BINARY, "run", file, "--out", dir + "/pixel", "-q", "--set", "camera.mode=pixel"});

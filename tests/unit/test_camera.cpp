@@ -23,11 +23,17 @@ struct CameraBench : test::CameraRig {
 }  // namespace
 
 TEST(VideoTiming, VgaFrameGeometry) {
-  const vp::VideoTiming t = vp::VideoTiming::from(vp::CameraConfig{});
-  EXPECT_EQ(t.frame_clocks, 800u * 525u);
-  EXPECT_EQ(t.pixel_edge(0, 1, 0), 800u);
-  EXPECT_EQ(t.readout_end_edge(0), 479u * 800u + 640u);  // 383840
-  EXPECT_EQ(t.pixel_edge(2, 0, 5), 2u * 420000u + 5u);
+  // A geometry of the test's own (not the defaults): 100 x 60 active in 130 x 71.
+  vp::CameraConfig c;
+  c.width = 100;
+  c.height = 60;
+  c.h_total = 130;
+  c.v_total = 71;
+  const vp::VideoTiming t = vp::VideoTiming::from(c);
+  EXPECT_EQ(t.frame_clocks, 9230u);  // 130 x 71
+  EXPECT_EQ(t.pixel_edge(0, 1, 0), 130u);
+  EXPECT_EQ(t.readout_end_edge(0), 59u * 130u + 100u);  // the clock after the last pixel
+  EXPECT_EQ(t.pixel_edge(2, 3, 5), 2u * 9230u + 3u * 130u + 5u);
 }
 
 TEST(VideoTiming, SetFrameRateStretchesBlankingToWholeClocks) {

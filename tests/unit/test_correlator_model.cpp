@@ -129,6 +129,14 @@ TEST(CorrelatorModel, AResultIsReadableFromItsWindowsLastPixelPlusThePipeline) {
   EXPECT_EQ(b.reg(false, CORR_SLOT(0) + CORR_SLOT_CORE), 0u);
   EXPECT_EQ(b.reg(false, CORR_SLOT(3) + CORR_SLOT_CORE), 1u);
   EXPECT_EQ(expected[0].distance, 0);  // the descriptor of a pixel in its window
+  // The frame's figures: two slots served, the pixels of both windows (slot
+  // 3's cut to the image: 14 x 18), the last result ready3 after the frame's start (1 us).
+  const nlohmann::json m = b.shared.stats.to_json()["b_ip"];
+  EXPECT_EQ(m["frames"], 1);
+  EXPECT_EQ(m["active_per_frame"]["max"], 2.0);
+  EXPECT_EQ(m["window_pixels"]["max"], 11.0 * 8.0 + 14.0 * 18.0);
+  EXPECT_NEAR(m["result_time_ms"]["max"].get<double>(),
+              (ready3 - sc_core::sc_time(1, sc_core::SC_US)).to_seconds() * 1e3, 1e-12);
   // Not armed again: the next frame leaves the results as they are.
   sc_core::sc_start(clocks(2 * 80 * 56) - sc_core::sc_time_stamp());
   EXPECT_EQ(b.result(0), expected[0]);

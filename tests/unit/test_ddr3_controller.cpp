@@ -123,3 +123,35 @@ TEST(Ddr3Controller, TheFrFcfsQueueBatchesReadsAndWritesPastTheAlternation) {
   EXPECT_NE(order.find("RR"), std::string::npos) << order;
   EXPECT_NE(order.find("WW"), std::string::npos) << order;
 }
+
+TEST(Ddr3Controller, QueueWaitIsFromArrivalToTheRequestsFirstDramCommand) {
+  // ddr.ports.NAME.queue_wait_ns derived: a read and a write to two rows of
+  // bank 0 arrive together at 1 ns. The read's ACT goes on the first DDR
+  // edge (c0); the write's PRE must wait for tRAS after that ACT.
+  vp::DdrConfig config;
+  config.size = vp::ByteSize{16 << 20};
+  config.ports = {{"a", 8, 0}};
+  const vp::Ddr3Params& t = config.timing;
+  vp::StatsRegistry stats;
+  vp::Tracer tracer;
+  vp::Ddr3Controller ddr("ddr", config, stats, tracer, vp::Duration::from_us(1));
+  const sc_core::sc_time arrival(1, sc_core::SC_NS);
+  ScriptedMaster::Script read{'R', "R", 0, 0, 0, 1},
+      write{'W', "W", t.banks * t.row_bytes(), 0, 0, 1};
+  read.start = write.start = arrival;
+  ScriptedMaster reader("reader", read, stats, tracer, nullptr);
+  ScriptedMaster writer("writer", write, stats, tracer, nullptr);
+  reader.port.socket.bind(ddr.socket);
+  writer.port.socket.bind(ddr.socket);
+  sc_core::sc_start(sc_core::sc_time(1, sc_core::SC_US));
+  const vp::ClockDomain clock("ddr", config.clock);
+  const uint64_t c0 = clock.edge_at_or_after(arrival);
+  const nlohmann::json ports = stats.to_json()["ddr"]["ports"]["a"];
+  auto ns = [](const sc_core::sc_time& x) { return x.to_seconds() * 1e9; };
+  EXPECT_NEAR(ports["read"]["queue_wait_ns"]["max"].get<double>(), ns(clock.edge(c0) - arrival),
+              1e-6);
+  EXPECT_NEAR(ports["write"]["queue_wait_ns"]["max"].get<double>(),
+              ns(clock.edge(c0 + t.t_ras) - arrival), 1e-6);
+  EXPECT_EQ(ports["read"]["transactions"], 1);
+  EXPECT_EQ(ports["write"]["bytes"], 32);
+}

@@ -44,8 +44,8 @@ struct Bench {
   RegisterMaster cpu{"cpu"};
   int interrupts = 0;
 
-  explicit Bench(vp::VdmaConfig c)
-      : shared("camera", small_camera(), std::make_unique<test::RampSource>(64, 8)),
+  explicit Bench(vp::VdmaConfig c, const vp::CameraConfig& camera_config = small_camera())
+      : shared("camera", camera_config, std::make_unique<test::RampSource>(64, 8)),
         config(c),
         vdma("vdma", shared.services, config, 8) {
     camera.subscribe(vdma);
@@ -188,4 +188,34 @@ TEST(VdmaModel, AFrameIsInDdrWhenItsLastBurstsWriteIsAnswered) {
   const double expected_ns =
       (vp::ps_time(cam.start.ps) + ready + sc_core::sc_time(10, sc_core::SC_NS)).to_seconds() * 1e9;
   EXPECT_NEAR(std::stod(test::csv_cell(b.frames.csv(), 0, "t_vdma_ns")), expected_ns, 0.0005);
+}
+
+TEST(VdmaModel, StallIsTheTimeReadyBurstsWaitForTheBus) {
+  // vdma.stall_ns derived by hand: a 1 GHz pixel clock, bursts of one 8-byte
+  // beat (ready every 8 pixel clocks, 1 clock after their last pixel), one
+  // write in flight, answered by the test memory 10 ns after its BEGIN_REQ.
+  // In a line burst k is ready at r0 + 8k ns but can go only at r0 + 10k
+  // ns: it waits 2k ns, 2 x (0 + 1 + ... + 7) = 56 ns per line; the 16
+  // blanking clocks let the last one's answer (r0 + 80) come before the next
+  // line's first burst is ready (r0 + 80 as well: no wait).
+  const vp::CameraConfig cam = test::small_camera(64, 8, 80, 10, vp::Frequency{1000000000});
+  Bench b(vdma_config(4096, 1, 1), cam);
+  b.start(VDMA_CR_CIRCULAR);
+  const uint64_t frames = 3;
+  const vp::VideoTiming timing = vp::VideoTiming::from(cam);
+  sc_core::sc_start(
+      vp::ps_time(cam.start.ps) +
+      sc_core::sc_time(static_cast<double>(frames * timing.frame_clocks), sc_core::SC_NS));
+  const uint64_t beats_per_line = cam.width / 8;
+  uint64_t per_line_ns = 0;
+  for (uint64_t k = 0; k < beats_per_line; ++k) per_line_ns += (10 - 8) * k;
+  ASSERT_EQ(per_line_ns, 56u);
+  const nlohmann::json m = b.stats.to_json();
+  EXPECT_NEAR(m["vdma"]["stall_ns"].get<double>(),
+              static_cast<double>(frames * cam.height * per_line_ns), 1e-6);
+  EXPECT_EQ(m["vdma"]["frames"], frames);
+  // The backlog when the writer takes burst k (at r0 + 10(k - 1), as burst
+  // k - 1 is accepted): burst k + 1, ready at r0 + 8(k + 1), never is yet
+  // (k < 9), so the largest backlog is the one burst.
+  EXPECT_EQ(m["vdma"]["max_line_buffer_bytes"].get<uint64_t>(), 8u);
 }

@@ -37,7 +37,10 @@ const FeaturesRun& features_run() {
     FeaturesRun r;
     const std::string scenario = std::string(SLAMVP_SOURCE_DIR) + "/scenarios/features_hw.yaml";
     r.s = vp::config::load_scenario(scenario);
-    r.dir = test::fresh_directory("metrics-features") + "/run";
+    // One run per test process, in a directory of the test's own (ctest runs them in parallel).
+    r.dir = test::fresh_directory(std::string("metrics-") +
+                                  testing::UnitTest::GetInstance()->current_test_info()->name()) +
+            "/run";
     const auto p = test::run_process({SLAMVP_BINARY, "run", scenario, "--out", r.dir, "-q"});
     EXPECT_EQ(p.exit_code, 0) << p.err;
     r.m = json::parse(test::read_file(r.dir + "/metrics.json"));

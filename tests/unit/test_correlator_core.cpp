@@ -1,9 +1,10 @@
 // The correlator core against brute force: every pixel of every window, its
-// BRIEF descriptor from the FAST + BRIEF core, the Hamming distance bit by
-// bit, the first smallest in raster order; on random windows, some cut by
-// the image border, some empty or disabled.
+// BRIEF descriptor from the FAST + BRIEF core, the Hamming distance as
+// OpenCV computes it (cv::norm, NORM_HAMMING), the first smallest in raster order; on random
+// windows, some cut by the image border, some empty or disabled.
 #include <gtest/gtest.h>
 
+#include <opencv2/core.hpp>
 #include <random>
 
 #include "ip/correlator/core.h"
@@ -15,11 +16,11 @@ namespace {
 
 using test::view;
 
-int bit_by_bit(const fast_brief::Descriptor& a, const fast_brief::Descriptor& b) {
-  int n = 0;
-  for (size_t i = 0; i < 16; ++i)
-    for (int bit = 0; bit < 8; ++bit) n += ((a[i] ^ b[i]) >> bit) & 1;
-  return n;
+// OpenCV's Hamming distance (what cv::BFMatcher with NORM_HAMMING uses).
+int opencv_hamming(const fast_brief::Descriptor& a, const fast_brief::Descriptor& b) {
+  const cv::Mat ma(1, 16, CV_8UC1, const_cast<uint8_t*>(a.data()));
+  const cv::Mat mb(1, 16, CV_8UC1, const_cast<uint8_t*>(b.data()));
+  return static_cast<int>(cv::norm(ma, mb, cv::NORM_HAMMING));
 }
 
 correlator::Result brute_force(const cv::Mat& image, const correlator::Slot& s) {
@@ -28,7 +29,7 @@ correlator::Result brute_force(const cv::Mat& image, const correlator::Slot& s) 
   for (int y = s.window.y0; y <= s.window.y1; ++y)
     for (int x = s.window.x0; x <= s.window.x1; ++x) {
       if (x < 0 || y < 0 || x >= image.cols || y >= image.rows) continue;
-      const int d = bit_by_bit(s.descriptor, fast_brief::brief(view(image), x, y));
+      const int d = opencv_hamming(s.descriptor, fast_brief::brief(view(image), x, y));
       if (!best.valid || d < best.distance) best = {true, d, x, y};
     }
   return best;
@@ -66,6 +67,20 @@ TEST(CorrelatorCore, EqualsBruteForceOnRandomWindows) {
       ASSERT_EQ(results[i], brute_force(grey, slots[i]))
           << "round " << round << " slot " << i << ": " << results[i].distance << " at "
           << results[i].x << "," << results[i].y;
+  }
+}
+
+TEST(CorrelatorCore, HammingEqualsOpenCvsNormHamming) {
+  std::mt19937 rng(11);
+  for (int i = 0; i < 10000; ++i) {
+    fast_brief::Descriptor a, b;
+    for (auto& x : a) x = static_cast<uint8_t>(rng());
+    for (auto& x : b) x = static_cast<uint8_t>(rng());
+    if (i % 3 == 0) {  // a close pair: one bit apart
+      b = a;
+      b[static_cast<size_t>(i % 16)] ^= static_cast<uint8_t>(1u << (i % 8));
+    }
+    ASSERT_EQ(correlator::hamming(a, b), opencv_hamming(a, b)) << i;
   }
 }
 

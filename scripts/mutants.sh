@@ -6,12 +6,13 @@
 # The golden-output tests are left out by default (they catch any change of
 # output; the check is whether the tests that derive figures catch it):
 # MUTANTS_CTEST_ARGS="" includes them.
+# MUTANTS_LIST=FILE applies another list of the same form.
 #   scripts/mutants.sh [BUILD] [PATTERN]   # PATTERN: only mutants whose line matches
 set -uo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
 pattern=${2:-}
-list=scripts/mutants/list.txt
+list=${MUTANTS_LIST:-scripts/mutants/list.txt}
 [ -d "$build" ] || { echo "mutants: no build directory $build (build first)" >&2; exit 2; }
 status=0
 printf '%-9s | %s\n' result mutant

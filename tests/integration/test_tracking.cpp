@@ -13,6 +13,7 @@
 
 #include "ip/correlator/config.h"
 #include "ip/correlator/popcount.h"
+#include "tests/support/csv.h"
 #include "tests/support/process.h"
 #include "vp/camera/video_timing.h"
 #include "vp/scenario/scenario.h"
@@ -146,10 +147,10 @@ TEST(Tracking, TracksFollowTheSyntheticGroundTruth) {
 }
 
 TEST(Tracking, BothMappingsReportTheirFrameRateAndPeriod) {
-  const auto hw = nlohmann::json::parse(test::read_file(
-      run("track_hw_corr.yaml", "track-hw-fps", {"run.frames=20"}) + "/metrics.json"));
-  const auto sw = nlohmann::json::parse(test::read_file(
-      run("track_sw_corr.yaml", "track-sw-fps", {"run.frames=20"}) + "/metrics.json"));
+  const std::string hw_dir = run("track_hw_corr.yaml", "track-hw-fps", {"run.frames=20"});
+  const std::string sw_dir = run("track_sw_corr.yaml", "track-sw-fps", {"run.frames=20"});
+  const auto hw = nlohmann::json::parse(test::read_file(hw_dir + "/metrics.json"));
+  const auto sw = nlohmann::json::parse(test::read_file(sw_dir + "/metrics.json"));
   // The IP keeps up with the camera: a frame processed every frame period
   // (h_total x v_total pixel clocks), to within the firmware's jitter.
   const vp::Scenario s =
@@ -164,8 +165,32 @@ TEST(Tracking, BothMappingsReportTheirFrameRateAndPeriod) {
   // The CPU's search takes longer than a frame: frames are skipped.
   EXPECT_LT(sw["frames"]["fps"].get<double>(), 1e3 / period_ms);
   EXPECT_GT(sw["frames"]["started"].get<int>(), sw["frames"]["count"].get<int>());
-  for (const char* k : {"mean", "std", "p99"})
-    EXPECT_TRUE(sw["frames"]["period_ms"][k].is_number()) << k;
+  // Both: the figures are those of frames.csv's done frames (fps over the
+  // first to the last done time, periods between consecutive done frames).
+  for (const auto& [dir, m] : {std::pair{hw_dir, hw}, std::pair{sw_dir, sw}}) {
+    SCOPED_TRACE(dir);
+    const std::string csv = test::read_file(dir + "/frames.csv");
+    std::vector<double> done;
+    const auto started = m["frames"]["started"].get<size_t>();
+    for (size_t n = 0; n < started; ++n) {
+      const std::string t = test::csv_cell(csv, n, "t_done_ns");
+      if (!t.empty()) done.push_back(std::stod(t));
+    }
+    ASSERT_EQ(done.size(), m["frames"]["count"].get<size_t>());
+    ASSERT_GE(done.size(), 3u);
+    const double span_ms = (done.back() - done.front()) / 1e6;
+    const double periods = static_cast<double>(done.size() - 1);
+    EXPECT_NEAR(m["frames"]["fps"].get<double>(), periods / span_ms * 1e3, 1e-6);
+    EXPECT_NEAR(m["frames"]["period_ms"]["mean"].get<double>(), span_ms / periods, 1e-6);
+    double worst = 0, sum_sq = 0;
+    for (size_t i = 1; i < done.size(); ++i) {
+      const double p = (done[i] - done[i - 1]) / 1e6;
+      worst = std::max(worst, p);
+      sum_sq += (p - span_ms / periods) * (p - span_ms / periods);
+    }
+    EXPECT_NEAR(m["frames"]["period_ms"]["p99"].get<double>(), worst, 1e-6);  // under 100 periods
+    EXPECT_NEAR(m["frames"]["period_ms"]["std"].get<double>(), std::sqrt(sum_sq / periods), 1e-6);
+  }
 }
 
 TEST(Tracking, CorrelatorPclkReportsWhatEachPopcountSustains) {

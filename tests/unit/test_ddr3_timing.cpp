@@ -81,7 +81,21 @@ TEST(Ddr3Device, ReadWriteTurnarounds) {
   EXPECT_EQ(r.first_cas, 28u);
   // WR -> PRE: 14 + CWL + BL/2 + tWR = 32, so a miss now precharges at 32.
   auto m = d.access(29, at(0, 1), 1, false);
-  EXPECT_EQ(m.precharge, 32u);
+  EXPECT_EQ(m.precharge, 32u);  // (the read's RD + tRTP is 32 as well)
+}
+
+TEST(Ddr3Device, APrechargeWaitsForWriteRecovery) {
+  // ACT at 0, WR at tRCD; the bank may precharge once the write's data is in
+  // and tWR has passed: WR + CWL + BL/2 + tWR = 7 + 6 + 4 + 8 = 25, later
+  // than tRAS (20) — nothing else holds it.
+  const Ddr3Params p;
+  Ddr3Device d(p);
+  const auto w = d.access(0, at(1, 0), 1, true);
+  ASSERT_EQ(w.first_cas, p.t_rcd);
+  const uint64_t recovered = p.t_rcd + p.cwl + p.burst_clocks() + p.t_wr;
+  ASSERT_GT(recovered, p.t_ras);
+  EXPECT_EQ(recovered, 25u);
+  EXPECT_EQ(d.access(p.t_rcd + 1, at(1, 1), 1, false).precharge, recovered);
 }
 
 TEST(Ddr3Device, ActivatesRespectTrrdAndTfaw) {

@@ -65,6 +65,7 @@ struct AtMemory : sc_core::sc_module {
   std::vector<uint8_t> bytes;
   bool answer = true;
   size_t writes = 0;
+  std::vector<std::pair<uint64_t, unsigned>> write_log;  // address, length of each write
   explicit AtMemory(sc_core::sc_module_name n, size_t size = 1 << 16)
       : sc_module(n), socket("socket"), bytes(size, 0) {
     socket.register_nb_transport_fw(this, &AtMemory::nb_transport_fw);
@@ -74,6 +75,7 @@ struct AtMemory : sc_core::sc_module {
     if (phase != tlm::BEGIN_REQ) return tlm::TLM_ACCEPTED;
     if (gp.is_write()) {
       ++writes;
+      write_log.push_back({gp.get_address(), gp.get_data_length()});
       std::memcpy(&bytes.at(gp.get_address()), gp.get_data_ptr(), gp.get_data_length());
     } else {
       std::memcpy(gp.get_data_ptr(), &bytes.at(gp.get_address()), gp.get_data_length());

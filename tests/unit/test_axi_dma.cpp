@@ -1,10 +1,14 @@
-// The AXI DMA's register table (its transfers, both modes, from firmware:
-// tests/integration/test_dma.cpp).
+// The AXI DMA's register table, S2MM's bursts and lengths from a stream the
+// test fills, MM2S's stream beats (its transfers in both modes from
+// firmware: tests/integration/test_dma.cpp).
+// sc_spawn (a test's driver thread) needs the dynamic-process API.
+#define SC_INCLUDE_DYNAMIC_PROCESSES
 #include <gtest/gtest.h>
 
 #include "model_fixtures.h"
 #include "tests/support/device_bench.h"
 #include "tests/support/services.h"
+#include "vp/kernel/clock.h"
 #include "vp/periph/axi_dma/axi_dma.h"
 #include "vp/periph/axi_dma/regs.h"
 
@@ -87,4 +91,35 @@ TEST(AxiDma, AS2mmPacketLongerThanTheBufferFillsItOnlyAndIsDmaIntErr) {
   EXPECT_TRUE(sr & DMA_SR_INT_ERR);
   EXPECT_TRUE(sr & DMA_SR_ERR_IRQ);
   EXPECT_TRUE(sr & DMA_SR_HALTED);
+}
+
+TEST(AxiDma, Mm2sStreamsAPartialLastBeatInAClockOfItsOwn) {
+  // MM2S in simple mode from the test memory into the loopback stream
+  // (nobody drains it; its FIFO holds the packets), one transfer at a time,
+  // each timed from its LENGTH write to its IOC interrupt. 8 bytes are 2
+  // beats of the 4-byte stream, 9 bytes 3, 12 bytes 3: the 9-byte transfer
+  // ends one DMA clock after the 8-byte one (same read, same memory answer).
+  const vp::DmaConfig config = S2mmBench::config();
+  Bench b(config, "dma");
+  ASSERT_EQ(config.stream_bytes, 4u);
+  std::vector<sc_core::sc_time> took;
+  sc_core::sc_event ioc;
+  b.engine.irq.connect([&] { ioc.notify(sc_core::SC_ZERO_TIME); });
+  sc_core::sc_spawn([&] {
+    b.cpu.write(DMA_MM2S + DMA_CR, DMA_CR_RS | DMA_CR_IOC_IRQ_EN);
+    for (unsigned length : {8u, 9u, 12u}) {
+      b.cpu.write(DMA_MM2S + DMA_SR, DMA_SR_IOC_IRQ);  // acknowledge the last one
+      b.cpu.write(DMA_MM2S + DMA_ADDR, 0x100);
+      const sc_core::sc_time start = sc_core::sc_time_stamp();
+      b.cpu.write(DMA_MM2S + DMA_LENGTH, length);
+      sc_core::wait(ioc);
+      took.push_back(sc_core::sc_time_stamp() - start);
+      sc_core::wait(sc_core::sc_time(1, sc_core::SC_US));
+    }
+  });
+  sc_core::sc_start(sc_core::sc_time(10, sc_core::SC_US));
+  ASSERT_EQ(took.size(), 3u);
+  const sc_core::sc_time clock = vp::ClockDomain("dma", config.clock).cycles(1);
+  EXPECT_EQ(took[1] - took[0], clock);
+  EXPECT_EQ(took[2], took[1]);
 }

@@ -8,7 +8,8 @@ set(CMAKE_C_STANDARD 11)
 add_compile_options(-Wall -Wextra -O2 -g)
 
 set(SLAMVP_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/..)
-add_library(bsp STATIC bsp/startup.S bsp/uart.c bsp/syscalls.c bsp/trace.c bsp/gic.c bsp/timer.c)
+add_library(bsp STATIC bsp/startup.S bsp/uart.c bsp/syscalls.c bsp/trace.c bsp/gic.c bsp/timer.c
+            bsp/platform.c)
 target_include_directories(bsp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bsp ${SLAMVP_ROOT}/vp/periph)
 # Drivers for the platform's DMA engines and IPs (register maps from vp/periph and ip/).
 add_library(drivers STATIC drivers/vdma.c drivers/dma.c drivers/fast_brief.c drivers/correlator.c)

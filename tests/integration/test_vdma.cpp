@@ -11,6 +11,7 @@
 
 #include "sw/apps/camera_frames/results.h"
 #include "tests/support/process.h"
+#include "vp/periph/memory_map.h"
 #include "vp/periph/vdma/vdma.h"
 #include "vp/scenario/scenario.h"
 #include "vp/top/platform.h"
@@ -42,9 +43,13 @@ TEST(Vdma, EveryFrameInDdrIsTheSourceImage) {
   EXPECT_EQ(platform.cpu->exit_code(), 0) << platform.console_text();
   // Frame 0 began before the firmware started the VDMA: it waits for frame 1's start.
   EXPECT_EQ(checked, (std::vector<uint64_t>{1, 2, 3, 4, 5, 6}));
-  // Circular mode through three buffers 512 KiB apart.
-  const std::vector<uint64_t> ring = {0x08000000, 0x08080000, 0x08100000};
-  for (size_t i = 0; i < buffers.size(); ++i) EXPECT_EQ(buffers[i], ring[i % 3]);
+  // Circular mode through three buffers the firmware took in turn from the
+  // platform's buffer memory (sim control's PLATFORM registers: above the
+  // firmware's region), each a frame rounded up to 4 KiB.
+  const uint64_t base = uint64_t{SLAMVP_FIRMWARE_BASE} + SLAMVP_FIRMWARE_SIZE;
+  const uint64_t frame_bytes = (s.camera.width * s.camera.height + 4095) / 4096 * 4096;
+  for (size_t i = 0; i < buffers.size(); ++i)
+    EXPECT_EQ(buffers[i], base + (i % 3) * frame_bytes) << "frame " << checked[i];
 }
 
 TEST(Vdma, TheFirmwareCountsFramesByInterruptAtTheCameraPeriod) {

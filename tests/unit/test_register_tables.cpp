@@ -35,7 +35,8 @@ const Documented kDevices[] = {
     {"simctrl", "vp/periph/README.md",
      [](const vp::Services& s) {
        return std::make_unique<vp::SimControl>("simctrl", s, 0,
-                                               std::array<uint32_t, SIMCTRL_PARAMS>{});
+                                               std::array<uint32_t, SIMCTRL_PARAMS>{},
+                                               std::array<uint32_t, SIMCTRL_PLATFORMS>{});
      }},
     {"tracemark", "vp/periph/README.md",
      [](const vp::Services& s) {

@@ -14,7 +14,9 @@ struct Bench : test::DeviceBench<vp::SimControl> {
   vp::SimControl& simctrl = device;
   Bench()
       : DeviceBench("simctrl", SIMCTRL_MAPPING_CORRELATE_SW,
-                    std::array<uint32_t, SIMCTRL_PARAMS>{20, 1, 12, 30, 3, 16}) {}
+                    std::array<uint32_t, SIMCTRL_PARAMS>{20, 1, 12, 30, 3, 16},
+                    std::array<uint32_t, SIMCTRL_PLATFORMS>{752, 480, SIMCTRL_FORMAT_GREY8, 20000,
+                                                            0x02000000, 0x1E000000}) {}
 };
 }  // namespace
 
@@ -23,6 +25,8 @@ TEST(SimControl, RegistersFollowTheirTableWithTheScenariosSettings) {
   std::map<uint32_t, uint32_t> settings{{SIMCTRL_MAPPING, SIMCTRL_MAPPING_CORRELATE_SW}};
   const uint32_t params[] = {20, 1, 12, 30, 3, 16};
   for (unsigned i = 0; i < SIMCTRL_PARAMS; ++i) settings[SIMCTRL_PARAM(i)] = params[i];
+  const uint32_t platform[] = {752, 480, SIMCTRL_FORMAT_GREY8, 20000, 0x02000000, 0x1E000000};
+  for (unsigned i = 0; i < SIMCTRL_PLATFORMS; ++i) settings[SIMCTRL_PLATFORM(i)] = platform[i];
   test::expect_register_table_behaviour(b.simctrl, b.cpu, settings);
 }
 

@@ -1,16 +1,36 @@
 #include "platform.h"
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
+#include "vp/camera/video_timing.h"
 #include "vp/kernel/files.h"
 #include "vp/kernel/report.h"
 #include "vp/periph/platform_map.h"
 #include "vp/periph/simctrl/regs.h"
 
 namespace vp {
+
+namespace {
+// Sim control's PLATFORM registers: the camera as the VDMA receives it and
+// the DDR above the firmware's own region, for its buffers.
+std::array<uint32_t, SIMCTRL_PLATFORMS> platform_information(const Scenario& s) {
+  std::array<uint32_t, SIMCTRL_PLATFORMS> info{};
+  info[SIMCTRL_PLATFORM_CAMERA_WIDTH] = static_cast<uint32_t>(s.camera.width);
+  info[SIMCTRL_PLATFORM_CAMERA_HEIGHT] = static_cast<uint32_t>(s.camera.height);
+  info[SIMCTRL_PLATFORM_CAMERA_FORMAT] = SIMCTRL_FORMAT_GREY8;
+  info[SIMCTRL_PLATFORM_CAMERA_FPS_MILLI] =
+      static_cast<uint32_t>(std::llround(VideoTiming::from(s.camera).frame_rate() * 1000.0));
+  const uint64_t base = uint64_t{SLAMVP_FIRMWARE_BASE} + SLAMVP_FIRMWARE_SIZE;
+  const uint64_t ddr_end = s.platform.ddr.base + s.platform.ddr.size.bytes;
+  info[SIMCTRL_PLATFORM_BUFFER_BASE] = static_cast<uint32_t>(base);
+  info[SIMCTRL_PLATFORM_BUFFER_SIZE] = static_cast<uint32_t>(ddr_end > base ? ddr_end - base : 0);
+  return info;
+}
+}  // namespace
 
 namespace {
 std::unique_ptr<ImageSource> image_source(const Scenario& s) {
@@ -180,7 +200,8 @@ void Platform::build_cpu(const Scenario& s, bool console) {
         std::array<uint32_t, SIMCTRL_PARAMS>{
             static_cast<uint32_t>(t.max_tracks), t.drop_late_frames ? 1u : 0u,
             static_cast<uint32_t>(t.window), static_cast<uint32_t>(t.max_distance),
-            static_cast<uint32_t>(t.max_misses), static_cast<uint32_t>(t.min_separation)});
+            static_cast<uint32_t>(t.max_misses), static_cast<uint32_t>(t.min_separation)},
+        platform_information(s));
     // With a vision IP and a firmware, a frame is done when the firmware has processed it.
     reports_ = std::make_unique<FirmwareReports>(
         services_.frames, ddr_base_, ddr_size_,

@@ -1,23 +1,20 @@
-/* The camera through the VDMA: three VGA frame buffers in DDR written in
- * turn, a frame-count interrupt per frame. The firmware counts frames by
- * interrupt, notes which buffer each went to and when (global timer), then
- * stops the VDMA and checks its status. Results in `camera_frames_results`. */
+/* The camera through the VDMA: three frame buffers in DDR (the camera's
+ * size, sim control's PLATFORM registers) written in turn, a frame-count interrupt per frame. The
+ * firmware counts frames by interrupt, notes which buffer each went to and when (global timer),
+ * then stops the VDMA and checks its status. Results in `camera_frames_results`. */
 #include <stdint.h>
 #include <stdio.h>
 
 #include "gic.h"
 #include "memory_map.h"
+#include "platform.h"
 #include "results.h"
 #include "timer.h"
 #include "trace.h"
 #include "vdma.h"
 #include "vdma/regs.h"
 
-#define WIDTH 640u
-#define HEIGHT 480u
 #define BUFFERS 3u
-#define FRAME_BUFFER_BASE 0x08000000u
-#define FRAME_BUFFER_SPACING 0x00080000u /* 512 KiB: a 300 KiB frame each */
 
 struct camera_frames_results camera_frames_results;
 static volatile int all_frames;
@@ -37,9 +34,11 @@ static void on_vdma(unsigned id) {
 
 int main(void) {
   struct camera_frames_results* r = &camera_frames_results;
-  static const uint32_t buffers[BUFFERS] = {FRAME_BUFFER_BASE,
-                                            FRAME_BUFFER_BASE + FRAME_BUFFER_SPACING,
-                                            FRAME_BUFFER_BASE + 2 * FRAME_BUFFER_SPACING};
+  const struct platform_camera camera = platform_camera("camera_frames");
+  const uint32_t line_bytes = camera.width * camera.bytes_per_pixel;
+  static uint32_t buffers[BUFFERS];
+  for (unsigned i = 0; i < BUFFERS; ++i)
+    buffers[i] = platform_alloc(line_bytes * camera.height, 4096, "a frame buffer");
   timer_start();
   gic_init();
   gic_register(SLAMVP_IRQ_VDMA, on_vdma, 0x80);
@@ -47,7 +46,8 @@ int main(void) {
   irq_enable();
   r->version = vdma_version();
   vdma_reset();
-  const struct vdma_s2mm_config config = {buffers, BUFFERS, WIDTH, HEIGHT, WIDTH, 1, 1, 1};
+  const struct vdma_s2mm_config config = {buffers,    BUFFERS, line_bytes, camera.height,
+                                          line_bytes, 1,       1,          1};
   trace_begin(1, "capture");
   vdma_s2mm_start(&config);
   wait_for_interrupt_flag(&all_frames, 1000000u);

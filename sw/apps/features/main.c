@@ -7,7 +7,10 @@
  * AXI DMA's S2MM channel (simple mode, two list buffers in turn, re-armed at
  * each IOC interrupt). sw: the CPU extracts the features of each frame the
  * VDMA wrote. Each list goes to the platform through sim control's report
- * registers (frames.csv, run.dump_features). A frame buffer overwritten
+ * registers (frames.csv, run.dump_features). The frame size is the
+ * platform's (sim control's PLATFORM registers); every buffer is sized from
+ * it and from max_features and taken from the platform's buffer memory. A
+ * frame buffer overwritten
  * before the CPU is done with it, a missing frame or a malformed list ends the
  * run with exit code 1. Runs until the platform stops it (run.frames). */
 #include <stdint.h>
@@ -19,22 +22,15 @@
 #include "fast_brief_sw.h"
 #include "gic.h"
 #include "mmio.h"
+#include "platform.h"
 #include "simctrl/regs.h"
 #include "trace.h"
 #include "vdma.h"
 #include "vdma/regs.h"
 
-#define WIDTH 640u
-#define HEIGHT 480u
 #define FRAME_BUFFERS 3u
-#define FRAME_BUFFER_BASE 0x08000000u
-#define FRAME_BUFFER_SPACING 0x00080000u /* 512 KiB: a 300 KiB frame each */
-#define LIST_BASE 0x09000000u            /* the IP's lists, two in turn */
-#define LIST_SPACING 0x00200000u         /* 2 MiB: 65536 records of 24 bytes */
-#define SW_LIST 0x09400000u
-#define SW_SCRATCH 0x09600000u /* WIDTH x HEIGHT 16-bit scores */
+#define LISTS 2u /* the IP's lists, in turn */
 #define WAKEUPS 100000000u
-
 
 static volatile int vdma_frames, lists_done, dma_errors, overflows;
 
@@ -66,7 +62,8 @@ static void report(unsigned frame, uint32_t list, unsigned count) {
 }
 
 int main(void) {
-  const int software = (MMIO32(SLAMVP_SIMCTRL_BASE, SIMCTRL_MAPPING) & SIMCTRL_MAPPING_EXTRACT_SW) != 0;
+  const int software =
+      (MMIO32(SLAMVP_SIMCTRL_BASE, SIMCTRL_MAPPING) & SIMCTRL_MAPPING_EXTRACT_SW) != 0;
   if (!fast_brief_present()) {
     printf("features: no FAST + BRIEF IP at 0x%08x\n", (unsigned)SLAMVP_FAST_BRIEF_BASE);
     return 1;
@@ -86,23 +83,37 @@ int main(void) {
   gic_enable(SLAMVP_IRQ_FAST_BRIEF);
   irq_enable();
 
-  static const uint32_t buffers[FRAME_BUFFERS] = {FRAME_BUFFER_BASE,
-                                                  FRAME_BUFFER_BASE + FRAME_BUFFER_SPACING,
-                                                  FRAME_BUFFER_BASE + 2 * FRAME_BUFFER_SPACING};
-  const struct vdma_s2mm_config capture = {buffers, FRAME_BUFFERS, WIDTH, HEIGHT, WIDTH, 1, 1, 1};
+  const struct platform_camera camera = platform_camera("features");
+  const uint32_t line_bytes = camera.width * camera.bytes_per_pixel;
+  static uint32_t buffers[FRAME_BUFFERS];
+  for (unsigned i = 0; i < FRAME_BUFFERS; ++i)
+    buffers[i] = platform_alloc(line_bytes * camera.height, 4096, "a frame buffer");
+  const uint32_t list_bytes = capacity * FAST_BRIEF_RECORD_BYTES;
+  uint32_t lists[LISTS], sw_list = 0;
+  uint16_t* scores = 0;
+  if (software) {
+    sw_list = platform_alloc(list_bytes, 64, "the CPU's feature list");
+    scores = (uint16_t*)(uintptr_t)platform_alloc(camera.width * camera.height * 2u, 64,
+                                                  "the CPU's FAST scores");
+  } else {
+    for (unsigned i = 0; i < LISTS; ++i)
+      lists[i] = platform_alloc(list_bytes, 64, "a feature list");
+  }
+  const struct vdma_s2mm_config capture = {
+      buffers, FRAME_BUFFERS, line_bytes, camera.height, line_bytes, 1, 1, 1};
   capture_start_frames(&capture);
-  if (!software) CAPTURE_START_LISTS(LIST_BASE, capacity, &config, FAST_BRIEF_CONTROL_IRQ_OVERFLOW);
+  if (!software) CAPTURE_START_LISTS(lists[0], capacity, &config, FAST_BRIEF_CONTROL_IRQ_OVERFLOW);
 
   for (unsigned k = 0;; ++k) {
     unsigned frame = k, count = 0, dropped = 0;
-    uint32_t list = SW_LIST;
+    uint32_t list = sw_list;
     if (!software) {
       trace_begin(1, "wait for the IP's list");
       wait_for_interrupt_count(&lists_done, (int)k + 1, WAKEUPS);
       trace_end(1);
-      list = LIST_BASE + (k % 2) * LIST_SPACING;
+      list = lists[k % LISTS];
       const struct fast_brief_record* end = fast_brief_list_end(list);
-      fast_brief_arm(LIST_BASE + ((k + 1) % 2) * LIST_SPACING, capacity);
+      fast_brief_arm(lists[(k + 1) % LISTS], capacity);
       if (dma_errors || !end) {
         printf("features: list %u: no end record (DMA status 0x%08x)\n", k,
                (unsigned)dma_status(DMA_CHANNEL_S2MM));
@@ -121,8 +132,8 @@ int main(void) {
       trace_end(1);
       trace_begin(2, "extract (CPU)");
       const struct fast_brief_sw_result r = fast_brief_sw_extract(
-          (const uint8_t*)(uintptr_t)buffers[k % FRAME_BUFFERS], WIDTH, HEIGHT, WIDTH, &config,
-          (uint16_t*)(uintptr_t)SW_SCRATCH, (struct fast_brief_record*)(uintptr_t)SW_LIST);
+          (const uint8_t*)(uintptr_t)buffers[k % FRAME_BUFFERS], camera.width, camera.height,
+          line_bytes, &config, scores, (struct fast_brief_record*)(uintptr_t)sw_list);
       trace_end(2);
       /* Frame k + 3 goes into frame k's buffer once frame k + 2 is done. */
       if (vdma_frames > (int)(k + FRAME_BUFFERS - 1)) {

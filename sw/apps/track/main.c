@@ -19,30 +19,24 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "capture.h"
 #include "correlator.h"
 #include "correlator_sw.h"
-#include "capture.h"
 #include "dma.h"
 #include "fast_brief.h"
 #include "gic.h"
 #include "mmio.h"
+#include "platform.h"
 #include "simctrl/regs.h"
 #include "trace.h"
 #include "vdma.h"
 #include "vdma/regs.h"
 
-#define WIDTH 640
-#define HEIGHT 480
 #define FRAME_BUFFERS 8u
-#define FRAME_BUFFER_BASE 0x08000000u
-#define FRAME_BUFFER_SPACING 0x00080000u
 #define LISTS 4u
-#define LIST_BASE 0x09000000u
-#define LIST_SPACING 0x00200000u
 #define MAX_TRACKS 64
 #define MAX_WINDOW 48
 #define WAKEUPS 100000000u
-
 
 struct track {
   uint32_t id;
@@ -60,6 +54,8 @@ static struct simctrl_track report_rows[2 * MAX_TRACKS];
 static struct simctrl_correlation correlation_rows[MAX_TRACKS];
 
 static unsigned capacity; /* list records, end record included */
+static int width, height; /* the camera's (sim control's PLATFORM registers) */
+static uint32_t lists[LISTS];
 static volatile int vdma_frames, lists_done, correlations_done, errors;
 static volatile uint32_t list_frame[LISTS];
 
@@ -71,10 +67,10 @@ static void on_dma(unsigned id) {
   if (status & DMA_SR_ERR_IRQ) ++errors;
   if (!(status & DMA_SR_IOC_IRQ)) return;
   const unsigned b = (unsigned)lists_done % LISTS;
-  const struct fast_brief_record* end = fast_brief_list_end(LIST_BASE + b * LIST_SPACING);
+  const struct fast_brief_record* end = fast_brief_list_end(lists[b]);
   list_frame[b] = end ? end->u.end.frame : 0xFFFFFFFFu;
   ++lists_done;
-  fast_brief_arm(LIST_BASE + ((unsigned)lists_done % LISTS) * LIST_SPACING, capacity);
+  fast_brief_arm(lists[(unsigned)lists_done % LISTS], capacity);
 }
 
 static void on_correlator(unsigned id) {
@@ -91,8 +87,7 @@ static uint32_t param(unsigned n) {
 static const struct fast_brief_record* list_of(unsigned frame, unsigned* count) {
   for (unsigned b = 0; b < LISTS; ++b) {
     if (list_frame[b] != frame) continue;
-    const struct fast_brief_record* list =
-        (const struct fast_brief_record*)(uintptr_t)(LIST_BASE + b * LIST_SPACING);
+    const struct fast_brief_record* list = (const struct fast_brief_record*)(uintptr_t)lists[b];
     unsigned n = 0;
     while (list[n].kind == FAST_BRIEF_KIND_FEATURE) ++n;
     *count = n;
@@ -120,7 +115,7 @@ static void drop_leaving(unsigned gap) {
   for (unsigned i = 0; i < track_count; ++i) {
     const float px = tracks[i].x + tracks[i].vx * (float)gap,
                 py = tracks[i].y + tracks[i].vy * (float)gap;
-    if (px < MARGIN || py < MARGIN || px > WIDTH - 1 - MARGIN || py > HEIGHT - 1 - MARGIN) continue;
+    if (px < MARGIN || py < MARGIN || px > width - 1 - MARGIN || py > height - 1 - MARGIN) continue;
     tracks[kept++] = tracks[i];
   }
   track_count = kept;
@@ -144,7 +139,8 @@ static void predict(unsigned gap, unsigned window) {
 }
 
 int main(void) {
-  const int correlate_sw = (MMIO32(SLAMVP_SIMCTRL_BASE, SIMCTRL_MAPPING) & SIMCTRL_MAPPING_CORRELATE_SW) != 0;
+  const int correlate_sw =
+      (MMIO32(SLAMVP_SIMCTRL_BASE, SIMCTRL_MAPPING) & SIMCTRL_MAPPING_CORRELATE_SW) != 0;
   unsigned max_tracks = param(SIMCTRL_PARAM_MAX_TRACKS);
   const int drop_late = param(SIMCTRL_PARAM_DROP_LATE_FRAMES) != 0;
   const unsigned window = param(SIMCTRL_PARAM_WINDOW);
@@ -173,13 +169,20 @@ int main(void) {
   gic_enable(SLAMVP_IRQ_CORRELATOR);
   irq_enable();
 
+  const struct platform_camera camera = platform_camera("track");
+  width = (int)camera.width;
+  height = (int)camera.height;
+  const uint32_t line_bytes = camera.width * camera.bytes_per_pixel;
   static uint32_t buffers[FRAME_BUFFERS];
   for (unsigned i = 0; i < FRAME_BUFFERS; ++i)
-    buffers[i] = FRAME_BUFFER_BASE + i * FRAME_BUFFER_SPACING;
-  const struct vdma_s2mm_config capture = {buffers, FRAME_BUFFERS, WIDTH, HEIGHT, WIDTH, 1, 1, 1};
+    buffers[i] = platform_alloc(line_bytes * camera.height, 4096, "a frame buffer");
+  for (unsigned b = 0; b < LISTS; ++b)
+    lists[b] = platform_alloc(capacity * FAST_BRIEF_RECORD_BYTES, 64, "a feature list");
+  const struct vdma_s2mm_config capture = {
+      buffers, FRAME_BUFFERS, line_bytes, camera.height, line_bytes, 1, 1, 1};
   for (unsigned b = 0; b < LISTS; ++b) list_frame[b] = 0xFFFFFFFFu;
   capture_start_frames(&capture);
-  CAPTURE_START_LISTS(LIST_BASE, capacity, &config, 0);
+  CAPTURE_START_LISTS(lists[0], capacity, &config, 0);
   int armed = 0; /* correlator armings: each ends with a DONE interrupt */
   if (!correlate_sw) {
     correlator_arm(CORR_CONTROL_IRQ_DONE); /* no slots yet: frame 0 only starts the loop */
@@ -224,8 +227,8 @@ int main(void) {
       for (unsigned i = 0; i < track_count; ++i) correlator_result(i, &results[i]);
     } else {
       trace_begin(2, "correlate (CPU)");
-      correlator_sw_search((const uint8_t*)(uintptr_t)buffers[frame % FRAME_BUFFERS], WIDTH, HEIGHT,
-                           WIDTH, slots, track_count, results);
+      correlator_sw_search((const uint8_t*)(uintptr_t)buffers[frame % FRAME_BUFFERS], camera.width,
+                           camera.height, line_bytes, slots, track_count, results);
       trace_end(2);
       if (vdma_frames > (int)(frame + FRAME_BUFFERS - 1)) {
         printf("track: frame %u was overwritten before its search ended (a deeper VDMA ring?)\n",

@@ -36,6 +36,20 @@
 #define SIMCTRL_PARAM_MIN_SEPARATION 5u
 #define SIMCTRL_PARAMS 6u
 
+/* What the platform is (read only), by SIMCTRL_PLATFORM_* index: the
+ * camera's geometry as the VDMA receives it (no firmware has an image size
+ * of its own) and the DDR the firmware may use for its buffers (above its
+ * own image, SLAMVP_FIRMWARE_BASE/SIZE, to the end of the DDR). */
+#define SIMCTRL_PLATFORM(n) (0x80u + 4u * (n))
+#define SIMCTRL_PLATFORM_CAMERA_WIDTH 0u     /* active pixels per line */
+#define SIMCTRL_PLATFORM_CAMERA_HEIGHT 1u    /* active lines per frame */
+#define SIMCTRL_PLATFORM_CAMERA_FORMAT 2u    /* SIMCTRL_FORMAT_* */
+#define SIMCTRL_PLATFORM_CAMERA_FPS_MILLI 3u /* frame rate in mHz (30 fps: 30000) */
+#define SIMCTRL_PLATFORM_BUFFER_BASE 4u      /* free DDR for buffers: first byte */
+#define SIMCTRL_PLATFORM_BUFFER_SIZE 5u      /* ...and its size in bytes */
+#define SIMCTRL_PLATFORMS 6u
+#define SIMCTRL_FORMAT_GREY8 1u /* one byte per pixel */
+
 #define SIMCTRL_ID_VALUE 0x534C5650u           /* "SLVP" */
 #define SIMCTRL_MAPPING_EXTRACT_SW (1u << 0)   /* software.mapping.extract: sw */
 #define SIMCTRL_MAPPING_CORRELATE_SW (1u << 1) /* software.mapping.correlate: sw */
@@ -44,21 +58,23 @@
 #define SIMCTRL_REPORT_CORRELATIONS 3u /* COUNT struct simctrl_correlation: correlations.csv */
 
 /* The register table: name, offset, count, stride, access, reset, mask,
- * meaning (the columns and rules: vp/bus/register_bank.h). MAPPING and PARAM
- * take their reset values from the scenario. */
-#define SIMCTRL_REGISTERS(R)                                                                   \
-  R(EXIT, SIMCTRL_EXIT, 1, 0, RW, 0, 0, "write: end the run with this exit code; reads 0")     \
-  R(ID, SIMCTRL_ID, 1, 0, RO, SIMCTRL_ID_VALUE, 0, "\"SLVP\": the firmware runs on slamvp")    \
-  R(MAPPING, SIMCTRL_MAPPING, 1, 0, RO, 0, 0, "software.mapping: SIMCTRL_MAPPING_* bits")      \
-  R(REPORT_FRAME, SIMCTRL_REPORT_FRAME, 1, 0, WO, 0, 0xFFFFFFFFu, "report: the camera frame")  \
-  R(REPORT_ADDRESS, SIMCTRL_REPORT_ADDRESS, 1, 0, WO, 0, 0xFFFFFFFFu, "report: the list")      \
-  R(REPORT_COUNT, SIMCTRL_REPORT_COUNT, 1, 0, WO, 0, 0xFFFFFFFFu, "report: its records")       \
-  R(REPORT_COMMIT, SIMCTRL_REPORT_COMMIT, 1, 0, WO, 0, 0,                                      \
-    "write a SIMCTRL_REPORT_* kind: hand it over")                                             \
-  R(FRAME, SIMCTRL_FRAME, 1, 0, WO, 0, 0xFFFFFFFFu, "frame done: the camera frame")            \
-  R(FRAME_MATCHES, SIMCTRL_FRAME_MATCHES, 1, 0, WO, 0, 0xFFFFFFFFu, "frame done: its matches") \
-  R(FRAME_DONE, SIMCTRL_FRAME_DONE, 1, 0, WO, 0, 0, "write 1 (processed) or 0 (skipped)")      \
-  R(PARAM, SIMCTRL_PARAM(0), SIMCTRL_PARAMS, 4, RO, 0, 0, "software.track, SIMCTRL_PARAM_* order")
+ * meaning (the columns and rules: vp/bus/register_bank.h). MAPPING, PARAM
+ * and PLATFORM take their reset values from the scenario. */
+#define SIMCTRL_REGISTERS(R)                                                                       \
+  R(EXIT, SIMCTRL_EXIT, 1, 0, RW, 0, 0, "write: end the run with this exit code; reads 0")         \
+  R(ID, SIMCTRL_ID, 1, 0, RO, SIMCTRL_ID_VALUE, 0, "\"SLVP\": the firmware runs on slamvp")        \
+  R(MAPPING, SIMCTRL_MAPPING, 1, 0, RO, 0, 0, "software.mapping: SIMCTRL_MAPPING_* bits")          \
+  R(REPORT_FRAME, SIMCTRL_REPORT_FRAME, 1, 0, WO, 0, 0xFFFFFFFFu, "report: the camera frame")      \
+  R(REPORT_ADDRESS, SIMCTRL_REPORT_ADDRESS, 1, 0, WO, 0, 0xFFFFFFFFu, "report: the list")          \
+  R(REPORT_COUNT, SIMCTRL_REPORT_COUNT, 1, 0, WO, 0, 0xFFFFFFFFu, "report: its records")           \
+  R(REPORT_COMMIT, SIMCTRL_REPORT_COMMIT, 1, 0, WO, 0, 0,                                          \
+    "write a SIMCTRL_REPORT_* kind: hand it over")                                                 \
+  R(FRAME, SIMCTRL_FRAME, 1, 0, WO, 0, 0xFFFFFFFFu, "frame done: the camera frame")                \
+  R(FRAME_MATCHES, SIMCTRL_FRAME_MATCHES, 1, 0, WO, 0, 0xFFFFFFFFu, "frame done: its matches")     \
+  R(FRAME_DONE, SIMCTRL_FRAME_DONE, 1, 0, WO, 0, 0, "write 1 (processed) or 0 (skipped)")          \
+  R(PARAM, SIMCTRL_PARAM(0), SIMCTRL_PARAMS, 4, RO, 0, 0, "software.track, SIMCTRL_PARAM_* order") \
+  R(PLATFORM, SIMCTRL_PLATFORM(0), SIMCTRL_PLATFORMS, 4, RO, 0, 0,                                 \
+    "camera geometry and buffer memory, SIMCTRL_PLATFORM_* order")
 
 #include <stdint.h>
 struct simctrl_track { /* 12 bytes, little-endian */

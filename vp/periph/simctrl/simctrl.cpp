@@ -23,10 +23,13 @@ void hand_over(const char* what, Take take) {
 }  // namespace
 
 SimControl::SimControl(sc_core::sc_module_name name, const Services& services, uint32_t mapping,
-                       const std::array<uint32_t, SIMCTRL_PARAMS>& params)
+                       const std::array<uint32_t, SIMCTRL_PARAMS>& params,
+                       const std::array<uint32_t, SIMCTRL_PLATFORMS>& platform)
     : Device(name, services, kRegisters) {
   regs_.set_reset_value(SIMCTRL_MAPPING, mapping);
   for (unsigned i = 0; i < SIMCTRL_PARAMS; ++i) regs_.set_reset_value(SIMCTRL_PARAM(i), params[i]);
+  for (unsigned i = 0; i < SIMCTRL_PLATFORMS; ++i)
+    regs_.set_reset_value(SIMCTRL_PLATFORM(i), platform[i]);
   regs_.on_write(SIMCTRL_EXIT, [this](const RegisterEvent& e) {
     if (on_exit) on_exit(static_cast<int32_t>(e.data));
   });

@@ -1,6 +1,7 @@
 // Simulation control (regs.h): a write to EXIT ends the run with the written
 // value as the firmware's exit code; MAPPING and PARAM tell the firmware the
-// scenario's software settings; the REPORT registers hand a result list to
+// scenario's software settings, PLATFORM the camera's geometry and the
+// memory it may use; the REPORT registers hand a result list to
 // the platform, FRAME_DONE the end of a frame's processing.
 #pragma once
 
@@ -29,8 +30,10 @@ class SimControl : public Device {
   std::function<std::string(const Report&)> on_report;
   std::function<std::string(const FrameDone&)> on_frame_done;
 
+  // `platform`: the PLATFORM registers' values, SIMCTRL_PLATFORM_* order.
   SimControl(sc_core::sc_module_name name, const Services& services, uint32_t mapping,
-             const std::array<uint32_t, SIMCTRL_PARAMS>& params);
+             const std::array<uint32_t, SIMCTRL_PARAMS>& params,
+             const std::array<uint32_t, SIMCTRL_PLATFORMS>& platform);
 };
 
 }  // namespace vp

@@ -1,0 +1,28 @@
+/* What the platform is, read from sim control's PLATFORM registers
+ * (vp/periph/simctrl/regs.h): the camera's geometry as the VDMA receives it,
+ * and the DDR the firmware may use for its buffers. No app has an image size
+ * of its own; buffers are sized from the geometry and taken from that memory
+ * in order, and a request it cannot meet ends the run saying which buffer
+ * and both sizes. */
+#ifndef SLAMVP_PLATFORM_H
+#define SLAMVP_PLATFORM_H
+
+#include <stdint.h>
+
+struct platform_camera {
+  unsigned width, height;   /* active pixels per line, lines per frame */
+  unsigned bytes_per_pixel; /* 1: 8-bit grey */
+  unsigned fps_milli;       /* frame rate in mHz */
+};
+
+/* The camera; ends the run (exit 1, a message) for a format it cannot take. */
+struct platform_camera platform_camera(const char* app);
+
+/* `bytes` of DDR aligned to `align` (a power of two) from the platform's
+ * buffer memory, for `what` (named in the message when it does not fit). */
+uint32_t platform_alloc(uint32_t bytes, uint32_t align, const char* what);
+
+/* What is left of the buffer memory. */
+uint32_t platform_memory_left(void);
+
+#endif

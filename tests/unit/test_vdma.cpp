@@ -131,7 +131,9 @@ TEST(VdmaModel, ALineThatFindsTheLineBufferFullIsDropped) {
 }
 
 TEST(VdmaModel, GeometryMismatchesSetTheSofAndEolErrors) {
-  Bench b(vdma_config(4096, 8, 16));
+  vp::VdmaConfig c = vdma_config(4096, 8, 16);
+  c.stop_on_geometry_error = false;  // the hardware's behaviour only
+  Bench b(c);
   // VSIZE 6 of the camera's 8 lines (a frame too long: SOFLateErr), HSIZE 80
   // of its 64 pixels (a line too short: EOLEarlyErr).
   b.start(VDMA_CR_CIRCULAR, 80, 6);
@@ -150,6 +152,48 @@ TEST(VdmaModel, GeometryMismatchesSetTheSofAndEolErrors) {
   b.access(true, VDMA_S2MM_CR, VDMA_CR_RESET);
   EXPECT_EQ(b.access(false, VDMA_S2MM_HSIZE), 0u);
   EXPECT_EQ(b.access(false, VDMA_S2MM_SR) & 0xFFF0u, 0u);
+}
+
+// With stop_on_geometry_error (the default) a mismatch ends the run: the
+// error names the VDMA, the frame and both sizes, after VDMASR has the bit.
+static std::string run_until_geometry_error(uint32_t hsize, uint32_t vsize, uint32_t cr_extra = 0) {
+  Bench b(vdma_config(4096, 8, 16));
+  b.start(VDMA_CR_CIRCULAR | cr_extra, hsize, vsize);
+  try {
+    sc_core::sc_start(sc_core::sc_time(40, sc_core::SC_US));
+  } catch (const sc_core::sc_report& r) {
+    EXPECT_TRUE(b.access(false, VDMA_S2MM_SR) & VDMA_SR_ERROR_BITS);
+    if (cr_extra & VDMA_CR_ERR_IRQ_EN) {
+      EXPECT_EQ(b.interrupts, 1);
+    }
+    return r.what();
+  }
+  return "no error";
+}
+
+TEST(VdmaModel, ALineLongerThanHsizeEndsTheRunNamingBothSizes) {
+  const std::string e = run_until_geometry_error(48, 8, VDMA_CR_ERR_IRQ_EN);
+  EXPECT_NE(e.find("vdma: frame 0: line 0 has 64 pixels, HSIZE is 48 bytes (EOL late)"),
+            std::string::npos)
+      << e;
+}
+
+TEST(VdmaModel, ALineShorterThanHsizeEndsTheRunNamingBothSizes) {
+  const std::string e = run_until_geometry_error(80, 8);
+  EXPECT_NE(e.find("line 0 has 64 pixels, HSIZE is 80 bytes (EOL early)"), std::string::npos) << e;
+}
+
+TEST(VdmaModel, AFrameShorterThanVsizeEndsTheRunNamingBothSizes) {
+  const std::string e = run_until_geometry_error(64, 10);
+  EXPECT_NE(e.find("vdma: frame 0: the camera's frame has 8 lines, VSIZE is 10 (SOF early)"),
+            std::string::npos)
+      << e;
+}
+
+TEST(VdmaModel, AFrameLongerThanVsizeEndsTheRunNamingBothSizes) {
+  const std::string e = run_until_geometry_error(64, 6);
+  EXPECT_NE(e.find("the camera's frame has 8 lines, VSIZE is 6 (SOF late)"), std::string::npos)
+      << e;
 }
 
 TEST(VdmaModel, ParkModeWritesEveryFrameIntoTheParkedBuffer) {

@@ -3,7 +3,9 @@
 #include <algorithm>
 
 #include "regs.h"
+#include "vp/config/units.h"
 #include "vp/kernel/clock.h"
+#include "vp/kernel/report.h"
 #include "vp/periph/component.h"
 
 namespace vp {
@@ -95,11 +97,28 @@ void Vdma::flag(uint32_t bits) {
   }
 }
 
+void Vdma::geometry_error(uint32_t bit, uint64_t frame, const std::string& what) {
+  flag(bit);
+  if (!config_.stop_on_geometry_error) return;
+  report_error(kMsgRun, std::string(name()) + ": frame " + std::to_string(frame) + ": " + what +
+                            " (VDMASR " + format_hex(sr_) +
+                            "): the firmware programmed a frame size the camera does not send");
+}
+
 void Vdma::start_frame(uint64_t frame) {
   if (in_frame_) {
-    if (line_ < vsize_) flag(VDMA_SR_SOF_EARLY);  // the previous frame ended short
+    if (line_ < vsize_) {  // the previous frame ended short
+      geometry_error(VDMA_SR_SOF_EARLY, frame_,
+                     "the camera's frame has " + std::to_string(stream_lines_) +
+                         " lines, VSIZE is " + std::to_string(vsize_) + " (SOF early)");
+    } else if (stream_lines_ > vsize_) {
+      geometry_error(VDMA_SR_SOF_LATE, frame_,
+                     "the camera's frame has " + std::to_string(stream_lines_) +
+                         " lines, VSIZE is " + std::to_string(vsize_) + " (SOF late)");
+    }
     close_frame(frame_);
   }
+  stream_lines_ = 0;
   in_frame_ = started_;
   if (!in_frame_) return;
   // Circular: the next buffer in turn; park: the one WrFrmPtrRef names.
@@ -167,8 +186,13 @@ void Vdma::on_video(const VideoBeat& beat) {
         queue_burst(beat, i);
     }
     if (last_of_line) {
-      if (!line_dropped_ && x + 1 < hsize_) flag(VDMA_SR_EOL_EARLY);
-      if (!line_dropped_ && x + 1 > hsize_) flag(VDMA_SR_EOL_LATE);
+      ++stream_lines_;
+      if (!line_dropped_ && x + 1 != hsize_) {
+        geometry_error(x + 1 < hsize_ ? VDMA_SR_EOL_EARLY : VDMA_SR_EOL_LATE, frame_,
+                       "line " + std::to_string(beat.line) + " has " + std::to_string(x + 1) +
+                           " pixels, HSIZE is " + std::to_string(hsize_) + " bytes (EOL " +
+                           (x + 1 < hsize_ ? "early" : "late") + ")");
+      }
       if (line_ < vsize_ && ++line_ == vsize_) close_frame(frame_);
     }
   }

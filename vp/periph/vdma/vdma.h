@@ -81,6 +81,9 @@ class Vdma : public Device, public VideoSink {
   uint32_t line_ = 0;          // lines of it seen
   bool line_dropped_ = false;  // the current line is being dropped
   bool late_flagged_ = false;
+  uint32_t stream_lines_ = 0;  // lines the camera sent in the current frame
+  // A geometry error (VDMASR bits): flagged, and with stop_on_geometry_error the end of the run.
+  void geometry_error(uint32_t bit, uint64_t frame, const std::string& what);
   std::vector<uint8_t> assembling_;  // the burst being filled
   uint64_t assembling_address_ = 0;
   uint32_t line_bytes_ = 0;  // bytes of the current line taken

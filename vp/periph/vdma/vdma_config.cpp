@@ -13,6 +13,9 @@ void bind(Binder& b, VdmaConfig& c) {
   b.value(field("max_burst_beats", c.max_burst_beats, "longest write burst, in data beats")
               .range(1, 256));
   b.value(field("outstanding", c.outstanding, "writes in flight at most").range(1, 64));
+  b.value(field("stop_on_geometry_error", c.stop_on_geometry_error,
+                "a frame not of the programmed HSIZE x VSIZE (SOF/EOL early or late) ends the run "
+                "naming both sizes; false: VDMASR's error bits and ErrIrq only"));
 }
 
 }  // namespace vp::config

@@ -18,6 +18,10 @@ struct VdmaConfig {
   ByteSize line_buffer{4096};     // stream FIFO (C_S2MM_LINEBUFFER_DEPTH 512 x 64 bit)
   uint64_t max_burst_beats = 16;  // C_S2MM_MAX_BURST_LENGTH
   uint64_t outstanding = 8;       // writes in flight at most
+  // A frame whose geometry is not the one programmed (PG020's SOF early/late,
+  // EOL early/late) ends the run, naming both sizes; false: only VDMASR's
+  // error bits and ErrIrq, as the hardware.
+  bool stop_on_geometry_error = true;
 };
 
 namespace config {

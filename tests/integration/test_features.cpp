@@ -225,3 +225,36 @@ TEST(Features, FirmwareDumpsEqualOpenCvFastAndAReferenceBriefOnCameraFrames) {
     EXPECT_GT(compared, 1000u);
   }
 }
+
+TEST(Features, HwAndSwAgreeAtTheDataSetsOwnSizes) {
+  // The firmware reads the camera's size from the platform: at EuRoC's
+  // 752 x 480, KITTI's 1241 x 376 and a frame shorter than VGA (584 x 388)
+  // both mappings give byte-identical dumps, with features over the whole
+  // width of the textured synthetic frames (the rightmost within 32 px of
+  // the right edge). Blanking: 160 clocks per line, 32 lines per frame.
+  struct Size {
+    unsigned width, height;
+  };
+  for (const Size size : {Size{752, 480}, Size{1241, 376}, Size{584, 388}}) {
+    const std::string name = std::to_string(size.width) + "x" + std::to_string(size.height);
+    SCOPED_TRACE(name);
+    const std::vector<std::string> sets = {
+        "--set", "camera.width=" + std::to_string(size.width),
+        "--set", "camera.height=" + std::to_string(size.height),
+        "--set", "camera.h_total=" + std::to_string(size.width + 160),
+        "--set", "camera.v_total=" + std::to_string(size.height + 32),
+        "--set", "run.frames=3"};
+    const std::string hw = run("features_hw.yaml", "features-size-hw-" + name, sets);
+    const std::string sw = run("features_sw.yaml", "features-size-sw-" + name, sets);
+    expect_same_dumps(hw, sw, 3);
+    unsigned rightmost = 0;
+    for (const auto& [file, text] : dumps(hw)) {
+      std::istringstream lines(text);
+      std::string line;
+      std::getline(lines, line);
+      while (std::getline(lines, line)) rightmost = std::max(rightmost, unsigned(std::stoul(line)));
+    }
+    EXPECT_LT(rightmost, size.width - 3);  // FAST's candidates end 3 pixels from the border
+    EXPECT_GE(rightmost + 32, size.width);
+  }
+}

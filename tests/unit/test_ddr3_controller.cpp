@@ -53,31 +53,52 @@ TEST(Ddr3Controller, BackToBackRowHitsKeepTheDataBusBusy) {
   EXPECT_NEAR(burst / clock.cycles(t.t_ccd).to_seconds(), peak, 1e-6 * peak);
 }
 
+namespace {
+// One port's reads (binding 0) and writes (binding 1), 60 bursts each,
+// saturating, in the two halves of one open row (no hazard), run for the
+// first tREFI (no refresh); `queue_depth`: the controller's request queue.
+struct ReadWriteStreams {
+  vp::DdrConfig config;
+  const vp::Ddr3Params& t = config.timing;
+  vp::StatsRegistry stats;
+  vp::Tracer tracer;
+  std::string order;
+  std::unique_ptr<vp::Ddr3Controller> ddr;
+  std::unique_ptr<ScriptedMaster> reader, writer;
+  std::unique_ptr<vp::ClockDomain> clock;
+  explicit ReadWriteStreams(uint64_t queue_depth) {
+    config.size = vp::ByteSize{16 << 20};
+    config.queue_depth = queue_depth;
+    config.ports = {{"a", 8, 0}};
+    const unsigned burst = static_cast<unsigned>(t.burst_bytes());
+    const uint64_t half_row = t.row_bytes() / 2;
+    ddr = std::make_unique<vp::Ddr3Controller>("ddr", config, stats, tracer,
+                                               vp::Duration::from_us(1));
+    reader = std::make_unique<ScriptedMaster>(
+        "reader", ScriptedMaster::Script{'R', "R", 0, burst, half_row, 60, burst, 8}, stats, tracer,
+        &order);
+    writer = std::make_unique<ScriptedMaster>(
+        "writer", ScriptedMaster::Script{'W', "W", half_row, burst, half_row, 60, burst, 8}, stats,
+        tracer, &order);
+    reader->port.socket.bind(ddr->socket);
+    writer->port.socket.bind(ddr->socket);
+    clock = std::make_unique<vp::ClockDomain>("ddr", config.clock);
+    sc_core::sc_start(clock->cycles(t.t_refi - 1));
+  }
+};
+}  // namespace
+
 TEST(Ddr3Controller, ReadsAndWritesInTurnPayBothTurnarounds) {
   // One port's reads (binding 0) and writes (binding 1), both saturating, in
   // one open row (different bytes: no hazard). A request queue of one makes
   // the controller take them in turn (the port arbiter alternates), so every
   // read follows a write and every write a read: a read and a write per
   // (CL + tCCD + 2 - CWL) + (CWL + BL/2 + tWTR) clocks.
-  vp::DdrConfig config;
-  config.size = vp::ByteSize{16 << 20};
-  config.queue_depth = 1;
-  config.ports = {{"a", 8, 0}};
-  const vp::Ddr3Params& t = config.timing;
-  const unsigned burst = static_cast<unsigned>(t.burst_bytes());
-  vp::StatsRegistry stats;
-  vp::Tracer tracer;
-  std::string order;
-  vp::Ddr3Controller ddr("ddr", config, stats, tracer, vp::Duration::from_us(1));
-  const uint64_t half_row = t.row_bytes() / 2;
-  ScriptedMaster reader("reader", {'R', "R", 0, burst, half_row, 60, burst, 8}, stats, tracer,
-                        &order);
-  ScriptedMaster writer("writer", {'W', "W", half_row, burst, half_row, 60, burst, 8}, stats,
-                        tracer, &order);
-  reader.port.socket.bind(ddr.socket);
-  writer.port.socket.bind(ddr.socket);
-  const vp::ClockDomain clock("ddr", config.clock);
-  sc_core::sc_start(clock.cycles(t.t_refi - 1));
+  ReadWriteStreams streams(1);
+  const vp::Ddr3Params& t = streams.t;
+  const vp::ClockDomain& clock = *streams.clock;
+  const std::string& order = streams.order;
+  const ScriptedMaster &reader = *streams.reader, &writer = *streams.writer;
   ASSERT_EQ(order.size(), 120u);
   EXPECT_EQ(order.substr(0, 8), "RWRWRWRW");
   const uint64_t read_to_write = t.cl + t.t_ccd + 2 - t.cwl;
@@ -97,24 +118,11 @@ TEST(Ddr3Controller, TheFrFcfsQueueBatchesReadsAndWritesPastTheAlternation) {
   // The same two streams with the default request queue: the scheduler takes
   // several row hits of one direction before turning, so both streams
   // finish sooner than in turn (the turnarounds are paid per batch).
-  vp::DdrConfig config;
-  config.size = vp::ByteSize{16 << 20};
-  config.ports = {{"a", 8, 0}};
-  const vp::Ddr3Params& t = config.timing;
-  const unsigned burst = static_cast<unsigned>(t.burst_bytes());
-  vp::StatsRegistry stats;
-  vp::Tracer tracer;
-  std::string order;
-  vp::Ddr3Controller ddr("ddr", config, stats, tracer, vp::Duration::from_us(1));
-  const uint64_t half_row = t.row_bytes() / 2;
-  ScriptedMaster reader("reader", {'R', "R", 0, burst, half_row, 60, burst, 8}, stats, tracer,
-                        &order);
-  ScriptedMaster writer("writer", {'W', "W", half_row, burst, half_row, 60, burst, 8}, stats,
-                        tracer, &order);
-  reader.port.socket.bind(ddr.socket);
-  writer.port.socket.bind(ddr.socket);
-  const vp::ClockDomain clock("ddr", config.clock);
-  sc_core::sc_start(clock.cycles(t.t_refi - 1));
+  ReadWriteStreams streams(vp::DdrConfig{}.queue_depth);
+  const vp::Ddr3Params& t = streams.t;
+  const vp::ClockDomain& clock = *streams.clock;
+  const std::string& order = streams.order;
+  const ScriptedMaster &reader = *streams.reader, &writer = *streams.writer;
   ASSERT_EQ(order.size(), 120u);
   const uint64_t in_turn = 60 * (t.cl + t.t_ccd + 2 + t.burst_length / 2 + t.t_wtr);
   const uint64_t last =

@@ -7,10 +7,9 @@ platform:
   ddr:
     base: 0x00000000
     size: 512 MiB
-camera:
+camera:                    # timing auto: VESA 640x480@60 (800 x 525 at 25.175 MHz)
   width: 640
   height: 480
-  pclk_hz: 25.175 MHz
 traffic:
   - name: video_writer
     port: hp0

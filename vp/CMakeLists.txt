@@ -20,6 +20,7 @@ add_library(slamvp_scenario STATIC
   mem/ddr_config.cpp
   cpu/cpu_config.cpp
   camera/camera_config.cpp
+  camera/standard_timing.cpp
   traffic/traffic_config.cpp
   periph/vdma/vdma_config.cpp
   periph/axi_dma/dma_config.cpp

@@ -121,3 +121,110 @@ TEST(Scenario, KeyReferenceListsEveryKey) {
     EXPECT_NE(ref.find(key), std::string::npos) << key;
   }
 }
+
+// Video timings (vp/camera/README.md, "Video timing"). Expected values are the
+// standards' published figures, or derived by hand from the CVT-RB rule.
+TEST(CameraTiming, PresetsGiveTheStandardsTotalsAndClocks) {
+  const Scenario hd = load_scenario(write_scenario("t720p", "camera:\n  timing: 720p\n"));
+  EXPECT_EQ(hd.camera.timing, "720p");
+  EXPECT_EQ(hd.camera.width, 1280u);
+  EXPECT_EQ(hd.camera.height, 720u);
+  EXPECT_EQ(hd.camera.h_total, 1650u);  // CEA-861 VIC 4
+  EXPECT_EQ(hd.camera.v_total, 750u);
+  EXPECT_EQ(hd.camera.pclk_hz.hz, 74'250'000u);
+  const Scenario full = load_scenario(write_scenario("t1080p", "camera:\n  timing: 1080p\n"));
+  EXPECT_EQ(full.camera.h_total, 2200u);  // CEA-861 VIC 16
+  EXPECT_EQ(full.camera.v_total, 1125u);
+  EXPECT_EQ(full.camera.pclk_hz.hz, 148'500'000u);
+  // A preset's clock may be changed (720p30 at half the clock); its sizes not.
+  const Scenario half =
+      load_scenario(write_scenario("t720p30", "camera:\n  timing: 720p\n  pclk_hz: 37.125 MHz\n"));
+  EXPECT_EQ(half.camera.pclk_hz.hz, 37'125'000u);
+  EXPECT_EQ(half.camera.h_total, 1650u);
+}
+
+TEST(CameraTiming, AutoPicksThePresetOfTheSameSize) {
+  const Scenario vga = load_scenario(write_scenario("tvga", ""));
+  EXPECT_EQ(vga.camera.timing, "vga");
+  EXPECT_EQ(vga.camera.h_total, 800u);
+  EXPECT_EQ(vga.camera.v_total, 525u);
+  const Scenario hd =
+      load_scenario(write_scenario("tauto720", "camera:\n  width: 1280\n"), {"camera.height=720"});
+  EXPECT_EQ(hd.camera.timing, "720p");
+  EXPECT_EQ(hd.camera.h_total, 1650u);
+  EXPECT_EQ(hd.camera.pclk_hz.hz, 74'250'000u);
+}
+
+TEST(CameraTiming, OnlyTheSizeGivenDerivesCvtReducedBlanking) {
+  // 1241x376 at 60 Hz: h_total = 1241 + 160; h_period_est = (16666.67 - 460) /
+  // 376 = 43.10 us, so 460 us of blanking is floor(10.67) + 1 = 11 lines, less
+  // than 3 + 10 (aspect other than the listed) + 6 = 19: v_total = 395; clock
+  // 60 x 1401 x 395 = 33.2037 MHz, down to the 0.25 MHz step: 33 MHz.
+  const Scenario kitti =
+      load_scenario(write_scenario("tkitti", ""), {"camera.width=1241", "camera.height=376"});
+  EXPECT_EQ(kitti.camera.timing, "cvt_rb");
+  EXPECT_EQ(kitti.camera.h_total, 1401u);
+  EXPECT_EQ(kitti.camera.v_total, 395u);
+  EXPECT_EQ(kitti.camera.pclk_hz.hz, 33'000'000u);
+  // At a set 10 fps the clock is derived for 10 Hz and rounded up, so the rate
+  // is reachable: h_period_est = 264.7 us, 2 lines < 19, v_total = 395;
+  // 10 x 1401 x 395 = 5.53395 MHz, up to 5.75 MHz.
+  const Scenario slow = load_scenario(write_scenario("tkitti10", "camera:\n  fps: 10\n"),
+                                      {"camera.width=1241", "camera.height=376"});
+  EXPECT_EQ(slow.camera.v_total, 395u);
+  EXPECT_EQ(slow.camera.pclk_hz.hz, 5'750'000u);
+  // Asked for by name at 720p and 1080p: the published CVT-RB modes
+  // (1440 x 741 at 64.00 MHz, 2080 x 1111 at 138.50 MHz).
+  const Scenario rb720 = load_scenario(
+      write_scenario("trb720", "camera:\n  timing: cvt_rb\n  width: 1280\n  height: 720\n"));
+  EXPECT_EQ(rb720.camera.h_total, 1440u);
+  EXPECT_EQ(rb720.camera.v_total, 741u);
+  EXPECT_EQ(rb720.camera.pclk_hz.hz, 64'000'000u);
+  const Scenario rb1080 = load_scenario(
+      write_scenario("trb1080", "camera:\n  timing: cvt_rb\n  width: 1920\n  height: 1080\n"));
+  EXPECT_EQ(rb1080.camera.h_total, 2080u);
+  EXPECT_EQ(rb1080.camera.v_total, 1111u);
+  EXPECT_EQ(rb1080.camera.pclk_hz.hz, 138'500'000u);
+  // A given total is kept; the clock follows it.
+  const Scenario given =
+      load_scenario(write_scenario("tgiven", ""),
+                    {"camera.width=1241", "camera.height=376", "camera.h_total=1500"});
+  EXPECT_EQ(given.camera.h_total, 1500u);
+  EXPECT_EQ(given.camera.v_total, 395u);
+  EXPECT_EQ(given.camera.pclk_hz.hz, 35'500'000u);  // 60 x 1500 x 395 = 35.55 MHz, down
+}
+
+TEST(CameraTiming, TheResolvedScenarioSaysWhichRuleAndLoadsBack) {
+  const std::string file = write_scenario("tresolved", "");
+  const Scenario s = load_scenario(file, {"camera.width=752", "camera.height=480"});
+  const std::string text = vp::config::resolved_yaml(s);
+  EXPECT_NE(text.find("timing: \"cvt_rb\""), std::string::npos);
+  const Scenario again = load_scenario(write_scenario("tresolved_again", text));
+  EXPECT_EQ(again.camera.timing, "cvt_rb");
+  EXPECT_EQ(again.camera.h_total, s.camera.h_total);
+  EXPECT_EQ(again.camera.v_total, s.camera.v_total);
+  EXPECT_EQ(again.camera.pclk_hz.hz, s.camera.pclk_hz.hz);
+}
+
+TEST(CameraTiming, ProblemsNameTheKeyAtFault) {
+  // A preset fixes the size: the key that differs is named where it was set.
+  const std::string file = write_scenario("tclash", "camera:\n  timing: 720p\n  width: 1241\n");
+  const auto lines = problems_of(file);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0], file +
+                          ":3:10: camera.width: 1241 is not the 1280 of camera.timing 720p "
+                          "(CEA-861 VIC 4, 1280x720p60); leave it out, or choose camera.timing "
+                          "cvt_rb or custom");
+  // custom keeps the keys' defaults: VGA's h_total, left at its default, is at
+  // fault, and the problem is not blamed on the last --set.
+  const std::string plain = write_scenario("tcustom", "camera:\n  timing: custom\n");
+  const auto custom = problems_of(plain, {"camera.width=1241", "camera.height=376"});
+  ASSERT_EQ(custom.size(), 1u);
+  EXPECT_EQ(custom[0], plain + ": camera.h_total: 800 is less than camera.width 1241");
+  // A total given too small is named at its --set.
+  const auto small = problems_of(write_scenario("tsmall", ""),
+                                 {"camera.width=1241", "camera.height=376", "camera.h_total=1000"});
+  ASSERT_EQ(small.size(), 1u);
+  EXPECT_EQ(small[0],
+            "--set camera.h_total=1000: camera.h_total: 1000 is less than camera.width 1241");
+}

@@ -3,6 +3,12 @@
 namespace vp::config {
 
 void bind(Binder& b, CameraConfig& c) {
+  b.value(choice(
+      "timing", c.timing, {"auto", "vga", "svga", "xga", "720p", "1080p", "cvt_rb", "custom"},
+      "where h_total, v_total and pclk_hz come from when not given: a VESA/CEA-861 "
+      "preset (which also fixes width and height), cvt_rb (CVT reduced blanking for "
+      "width x height at fps, or 60 Hz), custom (the keys' own defaults), or auto "
+      "(the preset of that size if there is one, else cvt_rb; all three given: custom)"));
   b.value(field("width", c.width, "active pixels per line").range(16, 8192));
   b.value(field("height", c.height, "active lines per frame").range(16, 8192));
   b.value(field("h_total", c.h_total, "pixel clocks per line, active + horizontal blanking")

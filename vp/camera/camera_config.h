@@ -29,6 +29,9 @@ struct CameraSourceConfig {
 };
 
 struct CameraConfig {
+  // auto | vga | svga | xga | 720p | 1080p | cvt_rb | custom; after loading,
+  // the rule that was applied (auto never remains). See vp/camera/README.md.
+  std::string timing = "auto";
   uint64_t width = 640;
   uint64_t height = 480;
   uint64_t h_total = 800;

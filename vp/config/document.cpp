@@ -8,7 +8,11 @@ std::string SourceMap::where(const std::string& path) const {
   std::string p = path;
   while (true) {
     auto it = where_.find(p);
-    if (it != where_.end()) return it->second;
+    // A section made by an override is not where a key left at its default
+    // lives: --set camera.width=1 says nothing about camera.h_total.
+    const bool override_of_another_key =
+        p != path && it != where_.end() && it->second.compare(0, 6, "--set ") == 0;
+    if (it != where_.end() && !override_of_another_key) return it->second;
     auto dot = p.rfind('.');
     if (dot == std::string::npos) break;
     p.resize(dot);

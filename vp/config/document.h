@@ -23,6 +23,8 @@ class SourceMap {
   // The most specific known origin of `path` (falls back to its parents, then
   // to the scenario file itself).
   std::string where(const std::string& path) const;
+  // Whether the scenario (file or --set) gave `path` itself.
+  bool has(const std::string& path) const { return where_.count(path) != 0; }
   void set_file(std::string file) { file_ = std::move(file); }
 
  private:
@@ -117,6 +119,9 @@ class Document {
   // The same kind of document with every default (for defaults and the key reference).
   virtual std::unique_ptr<Document> fresh() const = 0;
   virtual std::unique_ptr<Document> copy() const = 0;
+  // Values derived from others when the scenario leaves them out (run after
+  // loading, before validate); each problem one line.
+  virtual std::vector<std::string> derive() { return {}; }
   // The rules that involve more than one key; each problem one line.
   virtual std::vector<std::string> validate() const { return {}; }
 };

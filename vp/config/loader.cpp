@@ -695,6 +695,8 @@ void load_document(Document& scenario, const std::string& file,
   loader.finish();
   if (!ctx.problems.empty()) throw ScenarioError(ctx.sorted());
 
+  auto derived = scenario.derive();
+  if (!derived.empty()) throw ScenarioError(derived);
   auto cross = scenario.validate();
   if (!cross.empty()) throw ScenarioError(cross);
 }

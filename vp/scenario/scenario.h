@@ -89,6 +89,7 @@ struct Scenario : config::Document {
   std::unique_ptr<config::Document> copy() const override {
     return std::make_unique<Scenario>(*this);
   }
+  std::vector<std::string> derive() override;
   std::vector<std::string> validate() const override;
 };
 

@@ -9,6 +9,7 @@
 
 #include "components.h"
 #include "scenario.h"
+#include "vp/camera/standard_timing.h"
 
 namespace vp {
 
@@ -37,6 +38,65 @@ std::string config::firmware_path(const Scenario& s) {
   return (p.is_absolute() ? p : fs::absolute(fs::path(s.file)).parent_path() / p)
       .lexically_normal()
       .string();
+}
+
+std::vector<std::string> Scenario::derive() {
+  Problems p(source);
+
+  // The camera's video timing (vp/camera/README.md, "Video timing"): keys the
+  // scenario gives win; the rest come from the preset or the CVT-RB rule.
+  CameraConfig& cam = camera;
+  const bool has_width = source.has("camera.width"), has_height = source.has("camera.height");
+  const bool has_h_total = source.has("camera.h_total"), has_v_total = source.has("camera.v_total");
+  const bool has_pclk = source.has("camera.pclk_hz");
+  std::string rule = cam.timing;
+  if (rule == "auto") {
+    const StandardTiming* same_size = standard_timing_for_size(cam.width, cam.height);
+    if (has_h_total && has_v_total && has_pclk) {
+      rule = "custom";
+    } else if (same_size && !has_h_total && !has_v_total) {
+      rule = same_size->name;
+    } else {
+      rule = "cvt_rb";
+    }
+  }
+  if (const StandardTiming* preset = find_standard_timing(rule)) {
+    auto fixed = [&](const char* key, bool given, uint64_t& value, uint64_t preset_value) {
+      if (given && value != preset_value) {
+        p.add(std::string("camera.") + key,
+              std::to_string(value) + " is not the " + std::to_string(preset_value) +
+                  " of camera.timing " + preset->name + " (" + preset->standard +
+                  "); leave it out, or choose camera.timing cvt_rb or custom");
+      }
+      value = preset_value;
+    };
+    fixed("width", has_width, cam.width, preset->width);
+    fixed("height", has_height, cam.height, preset->height);
+    fixed("h_total", has_h_total, cam.h_total, preset->h_total);
+    fixed("v_total", has_v_total, cam.v_total, preset->v_total);
+    if (!has_pclk) cam.pclk_hz.hz = preset->pclk_hz;  // another clock is allowed (720p30)
+  } else if (rule == "cvt_rb") {
+    const double refresh_hz = cam.fps > 0 ? cam.fps : 60.0;
+    const DerivedTiming d =
+        cvt_reduced_blanking(cam.width, cam.height, refresh_hz, cam.fps > 0,
+                             has_h_total ? cam.h_total : 0, has_v_total ? cam.v_total : 0);
+    cam.h_total = d.h_total;
+    cam.v_total = d.v_total;
+    if (!has_pclk) {
+      cam.pclk_hz.hz = d.pclk_hz;
+      constexpr uint64_t kMaxPixelClockHz = 1000000000;  // camera.pclk_hz's range
+      if (d.pclk_hz > kMaxPixelClockHz) {
+        p.add("camera.timing", "CVT reduced blanking for " + std::to_string(cam.width) + "x" +
+                                   std::to_string(cam.height) + " at " + format_real(refresh_hz) +
+                                   " Hz needs a " +
+                                   format_real(static_cast<double>(d.pclk_hz) / 1e6) +
+                                   " MHz pixel clock, above the 1000 MHz limit; lower "
+                                   "camera.fps or give camera.pclk_hz");
+      }
+    }
+  }
+  cam.timing = rule;
+  return p.take();
 }
 
 std::vector<std::string> Scenario::validate() const {

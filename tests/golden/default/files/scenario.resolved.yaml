@@ -143,6 +143,7 @@ ips:  # the vision IPs in the programmable logic
     scheduler: false  # let a core serve several windows that share no row (more slots than cores)
     allow_overclock: false  # a pixel clock above the popcount's fmax is a warning instead of an error
 camera:  # the camera's video timing
+  timing: "vga"  # where h_total, v_total and pclk_hz come from when not given: a VESA/CEA-861 preset (which also fixes width and height), cvt_rb (CVT reduced blanking for width x height at fps, or 60 Hz), custom (the keys' own defaults), or auto (the preset of that size if there is one, else cvt_rb; all three given: custom)
   width: 640  # active pixels per line
   height: 480  # active lines per frame
   h_total: 800  # pixel clocks per line, active + horizontal blanking

@@ -1,5 +1,7 @@
 // GIC-lite (vp/periph/gic): its register table, priorities, preemption,
 // acknowledge and end of interrupt, and a debugger's read of ACK.
+// sc_spawn (the raising processes) needs the dynamic-process API.
+#define SC_INCLUDE_DYNAMIC_PROCESSES
 #include <gtest/gtest.h>
 
 #include "tests/support/device_bench.h"
@@ -79,4 +81,30 @@ TEST(Gic, AnInputOfTheRunningPriorityWaitsForTheEndOfTheInterrupt) {
   b.cpu.write(GIC_EOI, 2);
   EXPECT_TRUE(b.irq());
   EXPECT_EQ(b.cpu.read(GIC_ACK), 3u);
+}
+
+TEST(Gic, TwoPeripheralsRaisingInTheSameDeltaBothInterrupt) {
+  // Issue 14: the correlator's DONE and the VDMA's frame completion on the
+  // same picosecond, from two processes, crashed the kernel ("sc_signal<T>
+  // cannot have more than one driver") while each wrote the IRQ line itself.
+  Bench b;
+  b.cpu.write(GIC_ENABLE_SET, (1u << 1) | (1u << 2));
+  b.cpu.write(GIC_CTRL, 1);
+  const sc_core::sc_time at = sc_core::sc_time_stamp() + sc_core::sc_time(10, sc_core::SC_NS);
+  auto raiser = [&b, at](unsigned input) {
+    return [&b, at, input] {
+      sc_core::wait(at - sc_core::sc_time_stamp());
+      b.gic.raise(input);
+    };
+  };
+  sc_core::sc_spawn(raiser(1), "raise_vdma");
+  sc_core::sc_spawn(raiser(2), "raise_correlator");
+  sc_core::sc_start(sc_core::sc_time(20, sc_core::SC_NS));
+  EXPECT_TRUE(b.gic.cpu_irq.read());
+  EXPECT_EQ(b.cpu.read(GIC_PENDING), (1u << 1) | (1u << 2));
+  EXPECT_EQ(b.cpu.read(GIC_ACK), 1u);  // equal priorities: the lower number first
+  b.cpu.write(GIC_EOI, 1);
+  EXPECT_TRUE(b.irq());
+  EXPECT_EQ(b.cpu.read(GIC_ACK), 2u);
+  EXPECT_FALSE(b.irq());
 }

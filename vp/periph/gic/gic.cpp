@@ -16,6 +16,9 @@ GicLite::GicLite(sc_core::sc_module_name name, const Services& services)
       enable_(regs_.at(GIC_ENABLE_SET)),
       pending_(regs_.at(GIC_PENDING)),
       active_(regs_.at(GIC_ACTIVE)) {
+  SC_HAS_PROCESS(GicLite);
+  SC_METHOD(drive_irq);
+  sensitive << irq_level_changed_;
   regs_.on_write(GIC_CTRL, [this](const RegisterEvent&) { update(); });
   regs_.on_write(GIC_ENABLE_SET, [this](const RegisterEvent& e) {
     enable_ = e.old | e.data;
@@ -69,7 +72,14 @@ int GicLite::most_urgent_deliverable() const {
 }
 
 void GicLite::update() {
-  cpu_irq.write((regs_.get(GIC_CTRL) & 1u) && most_urgent_deliverable() >= 0);
+  irq_level_ = (regs_.get(GIC_CTRL) & 1u) && most_urgent_deliverable() >= 0;
+  // Immediate: drive_irq runs in this evaluation phase, so the line changes
+  // in the next delta exactly as a direct write from the caller would.
+  irq_level_changed_.notify();
+}
+
+void GicLite::drive_irq() {
+  cpu_irq.write(irq_level_);
 }
 
 }  // namespace vp

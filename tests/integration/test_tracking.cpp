@@ -5,10 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <set>
 #include <sstream>
 
 #include "ip/correlator/config.h"
@@ -252,4 +256,128 @@ TEST(Tracking, SameScenarioAndSeedGiveIdenticalOutputs) {
     return m;
   };
   EXPECT_EQ(metrics(a), metrics(b));
+}
+
+namespace {
+
+// The rows of tracks.csv where a track first appears: its seed.
+std::vector<std::vector<double>> seeds(const std::string& dir) {
+  std::vector<std::vector<double>> out;
+  std::set<int> seen;
+  for (const auto& row : csv_rows(dir + "/tracks.csv")) {
+    if (seen.insert(static_cast<int>(row[1])).second) out.push_back(row);
+  }
+  return out;
+}
+
+// `count` frames of a texture of 6 x 6-pixel cells of random grey levels,
+// blurred as a lens would (flat cells give plateaus of equal FAST scores that
+// non-maximum suppression removes), that scrolls 2 pixels left per frame
+// (new texture enters at the right edge), written as PNGs into `dir`.
+void write_scrolling_texture(const std::string& dir, int width, int height, int count) {
+  std::filesystem::create_directories(dir);
+  cv::RNG rng(14);
+  const int cell = 6, span = width + 2 * count + cell;
+  cv::Mat texture(height, span, CV_8UC1);
+  for (int y = 0; y < height; y += cell) {
+    for (int x = 0; x < span; x += cell) {
+      texture(cv::Rect(x, y, std::min(cell, span - x), std::min(cell, height - y)))
+          .setTo(rng.uniform(20, 236));
+    }
+  }
+  cv::GaussianBlur(texture, texture, cv::Size(0, 0), 1.0);
+  for (int n = 0; n < count; ++n) {
+    char name[32];
+    std::snprintf(name, sizeof name, "/frame_%03d.png", n);
+    ASSERT_TRUE(cv::imwrite(dir + name, texture(cv::Rect(2 * n, 0, width, height))));
+  }
+}
+
+}  // namespace
+
+TEST(Tracking, HwAndSwTracksAgreeAtEverySizeWithSeedsOverTheWholeWidth) {
+  // Only camera.width/height given (the timing derived), every frame in
+  // order: the correlator and the CPU give the same correlations and tracks
+  // in lockstep, on the synthetic camera turning and on a scrolling texture
+  // written at that size, where tracks are seeded up to the right edge.
+  struct Size {
+    unsigned width, height;
+  };
+  for (const Size size :
+       {Size{584, 388}, Size{752, 480}, Size{1241, 376}, Size{1280, 720}, Size{640, 480}}) {
+    const std::string name = std::to_string(size.width) + "x" + std::to_string(size.height);
+    SCOPED_TRACE(name);
+    const std::string frames = test::fresh_directory("track-size-frames-" + name) + "/frames";
+    write_scrolling_texture(frames, static_cast<int>(size.width), static_cast<int>(size.height), 6);
+    const std::vector<std::string> common = {"camera.width=" + std::to_string(size.width),
+                                             "camera.height=" + std::to_string(size.height),
+                                             "camera.fps=10",
+                                             "software.track.drop_late_frames=false"};
+    const std::vector<std::pair<std::string, std::vector<std::string>>> sources = {
+        {"synthetic", {"camera.source.speed_mps=0.1", "run.frames=8"}},
+        {"folder", {"camera.source.kind=folder", "camera.source.path=" + frames, "run.frames=0"}}};
+    for (const auto& [source, source_sets] : sources) {
+      SCOPED_TRACE(source);
+      std::vector<std::string> sets = common;
+      sets.insert(sets.end(), source_sets.begin(), source_sets.end());
+      const std::string hw = run("track_hw_corr.yaml", "track-size-hw-" + source + name, sets);
+      sets.push_back("software.mapping.correlate=sw");
+      const std::string sw = run("track_hw_corr.yaml", "track-size-sw-" + source + name, sets);
+      EXPECT_EQ(test::read_file(hw + "/correlations.csv"),
+                test::read_file(sw + "/correlations.csv"));
+      EXPECT_EQ(test::read_file(hw + "/tracks.csv"), test::read_file(sw + "/tracks.csv"));
+      EXPECT_GT(csv_rows(hw + "/tracks.csv").size(), 5u * 20u);  // tracks live on
+      double rightmost = 0, lowest = 0;
+      for (const auto& seed : seeds(hw)) {
+        rightmost = std::max(rightmost, seed[2]);
+        lowest = std::max(lowest, seed[3]);
+      }
+      EXPECT_LT(rightmost, size.width);
+      EXPECT_LT(lowest, size.height);
+      if (source == "folder") {
+        EXPECT_GE(rightmost + 32, size.width);
+      }
+    }
+  }
+}
+
+TEST(Tracking, AFolderSourceAtItsOwnSizeEndsTheRunWithOrWithoutSkippedFrames) {
+  // Ten 752 x 480 frames on disk. Every frame in order at 10 fps: all ten
+  // processed, HW and SW tracks equal. At 30 fps with the search on the CPU
+  // and drop_late_frames: frames are skipped, and the run still ends when the
+  // source runs out and its last frame is done (it once waited for the
+  // skipped frames until run.sim_time).
+  const std::string frames = test::fresh_directory("track-folder-frames") + "/frames";
+  write_scrolling_texture(frames, 752, 480, 10);
+  const std::vector<std::string> folder = {"camera.source.kind=folder",
+                                           "camera.source.path=" + frames, "camera.width=752",
+                                           "camera.height=480", "run.frames=0"};
+  auto with = [&](std::vector<std::string> more) {
+    more.insert(more.begin(), folder.begin(), folder.end());
+    return more;
+  };
+  const std::string hw = run("track_hw_corr.yaml", "track-folder-hw",
+                             with({"camera.fps=10", "software.track.drop_late_frames=false"}));
+  const std::string sw = run("track_hw_corr.yaml", "track-folder-sw",
+                             with({"camera.fps=10", "software.track.drop_late_frames=false",
+                                   "software.mapping.correlate=sw"}));
+  EXPECT_EQ(test::read_file(hw + "/tracks.csv"), test::read_file(sw + "/tracks.csv"));
+  double rightmost = 0;
+  for (const auto& seed : seeds(hw)) rightmost = std::max(rightmost, seed[2]);
+  EXPECT_GE(rightmost + 32, 752);
+  for (const std::string& dir : {hw, sw}) {
+    const auto m = nlohmann::json::parse(test::read_file(dir + "/metrics.json"));
+    EXPECT_EQ(m["end_reason"], "source_end") << dir;
+    EXPECT_EQ(m["frames"]["count"], 10) << dir;
+  }
+
+  const std::string late = run("track_sw_corr.yaml", "track-folder-late", with({}));
+  const auto m = nlohmann::json::parse(test::read_file(late + "/metrics.json"));
+  EXPECT_EQ(m["end_reason"], "source_end");
+  EXPECT_EQ(m["frames"]["started"], 10);
+  unsigned skipped = 0, processed = 0;
+  for (const auto& f : csv_rows(late + "/frames.csv")) (f[7] == 1 ? processed : skipped) += 1;
+  EXPECT_GT(skipped, 0u);
+  EXPECT_EQ(processed, m["frames"]["count"].get<unsigned>());
+  EXPECT_EQ(processed + skipped, 10u);
 }

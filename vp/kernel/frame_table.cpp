@@ -44,6 +44,13 @@ bool FrameTable::has_started(uint64_t frame) const {
   return it != rows_.end() && it->second.start_ps.has_value();
 }
 
+void FrameTable::skip(uint64_t frame) {
+  Row& r = row(frame);
+  if (r.skipped || r.done_ps) return;
+  r.skipped = true;
+  ++skipped_count_;
+}
+
 void FrameTable::set_count(uint64_t frame, int column, uint64_t value) {
   row(frame).times_ps.at(static_cast<size_t>(column)) = value;
 }
@@ -67,7 +74,7 @@ void FrameTable::set_time(uint64_t frame, int column, const sc_core::sc_time& t)
 }
 
 void FrameTable::check_done(uint64_t frame, Row& r) {
-  if (r.done_ps || !r.start_ps) return;
+  if (r.done_ps || r.skipped || !r.start_ps) return;
   uint64_t done = *r.start_ps;
   for (size_t c = 0; c < columns_.size(); ++c) {
     if (!columns_[c].required) continue;

@@ -32,11 +32,17 @@ class FrameTable {
   void set_count(uint64_t frame, int column, uint64_t value);
   bool is_set(uint64_t frame, int column) const;
   bool has_started(uint64_t frame) const;
+  // The frame will never be done: the firmware skipped it (drop_late_frames).
+  // It no longer counts as in flight.
+  void skip(uint64_t frame);
 
   std::function<void(uint64_t frame, const sc_core::sc_time& done)> on_done;
 
   uint64_t done_count() const { return done_count_; }
   uint64_t started_count() const { return rows_.size(); }
+  uint64_t skipped_count() const { return skipped_count_; }
+  // Frames started and neither done nor skipped.
+  uint64_t in_flight_count() const { return rows_.size() - done_count_ - skipped_count_; }
   // frames.csv: frame,t_start_ns,<columns...>,t_done_ns,latency_ns; times in
   // ns with 3 decimals (exact to the ps); unknown cells empty.
   std::string csv() const;
@@ -49,6 +55,7 @@ class FrameTable {
     std::optional<uint64_t> start_ps;
     std::vector<std::optional<uint64_t>> times_ps;  // a count column's value as it is
     std::optional<uint64_t> done_ps;
+    bool skipped = false;
   };
   struct Column {
     std::string name;
@@ -63,6 +70,7 @@ class FrameTable {
   std::vector<Column> columns_;
   std::map<uint64_t, Row> rows_;
   uint64_t done_count_ = 0;
+  uint64_t skipped_count_ = 0;
 };
 
 }  // namespace vp

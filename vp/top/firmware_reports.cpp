@@ -115,7 +115,10 @@ std::string FirmwareReports::take_frame_done(const SimControl::FrameDone& f) {
     return "frame done for frame " + std::to_string(f.frame) + ": the camera has not started it";
   if (pose_column_ < 0) return {};
   frames_.set_count(f.frame, processed_column_, f.processed ? 1 : 0);
-  if (!f.processed) return {};
+  if (!f.processed) {
+    frames_.skip(f.frame);
+    return {};
+  }
   frames_.set_count(f.frame, matches_column_, f.matches);
   frames_.set_time(f.frame, pose_column_, f.at);
   return {};

@@ -166,8 +166,9 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
       sc_core::sc_time slice = slice_length();
       if (time_limited && limit - now < slice) slice = limit - now;
       sc_core::sc_start(slice);
-      if (platform->camera.source_exhausted() && frames->done_count() == frames->started_count()) {
-        end_reason = "source_end";  // a finite source has run out and its last frame is done
+      if (platform->camera.source_exhausted() && frames->in_flight_count() == 0) {
+        // A finite source has run out and each of its frames is done or skipped.
+        end_reason = "source_end";
         break;
       }
       if (g_signal)

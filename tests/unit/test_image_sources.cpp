@@ -186,6 +186,82 @@ TEST(ImageSources, KittiReadsTimesPosesAndCalibration) {
   EXPECT_EQ(source->intrinsics()->width, 64);
 }
 
+TEST(ImageSources, KittiTakesAPathEndingInASlashAndUpperCaseNames) {
+  // Issue 14: "sequences/05/" found no ../../poses/05.txt (the folder's name
+  // was empty), and 000000.PNG was refused although the folder source takes it.
+  const fs::path root = fresh("kitti-slash");
+  const fs::path seq = root / "sequences" / "05";
+  fs::create_directories(seq / "image_0");
+  for (int i = 0; i < 2; ++i) {
+    char name[16];
+    std::snprintf(name, sizeof name, "%06d.PNG", i);
+    cv::imwrite((seq / "image_0" / name).string(), cv::Mat(48, 64, CV_8UC1, cv::Scalar(10 * i)));
+  }
+  write(root / "poses" / "05.txt", "1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 0.5 0 1 0 -0.1 0 0 1 2.25\n");
+  vp::CameraConfig c = camera("kitti", seq);
+  c.source.path = seq.string() + "/";
+  auto source = vp::make_image_source(c, "/", 1);
+  ASSERT_EQ(source->count(), 2u);
+  const vp::SourceFrame f1 = source->frame(1, 0);
+  ASSERT_TRUE(f1.pose);
+  EXPECT_EQ(f1.pose->t, cv::Vec3d(0.5, -0.1, 2.25));
+  EXPECT_EQ(f1.grey.at<uint8_t>(0, 0), 10);
+}
+
+TEST(ImageSources, DataSetTimestampsKeepAllTheirDigits) {
+  // A double holds ~16 digits: EuRoC's 1403636579762142976 ns printed from
+  // one became ...762143135. The stamp is written as the data set gives it.
+  const fs::path dir = fresh("euroc-stamps");
+  const fs::path cam = dir / "mav0" / "cam0";
+  fs::create_directories(cam / "data");
+  cv::imwrite((cam / "data" / "a.png").string(), colour(64, 48, 0));
+  write(cam / "data.csv", "#timestamp [ns],filename\n1403636579762142976,a.png\n");
+  auto euroc = vp::make_image_source(camera("euroc", dir), "/", 1);
+  EXPECT_EQ(euroc->frame(0, 0).stamp_text, "1403636579.762142976");
+  const fs::path tum = fresh("tum-stamps");
+  cv::imwrite((tum / "a.png").string(), colour(64, 48, 0));
+  write(tum / "rgb.txt", "1305031102.175304 a.png\n");
+  EXPECT_EQ(vp::make_image_source(camera("tum", tum), "/", 1)->frame(0, 0).stamp_text,
+            "1305031102.175304");
+}
+
+TEST(ImageSources, IntrinsicsFollowTheResizeOrCropOfTheImages) {
+  // 64 x 48 images with fx = fy = 50, principal point at the centre (31.5,
+  // 23.5); calib.txt's P0 gives them.
+  const fs::path seq = fresh("kitti-intrinsics");
+  fs::create_directories(seq / "image_0");
+  cv::imwrite((seq / "image_0" / "000000.png").string(), colour(64, 48, 1));
+  write(seq / "calib.txt", "P0: 50 0 31.5 0 0 50 23.5 0 0 0 1 0\n");
+  // Resized to 32 x 16: x' = (x + 0.5) * 32/64 - 0.5, y' = (y + 0.5) * 16/48 - 0.5.
+  vp::CameraConfig resize = camera("kitti", seq, 32, 16);
+  resize.source.size_policy = "resize";
+  const auto r = vp::make_image_source(resize, "/", 1)->intrinsics();
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->width, 32);
+  EXPECT_EQ(r->height, 16);
+  EXPECT_DOUBLE_EQ(r->fx, 25.0);
+  EXPECT_DOUBLE_EQ(r->fy, 50.0 / 3.0);
+  EXPECT_DOUBLE_EQ(r->cx, 15.5);
+  EXPECT_DOUBLE_EQ(r->cy, 7.5);
+  // A pixel centre mapped both ways lands on the same ray.
+  const cv::Vec3d ray_source((40 - 31.5) / 50, (10 - 23.5) / 50, 1);
+  const cv::Vec3d ray_camera = r->ray((40 + 0.5) * 0.5 - 0.5, (10 + 0.5) / 3 - 0.5);
+  EXPECT_LT(cv::norm(ray_source - ray_camera), 1e-12);
+  // Cropped to 40 x 30 about the centre: from (12, 9); focal lengths kept.
+  vp::CameraConfig crop = camera("kitti", seq, 40, 30);
+  crop.source.size_policy = "crop";
+  const auto k = vp::make_image_source(crop, "/", 1)->intrinsics();
+  ASSERT_TRUE(k);
+  EXPECT_EQ(k->width, 40);
+  EXPECT_DOUBLE_EQ(k->fx, 50.0);
+  EXPECT_DOUBLE_EQ(k->cx, 19.5);
+  EXPECT_DOUBLE_EQ(k->cy, 14.5);
+  // What the camera streams agrees: the crop's pixel (0, 0) is the image's (12, 9).
+  const cv::Mat image = cv::imread((seq / "image_0" / "000000.png").string(), cv::IMREAD_GRAYSCALE);
+  EXPECT_EQ(vp::make_image_source(crop, "/", 1)->frame(0, 0).grey.at<uint8_t>(0, 0),
+            image.at<uint8_t>(9, 12));
+}
+
 TEST(ImageSources, BadDataSetsAreErrorsNamingTheFile) {
   const fs::path dir = fresh("bad");
   write(dir / "rgb.txt", "1.0 rgb/missing.png\nabc rgb/x.png\n");

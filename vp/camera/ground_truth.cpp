@@ -12,9 +12,11 @@ void GroundTruthRecorder::record(uint64_t frame, const SourceFrame& f) {
   if (dir_.empty()) return;
   if (f.pose) {
     const cv::Vec4d q = quaternion_of(f.pose->R);
-    char line[256];
-    std::snprintf(line, sizeof line, "%.9f %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n", f.stamp,
-                  f.pose->t[0], f.pose->t[1], f.pose->t[2], q[0], q[1], q[2], q[3]);
+    char stamp[64], line[256];
+    std::snprintf(stamp, sizeof stamp, "%.9f", f.stamp);
+    std::snprintf(line, sizeof line, "%s %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n",
+                  f.stamp_text.empty() ? stamp : f.stamp_text.c_str(), f.pose->t[0], f.pose->t[1],
+                  f.pose->t[2], q[0], q[1], q[2], q[3]);
     poses_ += line;
   }
   if (!f.depth.empty()) {

@@ -36,7 +36,42 @@ cv::Mat fit_to_camera(const cv::Mat& grey, const CameraConfig& c, const std::str
                            " (camera.source.size_policy: error; resize or crop would fit it)");
 }
 
+PinholeIntrinsics fit_intrinsics(const PinholeIntrinsics& k, const CameraConfig& c) {
+  const int w = static_cast<int>(c.width), h = static_cast<int>(c.height);
+  const bool fitted = c.source.size_policy == "resize" || c.source.size_policy == "crop";
+  if (!fitted || k.width <= 0 || k.height <= 0 || (k.width == w && k.height == h)) return k;
+  PinholeIntrinsics out = k;
+  out.width = w;
+  out.height = h;
+  if (c.source.size_policy == "resize") {
+    const double sx = static_cast<double>(w) / k.width, sy = static_cast<double>(h) / k.height;
+    out.fx = k.fx * sx;
+    out.fy = k.fy * sy;
+    out.cx = (k.cx + 0.5) * sx - 0.5;
+    out.cy = (k.cy + 0.5) * sy - 0.5;
+  } else if (c.source.size_policy == "crop") {
+    out.cx = k.cx - (k.width - w) / 2;  // the offsets fit_to_camera crops at
+    out.cy = k.cy - (k.height - h) / 2;
+  }
+  return out;
+}
+
+std::filesystem::path source_root(const CameraConfig& c, const std::string& scenario_dir) {
+  fs::path path(c.source.path);
+  if (path.is_relative()) path = fs::path(scenario_dir) / path;
+  path = path.lexically_normal();
+  if (path.filename().empty() && path.has_relative_path()) path = path.parent_path();  // "seq/"
+  return path;
+}
+
 namespace {
+
+bool is_image_file(const fs::path& p) {
+  std::string ext = p.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char ch) { return std::tolower(ch); });
+  return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".pgm" || ext == ".ppm";
+}
 
 cv::Mat read_grey(const std::string& path) {
   // The conversion the platform promises: exactly what IMREAD_GRAYSCALE does.
@@ -103,11 +138,7 @@ class FolderSource : public ImageSource {
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) throw std::runtime_error(dir + ": not a folder");
     for (const auto& entry : fs::directory_iterator(dir)) {
-      std::string ext = entry.path().extension().string();
-      std::transform(ext.begin(), ext.end(), ext.begin(),
-                     [](unsigned char ch) { return std::tolower(ch); });
-      if (entry.is_regular_file() &&
-          (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".pgm" || ext == ".ppm"))
+      if (entry.is_regular_file() && is_image_file(entry.path()))
         files_.push_back(entry.path().string());
     }
     std::sort(files_.begin(), files_.end());
@@ -210,8 +241,21 @@ Pose pose_from_tum(const std::string& path, const TextLine& l, size_t first) {
   return p;
 }
 
+// A timestamp in integer nanoseconds written as seconds with all nine
+// decimals ("1403636579763555584" -> "1403636579.763555584").
+std::string nanoseconds_as_seconds(const std::string& path, const TextLine& l, size_t i) {
+  const std::string& ns = l.fields.at(i);
+  if (ns.empty() || ns.find_first_not_of("0123456789") != std::string::npos)
+    throw std::runtime_error(path + ":" + std::to_string(l.number) + ": field " +
+                             std::to_string(i + 1) + " '" + ns +
+                             "' is not a timestamp in nanoseconds");
+  const std::string padded = std::string(ns.size() < 10 ? 10 - ns.size() : 0, '0') + ns;
+  return padded.substr(0, padded.size() - 9) + "." + padded.substr(padded.size() - 9);
+}
+
 struct DatasetImage {
   double stamp;
+  std::string stamp_text;
   std::string file;
   std::optional<Pose> pose;
   std::string depth_file;
@@ -233,6 +277,7 @@ class DatasetSource : public ImageSource {
     f.origin = d.file;
     f.grey = fit_to_camera(read_grey(d.file), config_, d.file);
     f.stamp = d.stamp;
+    f.stamp_text = d.stamp_text;
     f.pose = d.pose;
     if (!d.depth_file.empty()) {
       f.depth = cv::imread(d.depth_file, cv::IMREAD_ANYDEPTH);
@@ -243,7 +288,10 @@ class DatasetSource : public ImageSource {
     return f;
   }
   std::optional<uint64_t> count() const override { return images_.size(); }
-  std::optional<PinholeIntrinsics> intrinsics() const override { return intrinsics_; }
+  std::optional<PinholeIntrinsics> intrinsics() const override {
+    if (!intrinsics_) return std::nullopt;
+    return fit_intrinsics(*intrinsics_, config_);
+  }
 
  private:
   CameraConfig config_;
@@ -272,6 +320,7 @@ std::unique_ptr<ImageSource> tum_source(const CameraConfig& c, const fs::path& r
   for (const TextLine& l : read_table(rgb)) {
     DatasetImage d;
     d.stamp = number_at(rgb, l, 0);
+    d.stamp_text = l.fields[0];
     if (l.fields.size() < 2)
       throw std::runtime_error(rgb + ":" + std::to_string(l.number) + ": no file name");
     d.file = (root / l.fields[1]).string();
@@ -339,6 +388,7 @@ std::unique_ptr<ImageSource> euroc_source(const CameraConfig& c, const fs::path&
   for (const TextLine& l : read_table(list)) {
     DatasetImage d;
     d.stamp = number_at(list, l, 0) * 1e-9;
+    d.stamp_text = nanoseconds_as_seconds(list, l, 0);
     if (l.fields.size() < 2)
       throw std::runtime_error(list + ":" + std::to_string(l.number) + ": no file name");
     d.file = (cam / "data" / l.fields[1]).string();
@@ -358,7 +408,7 @@ std::unique_ptr<ImageSource> kitti_source(const CameraConfig& c, const fs::path&
     throw std::runtime_error(image_dir.string() + ": not a folder");
   std::vector<std::string> files;
   for (const auto& e : fs::directory_iterator(image_dir))
-    if (e.is_regular_file() && e.path().extension() == ".png") files.push_back(e.path().string());
+    if (e.is_regular_file() && is_image_file(e.path())) files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
   std::vector<double> times;
   const fs::path times_file = root / "times.txt";
@@ -418,9 +468,7 @@ std::unique_ptr<ImageSource> make_image_source(const CameraConfig& c,
                                                const std::string& scenario_dir, uint64_t seed) {
   const std::string& kind = c.source.kind;
   if (kind == "synthetic") return std::make_unique<SyntheticSource>(c, seed);
-  fs::path path(c.source.path);
-  if (path.is_relative()) path = fs::path(scenario_dir) / path;
-  const std::string root = path.lexically_normal().string();
+  const std::string root = source_root(c, scenario_dir).string();
   std::error_code ec;
   if (!fs::is_directory(root, ec)) throw std::runtime_error(root + ": not a folder");
   if (kind == "folder") return std::make_unique<FolderSource>(c, root);

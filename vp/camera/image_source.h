@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <optional>
@@ -19,7 +20,10 @@ struct SourceFrame {
   cv::Mat depth;             // CV_16UC1 (5000 per metre) or empty
   std::optional<Pose> pose;  // ground truth, camera to world
   double stamp = 0;          // seconds: the data set's timestamp, or the frame's start time
-  std::string origin;        // the file it came from ("" when rendered)
+  // The data set's timestamp in seconds as written in it (all its digits:
+  // EuRoC's nanoseconds do not fit a double); empty: print `stamp`.
+  std::string stamp_text;
+  std::string origin;  // the file it came from ("" when rendered)
 };
 
 class ImageSource {
@@ -44,5 +48,15 @@ std::unique_ptr<ImageSource> make_image_source(const CameraConfig& camera,
 // camera's size as it is, resized (INTER_AREA) or centre-cropped, or an error
 // naming the file and both sizes.
 cv::Mat fit_to_camera(const cv::Mat& grey, const CameraConfig& camera, const std::string& origin);
+
+// The intrinsics of a source's images (k.width x k.height) as the camera
+// streams them after size_policy: resize scales focal lengths and moves the
+// principal point with the pixel centres (x' = (x + 0.5) * w / W - 0.5, the
+// mapping cv::resize uses); crop shifts it by the crop's offset.
+PinholeIntrinsics fit_intrinsics(const PinholeIntrinsics& k, const CameraConfig& camera);
+
+// The data-set root camera.source.path names (relative to `scenario_dir`),
+// normalised, without a trailing separator.
+std::filesystem::path source_root(const CameraConfig& camera, const std::string& scenario_dir);
 
 }  // namespace vp

@@ -141,3 +141,17 @@ TEST(CameraSources, AnUnreadableImageFailsTheRunNamingTheFrameAndTheFile) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/run"));
   EXPECT_TRUE(std::filesystem::exists(dir + "/run.failed/metrics.json"));
 }
+
+TEST(CameraSources, AnImageMissingFromADataSetsListIsOneLineWithoutOpenCvsOwn) {
+  // Issue 14: OpenCV's "[ WARN:0@0.03] ... findDecoder imread_(...): can't
+  // open/read file" reached stderr beside our error, even with -q.
+  const std::string dir = test::fresh_directory("camera-missing-image");
+  std::filesystem::create_directories(dir + "/tum");
+  test::write_file(dir + "/tum/rgb.txt", "1.0 rgb/missing.png\n");
+  const auto r = run_default(
+      dir + "/run", {"traffic=[]", "camera.source.kind=tum", "camera.source.path=" + dir + "/tum"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "slamvp: error: slamvp/camera: frame 0: " + dir +
+                       "/tum/rgb/missing.png: image file not found\nslamvp: partial outputs in " +
+                       dir + "/run.failed\n");
+}

@@ -1,5 +1,26 @@
 #include "camera_config.h"
 
+namespace vp {
+
+std::filesystem::path source_root(const CameraSourceConfig& source,
+                                  const std::string& scenario_dir) {
+  namespace fs = std::filesystem;
+  fs::path path(source.path);
+  if (path.is_relative()) path = fs::path(scenario_dir) / path;
+  path = path.lexically_normal();
+  if (path.filename().empty() && path.has_relative_path()) path = path.parent_path();  // "seq/"
+  return path;
+}
+
+std::string source_index(const std::string& kind) {
+  if (kind == "tum") return "rgb.txt";
+  if (kind == "euroc") return "mav0/cam0/data.csv";
+  if (kind == "kitti") return "image_0";
+  return {};
+}
+
+}  // namespace vp
+
 namespace vp::config {
 
 void bind(Binder& b, CameraConfig& c) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,14 @@ struct CameraConfig {
   std::string format = "grey8";  // 8-bit grey (colour images converted as IMREAD_GRAYSCALE does)
   CameraSourceConfig source;
 };
+
+// The folder or data-set root camera.source.path names (relative to
+// `scenario_dir`), normalised, without a trailing separator.
+std::filesystem::path source_root(const CameraSourceConfig& source,
+                                  const std::string& scenario_dir);
+// The file a data-set kind cannot do without, relative to its root
+// (tum: rgb.txt, euroc: mav0/cam0/data.csv, kitti: image_0); "" for others.
+std::string source_index(const std::string& kind);
 
 namespace config {
 void bind(Binder& b, CameraConfig& c);

@@ -56,14 +56,6 @@ PinholeIntrinsics fit_intrinsics(const PinholeIntrinsics& k, const CameraConfig&
   return out;
 }
 
-std::filesystem::path source_root(const CameraConfig& c, const std::string& scenario_dir) {
-  fs::path path(c.source.path);
-  if (path.is_relative()) path = fs::path(scenario_dir) / path;
-  path = path.lexically_normal();
-  if (path.filename().empty() && path.has_relative_path()) path = path.parent_path();  // "seq/"
-  return path;
-}
-
 namespace {
 
 bool is_image_file(const fs::path& p) {
@@ -468,7 +460,7 @@ std::unique_ptr<ImageSource> make_image_source(const CameraConfig& c,
                                                const std::string& scenario_dir, uint64_t seed) {
   const std::string& kind = c.source.kind;
   if (kind == "synthetic") return std::make_unique<SyntheticSource>(c, seed);
-  const std::string root = source_root(c, scenario_dir).string();
+  const std::string root = source_root(c.source, scenario_dir).string();
   std::error_code ec;
   if (!fs::is_directory(root, ec)) throw std::runtime_error(root + ": not a folder");
   if (kind == "folder") return std::make_unique<FolderSource>(c, root);

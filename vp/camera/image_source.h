@@ -4,7 +4,6 @@
 #pragma once
 
 #include <cstdint>
-#include <filesystem>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <optional>
@@ -54,9 +53,5 @@ cv::Mat fit_to_camera(const cv::Mat& grey, const CameraConfig& camera, const std
 // principal point with the pixel centres (x' = (x + 0.5) * w / W - 0.5, the
 // mapping cv::resize uses); crop shifts it by the crop's offset.
 PinholeIntrinsics fit_intrinsics(const PinholeIntrinsics& k, const CameraConfig& camera);
-
-// The data-set root camera.source.path names (relative to `scenario_dir`),
-// normalised, without a trailing separator.
-std::filesystem::path source_root(const CameraConfig& camera, const std::string& scenario_dir);
 
 }  // namespace vp

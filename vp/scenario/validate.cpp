@@ -112,10 +112,26 @@ std::vector<std::string> Scenario::validate() const {
     }
   }
 
-  if (s.camera.source.kind != "synthetic" && s.camera.source.path.empty()) {
+  const CameraSourceConfig& images = s.camera.source;
+  if (images.kind != "synthetic" && images.path.empty()) {
     p.add("camera.source.kind",
-          "the " + s.camera.source.kind +
-              " source needs camera.source.path (the folder or data-set root)");
+          "the " + images.kind + " source needs camera.source.path (the folder or data-set root)");
+  } else if (images.kind != "synthetic") {
+    // Checked before anything is simulated; the files inside are read as
+    // the frames are needed.
+    namespace fs = std::filesystem;
+    const fs::path root =
+        source_root(images, fs::absolute(fs::path(s.file)).parent_path().string());
+    const std::string index = source_index(images.kind);
+    std::error_code ec;
+    if (!fs::is_directory(root, ec)) {
+      p.add("camera.source.path",
+            "folder '" + images.path + "' not found (looked for " + root.string() + ")");
+    } else if (!index.empty() && !fs::exists(root / index, ec)) {
+      p.add("camera.source.path", "'" + images.path + "' is not a " + images.kind +
+                                      " data set: it has no " + index + " (looked for " +
+                                      (root / index).string() + ")");
+    }
   }
 
   // The cache's geometry: power-of-two sizes, at least one set.

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <opencv2/core/utils/logger.hpp>
 
 #include "platform.h"
 #include "run_directory.h"
@@ -78,6 +79,10 @@ std::string error_text(const sc_core::sc_report& r) {
 
 int run_scenario(const Scenario& scenario, const RunOptions& options) {
   install_report_handler(options.quiet, false);
+  // OpenCV's own log lines ("[ WARN:0@0.1] imread_(...)") would stand beside
+  // the one-line errors; every failure OpenCV signals by a return value or an
+  // exception is reported by us, naming the file.
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   if (sc_core::sc_get_time_resolution() != sc_core::sc_time(1, sc_core::SC_PS)) {
     std::fprintf(stderr, "slamvp: error: SystemC time resolution is not 1 ps\n");
     return kExitRunFailed;

@@ -19,6 +19,7 @@
 #include "ip/correlator/popcount.h"
 #include "tests/support/csv.h"
 #include "tests/support/process.h"
+#include "tests/support/texture_frames.h"
 #include "vp/camera/video_timing.h"
 #include "vp/scenario/scenario.h"
 
@@ -270,29 +271,6 @@ std::vector<std::vector<double>> seeds(const std::string& dir) {
   return out;
 }
 
-// `count` frames of a texture of 6 x 6-pixel cells of random grey levels,
-// blurred as a lens would (flat cells give plateaus of equal FAST scores that
-// non-maximum suppression removes), that scrolls 2 pixels left per frame
-// (new texture enters at the right edge), written as PNGs into `dir`.
-void write_scrolling_texture(const std::string& dir, int width, int height, int count) {
-  std::filesystem::create_directories(dir);
-  cv::RNG rng(14);
-  const int cell = 6, span = width + 2 * count + cell;
-  cv::Mat texture(height, span, CV_8UC1);
-  for (int y = 0; y < height; y += cell) {
-    for (int x = 0; x < span; x += cell) {
-      texture(cv::Rect(x, y, std::min(cell, span - x), std::min(cell, height - y)))
-          .setTo(rng.uniform(20, 236));
-    }
-  }
-  cv::GaussianBlur(texture, texture, cv::Size(0, 0), 1.0);
-  for (int n = 0; n < count; ++n) {
-    char name[32];
-    std::snprintf(name, sizeof name, "/frame_%03d.png", n);
-    ASSERT_TRUE(cv::imwrite(dir + name, texture(cv::Rect(2 * n, 0, width, height))));
-  }
-}
-
 }  // namespace
 
 TEST(Tracking, HwAndSwTracksAgreeAtEverySizeWithSeedsOverTheWholeWidth) {
@@ -308,7 +286,8 @@ TEST(Tracking, HwAndSwTracksAgreeAtEverySizeWithSeedsOverTheWholeWidth) {
     const std::string name = std::to_string(size.width) + "x" + std::to_string(size.height);
     SCOPED_TRACE(name);
     const std::string frames = test::fresh_directory("track-size-frames-" + name) + "/frames";
-    write_scrolling_texture(frames, static_cast<int>(size.width), static_cast<int>(size.height), 6);
+    test::write_scrolling_texture(frames, static_cast<int>(size.width),
+                                  static_cast<int>(size.height), 6);
     const std::vector<std::string> common = {"camera.width=" + std::to_string(size.width),
                                              "camera.height=" + std::to_string(size.height),
                                              "camera.fps=10",
@@ -348,7 +327,7 @@ TEST(Tracking, AFolderSourceAtItsOwnSizeEndsTheRunWithOrWithoutSkippedFrames) {
   // source runs out and its last frame is done (it once waited for the
   // skipped frames until run.sim_time).
   const std::string frames = test::fresh_directory("track-folder-frames") + "/frames";
-  write_scrolling_texture(frames, 752, 480, 10);
+  test::write_scrolling_texture(frames, 752, 480, 10);
   const std::vector<std::string> folder = {"camera.source.kind=folder",
                                            "camera.source.path=" + frames, "camera.width=752",
                                            "camera.height=480", "run.frames=0"};

@@ -31,6 +31,6 @@ endfunction()
 
 # Each app is apps/NAME/main.c.
 foreach(app hello fault_unmapped timer_irq compute selftest exit_code memstress camera_frames
-            dma_test features bad_report track)
+            dma_test features bad_report track vga_capture)
   slamvp_app(${app} apps/${app}/main.c)
 endforeach()

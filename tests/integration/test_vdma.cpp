@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -137,4 +138,61 @@ TEST(Vdma, UnderASaturatedDdrItsWritesWaitAndFramesLandLater) {
     vdma_frames +=
         e["ph"] == "X" && e["cat"] == "mem" && e["name"].get<std::string>().rfind("frame ", 0) == 0;
   EXPECT_EQ(vdma_frames, 6u);
+}
+
+TEST(Vdma, AFirmwareBuiltForAnotherSizeGetsTheErrorBitsAndARunThatNamesBothSizes) {
+  // sw/apps/vga_capture programs 640 x 480 from its own constants. On a
+  // 752 x 480 camera each line is too long (EOL late); on 584 x 388 too
+  // short (EOL early). With stop_on_geometry_error the run ends naming the
+  // VDMA, the frame and both sizes; without, the firmware reads the bits.
+  struct Case {
+    const char* size;
+    const char* sets[2];
+    const char* message;
+    const char* bits;
+  };
+  const Case cases[] = {
+      {"752x480",
+       {"camera.width=752", "camera.height=480"},
+       "top.vdma: frame 1: line 0 has 752 pixels, HSIZE is 640 bytes (EOL late) (VDMASR "
+       "0x0000c000): the firmware programmed a frame size the camera does not send",
+       "VDMASR=0x0001c000 ErrIrq EOLLate"},
+      {"584x388",
+       {"camera.width=584", "camera.height=388"},
+       "top.vdma: frame 1: line 0 has 584 pixels, HSIZE is 640 bytes (EOL early) (VDMASR "
+       "0x00004100)",
+       "VDMASR=0x00014100 ErrIrq EOLEarly"},
+  };
+  const std::string scenario = std::string(SLAMVP_SOURCE_DIR) + "/scenarios/camera_vga.yaml";
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.size);
+    const std::string dir = test::fresh_directory(std::string("vdma-wrong-size-") + c.size);
+    std::vector<std::string> argv{SLAMVP_BINARY, "run",
+                                  scenario,      "--out",
+                                  dir + "/run",  "-q",
+                                  "--set",       "software.firmware=vga_capture",
+                                  "--set",       "software.dump_symbols=[]",
+                                  "--set",       c.sets[0],
+                                  "--set",       c.sets[1]};
+    const auto stopped = test::run_process(argv);
+    EXPECT_EQ(stopped.exit_code, 1);
+    EXPECT_NE(stopped.err.find(c.message), std::string::npos) << stopped.err;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/run"));
+
+    const std::string dir2 = dir + "/bits";
+    argv[4] = dir2;
+    argv.push_back("--set");
+    argv.push_back("platform.vdma.stop_on_geometry_error=false");
+    const auto bits = test::run_process(argv);
+    EXPECT_EQ(bits.exit_code, 1);  // the firmware's own verdict
+    EXPECT_NE(test::read_file(dir2 + ".failed/console.log").find(c.bits), std::string::npos);
+  }
+  // At the size it was built for it runs clean.
+  const std::string dir = test::fresh_directory("vdma-right-size");
+  const auto r =
+      test::run_process({SLAMVP_BINARY, "run", scenario, "--out", dir + "/run", "-q", "--set",
+                         "software.firmware=vga_capture", "--set", "software.dump_symbols=[]"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(test::read_file(dir + "/run/console.log").find("VDMASR=0x00011000\n"),
+            std::string::npos);
 }

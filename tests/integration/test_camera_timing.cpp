@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "tests/support/process.h"
@@ -154,4 +156,54 @@ TEST(CameraSources, AnImageMissingFromADataSetsListIsOneLineWithoutOpenCvsOwn) {
   EXPECT_EQ(r.err, "slamvp: error: slamvp/camera: frame 0: " + dir +
                        "/tum/rgb/missing.png: image file not found\nslamvp: partial outputs in " +
                        dir + "/run.failed\n");
+}
+
+TEST(CameraSources, AnEurocRunWritesTheStreamedIntrinsicsAndTheDataSetsStamps) {
+  // A 752 x 480 EuRoC sequence on a 640 x 480 camera. Centre-cropped, the
+  // frames are the images from x = 56: intrinsics.yaml's cx is the sensor's
+  // minus 56, fx, fy and cy kept. Resized, fx scales by 640 / 752 and
+  // cx' = (cx + 0.5) * 640 / 752 - 0.5. groundtruth.tum keeps every digit of
+  // the nanosecond stamps (a double once turned ...762142976 into ...762143135).
+  const std::string root = test::fresh_directory("camera-euroc") + "/MH_01";
+  const std::string cam = root + "/mav0/cam0";
+  std::filesystem::create_directories(cam + "/data");
+  std::filesystem::create_directories(root + "/mav0/state_groundtruth_estimate0");
+  cv::Mat image(480, 752, CV_8UC1);
+  cv::randu(image, 0, 256);
+  ASSERT_TRUE(cv::imwrite(cam + "/data/a.png", image));
+  test::write_file(cam + "/data.csv",
+                   "#timestamp [ns],filename\n1403636579762142976,a.png\n"
+                   "1403636579812142976,a.png\n");
+  test::write_file(cam + "/sensor.yaml",
+                   "%YAML:1.0\nresolution: [752, 480]\n"
+                   "intrinsics: [458.654, 457.296, 367.215, 248.375]\n");
+  test::write_file(root + "/mav0/state_groundtruth_estimate0/data.csv",
+                   "#timestamp,px,py,pz,qw,qx,qy,qz\n1403636579762142976,1,2,3,1,0,0,0\n"
+                   "1403636579812142976,1,2,3,1,0,0,0\n");
+  struct Case {
+    const char* policy;
+    double fx, fy, cx, cy;
+  };
+  const double s = 640.0 / 752.0;
+  for (const Case c : {Case{"crop", 458.654, 457.296, 367.215 - 56, 248.375},
+                       Case{"resize", 458.654 * s, 457.296, (367.215 + 0.5) * s - 0.5, 248.375}}) {
+    SCOPED_TRACE(c.policy);
+    const std::string dir = test::fresh_directory(std::string("camera-euroc-") + c.policy);
+    const auto r = run_default(
+        dir + "/run", {"traffic=[]", "camera.source.kind=euroc", "camera.source.path=" + root,
+                       std::string("camera.source.size_policy=") + c.policy, "run.frames=0",
+                       "run.trace.categories=[]"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    char expected[512];
+    std::snprintf(expected, sizeof expected,
+                  "width: 640\nheight: 480\nfx: %.9f\nfy: %.9f\ncx: %.9f\ncy: %.9f\n", c.fx, c.fy,
+                  c.cx, c.cy);
+    const std::string k = test::read_file(dir + "/run/intrinsics.yaml");
+    EXPECT_NE(k.find(expected), std::string::npos) << k << "lacks\n" << expected;
+    const std::string truth = test::read_file(dir + "/run/groundtruth.tum");
+    EXPECT_NE(truth.find("\n1403636579.762142976 1.000000000 2.000000000 3.000000000 "),
+              std::string::npos)
+        << truth;
+    EXPECT_NE(truth.find("\n1403636579.812142976 "), std::string::npos) << truth;
+  }
 }

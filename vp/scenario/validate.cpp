@@ -149,8 +149,8 @@ std::vector<std::string> Scenario::validate() const {
                                          format_byte_size(cache.size));
   }
 
-  // Run limits: something must end the run.
-  if (s.run.frames == 0 && s.run.sim_time.ps == 0) {
+  // Run limits: something must end the run (a data set ends it when it runs out).
+  if (s.run.frames == 0 && s.run.sim_time.ps == 0 && s.camera.source.kind == "synthetic") {
     p.add("run.frames", "nothing would end the run: set run.frames or run.sim_time above 0");
   }
 

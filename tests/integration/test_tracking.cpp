@@ -360,3 +360,28 @@ TEST(Tracking, AFolderSourceAtItsOwnSizeEndsTheRunWithOrWithoutSkippedFrames) {
   EXPECT_EQ(processed, m["frames"]["count"].get<unsigned>());
   EXPECT_EQ(processed + skipped, 10u);
 }
+
+TEST(Tracking, FramesWithoutCornersGiveNoTracksAndTheRunEndsCleanly) {
+  // Issue 14: 1241 x 376 frames of a data-set folder that have no corners
+  // (no tracks, correlator DONE with no slot, around the VDMA's completion)
+  // once aborted the kernel with two drivers of the GIC's IRQ line. Every
+  // h_total of the report's range: each run ends with the source, no tracks.
+  const std::string frames = test::fresh_directory("track-flat-frames") + "/frames";
+  std::filesystem::create_directories(frames);
+  for (int n = 0; n < 4; ++n) {
+    char name[32];
+    std::snprintf(name, sizeof name, "/flat_%02d.png", n);
+    ASSERT_TRUE(cv::imwrite(frames + name, cv::Mat(376, 1241, CV_8UC1, cv::Scalar(90 + n))));
+  }
+  for (const int h_total : {1245, 1300, 1400}) {
+    SCOPED_TRACE(h_total);
+    const std::string dir =
+        run("track_hw_corr.yaml", "track-flat-" + std::to_string(h_total),
+            {"camera.source.kind=folder", "camera.source.path=" + frames, "camera.width=1241",
+             "camera.height=376", "camera.h_total=" + std::to_string(h_total), "run.frames=0"});
+    const auto m = nlohmann::json::parse(test::read_file(dir + "/metrics.json"));
+    EXPECT_EQ(m["end_reason"], "source_end");
+    EXPECT_EQ(m["frames"]["count"], 4);
+    EXPECT_EQ(csv_rows(dir + "/tracks.csv").size(), 0u);
+  }
+}

@@ -196,3 +196,29 @@ TEST(Vdma, AFirmwareBuiltForAnotherSizeGetsTheErrorBitsAndARunThatNamesBothSizes
   EXPECT_NE(test::read_file(dir + "/run/console.log").find("VDMASR=0x00011000\n"),
             std::string::npos);
 }
+
+TEST(Vdma, FrameBuffersThatDoNotFitEndTheFirmwareNamingWhatAndHowMuch) {
+  // 1080p frames in a 36 MiB DDR: the buffers start after the firmware's
+  // region and end with the DDR, three 1920 x 1080 buffers at 4 KiB
+  // alignment do not fit, and the firmware says so instead of writing
+  // outside its memory.
+  const uint64_t base = SLAMVP_FIRMWARE_BASE + SLAMVP_FIRMWARE_SIZE, end = 36ull << 20;
+  const uint64_t frame = 1920 * 1080, align = 4096;
+  const uint64_t second = (base + frame + align - 1) / align * align;
+  const uint64_t left = end - (second + frame);
+  ASSERT_LT(left, frame);
+  const std::string dir = test::fresh_directory("vdma-out-of-memory");
+  const auto r = test::run_process(
+      {SLAMVP_BINARY, "run", std::string(SLAMVP_SOURCE_DIR) + "/scenarios/camera_vga.yaml", "--out",
+       dir + "/run", "-q", "--set", "camera.timing=1080p", "--set", "platform.ddr.size=36 MiB"});
+  EXPECT_EQ(r.exit_code, 1);
+  char expected[160];
+  std::snprintf(
+      expected, sizeof expected,
+      "out of buffer memory: a frame buffer needs %llu bytes, %llu are left of [0x%08llx, "
+      "0x%08llx)",
+      static_cast<unsigned long long>(frame), static_cast<unsigned long long>(left),
+      static_cast<unsigned long long>(base), static_cast<unsigned long long>(end));
+  EXPECT_NE(test::read_file(dir + "/run.failed/console.log").find(expected), std::string::npos)
+      << expected;
+}

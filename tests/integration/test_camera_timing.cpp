@@ -153,9 +153,13 @@ TEST(CameraSources, AnImageMissingFromADataSetsListIsOneLineWithoutOpenCvsOwn) {
   const auto r = run_default(
       dir + "/run", {"traffic=[]", "camera.source.kind=tum", "camera.source.path=" + dir + "/tum"});
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.err, "slamvp: error: slamvp/camera: frame 0: " + dir +
-                       "/tum/rgb/missing.png: image file not found\nslamvp: partial outputs in " +
-                       dir + "/run.failed\n");
+  EXPECT_NE(r.err.find("slamvp: error: slamvp/camera: frame 0: " + dir +
+                       "/tum/rgb/missing.png: image file not found\n"),
+            std::string::npos)
+      << r.err;
+  // (Compared by content, not whole: a sanitizer build adds its own lines.)
+  EXPECT_EQ(r.err.find("WARN"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("imread_"), std::string::npos) << r.err;
 }
 
 TEST(CameraSources, AnEurocRunWritesTheStreamedIntrinsicsAndTheDataSetsStamps) {

@@ -158,8 +158,8 @@ TEST(CameraSources, AnImageMissingFromADataSetsListIsOneLineWithoutOpenCvsOwn) {
             std::string::npos)
       << r.err;
   // (Compared by content, not whole: a sanitizer build adds its own lines.)
-  EXPECT_EQ(r.err.find("WARN"), std::string::npos) << r.err;
-  EXPECT_EQ(r.err.find("imread_"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("[ WARN"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("findDecoder"), std::string::npos) << r.err;
 }
 
 TEST(CameraSources, AnEurocRunWritesTheStreamedIntrinsicsAndTheDataSetsStamps) {

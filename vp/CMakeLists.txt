@@ -21,6 +21,7 @@ add_library(slamvp_scenario STATIC
   cpu/cpu_config.cpp
   camera/camera_config.cpp
   camera/standard_timing.cpp
+  cpu/elf_image.cpp
   traffic/traffic_config.cpp
   periph/vdma/vdma_config.cpp
   periph/axi_dma/dma_config.cpp
@@ -56,7 +57,6 @@ add_library(slamvp_core STATIC
   camera/synthetic_scene.cpp
   camera/image_source.cpp
   camera/ground_truth.cpp
-  cpu/elf_image.cpp
   cpu/cache_model.cpp
   cpu/cortex_a9.cpp
   periph/platform_map.cpp

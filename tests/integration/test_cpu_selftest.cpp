@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -154,12 +155,13 @@ TEST(CpuSelftest, ADumpedSymbolMustBeADataObjectOfTheFirmware) {
   const std::string dir = test::fresh_directory("cpu-bad-symbol");
   auto r = test::run_process({SLAMVP_BINARY, "run", scenario, "--set",
                               "software.dump_symbols=[no_such_thing]", "--out", dir + "/run"});
-  EXPECT_NE(r.exit_code, 0);
+  EXPECT_EQ(r.exit_code, 2);  // bad input, known before simulating: nothing written
+  EXPECT_FALSE(std::filesystem::exists(dir + "/run.failed"));
   EXPECT_NE(r.err.find("software.dump_symbols.0: no symbol 'no_such_thing' in "), std::string::npos)
       << r.err;
   r = test::run_process({SLAMVP_BINARY, "run", scenario, "--set", "software.dump_symbols=[main]",
                          "--out", dir + "/run2"});
-  EXPECT_NE(r.exit_code, 0);
+  EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("'main' in "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("is not a data object with a size"), std::string::npos) << r.err;
 }

@@ -6,11 +6,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <thread>
+#include <vector>
 
 #include "tests/support/process.h"
 
@@ -240,9 +243,10 @@ TEST(RunOutputs, CheckPrintsTheResolvedScenarioThatRunsWrite) {
   EXPECT_EQ(again.out, r.out);
 }
 
-TEST(RunOutputs, InterruptedRunLeavesOnlyAFailedDirectory) {
-  const std::string dir = test::fresh_directory("run-interrupt");
-  const std::string out = dir + "/run";
+namespace {
+// Starts a long run into `out` (stdout and stderr to /dev/null) and waits
+// until it is simulating; returns its pid.
+pid_t start_long_run(const std::string& out) {
   const pid_t pid = ::fork();
   if (pid == 0) {
     const int null_fd = ::open("/dev/null", O_WRONLY);
@@ -252,23 +256,99 @@ TEST(RunOutputs, InterruptedRunLeavesOnlyAFailedDirectory) {
             "run.frames=100000", "--set", "run.trace.categories=[]", static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  // Wait until it is simulating (its trace file exists), then interrupt it.
+  // Wait until it is simulating (its trace file exists).
   for (int i = 0; i < 500 && !fs::exists(out + ".partial/trace.json"); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  ::kill(pid, SIGINT);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 1);
+  return pid;
+}
+}  // namespace
+
+TEST(RunOutputs, InterruptedRunLeavesOnlyAFailedDirectory) {
+  // INT and TERM, and (issue 15) HUP, QUIT and PIPE, which left DIR.partial
+  // without error.txt or killed the run without a word.
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE}) {
+    SCOPED_TRACE(strsignal(sig));
+    const std::string dir = test::fresh_directory("run-interrupt-" + std::to_string(sig));
+    const std::string out = dir + "/run";
+    const pid_t pid = start_long_run(out);
+    ::kill(pid, sig);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 1);
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_FALSE(fs::exists(out + ".partial"));
+    EXPECT_FALSE(fs::exists(out + ".lock"));
+    ASSERT_TRUE(fs::exists(out + ".failed/error.txt"));
+    EXPECT_NE(
+        test::read_file(out + ".failed/error.txt")
+            .find("interrupted by signal " + std::to_string(sig) + " (" + strsignal(sig) + ")"),
+        std::string::npos);
+    const json m = read_json(out + ".failed/metrics.json");
+    EXPECT_EQ(m["status"], "failed");
+    // The trace of a failed run is still a complete JSON document.
+    EXPECT_NO_THROW(read_json(out + ".failed/trace.json"));
+  }
+}
+
+TEST(RunOutputs, ASecondRunIntoTheSameDirectoryRefusesBeforeTouchingIt) {
+  // Issue 15: two runs given the same --out mixed their files.
+  const std::string dir = test::fresh_directory("run-concurrent");
+  const std::string out = dir + "/run";
+  const pid_t first = start_long_run(out);
+  const auto second = test::run_process(
+      {SLAMVP_BINARY, "run", kDefault, "--out", out, "-q", "--set", "run.frames=1"});
+  EXPECT_EQ(second.exit_code, 2);
+  EXPECT_EQ(second.err, "slamvp: error: " + out +
+                            ": another run is writing this output directory (" + out +
+                            ".lock is locked)\n");
   EXPECT_FALSE(fs::exists(out));
-  EXPECT_FALSE(fs::exists(out + ".partial"));
-  ASSERT_TRUE(fs::exists(out + ".failed/error.txt"));
+  // The first run, undisturbed, ends with all of its own outputs.
+  ::kill(first, SIGINT);
+  int status = 0;
+  ::waitpid(first, &status, 0);
   EXPECT_NE(test::read_file(out + ".failed/error.txt").find("interrupted by signal 2"),
             std::string::npos);
-  const json m = read_json(out + ".failed/metrics.json");
-  EXPECT_EQ(m["status"], "failed");
-  // The trace of a failed run is still a complete JSON document.
   EXPECT_NO_THROW(read_json(out + ".failed/trace.json"));
+  EXPECT_EQ(read_json(out + ".failed/metrics.json")["status"], "failed");
+}
+
+TEST(RunOutputs, TheOutPathIsTheDirectoryItNames) {
+  // Issue 15: "--out DIR/" ended as a hidden DIR/.failed; "--out ''" wrote
+  // under ./runs/ without a word.
+  const std::string dir = test::fresh_directory("run-out-path");
+  auto r = test::run_process({SLAMVP_BINARY, "run", kDefault, "--out", dir + "/run/", "-q", "--set",
+                              "run.frames=1", "--set", "run.trace.categories=[]"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "run directory: " + dir + "/run\n");
+  EXPECT_TRUE(fs::exists(dir + "/run/metrics.json"));
+  r = test::run_process({SLAMVP_BINARY, "run", kDefault, "--out", "", "-q"}, dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "slamvp: error: --out: an empty path names no directory\n");
+  EXPECT_FALSE(fs::exists(dir + "/runs"));
+}
+
+TEST(RunOutputs, WhatAnEarlierRunLeftIsRemovedSayingSo) {
+  // Issue 15: an existing X.partial or X.failed was deleted without a word.
+  const std::string dir = test::fresh_directory("run-leftovers");
+  const std::string out = dir + "/run";
+  fs::create_directories(out + ".partial");
+  test::write_file(out + ".partial/frames.csv", "of a killed run\n");
+  fs::create_directories(out + ".failed");
+  auto r = test::run_process({SLAMVP_BINARY, "run", kDefault, "--out", out, "-q", "--set",
+                              "run.frames=1", "--set", "run.trace.categories=[]"});
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.err.find("slamvp: removing " + out + ".partial, left by an interrupted run\n"),
+            std::string::npos)
+      << r.err;
+  EXPECT_TRUE(fs::exists(out + ".failed"));  // a success leaves an earlier failure alone
+  fs::remove_all(out);
+  r = test::run_process({SLAMVP_BINARY, "run", kDefault, "--out", out, "-q", "--set",
+                         "run.sim_time=1 us", "--set", "software.firmware=hello"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("slamvp: replacing " + out + ".failed of an earlier run\n"),
+            std::string::npos)
+      << r.err;
 }

@@ -1,10 +1,14 @@
 // The firmware loader: the real hello.elf loads where its linker script puts
 // it; anything that is not a 32-bit little-endian ARM executable inside RAM
 // is refused with the file and the reason.
+#include <elf.h>
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <random>
+#include <vector>
 
 #include "vp/cpu/elf_image.h"
 #include "vp/periph/memory_map.h"
@@ -82,4 +86,73 @@ TEST(ElfImage, ReadsFunctionsAndDataObjectsFromTheSymbolTable) {
   EXPECT_LT(main.address, SLAMVP_FIRMWARE_BASE + SLAMVP_FIRMWARE_SIZE);
   EXPECT_EQ(main.address % 4, 0u);  // ARM code
   EXPECT_FALSE(image.symbols.count("no_such_symbol"));
+}
+
+namespace {
+// hello.elf's section headers, to patch one.
+struct Sections {
+  Elf32_Ehdr header;
+  std::vector<Elf32_Shdr> list;
+  explicit Sections(const std::string& file) {
+    std::memcpy(&header, file.data(), sizeof header);
+    list.resize(header.e_shnum);
+    std::memcpy(list.data(), file.data() + header.e_shoff, header.e_shnum * sizeof(Elf32_Shdr));
+  }
+  int index_of_type(uint32_t type) const {
+    for (size_t i = 0; i < list.size(); ++i)
+      if (list[i].sh_type == type) return static_cast<int>(i);
+    return -1;
+  }
+  void write(std::string& file) const {
+    std::memcpy(&file[header.e_shoff], list.data(), list.size() * sizeof(Elf32_Shdr));
+  }
+};
+}  // namespace
+
+TEST(ElfImage, ASymbolTableWhoseNamesAreNotAStringTableIsRefused) {
+  // Issue 15: .symtab's sh_link pointing at .bss (SHT_NOBITS, no bytes in
+  // the file) crashed the loader in strnlen, or read past the buffer.
+  const std::string whole = file_bytes(kHello);
+  Sections s(whole);
+  const int symtab = s.index_of_type(SHT_SYMTAB), bss = s.index_of_type(SHT_NOBITS);
+  ASSERT_GE(symtab, 0);
+  ASSERT_GE(bss, 0);
+  s.list[static_cast<size_t>(symtab)].sh_link = static_cast<uint32_t>(bss);
+  std::string patched = whole;
+  s.write(patched);
+  const std::string path = temp("nobits-strtab", patched);
+  EXPECT_EQ(error_of(path, SLAMVP_DDR_BASE), path + ": symbol table's string table (section " +
+                                                 std::to_string(bss) +
+                                                 ") is not SHT_STRTAB (type 8)");
+  // The same with the NOBITS section made large and placed inside the file.
+  s.list[static_cast<size_t>(bss)].sh_offset = 64;
+  s.list[static_cast<size_t>(bss)].sh_size = 0x7fffffff;
+  s.write(patched);
+  EXPECT_NE(error_of(temp("nobits-strtab-big", patched), SLAMVP_DDR_BASE).find("not SHT_STRTAB"),
+            std::string::npos);
+}
+
+TEST(ElfImage, RandomlyCorruptedFilesAreRefusedOrLoadedNeverReadPastTheirEnd) {
+  // 3000 seeded corruptions of hello.elf's headers (1-4 bytes each in the
+  // first 256 bytes and the section headers): each either loads or throws
+  // the one-line error; under the sanitizer build any read past the file
+  // fails the test.
+  const std::string whole = file_bytes(kHello);
+  const Sections s(whole);
+  std::mt19937 random(15);
+  const size_t shoff = s.header.e_shoff, shend = shoff + s.list.size() * sizeof(Elf32_Shdr);
+  for (int n = 0; n < 3000; ++n) {
+    std::string bad = whole;
+    const int bytes = 1 + static_cast<int>(random() % 4);
+    for (int k = 0; k < bytes; ++k) {
+      const size_t at = random() % 2 ? random() % 256 : shoff + random() % (shend - shoff);
+      bad[at] = static_cast<char>(random());
+    }
+    const std::string path = temp("corrupt", bad);
+    try {
+      vp::load_elf(path, SLAMVP_DDR_BASE, 512u << 20);
+    } catch (const std::runtime_error& e) {
+      ASSERT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
+    }
+  }
 }

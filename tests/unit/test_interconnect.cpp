@@ -253,3 +253,18 @@ TEST(Ddr3Controller, AYoungerReadNeverPassesAnOlderWriteToTheSameBytes) {
     EXPECT_EQ(m.last[i], static_cast<uint8_t>(0xA0 + i)) << i;
   }
 }
+
+TEST(Interconnect, ABurstAtTheTopOfTheAddressSpaceSplitsWithoutWrapping) {
+  // Issue 15: the split ran up to base + bytes, which wrapped to 0 at the top
+  // of the 64-bit space, and looped for ever. 200 bytes from 2^64 - 192: the
+  // last page's 192 bytes (two bursts of 16 x 8 and 64), then 8 at address 0.
+  const uint64_t top = ~uint64_t{0} - 191;
+  const auto pieces = vp::split_incr_burst(top, 200, 8, 16);
+  ASSERT_EQ(pieces.size(), 3u);
+  EXPECT_EQ(pieces[0].address, top);
+  EXPECT_EQ(pieces[0].bytes, 128u);
+  EXPECT_EQ(pieces[1].address, top + 128);
+  EXPECT_EQ(pieces[1].bytes, 64u);
+  EXPECT_EQ(pieces[2].address, 0u);
+  EXPECT_EQ(pieces[2].bytes, 8u);
+}

@@ -23,16 +23,19 @@ unsigned data_beats(uint64_t address, unsigned bytes, unsigned bus_bytes) {
 
 std::vector<BurstPiece> split_incr_burst(uint64_t address, unsigned bytes, unsigned beat_bytes,
                                          unsigned max_beats) {
+  // Counted in bytes left, not up to an end address, so that a burst at the
+  // top of the 64-bit space cannot wrap into an endless loop.
   std::vector<BurstPiece> pieces;
   uint64_t at = address;
-  const uint64_t end = address + bytes;
-  while (at < end) {
-    const uint64_t page_end = (at / 4096 + 1) * 4096;
+  uint64_t left = bytes;
+  while (left > 0) {
+    const uint64_t to_page_end = 4096 - at % 4096;
     // The burst's beats are aligned to beat_bytes; the first may be partial.
-    const uint64_t beat_limit = (at / beat_bytes + max_beats) * beat_bytes;
-    const uint64_t piece_end = std::min({end, page_end, beat_limit});
-    pieces.push_back(BurstPiece{at, static_cast<unsigned>(piece_end - at)});
-    at = piece_end;
+    const uint64_t to_beat_limit = uint64_t{max_beats} * beat_bytes - at % beat_bytes;
+    const uint64_t piece = std::min({left, to_page_end, to_beat_limit});
+    pieces.push_back(BurstPiece{at, static_cast<unsigned>(piece)});
+    at += piece;
+    left -= piece;
   }
   return pieces;
 }

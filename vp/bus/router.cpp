@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "error_reason.h"
+#include "vp/config/address_range.h"
 #include "vp/config/units.h"
 
 namespace vp {
@@ -16,11 +17,14 @@ Router::Router(sc_core::sc_module_name name)
 }
 
 void Router::map(unsigned port, uint64_t base, uint64_t size, const std::string& target_name) {
+  const AddressRange range{base, size};
+  if (!range.end())
+    throw std::invalid_argument("address range of '" + target_name + "' " + range.text());
   for (const Region& r : regions_) {
-    if (base < r.base + r.size && r.base < base + size) {
-      throw std::invalid_argument("address range of '" + target_name + "' [" + format_hex(base) +
-                                  ", " + format_hex(base + size) + ") overlaps '" + r.name + "' [" +
-                                  format_hex(r.base) + ", " + format_hex(r.base + r.size) + ")");
+    const AddressRange other{r.base, r.size};
+    if (base < *other.end() && r.base < *range.end()) {
+      throw std::invalid_argument("address range of '" + target_name + "' " + range.text() +
+                                  " overlaps '" + r.name + "' " + other.text());
     }
   }
   regions_.push_back(Region{static_cast<int>(port), {}, base, size, target_name});
@@ -44,7 +48,7 @@ void Router::b_transport(int, tlm::tlm_generic_payload& gp, sc_core::sc_time& de
   const uint64_t address = gp.get_address();
   const Region* r = decode(address);
   // The whole access must fall in one target.
-  if (!r || address + gp.get_data_length() - r->base > r->size) {
+  if (!r || address - r->base + gp.get_data_length() > r->size) {
     gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
     return;
   }

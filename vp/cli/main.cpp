@@ -41,8 +41,8 @@ int sc_main(int argc, char* argv[]) {
   run->add_option("SCENARIO", scenario_file, "scenario YAML file")->required();
   run->add_option("--set", overrides, "override a scenario key: path.to.key=value (repeatable)")
       ->type_name("KEY=VALUE");
-  run->add_option("--out", out_dir,
-                  "run directory to create (must not exist); default runs/<scenario>-NNN");
+  auto* out_option = run->add_option(
+      "--out", out_dir, "run directory to create (must not exist); default runs/<scenario>-NNN");
   run->add_flag("-q,--quiet", quiet, "no progress line and no warnings on stderr");
   bool console = false;
   run->add_flag("--console", console, "also print the firmware's UART output on stdout as it runs");
@@ -66,6 +66,11 @@ int sc_main(int argc, char* argv[]) {
   if (*keys) {
     std::cout << vp::config::key_reference();
     return vp::kExitOk;
+  }
+
+  if (*run && out_option->count() && out_dir.empty()) {
+    std::fprintf(stderr, "slamvp: error: --out: an empty path names no directory\n");
+    return vp::kExitBadInput;
   }
 
   vp::Scenario scenario;

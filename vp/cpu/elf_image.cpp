@@ -34,6 +34,10 @@ void read_symbols(const std::string& file, const Elf32_Ehdr& eh, Fail fail,
     if (symtab.sh_type != SHT_SYMTAB) continue;
     if (symtab.sh_link >= eh.e_shnum) fail("symbol table names a missing string table");
     const Elf32_Shdr strtab = section(symtab.sh_link);
+    // A NOBITS or other section has no names in the file to read.
+    if (strtab.sh_type != SHT_STRTAB)
+      fail("symbol table's string table (section " + std::to_string(symtab.sh_link) +
+           ") is not SHT_STRTAB (type " + std::to_string(strtab.sh_type) + ")");
     const char* names = file.data() + strtab.sh_offset;
     for (uint32_t at = 0; at + sizeof(Elf32_Sym) <= symtab.sh_size; at += sizeof(Elf32_Sym)) {
       Elf32_Sym sym;
@@ -101,8 +105,8 @@ ElfImage load_elf(const std::string& path, uint64_t ram_base, uint64_t ram_size)
     seg.memory_size = ph.p_memsz;
     seg.executable = (ph.p_flags & PF_X) != 0;
     seg.bytes.assign(file.begin() + ph.p_offset, file.begin() + ph.p_offset + ph.p_filesz);
-    const uint32_t entry = image.entry & ~1u;
-    if (seg.executable && entry >= seg.address && entry < seg.address + seg.memory_size)
+    const uint64_t entry = image.entry & ~1u;
+    if (seg.executable && entry >= seg.address && entry < uint64_t{seg.address} + seg.memory_size)
       entry_inside = true;
     image.segments.push_back(std::move(seg));
   }
@@ -111,6 +115,19 @@ ElfImage load_elf(const std::string& path, uint64_t ram_base, uint64_t ram_size)
   if (!entry_inside)
     fail("entry point " + format_hex(image.entry) + " is not in an executable segment");
   return image;
+}
+
+std::string dump_symbol_problem(const ElfImage& image, const std::string& symbol,
+                                const std::string& path, uint64_t ram_base, uint64_t ram_size) {
+  const auto found = image.symbols.find(symbol);
+  if (found == image.symbols.end()) return "no symbol '" + symbol + "' in " + path;
+  const ElfSymbol& s = found->second;
+  if (s.function || s.size == 0)
+    return "'" + symbol + "' in " + path + " is not a data object with a size";
+  if (s.address < ram_base || uint64_t{s.address} + s.size > ram_base + ram_size)
+    return "'" + symbol + "' (" + format_hex(s.address) + ", " + std::to_string(s.size) +
+           " bytes) is not in the DDR";
+  return {};
 }
 
 }  // namespace vp

@@ -34,4 +34,9 @@ struct ElfImage {
 // Throws std::runtime_error("PATH: what is wrong").
 ElfImage load_elf(const std::string& path, uint64_t ram_base, uint64_t ram_size);
 
+// Why `symbol` cannot be dumped from RAM [ram_base, ram_base + ram_size)
+// (missing, a function, no size, outside the RAM); "" when it can.
+std::string dump_symbol_problem(const ElfImage& image, const std::string& symbol,
+                                const std::string& path, uint64_t ram_base, uint64_t ram_size);
+
 }  // namespace vp

@@ -10,6 +10,8 @@
 #include "components.h"
 #include "scenario.h"
 #include "vp/camera/standard_timing.h"
+#include "vp/config/address_range.h"
+#include "vp/cpu/elf_image.h"
 
 namespace vp {
 
@@ -103,12 +105,20 @@ std::vector<std::string> Scenario::validate() const {
   const Scenario& s = *this;
   Problems p(s.source);
 
+  bool firmware_file = false;
   if (!s.software.firmware.empty()) {
     const std::string path = config::firmware_path(s);
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) {
+    const auto status = std::filesystem::status(path, ec);
+    if (!std::filesystem::exists(status)) {
       p.add("software.firmware",
             "firmware '" + s.software.firmware + "' not found (looked for " + path + ")");
+    } else if (!std::filesystem::is_regular_file(status)) {
+      p.add("software.firmware",
+            "firmware '" + s.software.firmware + "' (" + path + ") is " +
+                (std::filesystem::is_directory(status) ? "a directory" : "not a regular file"));
+    } else {
+      firmware_file = true;
     }
   }
 
@@ -181,11 +191,25 @@ std::vector<std::string> Scenario::validate() const {
 
   // The DDR lives in a 32-bit physical address space.
   const DdrConfig& ddr = s.platform.ddr;
-  const uint64_t ddr_end = ddr.base + ddr.size.bytes;
-  if (ddr_end > (1ull << 32)) {
-    p.add("platform.ddr.size", "DDR from " + format_hex(ddr.base) + " of " +
-                                   format_byte_size(ddr.size) +
-                                   " ends beyond the 32-bit address space");
+  const AddressRange ddr_range{ddr.base, ddr.size.bytes};
+  if (!ddr_range.ends_by(1ull << 32)) {
+    p.add(ddr.base >= (1ull << 32) ? "platform.ddr.base" : "platform.ddr.size",
+          "DDR " + ddr_range.text() + " ends beyond the 32-bit address space");
+  }
+  // The firmware: a loadable ARM executable for this DDR, with every symbol
+  // to dump (known before simulating, so bad input, not a failed run).
+  if (firmware_file && ddr_range.ends_by(1ull << 32)) {
+    const std::string path = config::firmware_path(s);
+    try {
+      const ElfImage image = load_elf(path, ddr.base, ddr.size.bytes);
+      for (size_t i = 0; i < s.software.dump_symbols.size(); ++i) {
+        const std::string problem =
+            dump_symbol_problem(image, s.software.dump_symbols[i], path, ddr.base, ddr.size.bytes);
+        if (!problem.empty()) p.add("software.dump_symbols." + std::to_string(i), problem);
+      }
+    } catch (const std::runtime_error& e) {
+      p.add("software.firmware", e.what());
+    }
   }
   if (ddr.width_bits % 8 != 0 || (ddr.width_bits & (ddr.width_bits - 1)) != 0) {
     p.add("platform.ddr.width_bits",
@@ -198,10 +222,10 @@ std::vector<std::string> Scenario::validate() const {
     std::error_code ec;
     const uint64_t bytes = std::filesystem::file_size(pre.file, ec);
     if (ec) continue;
-    if (pre.address < ddr.base || pre.address + bytes > ddr_end) {
+    if (!AddressRange{pre.address, bytes}.inside(ddr_range)) {
       p.add(path + ".address", "the file's " + std::to_string(bytes) + " bytes at " +
-                                   format_hex(pre.address) + " do not fit in DDR [" +
-                                   format_hex(ddr.base) + ", " + format_hex(ddr_end) + ")");
+                                   format_hex(pre.address) + " do not fit in DDR " +
+                                   ddr_range.text());
     }
   }
 
@@ -289,10 +313,12 @@ std::vector<std::string> Scenario::validate() const {
     if (t.pattern == "strided" && t.stride.bytes == 0) {
       p.add(path + ".stride", "the strided pattern needs a stride above 0");
     }
-    if (t.base < ddr.base || t.base + t.size.bytes > ddr_end) {
-      p.add(path + ".base", "region [" + format_hex(t.base) + ", " +
-                                format_hex(t.base + t.size.bytes) + ") is not inside DDR [" +
-                                format_hex(ddr.base) + ", " + format_hex(ddr_end) + ")");
+    const AddressRange region{t.base, t.size.bytes};
+    if (!region.inside(ddr_range)) {
+      // The base is at fault when it lies outside the DDR, else the size.
+      const bool base_inside = AddressRange{t.base, 1}.inside(ddr_range);
+      p.add(path + (base_inside ? ".size" : ".base"),
+            "region " + region.text() + " is not inside DDR " + ddr_range.text());
     }
     if (t.stop.ps != 0 && t.stop.ps <= t.start.ps) {
       p.add(path + ".stop",

@@ -174,18 +174,13 @@ void Platform::build_cpu(const Scenario& s, bool console) {
     for (size_t i = 0; i < s.software.dump_symbols.size(); ++i) {
       const std::string& symbol = s.software.dump_symbols[i];
       const std::string key = "software.dump_symbols." + std::to_string(i);
-      const auto found = image.symbols.find(symbol);
-      std::string problem;
-      if (found == image.symbols.end())
-        problem = "no symbol '" + symbol + "' in " + elf_path;
-      else if (found->second.function || found->second.size == 0)
-        problem = "'" + symbol + "' in " + elf_path + " is not a data object with a size";
-      else if (found->second.address < d.base ||
-               found->second.address + uint64_t{found->second.size} > d.base + d.size.bytes)
-        problem = "'" + symbol + "' is not in the DDR";
+      // Checked at load (Scenario::validate); here only as a guard.
+      const std::string problem =
+          dump_symbol_problem(image, symbol, elf_path, d.base, d.size.bytes);
       if (!problem.empty())
         throw std::runtime_error(s.source.where(key) + ": " + key + ": " + problem);
-      dumps_.push_back({symbol, found->second.address - d.base, found->second.size});
+      const ElfSymbol& found = image.symbols.at(symbol);
+      dumps_.push_back({symbol, found.address - d.base, found.size});
     }
     cpu = std::make_unique<CortexA9>("cpu", s.platform.cpu, std::move(image), services_.stats,
                                      services_.tracer);

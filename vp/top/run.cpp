@@ -6,6 +6,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <memory>
 #include <opencv2/core/utils/logger.hpp>
@@ -24,6 +25,7 @@ namespace vp {
 namespace {
 
 std::atomic<int> g_signal{0};
+constexpr int kHandledSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE};
 extern "C" void on_signal(int sig) {
   g_signal = sig;
 }
@@ -96,9 +98,16 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
     return kExitBadInput;
   }
 
+  // These end the run as an interruption does: outputs so far in DIR.failed
+  // with error.txt. SIGPIPE too: a closed stdout (--console | head -1) is
+  // a reason to stop, not to die without a word.
   g_signal = 0;
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  for (int sig : kHandledSignals) std::signal(sig, on_signal);
+  struct RestoreSignals {
+    ~RestoreSignals() {
+      for (int sig : kHandledSignals) std::signal(sig, SIG_DFL);
+    }
+  } restore_signals;
 
   const auto wall_start = std::chrono::steady_clock::now();
   auto wall_seconds = [&] {
@@ -177,8 +186,8 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
         break;
       }
       if (g_signal)
-        throw Interrupted("interrupted by signal " + std::to_string(g_signal.load()) + " " +
-                          time_text(sc_core::sc_time_stamp()));
+        throw Interrupted("interrupted by signal " + std::to_string(g_signal.load()) + " (" +
+                          strsignal(g_signal.load()) + ") " + time_text(sc_core::sc_time_stamp()));
       progress.update(sc_core::sc_time_stamp().to_seconds(), frames->done_count(), frame_limit,
                       wall_seconds());
     }
@@ -212,8 +221,6 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
                  failed.c_str());
     return kExitRunFailed;
   }
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
   std::cout << "run directory: " << dir->final_path().string() << std::endl;
   return kExitOk;
 }

@@ -1,6 +1,12 @@
 #include "run_directory.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
@@ -15,14 +21,52 @@ fs::path with_suffix(const fs::path& p, const char* suffix) {
 }
 }  // namespace
 
+fs::path normalised_out_path(const std::string& requested) {
+  if (requested.empty()) throw std::runtime_error("--out: an empty path names no directory");
+  fs::path p = fs::path(requested).lexically_normal();
+  while (p.has_relative_path() && p.filename().empty()) p = p.parent_path();  // "out/" -> "out"
+  const std::string name = p.filename().string();
+  if (name.empty() || name == "." || name == "..")
+    throw std::runtime_error("--out " + requested + ": names no new directory");
+  return p;
+}
+
 RunDirectory::RunDirectory(const std::string& requested, const std::string& scenario_name) {
   if (!requested.empty()) {
-    final_ = fs::path(requested);
-    if (fs::exists(final_))
-      throw std::runtime_error(final_.string() + ": output directory already exists");
+    final_ = normalised_out_path(requested);
     if (final_.has_parent_path()) fs::create_directories(final_.parent_path());
+    // The lock first: a second run into the same place stops here.
+    lock_path_ = with_suffix(final_, ".lock");
+    for (;;) {
+      lock_fd_ = ::open(lock_path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+      if (lock_fd_ < 0)
+        throw std::runtime_error(lock_path_.string() + ": cannot create: " + std::strerror(errno));
+      if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+        ::close(lock_fd_);
+        lock_fd_ = -1;  // another run's lock file: not ours to remove
+        throw std::runtime_error(final_.string() +
+                                 ": another run is writing this output directory (" +
+                                 lock_path_.string() + " is locked)");
+      }
+      // Locked; but if the holder we waited on unlinked the file meanwhile,
+      // the lock is on a file nobody else will see: take the new one.
+      struct stat held {
+      }, named{};
+      if (::fstat(lock_fd_, &held) == 0 && ::stat(lock_path_.c_str(), &named) == 0 &&
+          held.st_ino == named.st_ino && held.st_dev == named.st_dev)
+        break;
+      ::close(lock_fd_);
+      lock_fd_ = -1;
+    }
+    if (fs::exists(final_)) {
+      release();
+      throw std::runtime_error(final_.string() + ": output directory already exists");
+    }
     work_ = with_suffix(final_, ".partial");
-    fs::remove_all(work_);  // left over from an interrupted run into the same place
+    if (fs::exists(work_)) {
+      std::fprintf(stderr, "slamvp: removing %s, left by an interrupted run\n", work_.c_str());
+      fs::remove_all(work_);
+    }
     fs::create_directory(work_);
     return;
   }
@@ -59,14 +103,33 @@ RunDirectory::RunDirectory(const std::string& requested, const std::string& scen
 
 void RunDirectory::commit() {
   fs::rename(work_, final_);
+  release();
 }
 
 fs::path RunDirectory::fail(const std::string& why) {
   std::ofstream(work_ / "error.txt") << why << "\n";
   const fs::path failed = with_suffix(final_, ".failed");
-  fs::remove_all(failed);
+  if (fs::exists(failed)) {
+    std::fprintf(stderr, "slamvp: replacing %s of an earlier run\n", failed.c_str());
+    fs::remove_all(failed);
+  }
   fs::rename(work_, failed);
+  release();
   return failed;
+}
+
+RunDirectory::~RunDirectory() {
+  release();
+}
+
+void RunDirectory::release() {
+  if (lock_fd_ < 0) return;
+  // Unlinked while still held, so no run can lock a file that is going away
+  // and still find this run's directory half made.
+  std::error_code ec;
+  fs::remove(lock_path_, ec);
+  ::close(lock_fd_);
+  lock_fd_ = -1;
 }
 
 }  // namespace vp

@@ -270,6 +270,37 @@ const BadCase kCases[] = {
      "5:17",
      "software.dump_symbols.0",
      "no symbol 'no_such_symbol' in "},
+    // Issue 15: what yaml-cpp alone reports vaguely or not at all.
+    {"second_yaml_document",
+     "run:\n  frames: 1\n---\ncamera:\n  fps: 5\n",
+     {},
+     "4:1",
+     "",
+     "(top level): a second YAML document: a scenario is one document"},
+    {"yaml_merge_key",
+     "run:\n  frames: 1\n  <<: {seed: 2}\n",
+     {},
+     "3:3",
+     "run.<<",
+     "YAML merge keys (<<) are not supported: write the keys out"},
+    {"tab_indentation",
+     "run:\n\tframes: 1\n",
+     {},
+     "2:1",
+     "run",
+     "a tab in the indentation (YAML indents with spaces)"},
+    {"frame_rate_too_low",
+     kHeader,
+     {"camera.fps=1e-12"},
+     "--set camera.fps=1e-12",
+     "camera.fps",
+     "1e-12 fps makes a frame longer than 2^62 pixel clocks"},
+    {"set_negative_list_index",
+     kHeader,
+     {"traffic.-1.name=x"},
+     "--set traffic.-1.name=x",
+     "traffic.-1",
+     "this is a list; expected an index, got '-1'"},
     {"malformed_yaml_flow",
      "run:\n  frames: 1\n  trace:\n    categories: [bus, mem\n",
      {},
@@ -380,3 +411,16 @@ TEST(BadScenarioFile, CheckReportsTheSameProblems) {
 }
 
 }  // namespace
+
+TEST(BadScenarioFile, NestingDeeperThanTheParserTakesIsOneLine) {
+  // Issue 15: 100,000 nested lists said only "malformed YAML: bad file".
+  const std::string dir = test::fresh_directory("bad-deep-nesting");
+  const std::string file = dir + "/scenario.yaml";
+  test::write_file(file,
+                   "run:\n  frames: " + std::string(100000, '[') + std::string(100000, ']') + "\n");
+  const auto r = test::run_process({SLAMVP_BINARY, "check", file});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(file + ":2:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("levels deep (yaml-cpp's limit)"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+}

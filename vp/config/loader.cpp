@@ -1,5 +1,6 @@
 #include "loader.h"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -171,6 +172,11 @@ class Loader : public Binder {
   void finish() {
     for (const Entry& e : entries_) {
       if (e.used) continue;
+      if (e.key == "<<") {
+        ctx_.problem(child(e.key.c_str()), e.key_mark,
+                     "YAML merge keys (<<) are not supported: write the keys out");
+        continue;
+      }
       std::string what = "unknown key '" + e.key + "'";
       std::string best;
       size_t best_distance = 3;
@@ -470,6 +476,11 @@ void apply_override(YAML::Node& root, const std::string& assignment, LoadContext
           const std::string& next_seg = segments[i + 1];
           const bool numeric = std::all_of(next_seg.begin(), next_seg.end(), ::isdigit);
           YAML::Node fallback = default_node(ctx, walked);
+          if (fallback.IsSequence() && !numeric) {
+            ctx.add(origin + ": " + walked + "." + next_seg +
+                    ": this is a list; expected an index, got '" + next_seg + "'");
+            return;
+          }
           if (numeric && fallback.IsSequence())
             cur[seg] = YAML::Clone(fallback);
           else
@@ -673,9 +684,39 @@ void load_document(Document& scenario, const std::string& file,
   if (!in.good() && !in.eof()) throw ScenarioError({file + ": cannot read the scenario file"});
   const std::string text = buffer.str();
 
+  // Tabs in indentation: yaml-cpp would say only "illegal map value".
+  {
+    std::istringstream lines(text);
+    std::string line;
+    for (int number = 0; std::getline(lines, line); ++number) {
+      const size_t indent = line.find_first_not_of(" \t");
+      const size_t tab = line.find('\t');
+      if (tab != std::string::npos && (indent == std::string::npos || tab < indent)) {
+        // The section the line is in (the line's own key would carry the tab).
+        const std::string path = number > 0 ? enclosing_key_path(text, number - 1) : "";
+        throw ScenarioError({file + ":" + std::to_string(number + 1) + ":" +
+                             std::to_string(tab + 1) + ": " +
+                             (path.empty() ? "(top level)" : path) +
+                             ": a tab in the indentation (YAML indents with spaces)"});
+      }
+    }
+  }
   YAML::Node root;
   try {
-    root = YAML::Load(text);
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1) {
+      // "---" or "..." and more: the rest would be silently ignored.
+      const YAML::Mark m = documents[1].Mark();
+      throw ScenarioError({file + ":" + std::to_string(m.line + 1) + ":" +
+                           std::to_string(m.column + 1) +
+                           ": (top level): a second YAML document: a scenario is one document "
+                           "(remove the '---' or '...' before it)"});
+    }
+    if (!documents.empty()) root = documents[0];
+  } catch (const YAML::DeepRecursion& e) {
+    throw ScenarioError({file + ":" + std::to_string(e.mark.line + 1) + ":" +
+                         std::to_string(e.mark.column + 1) + ": (top level): nested more than " +
+                         std::to_string(e.depth()) + " levels deep (yaml-cpp's limit)"});
   } catch (const YAML::ParserException& e) {
     std::string path = enclosing_key_path(text, e.mark.line);
     throw ScenarioError({file + ":" + std::to_string(e.mark.line + 1) + ":" +

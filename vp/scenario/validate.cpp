@@ -174,7 +174,17 @@ std::vector<std::string> Scenario::validate() const {
     p.add("camera.v_total", std::to_string(cam.v_total) + " is less than camera.height " +
                                 std::to_string(cam.height));
   }
-  if (cam.fps > 0) {
+  constexpr long double kMaxFrameClocks = 4611686018427387904.0L;  // 2^62: pixel edges stay exact
+  if (cam.fps > 0 && static_cast<long double>(cam.pclk_hz.hz) / cam.fps > kMaxFrameClocks) {
+    p.add("camera.fps",
+          format_real(cam.fps) + " fps makes a frame longer than 2^62 pixel clocks (" +
+              format_real(
+                  static_cast<double>(kMaxFrameClocks / static_cast<long double>(cam.pclk_hz.hz))) +
+              " s); at least " +
+              format_real(
+                  static_cast<double>(static_cast<long double>(cam.pclk_hz.hz) / kMaxFrameClocks)) +
+              " fps");
+  } else if (cam.fps > 0) {
     const long double frame_clocks =
         std::llround(static_cast<long double>(cam.pclk_hz.hz) / cam.fps);
     const long double timing_clocks = static_cast<long double>(cam.h_total) * cam.v_total;

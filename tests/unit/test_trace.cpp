@@ -86,7 +86,7 @@ TEST(WindowedActivity, SplitsIntervalsExactlyAcrossWindows) {
   const std::string path = temp_file("windows");
   Tracer t;
   t.open(path, static_cast<uint32_t>(TraceCategory::Memory));
-  vp::WindowedActivity w(1'000'000);  // 1 us windows
+  vp::WindowedActivity w(1'000'000, true);  // 1 us windows, recorded
   // 500 ns in window 0 and 250 ns in window 1, 300 bytes spread evenly.
   w.add(500'000, 1'250'000, 300);
   // window 3 fully busy with 1000 bytes

@@ -28,13 +28,13 @@ struct Interconnect::Port {
   uint64_t read_busy = 0, write_busy = 0;  // data-channel cycles
   WindowedActivity read_activity, write_activity;
   TraceTrack track;
-  Port(const BusPortConfig& c, Duration window)
+  Port(const BusPortConfig& c, Duration window, bool recording)
       : config(c),
         clock(c.name + ".clock", c.clock),
         bytes(static_cast<unsigned>(c.width_bits / 8)),
         ddr_port(-1),
-        read_activity(window.ps),
-        write_activity(window.ps) {}
+        read_activity(window.ps, recording),
+        write_activity(window.ps, recording) {}
 };
 
 struct Interconnect::Channel {
@@ -46,7 +46,8 @@ struct Interconnect::Channel {
   int last_port = -1;
   sc_core::sc_event wake;
   WindowedLevel depth;
-  explicit Channel(std::string n, Duration window) : name(std::move(n)), depth(window.ps) {}
+  Channel(std::string n, Duration window, bool recording)
+      : name(std::move(n)), depth(window.ps, recording) {}
 };
 
 Interconnect::Interconnect(sc_core::sc_module_name name, const BusConfig& bus, const DdrConfig& ddr,
@@ -74,11 +75,12 @@ Interconnect::Interconnect(sc_core::sc_module_name name, const BusConfig& bus, c
       s->register_nb_transport_bw(this, &Interconnect::nb_transport_bw, index);
       s->register_invalidate_direct_mem_ptr(this, &Interconnect::invalidate_direct_mem_ptr, index);
       ddr_sockets.push_back(std::move(s));
-      channels_.push_back(std::make_unique<Channel>(n, counter_window));
+      channels_.push_back(
+          std::make_unique<Channel>(n, counter_window, tracer.on(TraceCategory::Bus)));
     }
   }
   for (size_t i = 0; i < bus.ports.size(); ++i) {
-    auto port = std::make_unique<Port>(bus.ports[i], counter_window);
+    auto port = std::make_unique<Port>(bus.ports[i], counter_window, tracer.on(TraceCategory::Bus));
     for (size_t d = 0; d < ddr.ports.size(); ++d) {
       if (ddr.ports[d].name == port->config.ddr_port) port->ddr_port = static_cast<int>(d);
     }

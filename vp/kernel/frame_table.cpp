@@ -106,7 +106,7 @@ std::string FrameTable::csv() const {
 }
 
 nlohmann::json FrameTable::summary() const {
-  Histogram latency;
+  ExactHistogram latency;  // a sample per frame: exact
   std::optional<uint64_t> first_done, last_done;
   for (const auto& [frame, r] : rows_) {
     if (!r.done_ps) continue;
@@ -142,7 +142,7 @@ nlohmann::json FrameTable::summary() const {
   if (done_times.size() < 2) {
     for (const char* k : {"mean", "std", "p99"}) period[k] = nullptr;
   } else {
-    Histogram periods;
+    ExactHistogram periods;
     double sum = 0, sum2 = 0;
     for (size_t i = 1; i < done_times.size(); ++i) {
       const uint64_t p = done_times[i] - done_times[i - 1];

@@ -7,14 +7,14 @@
 
 namespace vp {
 
-void Histogram::sort() const {
+void ExactHistogram::sort() const {
   if (!sorted_) {
     std::sort(samples_.begin(), samples_.end());
     sorted_ = true;
   }
 }
 
-uint64_t Histogram::percentile(double p) const {
+uint64_t ExactHistogram::percentile(double p) const {
   if (samples_.empty()) return 0;
   sort();
   const double n = static_cast<double>(samples_.size());
@@ -23,23 +23,82 @@ uint64_t Histogram::percentile(double p) const {
   return samples_[rank - 1];
 }
 
-uint64_t Histogram::max() const {
+uint64_t ExactHistogram::max() const {
   if (samples_.empty()) return 0;
   sort();
   return samples_.back();
 }
 
-uint64_t Histogram::min() const {
+uint64_t ExactHistogram::min() const {
   if (samples_.empty()) return 0;
   sort();
   return samples_.front();
 }
 
-double Histogram::mean() const {
+double ExactHistogram::mean() const {
   if (samples_.empty()) return 0.0;
   long double sum = 0;
   for (uint64_t s : samples_) sum += static_cast<long double>(s);
   return static_cast<double>(sum / static_cast<long double>(samples_.size()));
+}
+
+namespace {
+constexpr unsigned kExactBits = 8;                      // values below 256 exactly
+constexpr uint64_t kExact = uint64_t{1} << kExactBits;  // 256
+constexpr uint64_t kSubBuckets = kExact / 2;            // 128 per power of two above
+unsigned bit_width(uint64_t v) {
+  unsigned n = 0;
+  while (v) ++n, v >>= 1;
+  return n;
+}
+}  // namespace
+
+size_t Histogram::bucket_of(uint64_t value) {
+  if (value < kExact) return static_cast<size_t>(value);
+  const unsigned shift = bit_width(value) - kExactBits;  // 1 for [256, 512)
+  return static_cast<size_t>(kExact + (shift - 1) * kSubBuckets + ((value >> shift) - kSubBuckets));
+}
+
+uint64_t Histogram::bucket_low(size_t bucket) {
+  if (bucket < kExact) return bucket;
+  const uint64_t above = bucket - kExact;
+  const unsigned shift = static_cast<unsigned>(above / kSubBuckets) + 1;
+  return (kSubBuckets + above % kSubBuckets) << shift;
+}
+
+uint64_t Histogram::bucket_width(size_t bucket) {
+  if (bucket < kExact) return 1;
+  return uint64_t{1} << ((bucket - kExact) / kSubBuckets + 1);
+}
+
+void Histogram::add(uint64_t sample) {
+  const size_t b = bucket_of(sample);
+  if (b >= buckets_.size()) buckets_.resize(b + 1, 0);
+  ++buckets_[b];
+  ++count_;
+  min_ = std::min(min_, sample);
+  max_ = std::max(max_, sample);
+  sum_ += static_cast<long double>(sample);
+}
+
+uint64_t Histogram::percentile(double p) const {
+  if (count_ == 0) return 0;
+  const double n = static_cast<double>(count_);
+  uint64_t rank = static_cast<uint64_t>(std::ceil(p / 100.0 * n));
+  rank = std::clamp<uint64_t>(rank, 1, count_);
+  uint64_t seen = 0;
+  for (size_t b = 0; b < buckets_.size(); ++b) {
+    seen += buckets_[b];
+    if (seen >= rank) {
+      const uint64_t middle = bucket_low(b) + bucket_width(b) / 2;
+      return std::clamp(middle, min_, max_);
+    }
+  }
+  return max_;
+}
+
+double Histogram::mean() const {
+  return count_ ? static_cast<double>(sum_ / static_cast<long double>(count_)) : 0.0;
 }
 
 void StatsRegistry::claim(const std::string& path) {
@@ -90,6 +149,7 @@ nlohmann::json StatsRegistry::to_json() const {
       j["p99"] = static_cast<double>(hist.percentile(99)) * scale;
       j["max"] = static_cast<double>(hist.max()) * scale;
     }
+    j["percentile_relative_error"] = Histogram::kPercentileRelativeError;
     out[pointer(path)] = j;
   }
   for (const auto& [path, fn] : values_) out[pointer(path)] = fn();

@@ -25,7 +25,8 @@ class Counter {
 
 // Keeps every sample, so percentiles are exact (nearest-rank: the p-th
 // percentile is the smallest sample with at least p% of samples <= it).
-class Histogram {
+// Memory grows with the samples: for figures bounded by the run's frames.
+class ExactHistogram {
  public:
   void add(uint64_t sample) {
     samples_.push_back(sample);
@@ -41,6 +42,36 @@ class Histogram {
   void sort() const;
   mutable std::vector<uint64_t> samples_;
   mutable bool sorted_ = true;
+};
+
+// Streaming, in bounded memory (HDR-histogram style log-linear buckets), for
+// figures with a sample per bus transaction: values below 256 are counted
+// exactly; above, each power of two is split into 128 equal buckets. A
+// percentile (nearest rank) is the middle of the bucket holding that rank,
+// within kPercentileRelativeError of the exact sample (half a bucket over
+// its lower edge: 2^(k-1) / (128 * 2^k) = 1/256), and within [min, max].
+// count, min, max and mean are exact. At most 7,424 buckets (58 KiB).
+class Histogram {
+ public:
+  static constexpr double kPercentileRelativeError = 1.0 / 256.0;
+
+  void add(uint64_t sample);
+  uint64_t count() const { return count_; }
+  uint64_t percentile(double p) const;
+  uint64_t max() const { return count_ ? max_ : 0; }
+  uint64_t min() const { return count_ ? min_ : 0; }
+  double mean() const;
+
+  // The bucket of a value, and the values a bucket holds: [low, low + width).
+  static size_t bucket_of(uint64_t value);
+  static uint64_t bucket_low(size_t bucket);
+  static uint64_t bucket_width(size_t bucket);
+
+ private:
+  std::vector<uint64_t> buckets_;
+  uint64_t count_ = 0;
+  uint64_t min_ = UINT64_MAX, max_ = 0;
+  long double sum_ = 0;  // exact below 2^64
 };
 
 class StatsRegistry {

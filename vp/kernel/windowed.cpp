@@ -7,7 +7,7 @@
 namespace vp {
 
 void WindowedActivity::add(uint64_t start_ps, uint64_t end_ps, uint64_t bytes) {
-  if (end_ps <= start_ps) return;
+  if (!recording_ || end_ps <= start_ps) return;
   const double span = static_cast<double>(end_ps - start_ps);
   for (uint64_t w = start_ps / window_ps_; w * window_ps_ < end_ps; ++w) {
     const uint64_t lo = std::max(start_ps, w * window_ps_);
@@ -59,6 +59,7 @@ void WindowedLevel::accumulate(uint64_t until_ps) {
 }
 
 void WindowedLevel::set(uint64_t at_ps, double level) {
+  if (!recording_) return;
   accumulate(at_ps);
   level_ = level;
 }

@@ -13,9 +13,12 @@
 
 namespace vp {
 
+// Without `recording` (its trace category is off) nothing is kept: the
+// windows of a long run would otherwise grow with simulated time.
 class WindowedActivity {
  public:
-  explicit WindowedActivity(uint64_t window_ps) : window_ps_(window_ps) {}
+  WindowedActivity(uint64_t window_ps, bool recording)
+      : window_ps_(window_ps), recording_(recording) {}
 
   // Activity over [start_ps, end_ps) moving `bytes`, spread evenly in time.
   void add(uint64_t start_ps, uint64_t end_ps, uint64_t bytes);
@@ -31,6 +34,7 @@ class WindowedActivity {
     double bytes = 0;
   };
   uint64_t window_ps_;
+  bool recording_;
   std::map<uint64_t, Window> windows_;
 };
 
@@ -42,7 +46,8 @@ namespace vp {
 // simulated time: the integral of the level over each window / its length.
 class WindowedLevel {
  public:
-  explicit WindowedLevel(uint64_t window_ps) : window_ps_(window_ps) {}
+  WindowedLevel(uint64_t window_ps, bool recording)
+      : window_ps_(window_ps), recording_(recording) {}
   // The level becomes `level` at `at_ps` (calls in non-decreasing time).
   void set(uint64_t at_ps, double level);
   // Emits "<name>" counters (series `series`) at each window's start.
@@ -52,6 +57,7 @@ class WindowedLevel {
  private:
   void accumulate(uint64_t until_ps);
   uint64_t window_ps_;
+  bool recording_;
   uint64_t last_ps_ = 0;
   double level_ = 0;
   std::map<uint64_t, double> area_;  // window -> integral of level over ps

@@ -51,8 +51,8 @@ Ddr3Controller::Ddr3Controller(sc_core::sc_module_name name, const DdrConfig& co
       row_closed_(stats.counter("ddr.row_closed")),
       tracer_(tracer),
       track_(tracer.track(basename(), "data bus")),
-      activity_(counter_window.ps),
-      queue_level_(counter_window.ps) {
+      activity_(counter_window.ps, tracer.on(TraceCategory::Memory)),
+      queue_level_(counter_window.ps, tracer.on(TraceCategory::Memory)) {
   socket.register_nb_transport_fw(this, &Ddr3Controller::nb_transport_fw);
   socket.register_b_transport(this, &Ddr3Controller::b_transport);
   socket.register_transport_dbg(this, &Ddr3Controller::transport_dbg);

@@ -25,7 +25,7 @@ FixedLatencyMemory::FixedLatencyMemory(sc_core::sc_module_name name, const DdrCo
       responses_("responses"),
       tracer_(tracer),
       track_(tracer.track(basename(), "data bus")),
-      activity_(counter_window.ps) {
+      activity_(counter_window.ps, tracer.on(TraceCategory::Memory)) {
   socket.register_b_transport(this, &FixedLatencyMemory::b_transport);
   socket.register_nb_transport_fw(this, &FixedLatencyMemory::nb_transport_fw);
   socket.register_transport_dbg(this, &FixedLatencyMemory::transport_dbg);

@@ -211,3 +211,14 @@ TEST(CameraSources, AnEurocRunWritesTheStreamedIntrinsicsAndTheDataSetsStamps) {
     EXPECT_NE(truth.find("\n1403636579.812142976 "), std::string::npos) << truth;
   }
 }
+
+TEST(CameraSources, DumpDepthFalseWritesPosesAndIntrinsicsButNoDepthImages) {
+  // Issue 15: depth PNGs were always written (903 MB for 5,000 frames).
+  const std::string dir = test::fresh_directory("camera-no-depth");
+  const auto r = run_default(dir + "/run", {"traffic=[]", "run.frames=2", "run.trace.categories=[]",
+                                            "run.dump_depth=false"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/run/depth"));
+  EXPECT_FALSE(test::read_file(dir + "/run/groundtruth.tum").empty());
+  EXPECT_FALSE(test::read_file(dir + "/run/intrinsics.yaml").empty());
+}

@@ -19,7 +19,7 @@ void GroundTruthRecorder::record(uint64_t frame, const SourceFrame& f) {
                   f.pose->t[2], q[0], q[1], q[2], q[3]);
     poses_ += line;
   }
-  if (!f.depth.empty()) {
+  if (write_depth_ && !f.depth.empty()) {
     std::filesystem::create_directories(dir_ / "depth");
     char name[32];
     std::snprintf(name, sizeof name, "%06llu.png", static_cast<unsigned long long>(frame));

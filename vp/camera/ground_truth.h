@@ -17,7 +17,9 @@ namespace vp {
 class GroundTruthRecorder {
  public:
   // `dir` empty: record nothing (tools and unit tests).
-  explicit GroundTruthRecorder(std::filesystem::path dir) : dir_(std::move(dir)) {}
+  // `write_depth` false: poses and intrinsics only (run.dump_depth).
+  explicit GroundTruthRecorder(std::filesystem::path dir, bool write_depth = true)
+      : dir_(std::move(dir)), write_depth_(write_depth) {}
 
   void record(uint64_t frame, const SourceFrame& f);
   // Writes groundtruth.tum and intrinsics.yaml (if there is anything to say).
@@ -25,6 +27,7 @@ class GroundTruthRecorder {
 
  private:
   std::filesystem::path dir_;
+  bool write_depth_;
   std::string poses_;
 };
 

@@ -37,6 +37,9 @@ void bind(Binder& b, RunConfig& c) {
                 "write features/frame_NNNNNN.csv: each feature list the firmware reports"));
   b.value(field("dump_tracks", c.dump_tracks,
                 "write tracks.csv (frame,track,x,y,distance): the tracks the firmware reports"));
+  b.value(field("dump_depth", c.dump_depth,
+                "write depth/NNNNNN.png, the camera source's depth images (16-bit, 5000 per "
+                "metre) when it has them; false for long runs (about 180 kB a VGA frame)"));
   bind_section(b, "trace", "what trace.json records", c.trace);
 }
 

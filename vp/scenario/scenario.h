@@ -35,6 +35,7 @@ struct RunConfig {
   bool protocol_checks = true;  // a ProtocolChecker on every socket pair of the bus
   bool dump_features = false;   // features/frame_NNNNNN.csv: the lists the firmware reports
   bool dump_tracks = false;     // tracks.csv: the tracks the firmware reports
+  bool dump_depth = true;       // depth/NNNNNN.png: the source's depth images
   TraceConfig trace;
 };
 

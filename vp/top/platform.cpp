@@ -50,7 +50,7 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
                    const std::filesystem::path& output_dir)
     : sc_module(name),
       bus("bus", s.platform.bus, s.platform.ddr, stats, tracer, s.run.trace.counter_window),
-      truth(output_dir),
+      truth(output_dir, s.run.dump_depth),
       camera("camera", s.camera, image_source(s), truth, frames, stats, tracer),
       debug_socket("debug_socket"),
       scenario_(s),

@@ -214,6 +214,7 @@ run:  # how long to run, the seed and the trace
   protocol_checks: true  # check TLM-2.0 base-protocol and AXI rules on every bus socket; a violation ends the run
   dump_features: false  # write features/frame_NNNNNN.csv: each feature list the firmware reports
   dump_tracks: false  # write tracks.csv (frame,track,x,y,distance): the tracks the firmware reports
+  dump_depth: true  # write depth/NNNNNN.png, the camera source's depth images (16-bit, 5000 per metre) when it has them; false for long runs (about 180 kB a VGA frame)
   trace:  # what trace.json records
     categories: [mem]  # trace categories written to trace.json; [] traces nothing, [all] everything
     counter_window: 10 us  # window over which counter tracks (bandwidth, utilisation) are averaged

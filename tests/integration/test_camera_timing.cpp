@@ -222,3 +222,20 @@ TEST(CameraSources, DumpDepthFalseWritesPosesAndIntrinsicsButNoDepthImages) {
   EXPECT_FALSE(test::read_file(dir + "/run/groundtruth.tum").empty());
   EXPECT_FALSE(test::read_file(dir + "/run/intrinsics.yaml").empty());
 }
+
+TEST(CameraSources, ATruncatedPngIsOneLineWithoutLibpngsOwn) {
+  // Issue 15: "libpng error: Read Error" reached stderr beside our line.
+  const std::string dir = test::fresh_directory("camera-truncated-png");
+  std::filesystem::create_directories(dir + "/images");
+  cv::Mat image(48, 64, CV_8UC1);
+  cv::randu(image, 0, 256);
+  std::vector<uchar> png;
+  ASSERT_TRUE(cv::imencode(".png", image, png));
+  test::write_file(dir + "/images/a.png", std::string(png.begin(), png.begin() + png.size() / 2));
+  const auto r = run_default(dir + "/run", {"traffic=[]", "camera.source.kind=folder",
+                                            "camera.source.path=" + dir + "/images",
+                                            "camera.width=64", "camera.height=48"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(dir + "/images/a.png: not a readable image\n"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("libpng"), std::string::npos) << r.err;
+}

@@ -1,7 +1,11 @@
 #include "image_source.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
@@ -65,9 +69,31 @@ bool is_image_file(const fs::path& p) {
   return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".pgm" || ext == ".ppm";
 }
 
+// libpng prints its own "libpng error: Read Error" to stderr beside the one
+// line we report (OpenCV offers no hook for it): the decoders run with
+// stderr on /dev/null, and the failure is ours to name.
+cv::Mat imread_quietly(const std::string& path, int flags) {
+  std::fflush(stderr);
+  const int saved = ::dup(STDERR_FILENO);
+  const int null_fd = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+  if (saved >= 0 && null_fd >= 0) ::dup2(null_fd, STDERR_FILENO);
+  if (null_fd >= 0) ::close(null_fd);
+  cv::Mat image;
+  try {
+    image = cv::imread(path, flags);
+  } catch (...) {
+    image.release();
+  }
+  if (saved >= 0) {
+    ::dup2(saved, STDERR_FILENO);
+    ::close(saved);
+  }
+  return image;
+}
+
 cv::Mat read_grey(const std::string& path) {
   // The conversion the platform promises: exactly what IMREAD_GRAYSCALE does.
-  cv::Mat grey = cv::imread(path, cv::IMREAD_GRAYSCALE);
+  cv::Mat grey = imread_quietly(path, cv::IMREAD_GRAYSCALE);
   if (grey.empty()) {
     std::error_code ec;
     throw std::runtime_error(
@@ -272,7 +298,7 @@ class DatasetSource : public ImageSource {
     f.stamp_text = d.stamp_text;
     f.pose = d.pose;
     if (!d.depth_file.empty()) {
-      f.depth = cv::imread(d.depth_file, cv::IMREAD_ANYDEPTH);
+      f.depth = imread_quietly(d.depth_file, cv::IMREAD_ANYDEPTH);
       if (f.depth.empty() || f.depth.type() != CV_16UC1)
         throw std::runtime_error(d.depth_file + ": not a 16-bit depth image");
       if (f.depth.size() != f.grey.size()) f.depth.release();  // resized or cropped: no depth

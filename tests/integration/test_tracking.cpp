@@ -385,3 +385,32 @@ TEST(Tracking, FramesWithoutCornersGiveNoTracksAndTheRunEndsCleanly) {
     EXPECT_EQ(csv_rows(dir + "/tracks.csv").size(), 0u);
   }
 }
+
+TEST(Tracking, ASearchOverrunByTheCameraDropsThatFrameAndTheRunGoesOn) {
+  // Issue 15: with drop_late_frames, a CPU search still running when the
+  // VDMA ring came round to its frame ended the run ("was overwritten
+  // before its search ended"), so long track_sw_corr runs always failed.
+  // Now the frame is dropped as late and tracking goes on from the newest.
+  // With windows of half-size 20 (growing with misses up to 48) some
+  // searches outlast the ring within 12 frames.
+  const std::string dir =
+      run("track_sw_corr.yaml", "track-sw-overrun",
+          {"software.track.window=20", "run.frames=12", "run.trace.categories=[]"});
+  const std::string console = test::read_file(dir + "/console.log");
+  const size_t at = console.find(" overwritten during its search: dropped");
+  ASSERT_NE(at, std::string::npos) << console;
+  const size_t start = console.rfind("track: frame ", at);
+  const int dropped = std::stoi(console.substr(start + 13, at - start - 13));
+  const auto m = nlohmann::json::parse(test::read_file(dir + "/metrics.json"));
+  EXPECT_EQ(m["frames"]["count"], 12);
+  EXPECT_EQ(m["end_reason"], "frames");
+  bool seen = false;
+  for (const auto& f : csv_rows(dir + "/frames.csv")) {
+    if (static_cast<int>(f[0]) != dropped) continue;
+    seen = true;
+    EXPECT_EQ(f[7], 0);  // processed: no, a skipped frame
+  }
+  EXPECT_TRUE(seen);
+  for (const auto& row : csv_rows(dir + "/tracks.csv"))
+    EXPECT_NE(static_cast<int>(row[0]), dropped);
+}

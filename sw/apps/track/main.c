@@ -190,6 +190,7 @@ int main(void) {
   }
 
   unsigned frame = 0, previous = 0, skipped = 0;
+  unsigned next_unreported = 0; /* frames below it are reported (processed or skipped) */
   int first = 1;
   for (;;) {
     /* Wait for the frame: its correlation (hw) or its pixels in DDR (sw), and its corners. */
@@ -217,7 +218,7 @@ int main(void) {
       return 1;
     }
     unsigned skipped_now = 0;
-    for (unsigned f = first ? 0 : previous + 1; f < frame; ++f, ++skipped_now) frame_done(f, 0, 0);
+    for (unsigned f = next_unreported; f < frame; ++f, ++skipped_now) frame_done(f, 0, 0);
     skipped += skipped_now;
 
     /* Correlate the predicted windows (hw: those armed for this frame). */
@@ -231,9 +232,19 @@ int main(void) {
                            camera.height, line_bytes, slots, track_count, results);
       trace_end(2);
       if (vdma_frames > (int)(frame + FRAME_BUFFERS - 1)) {
-        printf("track: frame %u was overwritten before its search ended (a deeper VDMA ring?)\n",
-               frame);
-        return 1;
+        if (!drop_late) {
+          printf("track: frame %u was overwritten before its search ended (a deeper VDMA ring?)\n",
+                 frame);
+          return 1;
+        }
+        /* Behind the camera with frames to drop: this search read pixels of a
+         * later frame, so its results are not this frame's. Drop it as a late
+         * frame and go on from the newest (the tracks stay where they were). */
+        printf("track: frame %u overwritten during its search: dropped\n", frame);
+        frame_done(frame, 0, 0);
+        ++skipped;
+        next_unreported = frame + 1;
+        continue;
       }
     }
 
@@ -332,6 +343,7 @@ int main(void) {
     printf("frame %u: %u tracks, %u matched, %u frames skipped so far\n", frame, track_count,
            matches, skipped);
     previous = frame;
+    next_unreported = frame + 1;
     first = 0;
     if (correlate_sw) frame = frame + 1;
   }

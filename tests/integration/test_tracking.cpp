@@ -414,3 +414,20 @@ TEST(Tracking, ASearchOverrunByTheCameraDropsThatFrameAndTheRunGoesOn) {
   for (const auto& row : csv_rows(dir + "/tracks.csv"))
     EXPECT_NE(static_cast<int>(row[0]), dropped);
 }
+
+TEST(Tracking, ACpuThatOverrunsEverySearchEndsTheRunSayingWhy) {
+  // With windows of half-size 40 every CPU search outlasts the ring: rather
+  // than drop frame after frame until run.sim_time, the firmware gives up
+  // after 8 in a row and says why.
+  const std::string dir = test::fresh_directory("track-sw-hopeless");
+  const auto r = test::run_process(
+      {SLAMVP_BINARY, "run", std::string(SLAMVP_SOURCE_DIR) + "/scenarios/track_sw_corr.yaml",
+       "--out", dir + "/run", "-q", "--set", "software.track.window=40", "--set",
+       "run.trace.categories=[]"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("the firmware exited with code 1"), std::string::npos) << r.err;
+  EXPECT_NE(test::read_file(dir + "/run.failed/console.log")
+                .find("track: 8 searches in a row (20 tracks, window 40) outlasted the VDMA ring "
+                      "of 8 frames: the CPU cannot keep up with this camera"),
+            std::string::npos);
+}

@@ -33,6 +33,7 @@
 #include "vdma/regs.h"
 
 #define FRAME_BUFFERS 8u
+#define MAX_OVERRUNS_IN_A_ROW 8u /* searches dropped in a row before the run is given up */
 #define LISTS 4u
 #define MAX_TRACKS 64
 #define MAX_WINDOW 48
@@ -191,6 +192,7 @@ int main(void) {
 
   unsigned frame = 0, previous = 0, skipped = 0;
   unsigned next_unreported = 0; /* frames below it are reported (processed or skipped) */
+  unsigned overruns_in_a_row = 0;
   int first = 1;
   for (;;) {
     /* Wait for the frame: its correlation (hw) or its pixels in DDR (sw), and its corners. */
@@ -244,8 +246,18 @@ int main(void) {
         frame_done(frame, 0, 0);
         ++skipped;
         next_unreported = frame + 1;
+        /* Every search overrun, over and over: no frame would ever be done. */
+        if (++overruns_in_a_row == MAX_OVERRUNS_IN_A_ROW) {
+          printf(
+              "track: %u searches in a row (%u tracks, window %u) outlasted the VDMA ring of %u "
+              "frames: the CPU cannot keep up with this camera (lower camera.fps or "
+              "software.track.window)\n",
+              MAX_OVERRUNS_IN_A_ROW, track_count, window, FRAME_BUFFERS);
+          return 1;
+        }
         continue;
       }
+      overruns_in_a_row = 0;
     }
 
     const unsigned searched = track_count;

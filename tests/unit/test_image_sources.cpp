@@ -60,6 +60,18 @@ bool same(const cv::Mat& a, const cv::Mat& b) {
   return a.size() == b.size() && a.type() == b.type() && cv::norm(a, b, cv::NORM_INF) == 0;
 }
 
+// root/sequences/05/image_0/00000N<extension>: two 64 x 48 frames of grey 0 and 10.
+fs::path kitti_sequence(const fs::path& root, const char* extension) {
+  const fs::path seq = root / "sequences" / "05";
+  fs::create_directories(seq / "image_0");
+  for (int i = 0; i < 2; ++i) {
+    char name[16];
+    std::snprintf(name, sizeof name, "%06d%s", i, extension);
+    cv::imwrite((seq / "image_0" / name).string(), cv::Mat(48, 64, CV_8UC1, cv::Scalar(10 * i)));
+  }
+  return seq;
+}
+
 }  // namespace
 
 TEST(ImageSources, AFolderGivesItsImagesInNameOrderConvertedAsImreadGrayscale) {
@@ -164,13 +176,7 @@ TEST(ImageSources, EurocMovesTheBodyGroundTruthToTheCamera) {
 
 TEST(ImageSources, KittiReadsTimesPosesAndCalibration) {
   const fs::path root = fresh("kitti");
-  const fs::path seq = root / "sequences" / "05";
-  fs::create_directories(seq / "image_0");
-  for (int i = 0; i < 2; ++i) {
-    char name[16];
-    std::snprintf(name, sizeof name, "%06d.png", i);
-    cv::imwrite((seq / "image_0" / name).string(), cv::Mat(48, 64, CV_8UC1, cv::Scalar(10 * i)));
-  }
+  const fs::path seq = kitti_sequence(root, ".png");
   write(seq / "times.txt", "0.000000e+00\n1.037359e-01\n");
   write(seq / "calib.txt", "P0: 718.856 0 607.1928 0 0 718.856 185.2157 0 0 0 1 0\n");
   write(root / "poses" / "05.txt", "1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 0.5 0 1 0 -0.1 0 0 1 2.25\n");
@@ -190,13 +196,7 @@ TEST(ImageSources, KittiTakesAPathEndingInASlashAndUpperCaseNames) {
   // Issue 14: "sequences/05/" found no ../../poses/05.txt (the folder's name
   // was empty), and 000000.PNG was refused although the folder source takes it.
   const fs::path root = fresh("kitti-slash");
-  const fs::path seq = root / "sequences" / "05";
-  fs::create_directories(seq / "image_0");
-  for (int i = 0; i < 2; ++i) {
-    char name[16];
-    std::snprintf(name, sizeof name, "%06d.PNG", i);
-    cv::imwrite((seq / "image_0" / name).string(), cv::Mat(48, 64, CV_8UC1, cv::Scalar(10 * i)));
-  }
+  const fs::path seq = kitti_sequence(root, ".PNG");
   write(root / "poses" / "05.txt", "1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 0.5 0 1 0 -0.1 0 0 1 2.25\n");
   vp::CameraConfig c = camera("kitti", seq);
   c.source.path = seq.string() + "/";

@@ -33,6 +33,15 @@ if(SLAMVP_SANITIZE)
                                                    -fno-sanitize-recover=undefined)
   target_link_options(slamvp_warnings INTERFACE -fsanitize=${SLAMVP_SANITIZE})
 endif()
+# The fuzz targets (tests/fuzz): our code carries libFuzzer's coverage
+# instrumentation; the targets themselves link the fuzzer's main.
+option(SLAMVP_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
+if(SLAMVP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SLAMVP_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  target_compile_options(slamvp_warnings INTERFACE -fsanitize=fuzzer-no-link)
+endif()
 
 # SystemC and TLM headers are third-party: include them as system headers so
 # their warnings do not drown ours.

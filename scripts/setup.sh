@@ -1,6 +1,10 @@
 #!/bin/sh
 # Installs the Debian 12 packages slamvp needs, only those that are missing.
 # Idempotent; run as root. See README.md "Dependencies" for why each is here.
+# `setup.sh fuzz` adds clang and its compiler runtime for the fuzz targets
+# (scripts/fuzz.sh): -fsanitize=fuzzer links libclang_rt.fuzzer from
+# libclang-rt-14-dev (libfuzzer-14-dev is the same fuzzer as a plain library,
+# for a main of one's own; not needed here).
 set -eu
 
 PACKAGES="
@@ -21,6 +25,9 @@ PACKAGES="
   libnewlib-arm-none-eabi
   python3
 "
+if [ "${1:-}" = "fuzz" ]; then
+  PACKAGES="$PACKAGES clang-14 libclang-rt-14-dev"
+fi
 
 missing=""
 for pkg in $PACKAGES; do

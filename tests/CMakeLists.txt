@@ -102,3 +102,25 @@ foreach(scenario_file ${SLAMVP_SCENARIOS})
                    --slamvp $<TARGET_FILE:slamvp> ${scenario})
   set_tests_properties(golden.${scenario} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
+
+# Fuzz targets (tests/fuzz/README.md). Each harness is replayed on its
+# committed corpus (seeds and every crash the fuzzer found) by the ordinary
+# build; configured with clang and SLAMVP_FUZZ=ON, it is also a libFuzzer
+# binary (scripts/fuzz.sh runs each for a bounded time, as CI does).
+foreach(target elf scenario)
+  add_executable(slamvp_fuzz_replay_${target} fuzz/fuzz_${target}.cpp fuzz/replay_main.cpp)
+  target_include_directories(slamvp_fuzz_replay_${target} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(slamvp_fuzz_replay_${target} PRIVATE slamvp_scenario slamvp_warnings)
+  set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target})
+  if(target STREQUAL "scenario")
+    list(APPEND corpus ${PROJECT_SOURCE_DIR}/scenarios)  # every shipped scenario seeds it too
+  endif()
+  add_test(NAME fuzz.replay_${target} COMMAND slamvp_fuzz_replay_${target} ${corpus})
+  if(SLAMVP_FUZZ)
+    add_executable(slamvp_fuzz_${target} fuzz/fuzz_${target}.cpp)
+    target_include_directories(slamvp_fuzz_${target} PRIVATE ${PROJECT_SOURCE_DIR})
+    target_link_libraries(slamvp_fuzz_${target} PRIVATE slamvp_scenario slamvp_warnings)
+    target_compile_options(slamvp_fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    target_link_options(slamvp_fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  endif()
+endforeach()

@@ -41,4 +41,6 @@ SECTIONS
     . += STACK_SIZE_IRQ; __stack_irq = .;
     . += STACK_SIZE_SVC; __stack_svc = .;
   } > RAM
+  /* What the firmware needs of the platform (needs.h): read by the platform, not loaded. */
+  .slamvp.needs 0 (INFO) : { KEEP(*(.slamvp.needs)) }
 }

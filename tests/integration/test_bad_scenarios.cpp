@@ -338,6 +338,92 @@ const BadCase kCases[] = {
      "--set camera.pclk_hz=155 MHz",
      "camera.pclk_hz",
      "155 MHz is above the correlator's fmax 150.921 MHz (ips.correlator.popcount: adder_tree)"},
+    // Issue 15: the firmware's needs (sw/bsp/needs.h) against the platform:
+    // the run died with a bare bus error at the missing device's address.
+    {"correlate_hw_without_the_correlator",
+     "run:\n  frames: 1\nplatform:\n  vdma:\n    enabled: true\n  dma:\n    enabled: true\n"
+     "ips:\n  fast_brief:\n    enabled: true\nsoftware:\n  firmware: track\n  mapping:\n"
+     "    correlate: hw\n",
+     {},
+     "14:16",
+     "software.mapping.correlate",
+     "hw runs firmware track on the correlator device, but ips.correlator.enabled is false"},
+    {"extract_sw_without_the_vdma",
+     "run:\n  frames: 1\nips:\n  fast_brief:\n    enabled: true\nplatform:\n  dma:\n"
+     "    enabled: true\nsoftware:\n  firmware: features\n  mapping:\n    extract: sw\n",
+     {},
+     "10:13",
+     "software.firmware",
+     "features needs the vdma device, but platform.vdma.enabled is false"},
+    {"track_without_the_fast_brief_ip",
+     "run:\n  frames: 1\nplatform:\n  vdma:\n    enabled: true\n  dma:\n    enabled: true\n"
+     "software:\n  firmware: track\n  mapping:\n    correlate: sw\n",
+     {},
+     "9:13",
+     "software.firmware",
+     "track needs the fast_brief device, but ips.fast_brief.enabled is false"},
+    {"firmware_for_another_machine",
+     "run:\n  frames: 1\nsoftware:\n  firmware: /bin/true\n",
+     {},
+     "4:13",
+     "software.firmware",
+     "/bin/true: not a 32-bit ELF (ELFCLASS32) file"},
+    {"dump_symbol_is_a_function",
+     "run:\n  frames: 1\nsoftware:\n  firmware: hello\n  dump_symbols: [main]\n",
+     {},
+     "5:17",
+     "software.dump_symbols.0",
+     "'main' in " SLAMVP_FIRMWARE_DIR "/hello.elf is not a data object with a size"},
+    {"tum_source_is_a_file",
+     "run:\n  frames: 1\ncamera:\n  source:\n    kind: tum\n    path: /etc/passwd\n",
+     {},
+     "6:11",
+     "camera.source.path",
+     "'/etc/passwd' is not a folder (/etc/passwd is a file)"},
+    {"ddr_width_not_a_power_of_two",
+     "run:\n  frames: 1\nplatform:\n  ddr:\n    width_bits: 24\n",
+     {},
+     "5:17",
+     "platform.ddr.width_bits",
+     "24 is not a power of two of whole bytes"},
+    {"bus_port_width_not_whole_bytes",
+     "run:\n  frames: 1\nplatform:\n  bus:\n    ports:\n      - name: hp0\n        width_bits: "
+     "12\n",
+     {},
+     "7:21",
+     "platform.bus.ports.0.width_bits",
+     "12 is not a power of two of whole bytes"},
+    {"two_masters_on_one_port",
+     "run:\n  frames: 1\ntraffic:\n  - name: a\n    port: hp0\n  - name: b\n    port: hp0\n",
+     {},
+     "7:11",
+     "traffic.1.port",
+     "bus port 'hp0' already has a master ('a'): one master per port"},
+    {"bursty_traffic_without_off",
+     "run:\n  frames: 1\ntraffic:\n  - name: a\n    port: hp0\n    on: 10 us\n",
+     {},
+     "4:5",
+     "traffic.0.off",
+     "bursty traffic needs both on and off above 0 s"},
+    {"strided_traffic_without_stride",
+     "run:\n  frames: 1\ntraffic:\n  - name: a\n    port: hp0\n    pattern: strided\n",
+     {},
+     "4:5",
+     "traffic.0.stride",
+     "the strided pattern needs a stride above 0"},
+    {"traffic_stops_before_it_starts",
+     "run:\n  frames: 1\ntraffic:\n  - name: a\n    port: hp0\n    start: 2 ms\n    stop: 1 ms\n",
+     {},
+     "7:11",
+     "traffic.0.stop",
+     "1 ms is not after start 2 ms"},
+    {"burst_larger_than_its_region",
+     "run:\n  frames: 1\ntraffic:\n  - name: a\n    port: hp0\n    size: 64 B\n    burst_bytes: "
+     "128\n",
+     {},
+     "7:18",
+     "traffic.0.burst_bytes",
+     "128 B is larger than the region size 64 B"},
     {"mapping_not_a_choice",
      kHeader,
      {"software.mapping.extract=gpu"},
@@ -429,4 +515,34 @@ TEST(BadScenarioFile, NestingDeeperThanTheParserTakesIsOneLine) {
   EXPECT_NE(r.err.find(file + ":2:"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("levels deep (yaml-cpp's limit)"), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty());
+}
+
+TEST(BadScenarioFile, AFirmwareNeedingWhatNoPlatformHasIsBadInput) {
+  // features.elf with its last need (sw/bsp/needs.h) patched in place: a
+  // device the platform does not know, then a stage software.mapping lacks.
+  const std::string dir = test::fresh_directory("bad-firmware-needs");
+  const std::string elf = test::read_file(std::string(SLAMVP_FIRMWARE_DIR) + "/features.elf");
+  const std::string record = std::string("dma extract=hw") + '\0';
+  const size_t at = elf.find(record);
+  ASSERT_NE(at, std::string::npos);
+  const struct {
+    const char* record;
+    const char* message;
+  } cases[] = {{"dmx extract=hw", "needs the device 'dmx', which this platform does not have"},
+               {"dma extrakt=hw", "needs 'dma extrakt=hw': not a software.mapping stage"}};
+  for (const auto& c : cases) {
+    std::string patched = elf;
+    patched.replace(at, record.size() - 1, c.record);
+    test::write_file(dir + "/patched.elf", patched);
+    test::write_file(dir + "/s.yaml",
+                     "run:\n  frames: 1\nplatform:\n  vdma:\n    enabled: true\n  dma:\n"
+                     "    enabled: true\nips:\n  fast_brief:\n    enabled: true\n"
+                     "software:\n  firmware: patched.elf\n");
+    const auto r = test::run_process({SLAMVP_BINARY, "check", dir + "/s.yaml"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(
+        r.err.find(dir + "/s.yaml:12:13: software.firmware: " + dir + "/patched.elf " + c.message),
+        std::string::npos)
+        << r.err;
+  }
 }

@@ -156,3 +156,26 @@ TEST(ElfImage, RandomlyCorruptedFilesAreRefusedOrLoadedNeverReadPastTheirEnd) {
     }
   }
 }
+
+TEST(ElfImage, ReadsWhatTheFirmwareNeedsOfThePlatform) {
+  // sw/apps/features declares its needs with needs.h: the VDMA and the IP
+  // always, the DMA only for extraction in the IP.
+  const vp::ElfImage features =
+      vp::load_elf(std::string(SLAMVP_FIRMWARE_DIR) + "/features.elf", SLAMVP_DDR_BASE, 512u << 20);
+  EXPECT_EQ(features.needs, (std::vector<std::string>{"vdma", "fast_brief", "dma extract=hw"}));
+  // hello declares nothing: it needs no device.
+  EXPECT_TRUE(vp::load_elf(kHello, SLAMVP_DDR_BASE, 512u << 20).needs.empty());
+}
+
+TEST(ElfImage, ANeedsSectionWithAnUnterminatedRecordIsRefused) {
+  const std::string path = std::string(SLAMVP_FIRMWARE_DIR) + "/features.elf";
+  std::string file = file_bytes(path);
+  // The last record's terminating NUL, overwritten: a reader trusting it
+  // would run past the section.
+  const std::string last = std::string("dma extract=hw") + '\0';
+  const size_t at = file.find(last);
+  ASSERT_NE(at, std::string::npos);
+  file[at + last.size() - 1] = 'X';
+  EXPECT_EQ(error_of(temp("needs-unterminated", file), SLAMVP_DDR_BASE),
+            temp("needs-unterminated", file) + ": .slamvp.needs: unterminated record");
+}

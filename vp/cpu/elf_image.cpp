@@ -13,9 +13,9 @@ namespace vp {
 
 namespace {
 
+// The section headers: the symbol table and the firmware's platform needs.
 template <typename Fail>
-void read_symbols(const std::string& file, const Elf32_Ehdr& eh, Fail fail,
-                  std::map<std::string, ElfSymbol>& out) {
+void read_sections(const std::string& file, const Elf32_Ehdr& eh, Fail fail, ElfImage& image) {
   if (eh.e_shoff == 0 || eh.e_shnum == 0) return;  // no section headers: stripped
   if (eh.e_shentsize != sizeof(Elf32_Shdr)) fail("unexpected section header size");
   if (static_cast<uint64_t>(eh.e_shoff) + static_cast<uint64_t>(eh.e_shnum) * sizeof(Elf32_Shdr) >
@@ -29,27 +29,51 @@ void read_symbols(const std::string& file, const Elf32_Ehdr& eh, Fail fail,
       fail("section " + std::to_string(i) + " beyond the end of the file");
     return sh;
   };
-  for (unsigned i = 0; i < eh.e_shnum; ++i) {
-    const Elf32_Shdr symtab = section(i);
-    if (symtab.sh_type != SHT_SYMTAB) continue;
-    if (symtab.sh_link >= eh.e_shnum) fail("symbol table names a missing string table");
-    const Elf32_Shdr strtab = section(symtab.sh_link);
+  // A string of `table` (a SHT_STRTAB section) at `offset`, terminated inside it.
+  auto string_at = [&](const Elf32_Shdr& table, uint32_t offset, const char* what) {
+    if (offset >= table.sh_size) fail(std::string(what) + " beyond its string table");
+    const char* start = file.data() + table.sh_offset + offset;
+    const size_t length = strnlen(start, table.sh_size - offset);
+    if (length == table.sh_size - offset) fail(std::string("unterminated ") + what);
+    return std::string(start, length);
+  };
+  auto string_table = [&](unsigned i, const char* owner) {
+    if (i >= eh.e_shnum) fail(std::string(owner) + " names a missing string table");
+    const Elf32_Shdr table = section(i);
     // A NOBITS or other section has no names in the file to read.
-    if (strtab.sh_type != SHT_STRTAB)
-      fail("symbol table's string table (section " + std::to_string(symtab.sh_link) +
-           ") is not SHT_STRTAB (type " + std::to_string(strtab.sh_type) + ")");
-    const char* names = file.data() + strtab.sh_offset;
-    for (uint32_t at = 0; at + sizeof(Elf32_Sym) <= symtab.sh_size; at += sizeof(Elf32_Sym)) {
+    if (table.sh_type != SHT_STRTAB)
+      fail(std::string(owner) + "'s string table (section " + std::to_string(i) +
+           ") is not SHT_STRTAB (type " + std::to_string(table.sh_type) + ")");
+    return table;
+  };
+  const bool named = eh.e_shstrndx != SHN_UNDEF;
+  const Elf32_Shdr section_names =
+      named ? string_table(eh.e_shstrndx, "section header table") : Elf32_Shdr{};
+  for (unsigned i = 0; i < eh.e_shnum; ++i) {
+    const Elf32_Shdr sh = section(i);
+    if (named && sh.sh_type == SHT_PROGBITS &&
+        string_at(section_names, sh.sh_name, "section name") == kNeedsSection) {
+      // NUL-terminated records, the last one terminated too.
+      const char* records = file.data() + sh.sh_offset;
+      if (sh.sh_size != 0 && records[sh.sh_size - 1] != '\0')
+        fail(std::string(kNeedsSection) + ": unterminated record");
+      for (uint32_t at = 0; at < sh.sh_size;) {
+        const std::string record(records + at);
+        at += static_cast<uint32_t>(record.size()) + 1;
+        if (!record.empty()) image.needs.push_back(record);
+      }
+    }
+    if (sh.sh_type != SHT_SYMTAB) continue;
+    const Elf32_Shdr strtab = string_table(sh.sh_link, "symbol table");
+    for (uint32_t at = 0; at + sizeof(Elf32_Sym) <= sh.sh_size; at += sizeof(Elf32_Sym)) {
       Elf32_Sym sym;
-      std::memcpy(&sym, file.data() + symtab.sh_offset + at, sizeof sym);
+      std::memcpy(&sym, file.data() + sh.sh_offset + at, sizeof sym);
       const unsigned type = ELF32_ST_TYPE(sym.st_info);
       if ((type != STT_OBJECT && type != STT_FUNC) || sym.st_shndx == SHN_UNDEF) continue;
-      if (sym.st_name >= strtab.sh_size) fail("symbol name beyond its string table");
-      const size_t length = strnlen(names + sym.st_name, strtab.sh_size - sym.st_name);
-      if (length == strtab.sh_size - sym.st_name) fail("unterminated symbol name");
+      const std::string name = string_at(strtab, sym.st_name, "symbol name");
       const bool function = type == STT_FUNC;
-      out.emplace(std::string(names + sym.st_name, length),
-                  ElfSymbol{function ? sym.st_value & ~1u : sym.st_value, sym.st_size, function});
+      image.symbols.emplace(
+          name, ElfSymbol{function ? sym.st_value & ~1u : sym.st_value, sym.st_size, function});
     }
   }
 }
@@ -57,14 +81,18 @@ void read_symbols(const std::string& file, const Elf32_Ehdr& eh, Fail fail,
 }  // namespace
 
 ElfImage load_elf(const std::string& path, uint64_t ram_base, uint64_t ram_size) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open the firmware file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return parse_elf(buffer.str(), path, ram_base, ram_size);
+}
+
+ElfImage parse_elf(const std::string& file, const std::string& path, uint64_t ram_base,
+                   uint64_t ram_size) {
   auto fail = [&](const std::string& what) -> void {
     throw std::runtime_error(path + ": " + what);
   };
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail("cannot open the firmware file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string file = buffer.str();
 
   if (file.size() < EI_NIDENT || std::memcmp(file.data(), ELFMAG, SELFMAG) != 0)
     fail("not an ELF file");
@@ -111,7 +139,7 @@ ElfImage load_elf(const std::string& path, uint64_t ram_base, uint64_t ram_size)
     image.segments.push_back(std::move(seg));
   }
   if (image.segments.empty()) fail("no loadable segments");
-  read_symbols(file, eh, fail, image.symbols);
+  read_sections(file, eh, fail, image);
   if (!entry_inside)
     fail("entry point " + format_hex(image.entry) + " is not in an executable segment");
   return image;

@@ -29,10 +29,20 @@ struct ElfImage {
   uint32_t entry;  // bit 0 set: Thumb entry
   std::vector<ElfSegment> segments;
   std::map<std::string, ElfSymbol> symbols;  // empty for a stripped file
+  // The platform the firmware needs (section kNeedsSection, sw/bsp/needs.h):
+  // "DEVICE" or "DEVICE STAGE=hw|sw", one per record.
+  std::vector<std::string> needs;
 };
+
+// The firmware's records of what it needs of the platform: a non-loaded
+// section of NUL-terminated strings, read by the validator before simulating.
+inline constexpr const char* kNeedsSection = ".slamvp.needs";
 
 // Throws std::runtime_error("PATH: what is wrong").
 ElfImage load_elf(const std::string& path, uint64_t ram_base, uint64_t ram_size);
+// The same for the file's bytes, `path` naming it in errors.
+ElfImage parse_elf(const std::string& file, const std::string& path, uint64_t ram_base,
+                   uint64_t ram_size);
 
 // Why `symbol` cannot be dumped from RAM [ram_base, ram_base + ram_size)
 // (missing, a function, no size, outside the RAM); "" when it can.

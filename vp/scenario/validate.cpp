@@ -27,6 +27,50 @@ bool is_identifier(const std::string& name) {
   return true;
 }
 
+// The firmware's needs (ElfImage::needs: "DEVICE" or "DEVICE STAGE=hw|sw")
+// against the platform the scenario builds: a device it needs must be
+// enabled, for the software.mapping it runs with.
+void check_firmware_needs(const Scenario& s, const ElfImage& image, const std::string& path,
+                          Problems& p) {
+  const std::map<std::string, std::string> mapping{{"extract", s.software.mapping.extract},
+                                                   {"correlate", s.software.mapping.correlate}};
+  for (const std::string& need : image.needs) {
+    const size_t space = need.find(' ');
+    const std::string device = need.substr(0, space);
+    std::string stage, value;
+    if (space != std::string::npos) {
+      const std::string condition = need.substr(space + 1);
+      const size_t equals = condition.find('=');
+      stage = condition.substr(0, equals);
+      value = equals == std::string::npos ? "" : condition.substr(equals + 1);
+      if (!mapping.count(stage) || (value != "hw" && value != "sw")) {
+        p.add("software.firmware",
+              path + " needs '" + need + "': not a software.mapping stage with hw or sw");
+        continue;
+      }
+      if (mapping.at(stage) != value) continue;  // needed for the other mapping only
+    }
+    const ComponentSection* section = nullptr;
+    for (const ComponentSection& c : component_sections())
+      if (device == c.name) section = &c;
+    if (!section) {
+      p.add("software.firmware",
+            path + " needs the device '" + device + "', which this platform does not have");
+      continue;
+    }
+    if (s.devices.enabled(device)) continue;
+    const std::string enabled_key = std::string(section->parent) + "." + device + ".enabled";
+    const std::string firmware = s.software.firmware;
+    if (stage.empty()) {
+      p.add("software.firmware",
+            firmware + " needs the " + device + " device, but " + enabled_key + " is false");
+    } else {
+      p.add("software.mapping." + stage, value + " runs firmware " + firmware + " on the " +
+                                             device + " device, but " + enabled_key + " is false");
+    }
+  }
+}
+
 }  // namespace
 
 std::string config::firmware_path(const Scenario& s) {
@@ -134,9 +178,12 @@ std::vector<std::string> Scenario::validate() const {
         source_root(images, fs::absolute(fs::path(s.file)).parent_path().string());
     const std::string index = source_index(images.kind);
     std::error_code ec;
-    if (!fs::is_directory(root, ec)) {
+    if (!fs::exists(root, ec)) {
       p.add("camera.source.path",
             "folder '" + images.path + "' not found (looked for " + root.string() + ")");
+    } else if (!fs::is_directory(root, ec)) {
+      p.add("camera.source.path",
+            "'" + images.path + "' is not a folder (" + root.string() + " is a file)");
     } else if (!index.empty() && !fs::exists(root / index, ec)) {
       p.add("camera.source.path", "'" + images.path + "' is not a " + images.kind +
                                       " data set: it has no " + index + " (looked for " +
@@ -212,6 +259,7 @@ std::vector<std::string> Scenario::validate() const {
     const std::string path = config::firmware_path(s);
     try {
       const ElfImage image = load_elf(path, ddr.base, ddr.size.bytes);
+      check_firmware_needs(s, image, path, p);
       for (size_t i = 0; i < s.software.dump_symbols.size(); ++i) {
         const std::string problem =
             dump_symbol_problem(image, s.software.dump_symbols[i], path, ddr.base, ddr.size.bytes);

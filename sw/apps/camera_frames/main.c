@@ -7,12 +7,15 @@
 
 #include "gic.h"
 #include "memory_map.h"
+#include "needs.h"
 #include "platform.h"
 #include "results.h"
 #include "timer.h"
 #include "trace.h"
 #include "vdma.h"
 #include "vdma/regs.h"
+
+SLAMVP_NEEDS("vdma");
 
 #define BUFFERS 3u
 

@@ -10,8 +10,11 @@
 #include "dma.h"
 #include "gic.h"
 #include "memory_map.h"
+#include "needs.h"
 #include "results.h"
 #include "trace.h"
+
+SLAMVP_NEEDS("dma");
 
 #define SOURCE 0x09000000u
 #define DESTINATION 0x09100000u

@@ -22,11 +22,16 @@
 #include "fast_brief_sw.h"
 #include "gic.h"
 #include "mmio.h"
+#include "needs.h"
 #include "platform.h"
 #include "simctrl/regs.h"
 #include "trace.h"
 #include "vdma.h"
 #include "vdma/regs.h"
+
+SLAMVP_NEEDS("vdma");
+SLAMVP_NEEDS("fast_brief"); /* its registers hold the settings of both paths */
+SLAMVP_NEEDS_WHEN("dma", "extract", "hw");
 
 #define FRAME_BUFFERS 3u
 #define LISTS 2u /* the IP's lists, in turn */

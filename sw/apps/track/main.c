@@ -26,11 +26,17 @@
 #include "fast_brief.h"
 #include "gic.h"
 #include "mmio.h"
+#include "needs.h"
 #include "platform.h"
 #include "simctrl/regs.h"
 #include "trace.h"
 #include "vdma.h"
 #include "vdma/regs.h"
+
+SLAMVP_NEEDS("vdma");
+SLAMVP_NEEDS("fast_brief");
+SLAMVP_NEEDS("dma");
+SLAMVP_NEEDS_WHEN("correlator", "correlate", "hw");
 
 #define FRAME_BUFFERS 8u
 #define MAX_OVERRUNS_IN_A_ROW 8u /* searches dropped in a row before the run is given up */

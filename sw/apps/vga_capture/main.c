@@ -10,9 +10,12 @@
 
 #include "gic.h"
 #include "memory_map.h"
+#include "needs.h"
 #include "platform.h"
 #include "vdma.h"
 #include "vdma/regs.h"
+
+SLAMVP_NEEDS("vdma");
 
 #define BUILT_FOR_WIDTH 640u /* deliberately fixed: the point of this app */
 #define BUILT_FOR_HEIGHT 480u

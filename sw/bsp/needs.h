@@ -1,0 +1,26 @@
+/* What a firmware needs of the platform, declared at file scope of its app:
+ *
+ *   SLAMVP_NEEDS("vdma");                            always
+ *   SLAMVP_NEEDS_WHEN("correlator", "correlate", "hw"); when software.mapping.correlate is hw
+ *
+ * Each declaration is a NUL-terminated record in the ELF section
+ * .slamvp.needs, which is not loaded; the platform reads it with the ELF
+ * (vp/cpu/elf_image.h) and refuses, before simulating, a scenario whose
+ * platform lacks a device the firmware would use, naming both keys. The
+ * device names are the scenario's component sections (vdma, dma,
+ * fast_brief, correlator); the stages are software.mapping's keys. */
+#ifndef SLAMVP_NEEDS_H
+#define SLAMVP_NEEDS_H
+
+#if defined(__arm__)
+#define SLAMVP_NEEDS_RECORD_(text)                                                \
+  __asm__(".pushsection .slamvp.needs,\"\",%progbits\n\t.asciz \"" text "\"\n\t" \
+          ".popsection")
+#else /* a host build of the same source: nothing to record */
+#define SLAMVP_NEEDS_RECORD_(text) extern int slamvp_needs_host_
+#endif
+
+#define SLAMVP_NEEDS(device) SLAMVP_NEEDS_RECORD_(device)
+#define SLAMVP_NEEDS_WHEN(device, stage, value) SLAMVP_NEEDS_RECORD_(device " " stage "=" value)
+
+#endif

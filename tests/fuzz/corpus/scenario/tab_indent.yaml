@@ -1,0 +1,2 @@
+run:
+	frames: 1

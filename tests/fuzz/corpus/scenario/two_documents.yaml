@@ -1,0 +1,5 @@
+run:
+  frames: 2
+---
+run:
+  frames: 3

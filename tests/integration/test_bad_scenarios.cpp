@@ -283,6 +283,14 @@ const BadCase kCases[] = {
      "4:1",
      "",
      "(top level): a second YAML document: a scenario is one document"},
+    // Issue 15, found by the scenario fuzz target: yaml-cpp 0.7's LoadAll
+    // looped forever, allocating gigabytes, on a stray ',' (one byte is enough).
+    {"stray_comma_at_the_top_level",
+     ",\nrun:\n  frames: 1\n",
+     {},
+     "1:1",
+     "",
+     "(top level): malformed YAML: ',' where a node should start"},
     {"yaml_merge_key",
      "run:\n  frames: 1\n  <<: {seed: 2}\n",
      {},

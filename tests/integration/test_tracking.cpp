@@ -426,8 +426,14 @@ TEST(Tracking, ACpuThatOverrunsEverySearchEndsTheRunSayingWhy) {
        "run.trace.categories=[]"});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("the firmware exited with code 1"), std::string::npos) << r.err;
-  EXPECT_NE(test::read_file(dir + "/run.failed/console.log")
-                .find("track: 8 searches in a row (20 tracks, window 40) outlasted the VDMA ring "
-                      "of 8 frames: the CPU cannot keep up with this camera"),
+  const std::string console = test::read_file(dir + "/run.failed/console.log");
+  EXPECT_NE(console.find("track: 8 searches in a row (20 tracks, window 40) outlasted the VDMA "
+                         "ring of 8 frames: the CPU cannot keep up with this camera"),
             std::string::npos);
+  // Every search overran: exactly the 8 frames it dropped before giving up.
+  size_t dropped = 0;
+  for (size_t at = console.find("during its search: dropped"); at != std::string::npos;
+       at = console.find("during its search: dropped", at + 1))
+    ++dropped;
+  EXPECT_EQ(dropped, 8u) << console;
 }

@@ -4,6 +4,7 @@
 #include <elf.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -178,4 +179,36 @@ TEST(ElfImage, ANeedsSectionWithAnUnterminatedRecordIsRefused) {
   file[at + last.size() - 1] = 'X';
   EXPECT_EQ(error_of(temp("needs-unterminated", file), SLAMVP_DDR_BASE),
             temp("needs-unterminated", file) + ": .slamvp.needs: unterminated record");
+}
+
+TEST(ElfImage, ASymbolNameCutOffByTheEndOfItsStringTableIsRefused) {
+  // The string table shortened to end just before the NUL of the last name
+  // the loader reads: every other name is inside and terminated, that one
+  // runs into the end of the table.
+  const std::string whole = file_bytes(kHello);
+  Sections s(whole);
+  const int symtab = s.index_of_type(SHT_SYMTAB);
+  ASSERT_GE(symtab, 0);
+  const Elf32_Shdr& table = s.list[static_cast<size_t>(symtab)];
+  const Elf32_Shdr& strtab = s.list[table.sh_link];
+  uint32_t last = 0;
+  for (uint32_t at = 0; at + sizeof(Elf32_Sym) <= table.sh_size; at += sizeof(Elf32_Sym)) {
+    Elf32_Sym sym;
+    std::memcpy(&sym, whole.data() + table.sh_offset + at, sizeof sym);
+    const unsigned type = ELF32_ST_TYPE(sym.st_info);
+    if ((type == STT_OBJECT || type == STT_FUNC) && sym.st_shndx != SHN_UNDEF)
+      last = std::max(last, sym.st_name);
+  }
+  ASSERT_GT(last, 0u);
+  const uint32_t length =
+      static_cast<uint32_t>(std::strlen(whole.data() + strtab.sh_offset + last));
+  s.list[table.sh_link].sh_size = last + length;  // the name's NUL now outside the table
+  std::string patched = whole;
+  s.write(patched);
+  const std::string path = temp("cut-name", patched);
+  EXPECT_EQ(error_of(path, SLAMVP_DDR_BASE), path + ": unterminated symbol name");
+  // One byte more and the table holds the NUL: the file loads.
+  s.list[table.sh_link].sh_size = last + length + 1;
+  s.write(patched);
+  EXPECT_EQ(error_of(temp("cut-name-ok", patched), SLAMVP_DDR_BASE), "");
 }

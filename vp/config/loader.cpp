@@ -1,6 +1,7 @@
 #include "loader.h"
 
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -19,6 +20,46 @@ ScenarioError::ScenarioError(std::vector<std::string> lines)
       lines_(std::move(lines)) {}
 
 namespace {
+
+// Where each YAML document of a stream starts and where its first node is,
+// from yaml-cpp's event parser. The documents are counted with a loop of our
+// own: yaml-cpp 0.7's LoadAll loops forever, allocating, when a document
+// makes no progress (a stray ',' at the top level: jbeder/yaml-cpp#1040,
+// fixed upstream by PR #1319, not in Debian 12's 0.7).
+struct DocumentMarks : YAML::EventHandler {
+  struct Document {
+    YAML::Mark start, first_node;
+    bool has_node = false;
+  };
+  std::vector<Document> documents;
+
+  void OnDocumentStart(const YAML::Mark& mark) override { documents.push_back({mark, mark}); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    node(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void node(const YAML::Mark& mark) {
+    if (!documents.empty() && !documents.back().has_node) {
+      documents.back().first_node = mark;
+      documents.back().has_node = true;
+    }
+  }
+};
 
 namespace fs = std::filesystem;
 
@@ -703,16 +744,30 @@ void load_document(Document& scenario, const std::string& file,
   }
   YAML::Node root;
   try {
-    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-    if (documents.size() > 1) {
-      // "---" or "..." and more: the rest would be silently ignored.
-      const YAML::Mark m = documents[1].Mark();
-      throw ScenarioError({file + ":" + std::to_string(m.line + 1) + ":" +
-                           std::to_string(m.column + 1) +
-                           ": (top level): a second YAML document: a scenario is one document "
-                           "(remove the '---' or '...' before it)"});
+    // At most two documents are parsed: the scenario and, if there is
+    // one, the second that would be silently ignored.
+    std::istringstream stream(text);
+    YAML::Parser parser(stream);
+    DocumentMarks marks;
+    while (marks.documents.size() < 2 && parser.HandleNextDocument(marks)) {
     }
-    if (!documents.empty()) root = documents[0];
+    if (marks.documents.size() == 2) {
+      const auto& [first, second] = std::tie(marks.documents[0], marks.documents[1]);
+      const YAML::Mark m = second.start.pos == first.start.pos ? first.start : second.first_node;
+      const std::string at = file + ":" + std::to_string(m.line + 1) + ":" +
+                             std::to_string(m.column + 1) + ": (top level): ";
+      if (second.start.pos == first.start.pos) {
+        // yaml-cpp read nothing: a token that starts no node (it would load as null).
+        const char token = static_cast<size_t>(m.pos) < text.size() ? text[m.pos] : ' ';
+        throw ScenarioError(
+            {at + "malformed YAML: '" + std::string(1, token) + "' where a node should start"});
+      }
+      // "---" or "..." and more: the rest would be silently ignored.
+      throw ScenarioError(
+          {at + "a second YAML document: a scenario is one document (remove the '---' or "
+                "'...' before it)"});
+    }
+    if (!marks.documents.empty()) root = YAML::Load(text);
   } catch (const YAML::DeepRecursion& e) {
     throw ScenarioError({file + ":" + std::to_string(e.mark.line + 1) + ":" +
                          std::to_string(e.mark.column + 1) + ": (top level): nested more than " +

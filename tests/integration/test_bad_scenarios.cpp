@@ -169,6 +169,13 @@ const BadCase kCases[] = {
      "5:11",
      "traffic.0.base",
      "is not inside DDR [0x00000000, 0x20000000)"},
+    {"region_starting_below_the_ddr",
+     "run:\n  frames: 1\nplatform:\n  ddr:\n    base: 0x10000000\n    size: 256 MiB\n"
+     "traffic:\n  - name: a\n    port: hp0\n    base: 0x0FFFF000\n    size: 8 KiB\n",
+     {},
+     "10:11",
+     "traffic.0.base",
+     "region [0x0ffff000, 0x10001000) is not inside DDR [0x10000000, 0x20000000)"},
     // Issue 15: ranges that wrap past 2^64 passed validation and then hung
     // the run (the DDR) or failed it after simulating (traffic, preload).
     {"ddr_base_wraps",
@@ -553,4 +560,13 @@ TEST(BadScenarioFile, AFirmwareNeedingWhatNoPlatformHasIsBadInput) {
         std::string::npos)
         << r.err;
   }
+}
+
+TEST(BadScenarioFile, ANeedOfTheOtherMappingIsNotRequired) {
+  // The track firmware needs the correlator only with correlate: hw: without
+  // it, track_sw_corr is good input.
+  const auto r = test::run_process(
+      {SLAMVP_BINARY, "check", std::string(SLAMVP_SOURCE_DIR) + "/scenarios/track_sw_corr.yaml",
+       "--set", "ips.correlator.enabled=false"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
 }

@@ -418,12 +418,15 @@ TEST(Tracking, ASearchOverrunByTheCameraDropsThatFrameAndTheRunGoesOn) {
 TEST(Tracking, ACpuThatOverrunsEverySearchEndsTheRunSayingWhy) {
   // With windows of half-size 40 every CPU search outlasts the ring: rather
   // than drop frame after frame until run.sim_time, the firmware gives up
-  // after 8 in a row and says why.
+  // after 8 in a row and says why. (Each overrun counts a miss, so after 4
+  // the tracks are dropped and fresh ones tried: a frame with no track to
+  // search does not end the row. With windows growing to 48 a search spans
+  // up to 24 frames: the 8 take about 6 s.)
   const std::string dir = test::fresh_directory("track-sw-hopeless");
   const auto r = test::run_process(
       {SLAMVP_BINARY, "run", std::string(SLAMVP_SOURCE_DIR) + "/scenarios/track_sw_corr.yaml",
        "--out", dir + "/run", "-q", "--set", "software.track.window=40", "--set",
-       "run.trace.categories=[]"});
+       "run.trace.categories=[]", "--set", "run.sim_time=10 s"});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("the firmware exited with code 1"), std::string::npos) << r.err;
   const std::string console = test::read_file(dir + "/run.failed/console.log");

@@ -101,6 +101,17 @@ TEST(Histogram, PercentilesAreWithinTheDocumentedErrorOfTheExactOnes) {
     const double got = static_cast<double>(h.percentile(p));
     EXPECT_LE(std::abs(got - want), Histogram::kPercentileRelativeError * want + 1e-9) << p;
   }
+  // Above 256 a percentile is the middle of its bucket: 1023 is in
+  // [1020, 1024), reported as 1022 (the bucket's low end would be wrong by
+  // up to 1/128), and never outside [min, max].
+  Histogram top;
+  top.add(512);
+  for (int i = 0; i < 100; ++i) top.add(1023);
+  EXPECT_EQ(top.percentile(50), 1022u);
+  EXPECT_EQ(top.percentile(0.5), 514u);  // the rank-1 sample 512: the middle of [512, 516)
+  Histogram one_value;
+  one_value.add(1023);
+  EXPECT_EQ(one_value.percentile(50), 1023u);  // the middle 1022 is below min
   // Below 256 the counts are exact, so are the percentiles.
   Histogram small;
   for (uint64_t v = 100; v >= 1; --v) small.add(v);

@@ -87,11 +87,12 @@ TEST(WindowedActivity, SplitsIntervalsExactlyAcrossWindows) {
   Tracer t;
   t.open(path, static_cast<uint32_t>(TraceCategory::Memory));
   vp::WindowedActivity w(1'000'000, true);  // 1 us windows, recorded
+  w.attach(t, TraceCategory::Memory, t.track("ddr", "data bus"), "ddr");
   // 500 ns in window 0 and 250 ns in window 1, 300 bytes spread evenly.
   w.add(500'000, 1'250'000, 300);
   // window 3 fully busy with 1000 bytes
   w.add(3'000'000, 4'000'000, 1000);
-  w.emit(t, TraceCategory::Memory, t.track("ddr", "data bus"), "ddr", 10'000'000);
+  w.emit(10'000'000);
   t.close();
   const auto ev = read_json(path).at("traceEvents");
   std::vector<std::tuple<double, std::string, double>> counters;
@@ -111,4 +112,59 @@ TEST(WindowedActivity, SplitsIntervalsExactlyAcrossWindows) {
   EXPECT_EQ(counters[6], std::make_tuple(3.0, std::string("ddr bandwidth"), 1000.0));
   EXPECT_EQ(counters[7], std::make_tuple(3.0, std::string("ddr utilization"), 1.0));
   EXPECT_EQ(counters[8], std::make_tuple(4.0, std::string("ddr bandwidth"), 0.0));  // back to idle
+}
+
+namespace {
+// Adds, every microsecond for 40 us, 500 ns of activity starting then (as a
+// bus does: now or later), to 1 us windows attached to a counter track.
+struct ActivityDuringARun : sc_core::sc_module {
+  vp::WindowedActivity& activity;
+  std::string error;
+  ActivityDuringARun(sc_core::sc_module_name n, vp::WindowedActivity& a)
+      : sc_module(n), activity(a) {
+    SC_HAS_PROCESS(ActivityDuringARun);
+    SC_THREAD(run);
+  }
+  void run() {
+    for (uint64_t us = 0; us < 40; ++us) {
+      const uint64_t now = us * 1'000'000;
+      activity.add(now, now + 500'000, 50);
+      wait(sc_core::sc_time(1, sc_core::SC_US));
+    }
+    // Long after: an interval in a window written during the run.
+    try {
+      activity.add(3'000'000, 3'100'000, 1);
+    } catch (const std::logic_error& e) {
+      error = e.what();
+    }
+  }
+};
+}  // namespace
+
+TEST(WindowedActivity, WindowsAreWrittenDuringTheRunInTimeOrderAndAreFinal) {
+  // Issue 15: every window was kept until the end of the run, so memory
+  // grew with simulated time while tracing. Now a window is written once
+  // the run is two windows past it; the counters are the same.
+  const std::string path = temp_file("windows-streamed");
+  Tracer t;
+  t.open(path, static_cast<uint32_t>(TraceCategory::Memory));
+  vp::WindowedActivity w(1'000'000, true);
+  w.attach(t, TraceCategory::Memory, t.track("ddr", "data bus"), "ddr");
+  ActivityDuringARun module("activity", w);
+  sc_core::sc_start(sc_core::sc_time(45, sc_core::SC_US));
+  w.emit(45'000'000);
+  t.close();
+  EXPECT_NE(module.error.find("counter 'ddr': activity at 3000000 ps, in a window already written"),
+            std::string::npos)
+      << module.error;
+  std::vector<double> bandwidth_at;
+  const nlohmann::json trace = read_json(path);
+  for (const auto& e : trace.at("traceEvents")) {
+    if (e["ph"] != "C" || e["name"] != "ddr bandwidth") continue;
+    bandwidth_at.push_back(e["ts"].get<double>());
+    // 50 bytes in each 1 us window (50 MB/s), then back to idle at 40 us.
+    EXPECT_DOUBLE_EQ(e["args"]["MBps"].get<double>(), e["ts"].get<double>() < 40 ? 50.0 : 0.0);
+  }
+  ASSERT_EQ(bandwidth_at.size(), 41u);
+  for (size_t i = 0; i < bandwidth_at.size(); ++i) EXPECT_EQ(bandwidth_at[i], double(i));
 }

@@ -113,8 +113,15 @@ Interconnect::Interconnect(sc_core::sc_module_name name, const BusConfig& bus, c
                                   sc_core::sc_time_stamp().to_seconds());
     });
     port->track = tracer.track(basename(), port->config.name);
+    port->read_activity.attach(tracer, TraceCategory::Bus, port->track,
+                               port->config.name + " read");
+    port->write_activity.attach(tracer, TraceCategory::Bus, port->track,
+                                port->config.name + " write");
     ports_.push_back(std::move(port));
   }
+  const TraceTrack switch_track = tracer.track(basename(), "switch");
+  for (auto& c : channels_)
+    c->depth.attach(tracer, TraceCategory::Bus, switch_track, "queue " + c->name, "bursts");
 
   SC_HAS_PROCESS(Interconnect);
   SC_THREAD(arrival_thread);
@@ -557,15 +564,10 @@ void Interconnect::invalidate_direct_mem_ptr(int, sc_dt::uint64 start, sc_dt::ui
 
 void Interconnect::finish(const sc_core::sc_time& end) {
   for (auto& p : ports_) {
-    p->read_activity.emit(tracer_, TraceCategory::Bus, p->track, p->config.name + " read",
-                          to_ps(end));
-    p->write_activity.emit(tracer_, TraceCategory::Bus, p->track, p->config.name + " write",
-                           to_ps(end));
+    p->read_activity.emit(to_ps(end));
+    p->write_activity.emit(to_ps(end));
   }
-  const TraceTrack track = tracer_.track(basename(), "switch");
-  for (auto& c : channels_) {
-    c->depth.emit(tracer_, TraceCategory::Bus, track, "queue " + c->name, "bursts", to_ps(end));
-  }
+  for (auto& c : channels_) c->depth.emit(to_ps(end));
 }
 
 }  // namespace vp

@@ -1,13 +1,29 @@
 #include "windowed.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "clock.h"
 
 namespace vp {
 
+namespace {
+uint64_t now_ps() {
+  return static_cast<uint64_t>(sc_core::sc_time_stamp().value());
+}
+}  // namespace
+
+void WindowedActivity::attach(Tracer& tracer, TraceCategory category, TraceTrack track,
+                              std::string name) {
+  target_ = {&tracer, category, track, std::move(name)};
+}
+
 void WindowedActivity::add(uint64_t start_ps, uint64_t end_ps, uint64_t bytes) {
   if (!recording_ || end_ps <= start_ps) return;
+  if (start_ps / window_ps_ < written_below_) {
+    throw std::logic_error("counter '" + target_.name + "': activity at " +
+                           std::to_string(start_ps) + " ps, in a window already written");
+  }
   const double span = static_cast<double>(end_ps - start_ps);
   for (uint64_t w = start_ps / window_ps_; w * window_ps_ < end_ps; ++w) {
     const uint64_t lo = std::max(start_ps, w * window_ps_);
@@ -17,34 +33,54 @@ void WindowedActivity::add(uint64_t start_ps, uint64_t end_ps, uint64_t bytes) {
     win.busy_ps += part;
     win.bytes += static_cast<double>(bytes) * part / span;
   }
-}
-
-void WindowedActivity::emit(Tracer& tracer, TraceCategory category, TraceTrack track,
-                            const std::string& name, uint64_t end_ps) const {
-  if (!tracer.on(category)) return;
-  const std::string bw = name + " bandwidth", util = name + " utilization";
-  const double window_s = static_cast<double>(window_ps_) * 1e-12;
-  bool have_previous = false;
-  uint64_t previous = 0;
-  auto zero_at = [&](uint64_t w) {
-    tracer.counter(category, track, bw, ps_time(w * window_ps_), {{"MBps", 0.0}});
-    tracer.counter(category, track, util, ps_time(w * window_ps_), {{"busy", 0.0}});
-  };
-  for (const auto& [w, win] : windows_) {
-    if (have_previous && w != previous + 1) zero_at(previous + 1);
-    const double mbps = win.bytes / window_s / 1e6;
-    tracer.counter(category, track, bw, ps_time(w * window_ps_), {{"MBps", mbps}});
-    tracer.counter(category, track, util, ps_time(w * window_ps_),
-                   {{"busy", win.busy_ps / static_cast<double>(window_ps_)}});
-    have_previous = true;
-    previous = w;
+  // Intervals start in the present or later (at most a clock edge
+  // before it): windows that ended two windows ago are final.
+  if (target_.tracer) {
+    const uint64_t now_window = now_ps() / window_ps_;
+    if (now_window > 2) write_before(now_window - 2);
   }
-  if (have_previous && (previous + 1) * window_ps_ <= end_ps) zero_at(previous + 1);
 }
 
-}  // namespace vp
+void WindowedActivity::write_zero(uint64_t w) {
+  Tracer& t = *target_.tracer;
+  t.counter(target_.category, target_.track, target_.name + " bandwidth", ps_time(w * window_ps_),
+            {{"MBps", 0.0}});
+  t.counter(target_.category, target_.track, target_.name + " utilization", ps_time(w * window_ps_),
+            {{"busy", 0.0}});
+}
 
-namespace vp {
+void WindowedActivity::write_before(uint64_t below) {
+  if (below <= written_below_) return;
+  written_below_ = below;
+  Tracer& t = *target_.tracer;
+  const double window_s = static_cast<double>(window_ps_) * 1e-12;
+  while (!windows_.empty() && windows_.begin()->first < below) {
+    const auto [w, win] = *windows_.begin();
+    windows_.erase(windows_.begin());
+    if (!t.on(target_.category)) continue;
+    if (have_previous_ && w != previous_ + 1) write_zero(previous_ + 1);
+    t.counter(target_.category, target_.track, target_.name + " bandwidth", ps_time(w * window_ps_),
+              {{"MBps", win.bytes / window_s / 1e6}});
+    t.counter(target_.category, target_.track, target_.name + " utilization",
+              ps_time(w * window_ps_), {{"busy", win.busy_ps / static_cast<double>(window_ps_)}});
+    have_previous_ = true;
+    previous_ = w;
+  }
+}
+
+void WindowedActivity::emit(uint64_t end_ps) {
+  if (!target_.tracer) return;
+  write_before(UINT64_MAX);
+  if (target_.tracer->on(target_.category) && have_previous_ &&
+      (previous_ + 1) * window_ps_ <= end_ps)
+    write_zero(previous_ + 1);
+}
+
+void WindowedLevel::attach(Tracer& tracer, TraceCategory category, TraceTrack track,
+                           std::string name, const char* series) {
+  target_ = {&tracer, category, track, std::move(name)};
+  series_ = series;
+}
 
 void WindowedLevel::accumulate(uint64_t until_ps) {
   if (until_ps <= last_ps_) return;
@@ -62,25 +98,35 @@ void WindowedLevel::set(uint64_t at_ps, double level) {
   if (!recording_) return;
   accumulate(at_ps);
   level_ = level;
+  // Later changes only add to the window of at_ps and after.
+  if (target_.tracer) write_before(at_ps / window_ps_);
 }
 
-void WindowedLevel::emit(Tracer& tracer, TraceCategory category, TraceTrack track,
-                         const std::string& name, const char* series, uint64_t end_ps) {
-  accumulate(end_ps);
-  if (!tracer.on(category)) return;
-  bool have_previous = false;
-  uint64_t previous = 0;
-  for (const auto& [w, area] : area_) {
-    if (have_previous && w != previous + 1) {
-      tracer.counter(category, track, name, ps_time((previous + 1) * window_ps_), {{series, 0.0}});
+void WindowedLevel::write_before(uint64_t below) {
+  Tracer& t = *target_.tracer;
+  while (!area_.empty() && area_.begin()->first < below) {
+    const auto [w, area] = *area_.begin();
+    area_.erase(area_.begin());
+    if (!t.on(target_.category)) continue;
+    if (have_previous_ && w != previous_ + 1) {
+      t.counter(target_.category, target_.track, target_.name,
+                ps_time((previous_ + 1) * window_ps_), {{series_, 0.0}});
     }
-    tracer.counter(category, track, name, ps_time(w * window_ps_),
-                   {{series, area / static_cast<double>(window_ps_)}});
-    have_previous = true;
-    previous = w;
+    t.counter(target_.category, target_.track, target_.name, ps_time(w * window_ps_),
+              {{series_, area / static_cast<double>(window_ps_)}});
+    have_previous_ = true;
+    previous_ = w;
   }
-  if (have_previous && (previous + 1) * window_ps_ <= end_ps) {
-    tracer.counter(category, track, name, ps_time((previous + 1) * window_ps_), {{series, 0.0}});
+}
+
+void WindowedLevel::emit(uint64_t end_ps) {
+  accumulate(end_ps);
+  if (!target_.tracer) return;
+  write_before(UINT64_MAX);
+  if (target_.tracer->on(target_.category) && have_previous_ &&
+      (previous_ + 1) * window_ps_ <= end_ps) {
+    target_.tracer->counter(target_.category, target_.track, target_.name,
+                            ps_time((previous_ + 1) * window_ps_), {{series_, 0.0}});
   }
 }
 

@@ -53,6 +53,8 @@ Ddr3Controller::Ddr3Controller(sc_core::sc_module_name name, const DdrConfig& co
       track_(tracer.track(basename(), "data bus")),
       activity_(counter_window.ps, tracer.on(TraceCategory::Memory)),
       queue_level_(counter_window.ps, tracer.on(TraceCategory::Memory)) {
+  activity_.attach(tracer, TraceCategory::Memory, track_, "ddr");
+  queue_level_.attach(tracer, TraceCategory::Memory, track_, "ddr queue depth", "requests");
   socket.register_nb_transport_fw(this, &Ddr3Controller::nb_transport_fw);
   socket.register_b_transport(this, &Ddr3Controller::b_transport);
   socket.register_transport_dbg(this, &Ddr3Controller::transport_dbg);
@@ -427,9 +429,8 @@ bool Ddr3Controller::get_direct_mem_ptr(int, tlm::tlm_generic_payload&, tlm::tlm
 
 void Ddr3Controller::finish(const sc_core::sc_time& end) {
   device_.refresh_until(clock_.edge_at_or_before(end));
-  activity_.emit(tracer_, TraceCategory::Memory, track_, "ddr", to_ps(end));
-  queue_level_.emit(tracer_, TraceCategory::Memory, track_, "ddr queue depth", "requests",
-                    to_ps(end));
+  activity_.emit(to_ps(end));
+  queue_level_.emit(to_ps(end));
 }
 
 }  // namespace vp

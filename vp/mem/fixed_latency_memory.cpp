@@ -26,6 +26,7 @@ FixedLatencyMemory::FixedLatencyMemory(sc_core::sc_module_name name, const DdrCo
       tracer_(tracer),
       track_(tracer.track(basename(), "data bus")),
       activity_(counter_window.ps, tracer.on(TraceCategory::Memory)) {
+  activity_.attach(tracer, TraceCategory::Memory, track_, "ddr");
   socket.register_b_transport(this, &FixedLatencyMemory::b_transport);
   socket.register_nb_transport_fw(this, &FixedLatencyMemory::nb_transport_fw);
   socket.register_transport_dbg(this, &FixedLatencyMemory::transport_dbg);
@@ -132,7 +133,7 @@ bool FixedLatencyMemory::get_direct_mem_ptr(int, tlm::tlm_generic_payload&, tlm:
 }
 
 void FixedLatencyMemory::finish_trace(const sc_core::sc_time& end) {
-  activity_.emit(tracer_, TraceCategory::Memory, track_, "ddr", to_ps(end));
+  activity_.emit(to_ps(end));
 }
 
 }  // namespace vp

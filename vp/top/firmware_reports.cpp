@@ -1,7 +1,10 @@
 #include "firmware_reports.h"
 
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <stdexcept>
+#include <tuple>
 #include <vector>
 
 #include "ip/fast_brief/model.h"
@@ -22,6 +25,17 @@ FirmwareReports::FirmwareReports(FrameTable& frames, uint64_t ddr_base, uint64_t
       dump_features_(dump_features),
       dump_tracks_(dump_tracks),
       output_dir_(std::move(output_dir)) {
+  if (dump_tracks_ && !output_dir_.empty()) {
+    for (auto [dump, name, header] :
+         {std::tuple{&tracks_, "tracks.csv", "frame,track,x,y,distance\n"},
+          std::tuple{&correlations_, "correlations.csv", "frame,slot,valid,distance,x,y\n"}}) {
+      dump->path = output_dir_ / name;
+      dump->out.open(dump->path, std::ios::binary);
+      dump->out << header;
+      if (!dump->out)
+        throw std::runtime_error(dump->path.string() + ": cannot write: " + std::strerror(errno));
+    }
+  }
   if (has_vision_ip) {
     pose_column_ = frames.add_time_column("t_pose_ns", true);
     processed_column_ = frames.add_count_column("processed");
@@ -96,15 +110,18 @@ std::string FirmwareReports::take_track_report(const SimControl::Report& r) {
     if (tracks) {
       simctrl_track t;
       std::memcpy(&t, p, sizeof t);
-      tracks_csv_ += std::to_string(r.frame) + "," + std::to_string(t.track) + "," +
-                     std::to_string(t.x) + "," + std::to_string(t.y) + "," +
-                     std::to_string(t.distance) + "\n";
+      if (tracks_.out.is_open())
+        tracks_.out << std::to_string(r.frame) + "," + std::to_string(t.track) + "," +
+                           std::to_string(t.x) + "," + std::to_string(t.y) + "," +
+                           std::to_string(t.distance) + "\n";
     } else {
       simctrl_correlation c;
       std::memcpy(&c, p, sizeof c);
-      correlations_csv_ += std::to_string(r.frame) + "," + std::to_string(c.slot) + "," +
-                           std::to_string(c.valid ? 1 : 0) + "," + std::to_string(c.distance) +
-                           "," + std::to_string(c.x) + "," + std::to_string(c.y) + "\n";
+      if (correlations_.out.is_open())
+        correlations_.out << std::to_string(r.frame) + "," + std::to_string(c.slot) + "," +
+                                 std::to_string(c.valid ? 1 : 0) + "," +
+                                 std::to_string(c.distance) + "," + std::to_string(c.x) + "," +
+                                 std::to_string(c.y) + "\n";
     }
   }
   return {};
@@ -124,10 +141,13 @@ std::string FirmwareReports::take_frame_done(const SimControl::FrameDone& f) {
   return {};
 }
 
-void FirmwareReports::write_dumps(const std::filesystem::path& dir) const {
-  if (!dump_tracks_) return;
-  write_text_file(dir / "tracks.csv", "frame,track,x,y,distance\n" + tracks_csv_);
-  write_text_file(dir / "correlations.csv", "frame,slot,valid,distance,x,y\n" + correlations_csv_);
+void FirmwareReports::finish_dumps() {
+  for (Dump* dump : {&tracks_, &correlations_}) {
+    if (!dump->out.is_open()) continue;
+    dump->out.close();
+    if (!dump->out)
+      throw std::runtime_error(dump->path.string() + ": cannot write: " + std::strerror(errno));
+  }
 }
 
 }  // namespace vp

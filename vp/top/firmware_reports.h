@@ -7,6 +7,7 @@
 #pragma once
 
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <string>
 
@@ -31,8 +32,11 @@ class FirmwareReports {
   // Each returns why the report cannot be taken (empty: taken).
   std::string take_report(const SimControl::Report& r);
   std::string take_frame_done(const SimControl::FrameDone& f);
-  // run.dump_tracks: tracks.csv and correlations.csv in `dir`.
-  void write_dumps(const std::filesystem::path& dir) const;
+  // run.dump_tracks: tracks.csv and correlations.csv in the output
+  // directory, written as the reports come (memory flat in run length);
+  // this completes them. Throws std::runtime_error naming a file it could
+  // not write.
+  void finish_dumps();
 
  private:
   std::string take_feature_report(const SimControl::Report& r);
@@ -46,8 +50,12 @@ class FirmwareReports {
   int pose_column_ = -1;  // t_pose_ns: the firmware has processed the frame
   int processed_column_ = -1, matches_column_ = -1;
   bool dump_features_, dump_tracks_;
-  std::string tracks_csv_, correlations_csv_;
   std::filesystem::path output_dir_;
+  struct Dump {
+    std::filesystem::path path;
+    std::ofstream out;
+  };
+  Dump tracks_, correlations_;  // open with dump_tracks and an output directory
 };
 
 }  // namespace vp

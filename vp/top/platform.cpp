@@ -256,8 +256,8 @@ void Platform::dump_symbols(const std::filesystem::path& dir) {
   }
 }
 
-void Platform::write_dumps(const std::filesystem::path& dir) const {
-  if (reports_) reports_->write_dumps(dir);
+void Platform::finish_dumps() {
+  if (reports_) reports_->finish_dumps();
 }
 
 void Platform::debug_read(uint64_t address, uint8_t* data, unsigned length) {

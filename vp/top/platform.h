@@ -56,8 +56,9 @@ class Platform : public sc_core::sc_module, private PlatformContext {
   std::string console_text() const { return uart ? uart->text() : std::string(); }
   // software.dump_symbols: each symbol's bytes, as they are in memory now, to DIR/NAME.bin.
   void dump_symbols(const std::filesystem::path& dir);
-  // run.dump_tracks: tracks.csv in `dir`.
-  void write_dumps(const std::filesystem::path& dir) const;
+  // run.dump_tracks: completes tracks.csv and correlations.csv, written
+  // into the output directory as the firmware reports them.
+  void finish_dumps();
 
   Interconnect bus;
   GroundTruthRecorder truth;

@@ -149,7 +149,7 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
     // The firmware's UART output (empty without a CPU).
     write_text_file(dir->file("console.log"), platform ? platform->console_text() : "");
     if (platform) platform->dump_symbols(dir->file("symbols"));
-    if (platform) platform->write_dumps(dir->file("."));
+    if (platform) platform->finish_dumps();
   };
 
   try {

@@ -247,23 +247,32 @@ int main(void) {
         }
         /* Behind the camera with frames to drop: this search read pixels of a
          * later frame, so its results are not this frame's. Drop it as a late
-         * frame and go on from the newest (the tracks stay where they were). */
+         * frame and go on from the newest. The tracks stay where they were
+         * but count a miss each, and one missed more than max_misses times in
+         * a row goes: windows grown too large for the CPU end in fresh
+         * tracks, with small windows, instead of in overrun after overrun. */
         printf("track: frame %u overwritten during its search: dropped\n", frame);
         frame_done(frame, 0, 0);
         ++skipped;
         next_unreported = frame + 1;
+        const unsigned searched_late = track_count;
+        unsigned kept = 0;
+        for (unsigned i = 0; i < track_count; ++i)
+          if (++tracks[i].misses <= max_misses) tracks[kept++] = tracks[i];
+        track_count = kept;
         /* Every search overrun, over and over: no frame would ever be done. */
         if (++overruns_in_a_row == MAX_OVERRUNS_IN_A_ROW) {
           printf(
               "track: %u searches in a row (%u tracks, window %u) outlasted the VDMA ring of %u "
               "frames: the CPU cannot keep up with this camera (lower camera.fps or "
               "software.track.window)\n",
-              MAX_OVERRUNS_IN_A_ROW, track_count, window, FRAME_BUFFERS);
+              MAX_OVERRUNS_IN_A_ROW, searched_late, window, FRAME_BUFFERS);
           return 1;
         }
         continue;
       }
-      overruns_in_a_row = 0;
+      /* A search done in time (a frame with no tracks searched nothing). */
+      if (track_count > 0) overruns_in_a_row = 0;
     }
 
     const unsigned searched = track_count;

@@ -49,6 +49,7 @@ slamvp_test_binary(slamvp_model_tests model
   unit/test_image_sources.cpp
   unit/test_vdma.cpp
   unit/test_fast_brief_core.cpp
+  unit/test_hoofr_extract_core.cpp
   unit/test_fast_brief_model.cpp
   unit/test_correlator_core.cpp
   unit/test_correlator_model.cpp
@@ -62,7 +63,8 @@ slamvp_test_binary(slamvp_model_tests model
   unit/test_tracemark.cpp
   support/process.cpp
 )
-target_link_libraries(slamvp_model_tests PRIVATE slamvp_core GTest::gtest slamvp_warnings)
+target_link_libraries(slamvp_model_tests PRIVATE slamvp_core hoofr_extract_core GTest::gtest
+                                                 slamvp_warnings)
 
 # The command line, run as a user runs it: exit codes, messages, run directories.
 slamvp_test_binary(slamvp_cli_tests cli

@@ -1,6 +1,6 @@
 include(GoogleTest)
 
-# Scenario layer and units: plain GoogleTest, no SystemC.
+#Scenario layer and units : plain GoogleTest, no SystemC.
 add_executable(slamvp_config_tests
   unit/test_units.cpp
   unit/test_scenario.cpp
@@ -9,9 +9,9 @@ target_link_libraries(slamvp_config_tests PRIVATE slamvp_scenario GTest::gtest_m
 target_compile_definitions(slamvp_config_tests PRIVATE SLAMVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(slamvp_config_tests TEST_PREFIX "config." DISCOVERY_TIMEOUT 30)
 
-# A test binary that runs the command line or builds models: it knows where
-# the slamvp binary, the sources and its scratch space are, and waits for the
-# platform and the firmware to be built. `prefix` names its tests under ctest.
+#A test binary that runs the command line or builds models : it knows where
+#the slamvp binary, the sources and its scratch space are, and waits for the
+#platform and the firmware to be built. `prefix` names its tests under ctest.
 function(slamvp_test_binary name prefix)
   add_executable(${name} ${ARGN})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
@@ -25,9 +25,9 @@ function(slamvp_test_binary name prefix)
                        PROPERTIES ENVIRONMENT "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1")
 endfunction()
 
-# Component models: libsystemc provides main() and calls sc_main, which runs
-# the tests. SystemC allows one elaboration per process, so every test runs
-# in a process of its own (gtest_discover_tests does that under ctest).
+#Component models : libsystemc provides main() and calls sc_main, which runs
+#the tests.SystemC allows one elaboration per process, so every test runs
+#in a process of its own(gtest_discover_tests does that under ctest).
 slamvp_test_binary(slamvp_model_tests model
   support/sc_main.cpp
   unit/test_clock.cpp
@@ -50,6 +50,7 @@ slamvp_test_binary(slamvp_model_tests model
   unit/test_vdma.cpp
   unit/test_fast_brief_core.cpp
   unit/test_hoofr_extract_core.cpp
+  unit/test_hoofr_match_core.cpp
   unit/test_fast_brief_model.cpp
   unit/test_correlator_core.cpp
   unit/test_correlator_model.cpp
@@ -63,10 +64,10 @@ slamvp_test_binary(slamvp_model_tests model
   unit/test_tracemark.cpp
   support/process.cpp
 )
-target_link_libraries(slamvp_model_tests PRIVATE slamvp_core hoofr_extract_core GTest::gtest
+target_link_libraries(slamvp_model_tests PRIVATE slamvp_core hoofr_extract_core hoofr_match_core GTest::gtest
                                                  slamvp_warnings)
 
-# The command line, run as a user runs it: exit codes, messages, run directories.
+#The command line, run as a user runs it : exit codes, messages, run directories.
 slamvp_test_binary(slamvp_cli_tests cli
   support/process.cpp
   integration/test_bad_scenarios.cpp
@@ -75,8 +76,8 @@ slamvp_test_binary(slamvp_cli_tests cli
 )
 target_link_libraries(slamvp_cli_tests PRIVATE slamvp_scenario GTest::gtest_main nlohmann_json::nlohmann_json slamvp_warnings)
 
-# The named scenarios run through the CLI, expected figures derived from
-# their parameters (needs the kernel's clock domains).
+#The named scenarios run through the CLI, expected figures derived from
+#their parameters(needs the kernel's clock domains).
 slamvp_test_binary(slamvp_contention_tests contention
   support/sc_main.cpp
   support/process.cpp
@@ -93,8 +94,8 @@ slamvp_test_binary(slamvp_contention_tests contention
 )
 target_link_libraries(slamvp_contention_tests PRIVATE slamvp_core GTest::gtest slamvp_warnings)
 
-# Golden outputs: every scenario for a few frames, every output file (but
-# metrics.json's host) equal to tests/golden/<scenario>/ (tests/golden/README.md).
+#Golden outputs : every scenario for a few frames, every output file(but
+#metrics.json's host) equal to tests/golden/<scenario>/ (tests/golden/README.md).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 file(GLOB SLAMVP_SCENARIOS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
 foreach(scenario_file ${SLAMVP_SCENARIOS})

@@ -21,3 +21,7 @@ set_target_properties(slamvp_bench_fast_brief PROPERTIES RUNTIME_OUTPUT_DIRECTOR
 add_executable(slamvp_bench_correlator bench_correlator.cpp bench_main.cpp)
 target_link_libraries(slamvp_bench_correlator PRIVATE slamvp_core correlator_core benchmark::benchmark slamvp_warnings)
 set_target_properties(slamvp_bench_correlator PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+add_executable(slamvp_bench_hoofr bench_hoofr.cpp bench_main.cpp)
+target_link_libraries(slamvp_bench_hoofr PRIVATE slamvp_core hoofr_extract_core hoofr_match_core benchmark::benchmark slamvp_warnings)
+set_target_properties(slamvp_bench_hoofr PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -15,6 +15,8 @@ uint64_t now_ps() {
 
 void WindowedActivity::attach(Tracer& tracer, TraceCategory category, TraceTrack track,
                               std::string name) {
+  bandwidth_name_ = name + " bandwidth";
+  utilization_name_ = name + " utilization";
   target_ = {&tracer, category, track, std::move(name)};
 }
 
@@ -43,9 +45,9 @@ void WindowedActivity::add(uint64_t start_ps, uint64_t end_ps, uint64_t bytes) {
 
 void WindowedActivity::write_zero(uint64_t w) {
   Tracer& t = *target_.tracer;
-  t.counter(target_.category, target_.track, target_.name + " bandwidth", ps_time(w * window_ps_),
+  t.counter(target_.category, target_.track, bandwidth_name_, ps_time(w * window_ps_),
             {{"MBps", 0.0}});
-  t.counter(target_.category, target_.track, target_.name + " utilization", ps_time(w * window_ps_),
+  t.counter(target_.category, target_.track, utilization_name_, ps_time(w * window_ps_),
             {{"busy", 0.0}});
 }
 
@@ -59,10 +61,10 @@ void WindowedActivity::write_before(uint64_t below) {
     windows_.erase(windows_.begin());
     if (!t.on(target_.category)) continue;
     if (have_previous_ && w != previous_ + 1) write_zero(previous_ + 1);
-    t.counter(target_.category, target_.track, target_.name + " bandwidth", ps_time(w * window_ps_),
+    t.counter(target_.category, target_.track, bandwidth_name_, ps_time(w * window_ps_),
               {{"MBps", win.bytes / window_s / 1e6}});
-    t.counter(target_.category, target_.track, target_.name + " utilization",
-              ps_time(w * window_ps_), {{"busy", win.busy_ps / static_cast<double>(window_ps_)}});
+    t.counter(target_.category, target_.track, utilization_name_, ps_time(w * window_ps_),
+              {{"busy", win.busy_ps / static_cast<double>(window_ps_)}});
     have_previous_ = true;
     previous_ = w;
   }

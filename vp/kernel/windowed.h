@@ -51,6 +51,7 @@ class WindowedActivity {
   uint64_t window_ps_;
   bool recording_;
   CounterTarget target_;
+  std::string bandwidth_name_, utilization_name_;  // the two counters, named once
   std::map<uint64_t, Window> windows_;
   uint64_t written_below_ = 0;  // windows below this index are in the trace
   bool have_previous_ = false;

@@ -22,6 +22,12 @@ int Grid::cell_of(int x, int y) const {
   return cy * cells_x + cx;
 }
 
+int Grid::row_begin(int cy) const {
+  // The first y with (y - border) * cells_y / (height - 2 * border) >= cy.
+  const int rows = height - 2 * border;
+  return border + (cy * rows + cells_y - 1) / cells_y;
+}
+
 std::string grid_problem(int width, int height, const Config& c) {
   const int w = width - 2 * c.border, h = height - 2 * c.border;
   if (w < c.cells_x || h < c.cells_y) {
@@ -52,16 +58,27 @@ int64_t hessian_response(const ImageView& image, int x, int y) {
   return dxx * dyy - dxy * dxy;
 }
 
-Integral::Integral(const ImageView& image) : width(image.width), height(image.height) {
+Integral::Integral(int w, int h) : width(w), height(h) {
   sums.assign(static_cast<size_t>(width + 1) * static_cast<size_t>(height + 1), 0);
+}
+
+Integral::Integral(const ImageView& image) : Integral(image.width, image.height) {
+  fill_rows(image, height);
+}
+
+void Integral::fill_rows(const ImageView& image, int rows) {
   const size_t row = static_cast<size_t>(width) + 1;
-  for (int y = 0; y < height; ++y) {
+  for (int y = rows_filled; y < std::min(rows, height); ++y) {
     uint32_t line = 0;
+    const uint8_t* pixels = image.data + static_cast<size_t>(y) * image.stride;
+    uint32_t* above = &sums[static_cast<size_t>(y) * row];
+    uint32_t* here = above + row;
     for (int x = 0; x < width; ++x) {
-      line += image.at(x, y);
-      sums[(y + 1) * row + (x + 1)] = sums[y * row + (x + 1)] + line;
+      line += pixels[x];
+      here[x + 1] = above[x + 1] + line;
     }
   }
+  rows_filled = std::max(rows_filled, std::min(rows, height));
 }
 
 uint32_t Integral::box(int x0, int y0, int x1, int y1) const {
@@ -87,24 +104,29 @@ Descriptor retina_descriptor(const Integral& integral, int x, int y) {
   return d;
 }
 
-std::vector<Keypoint> extract(const ImageView& image, const Config& config,
-                              std::vector<uint32_t>* cell_start) {
-  const Grid grid = grid_of(image.width, image.height, config);
+void extract_cell_row(const ImageView& image, const Integral& integral, const Grid& grid,
+                      const Config& config, int cy, std::vector<Keypoint>& out,
+                      CellRowCounts* counts) {
   // Bucketing: each cell's first per_cell corners in raster order.
-  std::vector<std::vector<Keypoint>> cells(static_cast<size_t>(grid.cells()));
-  for (int y = config.border; y < image.height - config.border; ++y) {
-    for (int x = config.border; x < image.width - config.border; ++x) {
+  std::vector<std::vector<Keypoint>> cells(static_cast<size_t>(grid.cells_x));
+  CellRowCounts found;
+  std::vector<bool> full(static_cast<size_t>(grid.cells_x), false);
+  for (int y = grid.row_begin(cy); y < grid.row_end(cy); ++y) {
+    for (int x = grid.border; x < grid.width - grid.border; ++x) {
       if (fast_brief::fast_score(image, x, y) < config.threshold) continue;
+      ++found.corners;
       const int c = grid.cell_of(x, y);
-      std::vector<Keypoint>& cell = cells[static_cast<size_t>(c)];
-      if (static_cast<int>(cell.size()) >= config.per_cell) continue;
+      std::vector<Keypoint>& cell = cells[static_cast<size_t>(c % grid.cells_x)];
+      if (static_cast<int>(cell.size()) >= config.per_cell) {
+        full[static_cast<size_t>(c % grid.cells_x)] = true;
+        continue;
+      }
       cell.push_back(Keypoint{x, y, c, hessian_response(image, x, y), {}});
     }
   }
-  const Integral integral(image);
-  std::vector<Keypoint> out;
-  if (cell_start) cell_start->assign(1, 0);
-  for (std::vector<Keypoint>& cell : cells) {
+  for (size_t c = 0; c < cells.size(); ++c) {
+    std::vector<Keypoint>& cell = cells[c];
+    found.full_cells += full[c];
     // Top-K by response; equal responses: the earlier in raster order.
     if (static_cast<int>(cell.size()) > config.top_k) {
       std::vector<Keypoint> ranked = cell;
@@ -121,7 +143,21 @@ std::vector<Keypoint> extract(const ImageView& image, const Config& config,
       k.descriptor = retina_descriptor(integral, k.x, k.y);
       out.push_back(k);
     }
-    if (cell_start) cell_start->push_back(static_cast<uint32_t>(out.size()));
+  }
+  if (counts) *counts = found;
+}
+
+std::vector<Keypoint> extract(const ImageView& image, const Config& config,
+                              std::vector<uint32_t>* cell_start) {
+  const Grid grid = grid_of(image.width, image.height, config);
+  const Integral integral(image);
+  std::vector<Keypoint> out;
+  for (int cy = 0; cy < grid.cells_y; ++cy)
+    extract_cell_row(image, integral, grid, config, cy, out);
+  if (cell_start) {
+    cell_start->assign(static_cast<size_t>(grid.cells()) + 1, 0);
+    for (const Keypoint& k : out) ++(*cell_start)[static_cast<size_t>(k.cell) + 1];
+    for (size_t c = 1; c < cell_start->size(); ++c) (*cell_start)[c] += (*cell_start)[c - 1];
   }
   return out;
 }

@@ -30,6 +30,9 @@ struct Grid {
   int border, cells_x, cells_y, width, height;
   int cell_of(int x, int y) const;  // cy * cells_x + cx; -1 outside the region
   int cells() const { return cells_x * cells_y; }
+  // The image rows of cell row cy: [row_begin(cy), row_end(cy)).
+  int row_begin(int cy) const;
+  int row_end(int cy) const { return row_begin(cy + 1); }
 };
 // Why an image of this size cannot be bucketed (each cell at least a pixel
 // wide and high), or "".
@@ -45,8 +48,12 @@ using Descriptor = std::array<uint8_t, 32>;
 // (x, y), (width + 1) x (height + 1) entries.
 struct Integral {
   int width = 0, height = 0;
+  int rows_filled = 0;  // image rows summed so far (fill_rows)
   std::vector<uint32_t> sums;
-  explicit Integral(const ImageView& image);
+  explicit Integral(const ImageView& image);  // every row
+  Integral(int width, int height);            // none yet
+  // Sums the image rows [rows_filled, rows) (a stream adds rows as they arrive).
+  void fill_rows(const ImageView& image, int rows);
   uint32_t box(int x0, int y0, int x1, int y1) const;  // pixels [x0, x1] x [y0, y1]
 };
 // The retina descriptor at (x, y), which must lie `border` inside the image:
@@ -64,6 +71,24 @@ struct Keypoint {
            descriptor == o.descriptor;
   }
 };
+
+// The farthest a keypoint's inputs reach from it, in rows or columns: the
+// descriptor's outer boxes (ring 0: 20 px out, half-size 10). FAST and the
+// Hessian reach 3.
+constexpr int kDescriptorReach = 30;
+
+// What a cell row's extraction found besides its keypoints.
+struct CellRowCounts {
+  uint32_t corners = 0;     // FAST corners in the row's cells
+  uint32_t full_cells = 0;  // cells that found more than per_cell corners (the rest dropped)
+};
+
+// The keypoints of cell row cy, appended to `out` in extract's order. Needs
+// the image's rows up to grid.row_end(cy) - 1 + kDescriptorReach, and the
+// integral of those rows.
+void extract_cell_row(const ImageView& image, const Integral& integral, const Grid& grid,
+                      const Config& config, int cy, std::vector<Keypoint>& out,
+                      CellRowCounts* counts = nullptr);
 
 // The frame's keypoints, cell by cell in raster order of the cells, within a
 // cell in raster order. `cell_start` (if given) gets cells() + 1 offsets:

@@ -171,6 +171,32 @@ TEST(HoofrExtractCore, CellsKeepTheirFirstCornersAndBucketTheRegionByTheRule) {
   EXPECT_EQ(hoofr::grid_problem(86, 76, {}), "");
 }
 
+TEST(HoofrExtractCore, CellRowBoundsIntegralRowsAndReachAreWhatAStreamNeeds) {
+  // Each cell row's rows are exactly those the cell rule puts in it, at
+  // every data-set size; the integral filled a few rows at a time equals the
+  // whole one; no retina box reaches past kDescriptorReach (and one reaches it).
+  for (const auto& [w, h] : {std::pair{640, 480}, {752, 480}, {1241, 376}, {1280, 720}, {86, 76}}) {
+    const hoofr::Grid g = hoofr::grid_of(w, h, {});
+    EXPECT_EQ(g.row_begin(0), 31);
+    EXPECT_EQ(g.row_end(g.cells_y - 1), h - 31);
+    for (int cy = 0; cy < g.cells_y; ++cy) {
+      EXPECT_LT(g.row_begin(cy), g.row_end(cy));
+      for (int y = g.row_begin(cy); y < g.row_end(cy); ++y)
+        EXPECT_EQ(g.cell_of(31, y) / g.cells_x, cy) << w << "x" << h << " row " << y;
+    }
+  }
+  const cv::Mat grey = synthetic_frame(3, 640, 480);
+  const hoofr::Integral whole(view(grey));
+  hoofr::Integral streamed(640, 480);
+  for (int rows = 7; rows < 480 + 7; rows += 7) streamed.fill_rows(view(grey), rows);
+  EXPECT_EQ(streamed.rows_filled, 480);
+  EXPECT_EQ(streamed.sums, whole.sums);
+  int reach = 0;
+  for (const auto& p : hoofr_retina_points)
+    reach = std::max({reach, std::abs(p[0]) + p[2], std::abs(p[1]) + p[2]});
+  EXPECT_EQ(reach, hoofr::kDescriptorReach);
+}
+
 TEST(HoofrExtractCore, TheHessianNeedsSixtyFourBits) {
   // A bright pixel on black: Dxx = Dyy = 255 * (-4) * 20 = -20400 at the
   // centre and Dxy = 0 (the kernels of README.md "Hessian"). A dark 3x3 blob

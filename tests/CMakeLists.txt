@@ -50,6 +50,7 @@ slamvp_test_binary(slamvp_model_tests model
   unit/test_vdma.cpp
   unit/test_fast_brief_core.cpp
   unit/test_hoofr_extract_core.cpp
+  unit/test_hoofr_extract_model.cpp
   unit/test_hoofr_match_core.cpp
   unit/test_fast_brief_model.cpp
   unit/test_correlator_core.cpp

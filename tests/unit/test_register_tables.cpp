@@ -12,6 +12,7 @@
 
 #include "ip/correlator/model.h"
 #include "ip/fast_brief/model.h"
+#include "ip/hoofr_extract/model.h"
 #include "tests/support/services.h"
 #include "vp/periph/axi_dma/axi_dma.h"
 #include "vp/periph/gic/gic.h"
@@ -65,6 +66,11 @@ const Documented kDevices[] = {
      [](const vp::Services& s) {
        return std::make_unique<vp::CorrelatorIp>("correlator", s, vp::CorrelatorConfig{},
                                                  vp::CameraConfig{});
+     }},
+    {"hoofr_extract", "ip/hoofr_extract/README.md",
+     [](const vp::Services& s) {
+       return std::make_unique<vp::HoofrExtractIp>("hoofr_extract", s, vp::HoofrExtractConfig{},
+                                                   vp::CameraConfig{});
      }},
 };
 

@@ -42,7 +42,8 @@
   D(VDMA, "vdma", 0x43000000u, 0x10000u, 4, SLAMVP_NO_IRQ, "AXI VDMA, write channel (S2MM)") \
   D(FAST_BRIEF, "fast_brief", 0x43C00000u, 0x10000u, 7, SLAMVP_NO_IRQ,                       \
     "FAST + BRIEF extractor (a custom AXI4-Lite IP)")                                        \
-  D(CORRELATOR, "correlator", 0x43C10000u, 0x10000u, 8, SLAMVP_NO_IRQ, "BRIEF correlator")
+  D(CORRELATOR, "correlator", 0x43C10000u, 0x10000u, 8, SLAMVP_NO_IRQ, "BRIEF correlator")   \
+  D(HOOFR_EXTRACT, "hoofr_extract", 0x43C20000u, 0x10000u, 9, SLAMVP_NO_IRQ, "HOOFR extractor")
 
 /* The firmware's constants, from the table: SLAMVP_<ID>_BASE, SLAMVP_<ID>_SIZE,
  * SLAMVP_IRQ_<ID> (its first interrupt) and SLAMVP_IRQ_<ID>_2 (its second). */

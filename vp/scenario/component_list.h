@@ -9,4 +9,5 @@
   C(vdma)                    \
   C(dma)                     \
   C(fast_brief)              \
-  C(correlator)
+  C(correlator)              \
+  C(hoofr_extract)

@@ -142,6 +142,17 @@ ips:  # the vision IPs in the programmable logic
     popcount: "lut6"  # 128-bit popcount: adder_tree (7 stages, 150.921 MHz), lut6 (5 stages, 160.436 MHz), bram (3 stages, 140 MHz)
     scheduler: false  # let a core serve several windows that share no row (more slots than cores)
     allow_overclock: false  # a pixel clock above the popcount's fmax is a warning instead of an error
+  hoofr_extract:  # the HOOFR extractor IP (seed 000)
+    enabled: false  # put the HOOFR extractor IP in the platform (camera stream in, records into the AXI DMA's S2MM channel)
+    threshold: 7  # FAST threshold t (THRESHOLD's reset value)
+    cells_x: 24  # cell columns of the bucketing grid
+    cells_y: 14  # cell rows of the bucketing grid
+    border: 31  # pixels left out on every side (the descriptor's boxes reach 30 out, the integral one more)
+    per_cell: 10  # corners a cell keeps, the first in raster order (its keypoint buffer slots)
+    top_k: 10  # keypoints a cell keeps, the highest Hessian responses (TOP_K's reset value)
+    max_keypoints: 3360  # keypoints sent per frame at most; later ones are dropped (MAX_KEYPOINTS's reset value)
+    pipeline_latency: 17  # pixel clocks from a cell row's last decision to its records in the buffer
+    record_buffer: 24 KiB  # the keypoint record buffer in front of the stream (the output FIFO)
 camera:  # the camera's video timing
   timing: "vga"  # where h_total, v_total and pclk_hz come from when not given: a VESA/CEA-861 preset (which also fixes width and height), cvt_rb (CVT reduced blanking for width x height at fps, or 60 Hz), custom (the keys' own defaults), or auto (the preset of that size if there is one, else cvt_rb; all three given: custom)
   width: 640  # active pixels per line

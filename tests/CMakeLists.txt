@@ -52,6 +52,7 @@ slamvp_test_binary(slamvp_model_tests model
   unit/test_hoofr_extract_core.cpp
   unit/test_hoofr_extract_model.cpp
   unit/test_hoofr_match_core.cpp
+  unit/test_hoofr_match_model.cpp
   unit/test_fast_brief_model.cpp
   unit/test_correlator_core.cpp
   unit/test_correlator_model.cpp

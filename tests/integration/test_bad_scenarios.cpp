@@ -366,6 +366,13 @@ const BadCase kCases[] = {
      "camera.width",
      "the HOOFR extractor's cells: 80x480 leaves 18x418 pixels inside the 31-pixel border, fewer "
      "than the 24x14 cells"},
+    {"hoofr_match_staging_below_a_full_row",
+     kHeader,
+     {"ips.hoofr_match.enabled=true", "ips.hoofr_match.staging=16 KiB"},
+     "--set ips.hoofr_match.staging=16 KiB",
+     "ips.hoofr_match.staging",
+     "16 KiB cannot hold a full cell row of queries and its three rows of candidates (4 x 24 "
+     "cells x 10 keypoints x 32 bytes = 30720 bytes)"},
     {"correlator_above_its_fmax",
      kHeader,
      {"ips.correlator.enabled=true", "camera.pclk_hz=155 MHz",

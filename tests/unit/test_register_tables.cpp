@@ -13,6 +13,7 @@
 #include "ip/correlator/model.h"
 #include "ip/fast_brief/model.h"
 #include "ip/hoofr_extract/model.h"
+#include "ip/hoofr_match/model.h"
 #include "tests/support/services.h"
 #include "vp/periph/axi_dma/axi_dma.h"
 #include "vp/periph/gic/gic.h"
@@ -71,6 +72,10 @@ const Documented kDevices[] = {
      [](const vp::Services& s) {
        return std::make_unique<vp::HoofrExtractIp>("hoofr_extract", s, vp::HoofrExtractConfig{},
                                                    vp::CameraConfig{});
+     }},
+    {"hoofr_match", "ip/hoofr_match/README.md",
+     [](const vp::Services& s) {
+       return std::make_unique<vp::HoofrMatchIp>("hoofr_match", s, vp::HoofrMatchConfig{}, 8);
      }},
 };
 

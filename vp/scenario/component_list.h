@@ -10,4 +10,5 @@
   C(dma)                     \
   C(fast_brief)              \
   C(correlator)              \
-  C(hoofr_extract)
+  C(hoofr_extract)           \
+  C(hoofr_match)

@@ -153,6 +153,16 @@ ips:  # the vision IPs in the programmable logic
     max_keypoints: 3360  # keypoints sent per frame at most; later ones are dropped (MAX_KEYPOINTS's reset value)
     pipeline_latency: 17  # pixel clocks from a cell row's last decision to its records in the buffer
     record_buffer: 24 KiB  # the keypoint record buffer in front of the stream (the output FIFO)
+  hoofr_match:  # the HOOFR matcher IP (seed 000)
+    enabled: false  # put the HOOFR matcher IP in the platform (its AXI master reads keypoint tables and writes results)
+    port: "hp3"  # the bus port (platform.bus.ports.N.name) its AXI master drives
+    clock: 150 MHz  # the matcher's clock: lanes and AXI master
+    lanes: 4  # matching lanes, each a share of the queries and one 256-bit XOR + popcount per clock
+    staging: 64 KiB  # on-chip buffer of a pass's descriptors (queries and their candidate cell rows)
+    max_burst_beats: 16  # longest burst, in data beats
+    outstanding: 8  # transactions in flight at most
+    query_setup_cycles: 1  # clocks a lane spends per query before its first comparison
+    pipeline_depth: 4  # clocks from a lane's last comparison to its result (XOR, popcount, compare)
 camera:  # the camera's video timing
   timing: "cvt_rb"  # where h_total, v_total and pclk_hz come from when not given: a VESA/CEA-861 preset (which also fixes width and height), cvt_rb (CVT reduced blanking for width x height at fps, or 60 Hz), custom (the keys' own defaults), or auto (the preset of that size if there is one, else cvt_rb; all three given: custom)
   width: 1241  # active pixels per line

@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(slamvp VERSION 0.1.0 LANGUAGES CXX)
+project(slamvp VERSION 0.1.0 LANGUAGES C CXX)
 
 # SystemC 2.3.4 on Debian is built as C++17; other standards fail to link.
 set(CMAKE_CXX_STANDARD 17)

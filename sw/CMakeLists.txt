@@ -12,11 +12,13 @@ add_library(bsp STATIC bsp/startup.S bsp/uart.c bsp/syscalls.c bsp/trace.c bsp/g
             bsp/platform.c)
 target_include_directories(bsp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bsp ${SLAMVP_ROOT}/vp/periph)
 # Drivers for the platform's DMA engines and IPs (register maps from vp/periph and ip/).
-add_library(drivers STATIC drivers/vdma.c drivers/dma.c drivers/fast_brief.c drivers/correlator.c)
+add_library(drivers STATIC drivers/vdma.c drivers/dma.c drivers/fast_brief.c drivers/correlator.c
+            drivers/hoofr_extract.c drivers/hoofr_match.c)
 target_include_directories(drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/drivers ${SLAMVP_ROOT}/ip)
 target_link_libraries(drivers PUBLIC bsp)
 # The vision algorithms on the CPU, the IPs' software twins (tables from ip/).
-add_library(vision STATIC vision/fast_brief_sw.c vision/correlator_sw.c)
+add_library(vision STATIC vision/fast_brief_sw.c vision/correlator_sw.c vision/hoofr_extract_sw.c
+            vision/hoofr_match_sw.c)
 target_include_directories(vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/vision)
 target_link_libraries(vision PUBLIC drivers)
 
@@ -31,6 +33,6 @@ endfunction()
 
 # Each app is apps/NAME/main.c.
 foreach(app hello fault_unmapped timer_irq compute selftest exit_code memstress camera_frames
-            dma_test features bad_report track vga_capture)
+            dma_test features bad_report track vga_capture hoofr)
   slamvp_app(${app} apps/${app}/main.c)
 endforeach()

@@ -53,6 +53,7 @@ slamvp_test_binary(slamvp_model_tests model
   unit/test_hoofr_extract_model.cpp
   unit/test_hoofr_match_core.cpp
   unit/test_hoofr_match_model.cpp
+  unit/test_hoofr_sw.cpp
   unit/test_fast_brief_model.cpp
   unit/test_correlator_core.cpp
   unit/test_correlator_model.cpp
@@ -66,8 +67,16 @@ slamvp_test_binary(slamvp_model_tests model
   unit/test_tracemark.cpp
   support/process.cpp
 )
+# The firmware's software twins built for the host (plain C, as on the ARM),
+# so their tests compare them with the IP cores directly.
+add_library(slamvp_vision_host STATIC ${PROJECT_SOURCE_DIR}/sw/vision/fast_brief_sw.c
+            ${PROJECT_SOURCE_DIR}/sw/vision/hoofr_extract_sw.c
+            ${PROJECT_SOURCE_DIR}/sw/vision/hoofr_match_sw.c)
+target_include_directories(slamvp_vision_host PUBLIC ${PROJECT_SOURCE_DIR}/sw/vision
+                           ${PROJECT_SOURCE_DIR}/sw/drivers ${PROJECT_SOURCE_DIR}/ip)
+target_compile_options(slamvp_vision_host PRIVATE -Wall -Wextra -O2)
 target_link_libraries(slamvp_model_tests PRIVATE slamvp_core hoofr_extract_core hoofr_match_core GTest::gtest
-                                                 slamvp_warnings)
+                                                 slamvp_vision_host slamvp_warnings)
 
 #The command line, run as a user runs it : exit codes, messages, run directories.
 slamvp_test_binary(slamvp_cli_tests cli

@@ -43,6 +43,10 @@ class HoofrExtractIp : public Device, public VideoSink {
 
   void on_video(const VideoBeat& beat) override;
 
+  // frames.csv columns: the last keypoint of a frame in memory, and its keypoint count.
+  int time_column() const { return time_column_; }
+  int count_column() const { return count_column_; }
+
   // The raster position (x, y) at which cell row cy's last keypoint is
   // decided (its descriptor's last pixel): (width - border - 1 + reach,
   // row_end(cy) - 1 + reach).

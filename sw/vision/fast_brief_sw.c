@@ -43,6 +43,26 @@ static int score_of(const int d[16]) {
   return best - 1;
 }
 
+void fast_brief_sw_circle(int stride, int offset[16]) {
+  for (int k = 0; k < 16; ++k) offset[k] = circle_dy[k] * stride + circle_dx[k];
+}
+
+int fast_brief_sw_is_corner(const uint8_t* p, const int offset[16], int s, int t) {
+  const int v = p[0], hi = v + t, lo = v - t;
+  /* Any 9-arc holds two of the pixels 0, 4, 8, 12. */
+  const int a = p[3 * s], b = p[3], c = p[-3 * s], d = p[-3];
+  const int bright = (a > hi) + (b > hi) + (c > hi) + (d > hi);
+  const int dark = (a < lo) + (b < lo) + (c < lo) + (d < lo);
+  if (bright < 2 && dark < 2) return 0;
+  uint32_t bright_mask = 0, dark_mask = 0;
+  for (int k = 0; k < 16; ++k) {
+    const int q = p[offset[k]];
+    bright_mask |= (uint32_t)(q > hi) << k;
+    dark_mask |= (uint32_t)(q < lo) << k;
+  }
+  return arc_of_nine(bright_mask) || arc_of_nine(dark_mask);
+}
+
 static int clamp(int v, int lo, int hi) {
   return v < lo ? lo : v > hi ? hi : v;
 }
@@ -76,7 +96,7 @@ struct fast_brief_sw_result fast_brief_sw_extract(const uint8_t* image, unsigned
   const int t = config->threshold > 255 ? 255 : (int)config->threshold;
   if (w < 7 || h < 7) return result;
   int offset[16];
-  for (int k = 0; k < 16; ++k) offset[k] = circle_dy[k] * s + circle_dx[k];
+  fast_brief_sw_circle(s, offset);
   /* Scores: a corner's word is 0x100 | score, anything else 0. */
   memset(scratch, 0, (size_t)w * (size_t)h * sizeof *scratch);
   for (int y = 3; y < h - 3; ++y) {
@@ -84,20 +104,9 @@ struct fast_brief_sw_result fast_brief_sw_extract(const uint8_t* image, unsigned
     uint16_t* scores = scratch + y * w;
     for (int x = 3; x < w - 3; ++x) {
       const uint8_t* p = row + x;
-      const int v = p[0], hi = v + t, lo = v - t;
-      /* Any 9-arc holds two of the pixels 0, 4, 8, 12. */
-      const int a = p[3 * s], b = p[3], c = p[-3 * s], d = p[-3];
-      const int bright = (a > hi) + (b > hi) + (c > hi) + (d > hi);
-      const int dark = (a < lo) + (b < lo) + (c < lo) + (d < lo);
-      if (bright < 2 && dark < 2) continue;
+      if (!fast_brief_sw_is_corner(p, offset, s, t)) continue;
       int diff[16];
-      uint32_t bright_mask = 0, dark_mask = 0;
-      for (int k = 0; k < 16; ++k) {
-        diff[k] = v - p[offset[k]];
-        bright_mask |= (uint32_t)(-diff[k] > t) << k;
-        dark_mask |= (uint32_t)(diff[k] > t) << k;
-      }
-      if (!arc_of_nine(bright_mask) && !arc_of_nine(dark_mask)) continue;
+      for (int k = 0; k < 16; ++k) diff[k] = p[0] - p[offset[k]];
       scores[x] = (uint16_t)(0x100 | (unsigned)score_of(diff));
     }
   }

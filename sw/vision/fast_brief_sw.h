@@ -20,6 +20,12 @@ struct fast_brief_sw_result fast_brief_sw_extract(const uint8_t* image, unsigned
                                                   const struct fast_brief_config* config,
                                                   uint16_t* scratch, struct fast_brief_record* out);
 
+/* FAST-9/16 at threshold t for the pixel at `p`: 9 contiguous circle
+ * pixels all brighter than *p + t or all darker than *p - t. `offset`: the
+ * circle's 16 offsets for rows `stride` bytes apart (fast_brief_sw_circle). */
+void fast_brief_sw_circle(int stride, int offset[16]);
+int fast_brief_sw_is_corner(const uint8_t* p, const int offset[16], int stride, int t);
+
 /* The BRIEF-128 descriptor of pixel (x, y), patch pixels outside the image
  * read as the nearest edge pixel. */
 void fast_brief_sw_describe(const uint8_t* image, unsigned width, unsigned height, unsigned stride,

@@ -14,7 +14,7 @@ struct Bench : test::DeviceBench<vp::SimControl> {
   vp::SimControl& simctrl = device;
   Bench()
       : DeviceBench("simctrl", SIMCTRL_MAPPING_CORRELATE_SW,
-                    std::array<uint32_t, SIMCTRL_PARAMS>{20, 1, 12, 30, 3, 16},
+                    std::array<uint32_t, SIMCTRL_PARAMS>{20, 1, 12, 30, 3, 16, 64, 80},
                     std::array<uint32_t, SIMCTRL_PLATFORMS>{752, 480, SIMCTRL_FORMAT_GREY8, 20000,
                                                             0x02000000, 0x1E000000}) {}
 };
@@ -23,7 +23,7 @@ struct Bench : test::DeviceBench<vp::SimControl> {
 TEST(SimControl, RegistersFollowTheirTableWithTheScenariosSettings) {
   Bench b;
   std::map<uint32_t, uint32_t> settings{{SIMCTRL_MAPPING, SIMCTRL_MAPPING_CORRELATE_SW}};
-  const uint32_t params[] = {20, 1, 12, 30, 3, 16};
+  const uint32_t params[SIMCTRL_PARAMS] = {20, 1, 12, 30, 3, 16, 64, 80};
   for (unsigned i = 0; i < SIMCTRL_PARAMS; ++i) settings[SIMCTRL_PARAM(i)] = params[i];
   const uint32_t platform[] = {752, 480, SIMCTRL_FORMAT_GREY8, 20000, 0x02000000, 0x1E000000};
   for (unsigned i = 0; i < SIMCTRL_PLATFORMS; ++i) settings[SIMCTRL_PLATFORM(i)] = platform[i];
@@ -84,8 +84,9 @@ TEST(SimControl, FrameDoneGivesFramesCsvThePoseTimeAtTheFirmwaresWrite) {
   // with a vision IP is done then; a skipped one (FRAME_DONE 0) never is.
   Bench b;
   vp::FrameTable& frames = b.shared.frames;
-  vp::FirmwareReports reports(frames, 0, 1 << 20, [](uint64_t, uint8_t*, unsigned) {}, nullptr,
-                              true, false, false, {});
+  vp::FirmwareReports reports(frames, b.shared.stats, 0, 1 << 20,
+                              [](uint64_t, uint8_t*, unsigned) {}, nullptr, true, false, false, {},
+                              {});
   b.simctrl.on_frame_done = [&](const vp::SimControl::FrameDone& f) {
     return reports.take_frame_done(f);
   };
@@ -107,4 +108,41 @@ TEST(SimControl, FrameDoneGivesFramesCsvThePoseTimeAtTheFirmwaresWrite) {
   EXPECT_EQ(test::csv_cell(csv, 1, "processed"), "0");
   EXPECT_EQ(test::csv_cell(csv, 1, "t_done_ns"), "");
   EXPECT_EQ(frames.done_count(), 1u);
+}
+
+TEST(SimControl, AStageTakesTheTimeBetweenItsBeginAndEndWrites) {
+  // With the HOOFR IPs, a stage's duration (the CPU's local times of its
+  // two writes, their annotated delays included) goes to frames.csv's
+  // NAME_ns and metrics' stages.NAME_ms; an end without a begin, an unknown
+  // stage and a frame the camera has not started are refused.
+  Bench b;
+  vp::FrameTable& frames = b.shared.frames;
+  vp::FirmwareReports::Hoofr hoofr;
+  hoofr.enabled = true;
+  hoofr.cpu_hz = 666666667;
+  vp::FirmwareReports reports(frames, b.shared.stats, 0, 1 << 20,
+                              [](uint64_t, uint8_t*, unsigned) {}, nullptr, true, false, false,
+                              hoofr, {});
+  b.simctrl.on_stage = [&](const vp::SimControl::Stage& st) { return reports.take_stage(st); };
+  frames.start(0, sc_core::sc_time(1, sc_core::SC_US));
+  b.cpu.write(SIMCTRL_STAGE_BEGIN, SIMCTRL_STAGE_MATCH, sc_core::sc_time(1500, sc_core::SC_NS));
+  b.cpu.write(SIMCTRL_STAGE_FRAME, 0);
+  b.cpu.write(SIMCTRL_STAGE_END, SIMCTRL_STAGE_MATCH, sc_core::sc_time(4250, sc_core::SC_NS));
+  EXPECT_EQ(test::csv_cell(frames.csv(), 0, "match_ns"), "2750");
+  EXPECT_EQ(test::csv_cell(frames.csv(), 0, "extract_ns"), "");
+  const nlohmann::json j = b.shared.stats.to_json();
+  EXPECT_NEAR(j["stages"]["match_ms"]["mean"].get<double>(), 0.00275, 1e-12);
+  uint32_t v = SIMCTRL_STAGE_EXTRACT;
+  EXPECT_EQ(b.cpu.access(tlm::TLM_WRITE_COMMAND, SIMCTRL_STAGE_END, v),
+            tlm::TLM_GENERIC_ERROR_RESPONSE);
+  EXPECT_NE(b.cpu.reason.find("stage 0 ends without a begin"), std::string::npos) << b.cpu.reason;
+  v = SIMCTRL_STAGES;
+  EXPECT_EQ(b.cpu.access(tlm::TLM_WRITE_COMMAND, SIMCTRL_STAGE_BEGIN, v),
+            tlm::TLM_GENERIC_ERROR_RESPONSE);
+  b.cpu.write(SIMCTRL_STAGE_BEGIN, SIMCTRL_STAGE_EXTRACT);
+  b.cpu.write(SIMCTRL_STAGE_FRAME, 7);
+  v = SIMCTRL_STAGE_EXTRACT;
+  EXPECT_EQ(b.cpu.access(tlm::TLM_WRITE_COMMAND, SIMCTRL_STAGE_END, v),
+            tlm::TLM_GENERIC_ERROR_RESPONSE);
+  EXPECT_NE(b.cpu.reason.find("the camera has not started it"), std::string::npos) << b.cpu.reason;
 }

@@ -39,6 +39,12 @@ bool FrameTable::is_set(uint64_t frame, int column) const {
          it->second.times_ps[static_cast<size_t>(column)].has_value();
 }
 
+std::optional<uint64_t> FrameTable::since_start_ps(uint64_t frame, int column) const {
+  if (!is_set(frame, column) || !has_started(frame)) return std::nullopt;
+  const Row& r = rows_.at(frame);
+  return *r.times_ps[static_cast<size_t>(column)] - *r.start_ps;
+}
+
 bool FrameTable::has_started(uint64_t frame) const {
   const auto it = rows_.find(frame);
   return it != rows_.end() && it->second.start_ps.has_value();

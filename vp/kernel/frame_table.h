@@ -32,6 +32,8 @@ class FrameTable {
   void set_count(uint64_t frame, int column, uint64_t value);
   bool is_set(uint64_t frame, int column) const;
   bool has_started(uint64_t frame) const;
+  // A time column's value minus the frame's start, if both are set.
+  std::optional<uint64_t> since_start_ps(uint64_t frame, int column) const;
   // The frame will never be done: the firmware skipped it (drop_late_frames).
   // It no longer counts as in flight.
   void skip(uint64_t frame);

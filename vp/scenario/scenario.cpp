@@ -37,6 +37,9 @@ void bind(Binder& b, RunConfig& c) {
                 "write features/frame_NNNNNN.csv: each feature list the firmware reports"));
   b.value(field("dump_tracks", c.dump_tracks,
                 "write tracks.csv (frame,track,x,y,distance): the tracks the firmware reports"));
+  b.value(field("dump_matches", c.dump_matches,
+                "write matches.csv (frame,query,best,best_distance,second_distance,accepted): the "
+                "HOOFR matches the firmware reports"));
   b.value(field("dump_depth", c.dump_depth,
                 "write depth/NNNNNN.png, the camera source's depth images (16-bit, 5000 per "
                 "metre) when it has them; false for long runs (about 180 kB a VGA frame)"));
@@ -61,6 +64,16 @@ void bind(Binder& b, SoftwareConfig& c) {
   bind_section(b, "mapping", "where each vision stage runs: hw (its IP) or sw (the CPU)",
                c.mapping);
   bind_section(b, "track", "the feature tracker (the track app)", c.track);
+  bind_section(b, "hoofr", "the HOOFR front end (the hoofr app): which matches it accepts",
+               c.hoofr);
+}
+
+void bind(Binder& b, SoftwareConfig::Hoofr& c) {
+  b.value(field("max_distance", c.max_distance, "a match's Hamming distance at most (of 256)")
+              .at_most(256));
+  b.value(field("ratio", c.ratio,
+                "ratio test: a match's distance below ratio x the second best's (0.01 steps)")
+              .range(0.01, 1.0));
 }
 
 void bind(Binder& b, SoftwareConfig::Track& c) {
@@ -86,6 +99,12 @@ void bind(Binder& b, SoftwareConfig::Mapping& c) {
   b.value(choice("correlate", c.correlate, {"hw", "sw"},
                  "descriptor search in windows: hw (the correlator IP) or sw (the CPU, over the "
                  "frame the VDMA wrote)"));
+  b.value(choice("hoofr_extract", c.hoofr_extract, {"hw", "sw"},
+                 "HOOFR keypoints: hw (the HOOFR extractor IP) or sw (the same algorithm on the "
+                 "CPU, over the frame the VDMA wrote)"));
+  b.value(choice("hoofr_match", c.hoofr_match, {"hw", "sw"},
+                 "HOOFR matching against the previous frame: hw (the HOOFR matcher IP) or sw "
+                 "(the same on the CPU)"));
 }
 
 namespace {

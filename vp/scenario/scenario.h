@@ -35,6 +35,7 @@ struct RunConfig {
   bool protocol_checks = true;  // a ProtocolChecker on every socket pair of the bus
   bool dump_features = false;   // features/frame_NNNNNN.csv: the lists the firmware reports
   bool dump_tracks = false;     // tracks.csv: the tracks the firmware reports
+  bool dump_matches = false;    // matches.csv: the HOOFR matches the firmware reports
   bool dump_depth = true;       // depth/NNNNNN.png: the source's depth images
   TraceConfig trace;
 };
@@ -54,7 +55,14 @@ struct SoftwareConfig {
   struct Mapping {
     std::string extract = "hw";
     std::string correlate = "hw";
+    std::string hoofr_extract = "hw";
+    std::string hoofr_match = "hw";
   } mapping;
+  // The HOOFR front end (sw/apps/hoofr): which matches it accepts.
+  struct Hoofr {
+    uint64_t max_distance = 64;  // a match's Hamming distance at most (of 256)
+    double ratio = 0.8;          // and below ratio x the second best's
+  } hoofr;
   // The feature tracker (sw/apps/track).
   struct Track {
     uint64_t max_tracks = 20;
@@ -101,6 +109,7 @@ void bind(Binder& b, PlatformConfig& c);
 void bind(Binder& b, SoftwareConfig& c);
 void bind(Binder& b, SoftwareConfig::Mapping& c);
 void bind(Binder& b, SoftwareConfig::Track& c);
+void bind(Binder& b, SoftwareConfig::Hoofr& c);
 void bind(Binder& b, Scenario& c);
 
 // Reads a scenario file (loader.h's rules), then the cross-key rules.

@@ -8,15 +8,23 @@
 #include <vector>
 
 #include "ip/fast_brief/model.h"
+#include "ip/hoofr_extract/model.h"
+#include "ip/hoofr_match/regs.h"
 #include "vp/config/units.h"
+#include "vp/kernel/clock.h"
 #include "vp/kernel/files.h"
+#include "vp/kernel/stats.h"
 
 namespace vp {
 
-FirmwareReports::FirmwareReports(FrameTable& frames, uint64_t ddr_base, uint64_t ddr_size,
-                                 DebugRead read, const FastBriefIp* fast_brief, bool has_vision_ip,
-                                 bool dump_features, bool dump_tracks,
-                                 std::filesystem::path output_dir)
+namespace {
+constexpr const char* kStageNames[SIMCTRL_STAGES] = {"extract", "match"};
+}  // namespace
+
+FirmwareReports::FirmwareReports(FrameTable& frames, StatsRegistry& stats, uint64_t ddr_base,
+                                 uint64_t ddr_size, DebugRead read, const FastBriefIp* fast_brief,
+                                 bool has_vision_ip, bool dump_features, bool dump_tracks,
+                                 const Hoofr& hoofr, std::filesystem::path output_dir)
     : frames_(frames),
       ddr_base_(ddr_base),
       ddr_size_(ddr_size),
@@ -24,7 +32,8 @@ FirmwareReports::FirmwareReports(FrameTable& frames, uint64_t ddr_base, uint64_t
       fast_brief_(fast_brief),
       dump_features_(dump_features),
       dump_tracks_(dump_tracks),
-      output_dir_(std::move(output_dir)) {
+      output_dir_(std::move(output_dir)),
+      hoofr_(hoofr) {
   if (dump_tracks_ && !output_dir_.empty()) {
     for (auto [dump, name, header] :
          {std::tuple{&tracks_, "tracks.csv", "frame,track,x,y,distance\n"},
@@ -36,15 +45,53 @@ FirmwareReports::FirmwareReports(FrameTable& frames, uint64_t ddr_base, uint64_t
         throw std::runtime_error(dump->path.string() + ": cannot write: " + std::strerror(errno));
     }
   }
+  if (hoofr_.dump_matches && !output_dir_.empty()) {
+    matches_.path = output_dir_ / "matches.csv";
+    matches_.out.open(matches_.path, std::ios::binary);
+    matches_.out << "frame,query,best,best_distance,second_distance,accepted\n";
+    if (!matches_.out)
+      throw std::runtime_error(matches_.path.string() + ": cannot write: " + std::strerror(errno));
+  }
   if (has_vision_ip) {
     pose_column_ = frames.add_time_column("t_pose_ns", true);
     processed_column_ = frames.add_count_column("processed");
     matches_column_ = frames.add_count_column("matches");
   }
+  if (hoofr_.enabled) {
+    for (uint32_t i = 0; i < SIMCTRL_STAGES; ++i) {
+      stage_columns_[i] = frames.add_count_column(std::string(kStageNames[i]) + "_ns");
+      stage_times_[i] = &stats.histogram(std::string("stages.") + kStageNames[i] + "_ms", 1e-9);
+    }
+    keypoints_per_frame_ = &stats.histogram("hoofr.keypoints_per_frame");
+    extract_latency_ = &stats.histogram("hoofr.extract_latency_ms", 1e-9);
+    matches_per_frame_ = &stats.histogram("hoofr.matches_per_frame");
+    comparisons_ = &stats.counter("hoofr.comparisons");
+    // The match stage as the firmware sees it (IP: programming, the IP's
+    // command, the interrupt), per candidate comparison.
+    stats.value("hoofr.match_ns_per_comparison", [this]() -> nlohmann::json {
+      const uint64_t n = comparisons_->value();
+      return n ? static_cast<double>(match_stage_ps_) * 1e-3 / static_cast<double>(n) : 0.0;
+    });
+    stats.value("hoofr.cpu_cycles_per_match", [this]() -> nlohmann::json {
+      const uint64_t n = comparisons_->value();
+      return n ? static_cast<double>(match_stage_ps_) * 1e-12 * static_cast<double>(hoofr_.cpu_hz) /
+                     static_cast<double>(n)
+               : 0.0;
+    });
+  }
 }
 
 std::string FirmwareReports::take_report(const SimControl::Report& r) {
-  return r.kind == SIMCTRL_REPORT_FEATURES ? take_feature_report(r) : take_track_report(r);
+  switch (r.kind) {
+    case SIMCTRL_REPORT_FEATURES:
+      return take_feature_report(r);
+    case SIMCTRL_REPORT_KEYPOINTS:
+      return take_keypoint_report(r);
+    case SIMCTRL_REPORT_MATCHES:
+      return take_match_report(r);
+    default:
+      return take_track_report(r);
+  }
 }
 
 std::string FirmwareReports::outside_ddr(uint64_t address, uint64_t bytes) const {
@@ -141,8 +188,99 @@ std::string FirmwareReports::take_frame_done(const SimControl::FrameDone& f) {
   return {};
 }
 
+std::string FirmwareReports::take_keypoint_report(const SimControl::Report& r) {
+  const std::string what = "keypoint report for frame " + std::to_string(r.frame) + ": ";
+  if (!hoofr_.enabled) return what + "no HOOFR IP in this platform";
+  const uint64_t bytes = uint64_t{r.count} * HOOFR_RECORD_BYTES;
+  if (r.count > 65535) return what + std::to_string(r.count) + " records, more than 65535";
+  if (!frames_.has_started(r.frame)) return what + "the camera has not started that frame";
+  if (const std::string problem = outside_ddr(r.address, bytes); !problem.empty())
+    return what + problem;
+  std::vector<hoofr_record> records(r.count);
+  if (r.count)
+    read_(r.address, reinterpret_cast<uint8_t*>(records.data()), static_cast<unsigned>(bytes));
+  std::string csv = "x,y,cell,response,descriptor\n";
+  static const char* const hex = "0123456789abcdef";
+  for (size_t i = 0; i < records.size(); ++i) {
+    const hoofr_record& k = records[i];
+    if (k.kind != HOOFR_KIND_KEYPOINT)
+      return what + "record " + std::to_string(i) + " at " +
+             format_hex(r.address + i * HOOFR_RECORD_BYTES) + " is not a keypoint record (kind " +
+             std::to_string(k.kind) + ")";
+    csv += std::to_string(k.x) + "," + std::to_string(k.y) + "," + std::to_string(k.cell) + "," +
+           std::to_string(k.u.keypoint.response) + ",";
+    for (uint8_t b : k.u.keypoint.descriptor) {
+      csv += hex[b >> 4];
+      csv += hex[b & 15];
+    }
+    csv += "\n";
+  }
+  keypoints_per_frame_->add(r.count);
+  // With the IP, frames.csv has the list in memory as its DMA put it there;
+  // a list the firmware made itself is in memory when reported.
+  const HoofrExtractIp* ip = hoofr_.extractor;
+  if (ip && !frames_.is_set(r.frame, ip->time_column())) {
+    frames_.set_count(r.frame, ip->count_column(), r.count);
+    frames_.set_time(r.frame, ip->time_column(), r.at);
+  }
+  if (ip) {
+    if (const auto latency = frames_.since_start_ps(r.frame, ip->time_column()))
+      extract_latency_->add(*latency);
+  }
+  if (dump_features_ && !output_dir_.empty()) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06u.csv", static_cast<unsigned>(r.frame));
+    std::filesystem::create_directories(output_dir_ / "hoofr");
+    write_text_file(output_dir_ / "hoofr" / name, csv);
+  }
+  return {};
+}
+
+std::string FirmwareReports::take_match_report(const SimControl::Report& r) {
+  static_assert(sizeof(simctrl_match) == 12);
+  const std::string what = "match report for frame " + std::to_string(r.frame) + ": ";
+  if (!hoofr_.enabled) return what + "no HOOFR IP in this platform";
+  const uint64_t bytes = uint64_t{r.count} * sizeof(simctrl_match);
+  if (r.count > 65535) return what + std::to_string(r.count) + " records, more than 65535";
+  if (!frames_.has_started(r.frame)) return what + "the camera has not started that frame";
+  if (const std::string problem = outside_ddr(r.address, bytes); !problem.empty())
+    return what + problem;
+  std::vector<simctrl_match> matches(r.count);
+  if (r.count)
+    read_(r.address, reinterpret_cast<uint8_t*>(matches.data()), static_cast<unsigned>(bytes));
+  uint64_t accepted = 0, comparisons = 0;
+  const auto field = [](uint16_t v) {
+    return v == HOOFR_MATCH_NONE ? std::string() : std::to_string(v);
+  };
+  std::string csv;
+  for (const simctrl_match& m : matches) {
+    accepted += m.accepted ? 1 : 0;
+    comparisons += m.candidates;
+    csv += std::to_string(r.frame) + "," + std::to_string(m.query) + "," + field(m.best) + "," +
+           field(m.best_distance) + "," + field(m.second_distance) + "," +
+           (m.accepted ? "1" : "0") + "\n";
+  }
+  matches_per_frame_->add(accepted);
+  comparisons_->add(comparisons);
+  if (matches_.out.is_open()) matches_.out << csv;
+  return {};
+}
+
+std::string FirmwareReports::take_stage(const SimControl::Stage& st) {
+  const std::string name = kStageNames[st.stage];
+  if (!hoofr_.enabled) return "stage " + name + ": no HOOFR IP in this platform";
+  if (!frames_.has_started(st.frame))
+    return "stage " + name + " for frame " + std::to_string(st.frame) +
+           ": the camera has not started it";
+  const uint64_t ps = to_ps(st.end - st.begin);
+  stage_times_[st.stage]->add(ps);
+  frames_.set_count(st.frame, stage_columns_[st.stage], ps / 1000);
+  if (st.stage == SIMCTRL_STAGE_MATCH) match_stage_ps_ += ps;
+  return {};
+}
+
 void FirmwareReports::finish_dumps() {
-  for (Dump* dump : {&tracks_, &correlations_}) {
+  for (Dump* dump : {&tracks_, &correlations_, &matches_}) {
     if (!dump->out.is_open()) continue;
     dump->out.close();
     if (!dump->out)

@@ -17,6 +17,10 @@
 namespace vp {
 
 class FastBriefIp;
+class HoofrExtractIp;
+class StatsRegistry;
+class Counter;
+class Histogram;
 
 class FirmwareReports {
  public:
@@ -25,13 +29,24 @@ class FirmwareReports {
 
   // With a vision IP (`fast_brief`, `has_vision_ip`), a frame is done when the
   // firmware has processed it: frames.csv gains t_pose_ns, processed, matches.
-  FirmwareReports(FrameTable& frames, uint64_t ddr_base, uint64_t ddr_size, DebugRead read,
-                  const FastBriefIp* fast_brief, bool has_vision_ip, bool dump_features,
-                  bool dump_tracks, std::filesystem::path output_dir);
+  // With the HOOFR IPs (`hoofr`), frames.csv gains the stages' durations
+  // (extract_ns, match_ns) and metrics the front end's figures (`stats`,
+  // `cpu_hz`: the CPU's clock, for cycles per match).
+  struct Hoofr {
+    bool enabled = false;
+    const HoofrExtractIp* extractor = nullptr;
+    bool dump_matches = false;
+    uint64_t cpu_hz = 0;
+  };
+  FirmwareReports(FrameTable& frames, StatsRegistry& stats, uint64_t ddr_base, uint64_t ddr_size,
+                  DebugRead read, const FastBriefIp* fast_brief, bool has_vision_ip,
+                  bool dump_features, bool dump_tracks, const Hoofr& hoofr,
+                  std::filesystem::path output_dir);
 
   // Each returns why the report cannot be taken (empty: taken).
   std::string take_report(const SimControl::Report& r);
   std::string take_frame_done(const SimControl::FrameDone& f);
+  std::string take_stage(const SimControl::Stage& s);
   // run.dump_tracks: tracks.csv and correlations.csv in the output
   // directory, written as the reports come (memory flat in run length);
   // this completes them. Throws std::runtime_error naming a file it could
@@ -41,6 +56,8 @@ class FirmwareReports {
  private:
   std::string take_feature_report(const SimControl::Report& r);
   std::string take_track_report(const SimControl::Report& r);
+  std::string take_keypoint_report(const SimControl::Report& r);
+  std::string take_match_report(const SimControl::Report& r);
   std::string outside_ddr(uint64_t address, uint64_t bytes) const;
 
   FrameTable& frames_;
@@ -56,6 +73,14 @@ class FirmwareReports {
     std::ofstream out;
   };
   Dump tracks_, correlations_;  // open with dump_tracks and an output directory
+  Dump matches_;                // open with dump_matches and an output directory
+  Hoofr hoofr_;
+  int stage_columns_[SIMCTRL_STAGES] = {-1, -1};
+  Histogram* stage_times_[SIMCTRL_STAGES] = {nullptr, nullptr};
+  Histogram *keypoints_per_frame_ = nullptr, *matches_per_frame_ = nullptr;
+  Histogram* extract_latency_ = nullptr;  // frame start to its keypoints in memory
+  Counter* comparisons_ = nullptr;
+  uint64_t match_stage_ps_ = 0;
 };
 
 }  // namespace vp

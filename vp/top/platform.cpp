@@ -6,6 +6,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "ip/hoofr_extract/model.h"
 #include "vp/camera/video_timing.h"
 #include "vp/kernel/files.h"
 #include "vp/kernel/report.h"
@@ -189,26 +190,38 @@ void Platform::build_cpu(const Scenario& s, bool console) {
     const SoftwareConfig::Track& t = s.software.track;
     const uint32_t mapping =
         (s.software.mapping.extract == "sw" ? SIMCTRL_MAPPING_EXTRACT_SW : 0u) |
-        (s.software.mapping.correlate == "sw" ? SIMCTRL_MAPPING_CORRELATE_SW : 0u);
+        (s.software.mapping.correlate == "sw" ? SIMCTRL_MAPPING_CORRELATE_SW : 0u) |
+        (s.software.mapping.hoofr_extract == "sw" ? SIMCTRL_MAPPING_HOOFR_EXTRACT_SW : 0u) |
+        (s.software.mapping.hoofr_match == "sw" ? SIMCTRL_MAPPING_HOOFR_MATCH_SW : 0u);
+    const SoftwareConfig::Hoofr& hoofr = s.software.hoofr;
     simctrl = std::make_unique<SimControl>(
         "simctrl", services_, mapping,
         std::array<uint32_t, SIMCTRL_PARAMS>{
             static_cast<uint32_t>(t.max_tracks), t.drop_late_frames ? 1u : 0u,
             static_cast<uint32_t>(t.window), static_cast<uint32_t>(t.max_distance),
-            static_cast<uint32_t>(t.max_misses), static_cast<uint32_t>(t.min_separation)},
+            static_cast<uint32_t>(t.max_misses), static_cast<uint32_t>(t.min_separation),
+            static_cast<uint32_t>(hoofr.max_distance),
+            static_cast<uint32_t>(std::lround(hoofr.ratio * 100))},
         platform_information(s));
     // With a vision IP and a firmware, a frame is done when the firmware has processed it.
+    FirmwareReports::Hoofr hoofr_reports;
+    hoofr_reports.enabled = device("hoofr_extract") || device("hoofr_match");
+    hoofr_reports.extractor = component<HoofrExtractIp>("hoofr_extract");
+    hoofr_reports.dump_matches = s.run.dump_matches;
+    hoofr_reports.cpu_hz = s.platform.cpu.clock.hz;
     reports_ = std::make_unique<FirmwareReports>(
-        services_.frames, ddr_base_, ddr_size_,
+        services_.frames, services_.stats, ddr_base_, ddr_size_,
         [this](uint64_t address, uint8_t* data, unsigned length) {
           debug_read(address, data, length);
         },
-        component<FastBriefIp>("fast_brief"), device("fast_brief") || device("correlator"),
-        s.run.dump_features, s.run.dump_tracks, output_dir_);
+        component<FastBriefIp>("fast_brief"),
+        device("fast_brief") || device("correlator") || hoofr_reports.enabled, s.run.dump_features,
+        s.run.dump_tracks, hoofr_reports, output_dir_);
     simctrl->on_report = [this](const SimControl::Report& r) { return reports_->take_report(r); };
     simctrl->on_frame_done = [this](const SimControl::FrameDone& f) {
       return reports_->take_frame_done(f);
     };
+    simctrl->on_stage = [this](const SimControl::Stage& st) { return reports_->take_stage(st); };
     tracemark = std::make_unique<TraceMarker>("tracemark", services_, "cpu");
     gic = std::make_unique<GicLite>("gic", services_);
     // The MPCore's private timers run at PERIPHCLK = CPU clock / 2.

@@ -26,7 +26,19 @@
 #define SIMCTRL_FRAME_MATCHES 0x24u
 #define SIMCTRL_FRAME_DONE 0x28u
 
-/* Software parameters (read only): software.track, by SIMCTRL_PARAM_* index. */
+/* A stage of a frame's processing, timed by the platform: write its
+ * SIMCTRL_STAGE_* id to STAGE_BEGIN when it starts, the frame to STAGE_FRAME
+ * and the id to STAGE_END when it ends: metrics' stages.NAME_ms and, with
+ * the HOOFR IPs, frames.csv's NAME_ns. */
+#define SIMCTRL_STAGE_BEGIN 0x2Cu
+#define SIMCTRL_STAGE_FRAME 0x30u
+#define SIMCTRL_STAGE_END 0x34u
+#define SIMCTRL_STAGE_EXTRACT 0u /* "extract": keypoints of a frame (IP: waiting for its list) */
+#define SIMCTRL_STAGE_MATCH 1u   /* "match": matching against the previous frame */
+#define SIMCTRL_STAGES 2u
+
+/* Software parameters (read only): software.track and software.hoofr, by
+ * SIMCTRL_PARAM_* index. */
 #define SIMCTRL_PARAM(n) (0x40u + 4u * (n))
 #define SIMCTRL_PARAM_MAX_TRACKS 0u
 #define SIMCTRL_PARAM_DROP_LATE_FRAMES 1u
@@ -34,7 +46,9 @@
 #define SIMCTRL_PARAM_MAX_DISTANCE 3u
 #define SIMCTRL_PARAM_MAX_MISSES 4u
 #define SIMCTRL_PARAM_MIN_SEPARATION 5u
-#define SIMCTRL_PARAMS 6u
+#define SIMCTRL_PARAM_HOOFR_MAX_DISTANCE 6u  /* software.hoofr.max_distance */
+#define SIMCTRL_PARAM_HOOFR_RATIO_PERCENT 7u /* software.hoofr.ratio, in percent */
+#define SIMCTRL_PARAMS 8u
 
 /* What the platform is (read only), by SIMCTRL_PLATFORM_* index: the
  * camera's geometry as the VDMA receives it (no firmware has an image size
@@ -50,30 +64,38 @@
 #define SIMCTRL_PLATFORMS 6u
 #define SIMCTRL_FORMAT_GREY8 1u /* one byte per pixel */
 
-#define SIMCTRL_ID_VALUE 0x534C5650u           /* "SLVP" */
-#define SIMCTRL_MAPPING_EXTRACT_SW (1u << 0)   /* software.mapping.extract: sw */
-#define SIMCTRL_MAPPING_CORRELATE_SW (1u << 1) /* software.mapping.correlate: sw */
+#define SIMCTRL_ID_VALUE 0x534C5650u               /* "SLVP" */
+#define SIMCTRL_MAPPING_EXTRACT_SW (1u << 0)       /* software.mapping.extract: sw */
+#define SIMCTRL_MAPPING_CORRELATE_SW (1u << 1)     /* software.mapping.correlate: sw */
+#define SIMCTRL_MAPPING_HOOFR_EXTRACT_SW (1u << 2) /* software.mapping.hoofr_extract: sw */
+#define SIMCTRL_MAPPING_HOOFR_MATCH_SW (1u << 3)   /* software.mapping.hoofr_match: sw */
 #define SIMCTRL_REPORT_FEATURES 1u
 #define SIMCTRL_REPORT_TRACKS 2u       /* COUNT struct simctrl_track records: tracks.csv */
 #define SIMCTRL_REPORT_CORRELATIONS 3u /* COUNT struct simctrl_correlation: correlations.csv */
+#define SIMCTRL_REPORT_KEYPOINTS 4u    /* COUNT 48-byte HOOFR records: hoofr/frame_NNNNNN.csv */
+#define SIMCTRL_REPORT_MATCHES 5u      /* COUNT struct simctrl_match: matches.csv */
 
 /* The register table: name, offset, count, stride, access, reset, mask,
  * meaning (the columns and rules: vp/bus/register_bank.h). MAPPING, PARAM
  * and PLATFORM take their reset values from the scenario. */
-#define SIMCTRL_REGISTERS(R)                                                                       \
-  R(EXIT, SIMCTRL_EXIT, 1, 0, RW, 0, 0, "write: end the run with this exit code; reads 0")         \
-  R(ID, SIMCTRL_ID, 1, 0, RO, SIMCTRL_ID_VALUE, 0, "\"SLVP\": the firmware runs on slamvp")        \
-  R(MAPPING, SIMCTRL_MAPPING, 1, 0, RO, 0, 0, "software.mapping: SIMCTRL_MAPPING_* bits")          \
-  R(REPORT_FRAME, SIMCTRL_REPORT_FRAME, 1, 0, WO, 0, 0xFFFFFFFFu, "report: the camera frame")      \
-  R(REPORT_ADDRESS, SIMCTRL_REPORT_ADDRESS, 1, 0, WO, 0, 0xFFFFFFFFu, "report: the list")          \
-  R(REPORT_COUNT, SIMCTRL_REPORT_COUNT, 1, 0, WO, 0, 0xFFFFFFFFu, "report: its records")           \
-  R(REPORT_COMMIT, SIMCTRL_REPORT_COMMIT, 1, 0, WO, 0, 0,                                          \
-    "write a SIMCTRL_REPORT_* kind: hand it over")                                                 \
-  R(FRAME, SIMCTRL_FRAME, 1, 0, WO, 0, 0xFFFFFFFFu, "frame done: the camera frame")                \
-  R(FRAME_MATCHES, SIMCTRL_FRAME_MATCHES, 1, 0, WO, 0, 0xFFFFFFFFu, "frame done: its matches")     \
-  R(FRAME_DONE, SIMCTRL_FRAME_DONE, 1, 0, WO, 0, 0, "write 1 (processed) or 0 (skipped)")          \
-  R(PARAM, SIMCTRL_PARAM(0), SIMCTRL_PARAMS, 4, RO, 0, 0, "software.track, SIMCTRL_PARAM_* order") \
-  R(PLATFORM, SIMCTRL_PLATFORM(0), SIMCTRL_PLATFORMS, 4, RO, 0, 0,                                 \
+#define SIMCTRL_REGISTERS(R)                                                                   \
+  R(EXIT, SIMCTRL_EXIT, 1, 0, RW, 0, 0, "write: end the run with this exit code; reads 0")     \
+  R(ID, SIMCTRL_ID, 1, 0, RO, SIMCTRL_ID_VALUE, 0, "\"SLVP\": the firmware runs on slamvp")    \
+  R(MAPPING, SIMCTRL_MAPPING, 1, 0, RO, 0, 0, "software.mapping: SIMCTRL_MAPPING_* bits")      \
+  R(REPORT_FRAME, SIMCTRL_REPORT_FRAME, 1, 0, WO, 0, 0xFFFFFFFFu, "report: the camera frame")  \
+  R(REPORT_ADDRESS, SIMCTRL_REPORT_ADDRESS, 1, 0, WO, 0, 0xFFFFFFFFu, "report: the list")      \
+  R(REPORT_COUNT, SIMCTRL_REPORT_COUNT, 1, 0, WO, 0, 0xFFFFFFFFu, "report: its records")       \
+  R(REPORT_COMMIT, SIMCTRL_REPORT_COMMIT, 1, 0, WO, 0, 0,                                      \
+    "write a SIMCTRL_REPORT_* kind: hand it over")                                             \
+  R(FRAME, SIMCTRL_FRAME, 1, 0, WO, 0, 0xFFFFFFFFu, "frame done: the camera frame")            \
+  R(FRAME_MATCHES, SIMCTRL_FRAME_MATCHES, 1, 0, WO, 0, 0xFFFFFFFFu, "frame done: its matches") \
+  R(FRAME_DONE, SIMCTRL_FRAME_DONE, 1, 0, WO, 0, 0, "write 1 (processed) or 0 (skipped)")      \
+  R(STAGE_BEGIN, SIMCTRL_STAGE_BEGIN, 1, 0, WO, 0, 0, "write a SIMCTRL_STAGE_* id: it starts") \
+  R(STAGE_FRAME, SIMCTRL_STAGE_FRAME, 1, 0, WO, 0, 0xFFFFFFFFu, "stage: the camera frame")     \
+  R(STAGE_END, SIMCTRL_STAGE_END, 1, 0, WO, 0, 0, "write the id: it ends")                     \
+  R(PARAM, SIMCTRL_PARAM(0), SIMCTRL_PARAMS, 4, RO, 0, 0,                                      \
+    "software.track and software.hoofr, SIMCTRL_PARAM_* order")                                \
+  R(PLATFORM, SIMCTRL_PLATFORM(0), SIMCTRL_PLATFORMS, 4, RO, 0, 0,                             \
     "camera geometry and buffer memory, SIMCTRL_PLATFORM_* order")
 
 #include <stdint.h>
@@ -88,6 +110,14 @@ struct simctrl_correlation { /* 12 bytes: one slot's result */
   uint16_t distance;
   int16_t x, y;
   uint32_t valid;
+};
+struct simctrl_match { /* 12 bytes: one query's match (0xFFFF: none) */
+  uint16_t query;      /* its index in the previous frame's keypoints */
+  uint16_t best;       /* the best candidate's index in the current frame's */
+  uint16_t best_distance, second_distance;
+  uint16_t candidates; /* comparisons made */
+  uint8_t accepted;    /* 1: passed the threshold and the ratio test */
+  uint8_t reserved;
 };
 
 #endif

@@ -40,9 +40,25 @@ SimControl::SimControl(sc_core::sc_module_name name, const Services& services, u
       return on_frame_done ? on_frame_done(done) : std::string();
     });
   });
+  regs_.on_write(SIMCTRL_STAGE_BEGIN, [this](const RegisterEvent& e) {
+    if (e.data >= SIMCTRL_STAGES)
+      throw RegisterError("simctrl: unknown stage " + std::to_string(e.data));
+    stage_begin_[e.data] = e.time;
+    stage_open_[e.data] = true;
+  });
+  regs_.on_write(SIMCTRL_STAGE_END, [this](const RegisterEvent& e) {
+    if (e.data >= SIMCTRL_STAGES)
+      throw RegisterError("simctrl: unknown stage " + std::to_string(e.data));
+    if (!stage_open_[e.data])
+      throw RegisterError("simctrl: stage " + std::to_string(e.data) + " ends without a begin");
+    stage_open_[e.data] = false;
+    hand_over("stage", [&] {
+      const Stage stage{e.data, regs_.get(SIMCTRL_STAGE_FRAME), stage_begin_[e.data], e.time};
+      return on_stage ? on_stage(stage) : std::string();
+    });
+  });
   regs_.on_write(SIMCTRL_REPORT_COMMIT, [this](const RegisterEvent& e) {
-    if (e.data != SIMCTRL_REPORT_FEATURES && e.data != SIMCTRL_REPORT_TRACKS &&
-        e.data != SIMCTRL_REPORT_CORRELATIONS)
+    if (e.data < SIMCTRL_REPORT_FEATURES || e.data > SIMCTRL_REPORT_MATCHES)
       throw RegisterError("simctrl: unknown report kind " + std::to_string(e.data));
     hand_over("report", [&] {
       const Report report{e.data, regs_.get(SIMCTRL_REPORT_FRAME),

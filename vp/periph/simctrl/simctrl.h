@@ -25,15 +25,24 @@ class SimControl : public Device {
     bool processed;
     sc_core::sc_time at;
   };
+  struct Stage {
+    uint32_t stage, frame;
+    sc_core::sc_time begin, end;
+  };
   std::function<void(int exit_code)> on_exit;
   // Each takes what the firmware hands over; returns why it cannot (empty: taken).
   std::function<std::string(const Report&)> on_report;
   std::function<std::string(const FrameDone&)> on_frame_done;
+  std::function<std::string(const Stage&)> on_stage;
 
   // `platform`: the PLATFORM registers' values, SIMCTRL_PLATFORM_* order.
   SimControl(sc_core::sc_module_name name, const Services& services, uint32_t mapping,
              const std::array<uint32_t, SIMCTRL_PARAMS>& params,
              const std::array<uint32_t, SIMCTRL_PLATFORMS>& platform);
+
+ private:
+  std::array<sc_core::sc_time, SIMCTRL_STAGES> stage_begin_{};
+  std::array<bool, SIMCTRL_STAGES> stage_open_{};
 };
 
 }  // namespace vp

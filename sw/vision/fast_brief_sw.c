@@ -12,16 +12,6 @@ static int min2(int a, int b) {
   return a < b ? a : b;
 }
 
-/* 9 contiguous set bits in the 16-bit circle mask, wrapping. */
-static int arc_of_nine(uint32_t mask) {
-  const uint32_t m = mask | (mask << 16);
-  uint32_t run = m & (m >> 1);
-  run &= run >> 2;
-  run &= run >> 4;
-  run &= m >> 8;
-  return run != 0;
-}
-
 /* The score: the best 9-arc's smallest |difference| on one side, minus 1. */
 static int score_of(const int d[16]) {
   int dark[32], bright[32], dark4[28], bright4[28];
@@ -45,22 +35,6 @@ static int score_of(const int d[16]) {
 
 void fast_brief_sw_circle(int stride, int offset[16]) {
   for (int k = 0; k < 16; ++k) offset[k] = circle_dy[k] * stride + circle_dx[k];
-}
-
-int fast_brief_sw_is_corner(const uint8_t* p, const int offset[16], int s, int t) {
-  const int v = p[0], hi = v + t, lo = v - t;
-  /* Any 9-arc holds two of the pixels 0, 4, 8, 12. */
-  const int a = p[3 * s], b = p[3], c = p[-3 * s], d = p[-3];
-  const int bright = (a > hi) + (b > hi) + (c > hi) + (d > hi);
-  const int dark = (a < lo) + (b < lo) + (c < lo) + (d < lo);
-  if (bright < 2 && dark < 2) return 0;
-  uint32_t bright_mask = 0, dark_mask = 0;
-  for (int k = 0; k < 16; ++k) {
-    const int q = p[offset[k]];
-    bright_mask |= (uint32_t)(q > hi) << k;
-    dark_mask |= (uint32_t)(q < lo) << k;
-  }
-  return arc_of_nine(bright_mask) || arc_of_nine(dark_mask);
 }
 
 static int clamp(int v, int lo, int hi) {

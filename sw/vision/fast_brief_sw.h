@@ -24,7 +24,33 @@ struct fast_brief_sw_result fast_brief_sw_extract(const uint8_t* image, unsigned
  * pixels all brighter than *p + t or all darker than *p - t. `offset`: the
  * circle's 16 offsets for rows `stride` bytes apart (fast_brief_sw_circle). */
 void fast_brief_sw_circle(int stride, int offset[16]);
-int fast_brief_sw_is_corner(const uint8_t* p, const int offset[16], int stride, int t);
+
+/* 9 contiguous set bits in the 16-bit circle mask, wrapping. */
+static inline int fast_brief_sw_arc_of_nine(uint32_t mask) {
+  const uint32_t m = mask | (mask << 16);
+  uint32_t run = m & (m >> 1);
+  run &= run >> 2;
+  run &= run >> 4;
+  run &= m >> 8;
+  return run != 0;
+}
+
+/* Inline: it runs at every pixel of a frame. */
+static inline int fast_brief_sw_is_corner(const uint8_t* p, const int offset[16], int s, int t) {
+  const int v = p[0], hi = v + t, lo = v - t;
+  /* Any 9-arc holds two of the pixels 0, 4, 8, 12. */
+  const int a = p[3 * s], b = p[3], c = p[-3 * s], d = p[-3];
+  const int bright = (a > hi) + (b > hi) + (c > hi) + (d > hi);
+  const int dark = (a < lo) + (b < lo) + (c < lo) + (d < lo);
+  if (bright < 2 && dark < 2) return 0;
+  uint32_t bright_mask = 0, dark_mask = 0;
+  for (int k = 0; k < 16; ++k) {
+    const int q = p[offset[k]];
+    bright_mask |= (uint32_t)(q > hi) << k;
+    dark_mask |= (uint32_t)(q < lo) << k;
+  }
+  return fast_brief_sw_arc_of_nine(bright_mask) || fast_brief_sw_arc_of_nine(dark_mask);
+}
 
 /* The BRIEF-128 descriptor of pixel (x, y), patch pixels outside the image
  * read as the nearest edge pixel. */

@@ -221,6 +221,8 @@ software:  # what the CPU runs
   mapping:  # where each vision stage runs: hw (its IP) or sw (the CPU)
     extract: "hw"  # feature extraction: hw (the FAST + BRIEF IP) or sw (the same algorithm on the CPU, over the frame the VDMA wrote)
     correlate: "hw"  # descriptor search in windows: hw (the correlator IP) or sw (the CPU, over the frame the VDMA wrote)
+    hoofr_extract: "hw"  # HOOFR keypoints: hw (the HOOFR extractor IP) or sw (the same algorithm on the CPU, over the frame the VDMA wrote)
+    hoofr_match: "hw"  # HOOFR matching against the previous frame: hw (the HOOFR matcher IP) or sw (the same on the CPU)
   track:  # the feature tracker (the track app)
     max_tracks: 20  # tracks kept at most
     drop_late_frames: true  # behind the camera, take the newest complete frame and count the skipped; false: every frame in order (the VDMA ring must be deep enough)
@@ -228,6 +230,9 @@ software:  # what the CPU runs
     max_distance: 20  # a match's Hamming distance at most (of 128)
     max_misses: 3  # misses in a row after which a track is dropped
     min_separation: 16  # new tracks start at least this many pixels from existing ones
+  hoofr:  # the HOOFR front end (the hoofr app): which matches it accepts
+    max_distance: 64  # a match's Hamming distance at most (of 256)
+    ratio: 0.8  # ratio test: a match's distance below ratio x the second best's (0.01 steps)
 run:  # how long to run, the seed and the trace
   frames: 0  # stop after this many frames are done; 0 = no frame limit
   sim_time: 200 ms  # stop at this simulated time; 0 s = no time limit
@@ -235,6 +240,7 @@ run:  # how long to run, the seed and the trace
   protocol_checks: true  # check TLM-2.0 base-protocol and AXI rules on every bus socket; a violation ends the run
   dump_features: false  # write features/frame_NNNNNN.csv: each feature list the firmware reports
   dump_tracks: false  # write tracks.csv (frame,track,x,y,distance): the tracks the firmware reports
+  dump_matches: false  # write matches.csv (frame,query,best,best_distance,second_distance,accepted): the HOOFR matches the firmware reports
   dump_depth: true  # write depth/NNNNNN.png, the camera source's depth images (16-bit, 5000 per metre) when it has them; false for long runs (about 180 kB a VGA frame)
   trace:  # what trace.json records
     categories: [camera, frames, fw, mem]  # trace categories written to trace.json; [] traces nothing, [all] everything

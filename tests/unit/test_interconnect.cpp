@@ -268,3 +268,53 @@ TEST(Interconnect, ABurstAtTheTopOfTheAddressSpaceSplitsWithoutWrapping) {
   EXPECT_EQ(pieces[2].address, 0u);
   EXPECT_EQ(pieces[2].bytes, 8u);
 }
+
+namespace {
+// Takes each request at once, answers 10 ns later, and keeps its AXI attributes.
+struct AttributeTarget : sc_core::sc_module {
+  tlm_utils::simple_target_socket<AttributeTarget> socket{"socket"};
+  std::vector<vp::AxiExtension> seen;
+  explicit AttributeTarget(sc_core::sc_module_name n) : sc_module(n) {
+    socket.register_nb_transport_fw(this, &AttributeTarget::nb_transport_fw);
+  }
+  tlm::tlm_sync_enum nb_transport_fw(tlm::tlm_generic_payload& gp, tlm::tlm_phase& phase,
+                                     sc_core::sc_time& delay) {
+    if (phase != tlm::BEGIN_REQ) return tlm::TLM_ACCEPTED;
+    seen.push_back(*gp.get_extension<vp::AxiExtension>());
+    gp.set_response_status(tlm::TLM_OK_RESPONSE);
+    phase = tlm::BEGIN_RESP;
+    delay = sc_core::sc_time(10, sc_core::SC_NS);
+    return tlm::TLM_UPDATED;
+  }
+};
+struct NarrowMaster : sc_core::sc_module {
+  vp::AxiMasterPort port;
+  uint8_t data[128] = {};
+  NarrowMaster(sc_core::sc_module_name n, vp::StatsRegistry& stats, vp::Tracer& tracer)
+      : sc_module(n), port("port", "narrow", 4, 1, stats, tracer, "narrow") {
+    SC_HAS_PROCESS(NarrowMaster);
+    SC_THREAD(run);
+  }
+  void run() {
+    port.read(0x1000, data, 128);
+    wait(sc_core::sc_time(20, sc_core::SC_NS));
+    port.read(0x2002, data, 8);  // the same payload again: unaligned, 3 beats
+  }
+};
+}  // namespace
+
+TEST(AxiMasterPort, GivesEachTransactionTheAttributesOfItsPortsWidth) {
+  // A master on a 32-bit port (GP0): 4-byte beats (AxSIZE 2) and as many as
+  // the bytes need, for a reused payload too (it used to carry 8-byte beats
+  // and the previous AxLEN, which the protocol checker refuses on GP0).
+  test::ServiceSet shared;
+  NarrowMaster master("master", shared.stats, shared.tracer);
+  AttributeTarget target("target");
+  master.port.socket.bind(target.socket);
+  sc_core::sc_start(sc_core::sc_time(1, sc_core::SC_US));
+  ASSERT_EQ(target.seen.size(), 2u);
+  EXPECT_EQ(target.seen[0].size, 2);
+  EXPECT_EQ(target.seen[0].len, 31);
+  EXPECT_EQ(target.seen[1].size, 2);
+  EXPECT_EQ(target.seen[1].len, 2);
+}

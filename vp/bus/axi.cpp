@@ -6,11 +6,15 @@ namespace vp {
 
 AxiExtension axi_attributes(const tlm::tlm_generic_payload& gp, unsigned bus_bytes) {
   if (const auto* ext = gp.get_extension<AxiExtension>()) return *ext;
+  return incr_attributes(gp.get_address(), gp.get_data_length(), bus_bytes);
+}
+
+AxiExtension incr_attributes(uint64_t address, unsigned length, unsigned bus_bytes) {
   AxiExtension a;
   unsigned size = 0;
   while ((2u << size) <= bus_bytes) ++size;
   a.size = static_cast<uint8_t>(size);
-  const unsigned beats = data_beats(gp.get_address(), gp.get_data_length(), bus_bytes);
+  const unsigned beats = data_beats(address, length, bus_bytes);
   a.len = static_cast<uint16_t>(beats ? beats - 1 : 0);
   return a;
 }

@@ -35,6 +35,8 @@ struct AxiExtension : tlm::tlm_extension<AxiExtension> {
 // The payload's AXI attributes, or those an AXI master would give it: INCR,
 // beats of `bus_bytes`, as many beats as the length needs, QoS 0.
 AxiExtension axi_attributes(const tlm::tlm_generic_payload& gp, unsigned bus_bytes);
+// Those an AXI master on a `bus_bytes` port gives an access of `length` bytes at `address`.
+AxiExtension incr_attributes(uint64_t address, unsigned length, unsigned bus_bytes);
 
 // A piece of a transaction after splitting: [address, address + bytes).
 struct BurstPiece {

@@ -94,7 +94,8 @@ void AxiMasterPort::issue(bool is_write, uint64_t address, uint8_t* data, unsign
   gp->set_dmi_allowed(false);
   gp->set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
   AxiExtension* axi = gp->get_extension<AxiExtension>();
-  *axi = axi_attributes(*gp, bus_bytes_);
+  // The payload's own extension is from its last use: computed afresh.
+  *axi = incr_attributes(address, length, bus_bytes_);
   axi->id = next_id_++ % outstanding_;
   axi->qos = qos_;
   gp->get_extension<TransactionTiming>()->wait = sc_core::SC_ZERO_TIME;

@@ -101,6 +101,7 @@ slamvp_test_binary(slamvp_contention_tests contention
   integration/test_dma.cpp
   integration/test_features.cpp
   integration/test_tracking.cpp
+  integration/test_hoofr.cpp
   integration/test_metrics.cpp
 )
 target_link_libraries(slamvp_contention_tests PRIVATE slamvp_core GTest::gtest slamvp_warnings)

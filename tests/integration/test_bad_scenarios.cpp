@@ -397,6 +397,20 @@ const BadCase kCases[] = {
      "10:13",
      "software.firmware",
      "features needs the vdma device, but platform.vdma.enabled is false"},
+    {"hoofr_match_hw_without_the_matcher",
+     "run:\n  frames: 1\nplatform:\n  vdma:\n    enabled: true\n  dma:\n    enabled: true\n"
+     "ips:\n  hoofr_extract:\n    enabled: true\nsoftware:\n  firmware: hoofr\n  mapping:\n"
+     "    hoofr_match: hw\n",
+     {},
+     "14:18",
+     "software.mapping.hoofr_match",
+     "hw runs firmware hoofr on the hoofr_match device, but ips.hoofr_match.enabled is false"},
+    {"hoofr_ratio_not_in_percent",
+     kHeader,
+     {"software.hoofr.ratio=0.805"},
+     "--set software.hoofr.ratio=0.805",
+     "software.hoofr.ratio",
+     "0.805 is not a multiple of 0.01 (the firmware takes it in percent)"},
     {"track_without_the_fast_brief_ip",
      "run:\n  frames: 1\nplatform:\n  vdma:\n    enabled: true\n  dma:\n    enabled: true\n"
      "software:\n  firmware: track\n  mapping:\n    correlate: sw\n",

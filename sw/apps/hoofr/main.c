@@ -6,8 +6,9 @@
  * Both paths take the same settings: the extractor's registers (threshold,
  * top-K, max keypoints, its grid; reset to the scenario's ips.hoofr_extract)
  * and sim control's software.hoofr (max_distance, ratio). The VDMA writes
- * every frame into a ring of four buffers in both. hw extraction: the IP's
- * list of each frame comes through the AXI DMA's S2MM channel (simple mode,
+ * every frame into a ring of eight buffers in both (at 720p the CPU takes
+ * up to three frame periods to extract one). hw extraction: the IP's list
+ * of each frame comes through the AXI DMA's S2MM channel (simple mode,
  * three list buffers in turn: the previous frame's, the current and the
  * next, re-armed at each IOC); every frame is processed, and a missed list
  * ends the run. sw extraction: the CPU extracts the newest frame the VDMA
@@ -41,7 +42,7 @@ SLAMVP_NEEDS("hoofr_extract"); /* its registers hold the settings of both paths 
 SLAMVP_NEEDS_WHEN("dma", "hoofr_extract", "hw");
 SLAMVP_NEEDS_WHEN("hoofr_match", "hoofr_match", "hw");
 
-#define FRAME_BUFFERS 4u
+#define FRAME_BUFFERS 8u
 #define LISTS 3u /* the IP's lists: previous, current, next */
 #define WAKEUPS 100000000u
 
@@ -202,7 +203,7 @@ int main(void) {
           (const uint8_t*)(uintptr_t)buffers[frame % FRAME_BUFFERS], camera.width, camera.height,
           line_bytes, &config, scratch, (struct hoofr_record*)(uintptr_t)list);
       trace_end(2);
-      /* Frame f + 4 goes into frame f's buffer once frame f + 3 is done. */
+      /* Frame f + 8 goes into frame f's buffer once frame f + 7 is done. */
       if (vdma_frames > (int)(frame + FRAME_BUFFERS - 1)) {
         printf("hoofr: frame %u was overwritten before its extraction ended\n", frame);
         return 1;

@@ -113,6 +113,18 @@ TEST(Hoofr, HwAndSwGiveByteIdenticalKeypointsAndMatchesInLockstep) {
     const std::string hw_matches = test::read_file(hw + "/matches.csv");
     ASSERT_GT(csv(hw + "/matches.csv").size(), 5u * 500u) << name;
     EXPECT_EQ(hw_matches, test::read_file(sw + "/matches.csv")) << name;
+    // accepted: the software's rule with software.hoofr's defaults (a
+    // distance at most 64 and below 80 % of the second best's, or no second).
+    size_t accepted = 0;
+    for (const auto& m : csv(hw + "/matches.csv")) {
+      ASSERT_EQ(m.size(), 6u);
+      const bool none = m[2].empty(), single = m[4].empty();
+      const bool want = !none && std::stoi(m[3]) <= 64 &&
+                        (single || 100 * std::stoi(m[3]) < 80 * std::stoi(m[4]));
+      EXPECT_EQ(m[5], want ? "1" : "0") << name << " frame " << m[0] << " query " << m[1];
+      accepted += want;
+    }
+    EXPECT_GT(accepted, 2000u) << name;
     for (const auto& row : csv(sw + "/frames.csv")) {
       if (std::stoi(row[0]) >= 6) continue;
       EXPECT_EQ(row[7], "1") << name << " frame " << row[0] << " not processed by the CPU";

@@ -7,6 +7,8 @@
 # output; the check is whether the tests that derive figures catch it):
 # MUTANTS_CTEST_ARGS="" includes them.
 # MUTANTS_LIST=FILE applies another list of the same form.
+# MUTANTS_TARGETS="a b" rebuilds only those targets (default: everything),
+# for a subset of tests that needs only some binaries.
 #   scripts/mutants.sh [BUILD] [PATTERN]   # PATTERN: only mutants whose line matches
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -35,7 +37,7 @@ PY
   then
     printf '%-9s | %s (%s)\n' "NOT APPLIED" "$what" "$file"; status=1; rm -f "$backup"; continue
   fi
-  if ! cmake --build "$build" -j"$(nproc)" >/dev/null 2>&1; then
+  if ! cmake --build "$build" -j"$(nproc)" ${MUTANTS_TARGETS:+--target $MUTANTS_TARGETS} >/dev/null 2>&1; then
     result=killed  # it does not even build
   elif ctest --test-dir "$build" -j"$(nproc)" ${MUTANTS_CTEST_ARGS--E ^golden\.} >/dev/null 2>&1; then
     result=SURVIVED; status=1

@@ -134,6 +134,12 @@ struct Chain : sc_core::sc_module {
   }
 };
 
+// Until the chains' drivers are done (sc_stop), at most 5 s simulated: a
+// driver left waiting fails its test's checks instead of running forever.
+void run_to_the_end() {
+  sc_core::sc_start(sc_core::sc_time(5, sc_core::SC_SEC));
+}
+
 hoofr::Config core_config(const Setting& s) {
   hoofr::Config c;
   c.threshold = static_cast<int>(s.threshold);
@@ -188,7 +194,7 @@ TEST(HoofrExtractModel, ListsInMemoryEqualTheCoreOnSyntheticFrames) {
     settings.push_back({n % 4 == 3 ? 20u : 7u, n % 2 ? 3u : 10u});
   }
   Chain chain("chain", camera_for(images[0]), images, settings);
-  sc_core::sc_start();
+  run_to_the_end();
   ASSERT_EQ(chain.lists.size(), 20u);
   for (size_t n = 0; n < 20; ++n)
     expect_list_equals_core(chain.lists[n], images[n], settings[n], n,
@@ -214,7 +220,7 @@ TEST(HoofrExtractModel, ListsInMemoryEqualTheCoreOnTheSampleImages) {
     names.push_back(p.filename().string());
   }
   ASSERT_FALSE(images.empty());
-  sc_core::sc_start();
+  run_to_the_end();
   for (size_t i = 0; i < chains.size(); ++i) {
     ASSERT_EQ(chains[i]->lists.size(), 1u) << names[i];
     expect_list_equals_core(chains[i]->lists[0], images[i], {7, 10}, 0, names[i]);
@@ -231,7 +237,7 @@ TEST(HoofrExtractModel, EachCellRowEntersTheBufferAtItsLastDecisionPlusThePipeli
   const cv::Mat image = dots({{40, 33}, {100, 86}});
   const vp::CameraConfig cam = camera_for(image);  // 176 x 130 clocks of 40 ns, from 1 us
   Chain chain("chain", cam, {image}, {{7, 10}, {7, 10}});
-  sc_core::sc_start();
+  run_to_the_end();
   ASSERT_EQ(chain.lists.size(), 2u);
   ASSERT_EQ(chain.timings.size(), 6u);  // 2 keypoints + the end record, per frame
   EXPECT_EQ(chain.ip.decision_x(), 158u);
@@ -269,7 +275,7 @@ TEST(HoofrExtractModel, MaxKeypointsKeepsTheFirstInOutputOrderAndSaysSo) {
   Chain chain("chain", camera_for(image), {image}, {{7, 10}}, ip_config(2));
   EXPECT_EQ(chain.ip_reg(HOOFR_EXTRACT_ID), HOOFR_EXTRACT_ID_VALUE);
   EXPECT_EQ(chain.ip_reg(HOOFR_EXTRACT_MAX_KEYPOINTS), 2u);
-  sc_core::sc_start();
+  run_to_the_end();
   ASSERT_EQ(chain.lists.size(), 1u);
   const auto& list = chain.lists[0];
   ASSERT_EQ(list.size(), 3u);
@@ -303,7 +309,7 @@ TEST(HoofrExtractModel, AFullCellKeepsItsFirstCornersAndTheTopKOfThem) {
       at.push_back({32 + 4 * i, 33 + 5 * j});
     }
   Chain chain("chain", camera_for(image), {image, image}, {{7, 10}, {7, 3}});
-  sc_core::sc_start();
+  run_to_the_end();
   ASSERT_EQ(chain.lists.size(), 2u);
   ASSERT_EQ(chain.lists[0].size(), 11u);
   for (size_t i = 0; i < 10; ++i) {
@@ -358,7 +364,7 @@ TEST(HoofrExtractModel, PixelModeGivesTheSameRecordsAtTheSameTimes) {
                vp::PinholeIntrinsics::from_fov(200, 150, 60), grey, depth);
   Chain line("line", camera_for(grey, "line"), {grey}, {{7, 10}, {7, 2}});
   Chain pixel("pixel", camera_for(grey, "pixel"), {grey}, {{7, 10}, {7, 2}});
-  sc_core::sc_start();
+  run_to_the_end();
   ASSERT_EQ(line.timings.size(), pixel.timings.size());
   ASSERT_GT(line.timings.size(), 20u);
   for (size_t i = 0; i < line.timings.size(); ++i) {

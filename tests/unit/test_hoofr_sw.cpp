@@ -96,6 +96,28 @@ TEST(HoofrSw, ExtractionEqualsTheCoreAtDataSetSizesAndTopKs) {
   EXPECT_GT(compared, 3000u);
 }
 
+TEST(HoofrSw, EqualResponsesKeepTheEarlierCornersInTheTopK) {
+  // Ten identical dots in cell (0, 0) of a VGA frame: equal Hessian
+  // responses, so a top-K of 3 keeps the first three in raster order, as
+  // the core does.
+  cv::Mat grey(480, 640, CV_8UC1, cv::Scalar(50));
+  for (int i = 0; i < 10; ++i) grey.at<uint8_t>(33 + 5 * (i / 5), 32 + 4 * (i % 5)) = 200;
+  hoofr::Config c;
+  c.top_k = 3;
+  hoofr_extract_result r{};
+  const auto got = run_sw(grey, sw_config(c), &r);
+  const auto want = hoofr::extract(test::view(grey), c);
+  ASSERT_EQ(want.size(), 3u);
+  ASSERT_EQ(want[0].response, want[2].response);
+  ASSERT_EQ(got.size(), 3u);
+  for (size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(got[i].x, want[i].x) << i;
+    EXPECT_EQ(got[i].y, want[i].y) << i;
+  }
+  EXPECT_EQ(got[0].x, 32);
+  EXPECT_EQ(got[2].x, 40);
+}
+
 TEST(HoofrSw, MaxKeypointsKeepsTheFirstRecords) {
   const cv::Mat grey = frame(0, 640, 480);
   hoofr_extract_result all{}, some{};

@@ -373,6 +373,13 @@ const BadCase kCases[] = {
      "ips.hoofr_match.staging",
      "16 KiB cannot hold a full cell row of queries and its three rows of candidates (4 x 24 "
      "cells x 10 keypoints x 32 bytes = 30720 bytes)"},
+    {"depth_vdma_without_depth",
+     "run:\n  frames: 1\nplatform:\n  depth_vdma:\n    enabled: true\ncamera:\n  source:\n"
+     "    kind: folder\n    path: /nonexistent\n",
+     {},
+     "5:14",
+     "platform.depth_vdma.enabled",
+     "the depth stream needs a camera source with depth (synthetic or tum), not folder"},
     {"correlator_above_its_fmax",
      kHeader,
      {"ips.correlator.enabled=true", "camera.pclk_hz=155 MHz",

@@ -45,11 +45,20 @@ class RampSource : public vp::ImageSource {
   static uint8_t pixel(int x, int y, uint64_t n) {
     return static_cast<uint8_t>(x + 3 * y + 7 * static_cast<int>(n));
   }
+  // Its depth (16-bit): even frames only; odd frames have none.
+  static uint16_t depth(int x, int y, uint64_t n) {
+    return static_cast<uint16_t>(1000 * y + 13 * x + 500 * static_cast<int>(n));
+  }
   vp::SourceFrame frame(uint64_t n, double start_s) override {
     vp::SourceFrame f;
     f.grey.create(height_, width_, CV_8UC1);
     for (int y = 0; y < height_; ++y)
       for (int x = 0; x < width_; ++x) f.grey.at<uint8_t>(y, x) = pixel(x, y, n);
+    if (n % 2 == 0) {
+      f.depth.create(height_, width_, CV_16UC1);
+      for (int y = 0; y < height_; ++y)
+        for (int x = 0; x < width_; ++x) f.depth.at<uint16_t>(y, x) = depth(x, y, n);
+    }
     f.stamp = start_s;
     return f;
   }

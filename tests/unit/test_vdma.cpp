@@ -44,11 +44,15 @@ struct Bench {
   RegisterMaster cpu{"cpu"};
   int interrupts = 0;
 
-  explicit Bench(vp::VdmaConfig c, const vp::CameraConfig& camera_config = small_camera())
+  explicit Bench(vp::VdmaConfig c, const vp::CameraConfig& camera_config = small_camera(),
+                 bool depth_stream = false)
       : shared("camera", camera_config, std::make_unique<test::RampSource>(64, 8)),
         config(c),
         vdma("vdma", shared.services, config, 8) {
-    camera.subscribe(vdma);
+    if (depth_stream)
+      camera.subscribe_depth(vdma);
+    else
+      camera.subscribe(vdma);
     vdma.master.socket.bind(memory.socket);
     cpu.socket.bind(vdma.socket);
     vdma.irq.connect([this] { ++interrupts; });
@@ -65,13 +69,13 @@ struct Bench {
     EXPECT_TRUE(gp.is_response_ok()) << "register " << offset;
     return value;
   }
-  void start(uint32_t cr_extra, uint32_t hsize = 64, uint32_t vsize = 8) {
+  void start(uint32_t cr_extra, uint32_t hsize = 64, uint32_t vsize = 8, uint32_t stride = 100) {
     access(true, VDMA_S2MM_FRMSTORE, 2);
     access(true, VDMA_S2MM_START_ADDRESS(0), 0x1000);
     access(true, VDMA_S2MM_START_ADDRESS(1), 0x3000);
     access(true, VDMA_S2MM_CR, VDMA_CR_RS | cr_extra);
     access(true, VDMA_S2MM_HSIZE, hsize);
-    access(true, VDMA_S2MM_FRMDLY_STRIDE, 100);
+    access(true, VDMA_S2MM_FRMDLY_STRIDE, stride);
     access(true, VDMA_S2MM_VSIZE, vsize);
   }
 };
@@ -111,6 +115,29 @@ TEST(VdmaModel, WritesEachLineAtItsStrideAndCyclesTheBuffers) {
   // One burst per line: 64 bytes in 16 beats of 8 would allow 128.
   EXPECT_EQ(b.memory.writes, 16u);
   EXPECT_EQ(b.access(false, VDMA_S2MM_SR) & 0xFF0u, 0u);  // no errors
+}
+
+TEST(VdmaModel, TheDepthStreamLandsAsSixteenBitPixelsAndZerosWithoutDepth) {
+  // On the camera's depth stream HSIZE is 2 bytes per pixel: each line's
+  // 128 bytes are the source's depth, little-endian, in one 128-byte burst
+  // ready at the line's last pixel; a frame without depth (the source's odd
+  // frames) lands as zeros (no measurement).
+  Bench b(vdma_config(4096, 8, 16), small_camera(), true);
+  b.start(VDMA_CR_CIRCULAR, 128, 8, 160);
+  sc_core::sc_start(sc_core::sc_time(66, sc_core::SC_US));
+  ASSERT_EQ(b.vdma.frames_written(), 2u);
+  for (int frame = 0; frame < 2; ++frame) {
+    const uint32_t base = frame == 0 ? 0x1000 : 0x3000;
+    for (int y = 0; y < 8; ++y)
+      for (int x = 0; x < 64; ++x) {
+        const uint16_t want = frame == 0 ? test::RampSource::depth(x, y, 0) : 0;
+        const uint16_t got = static_cast<uint16_t>(b.memory.bytes[base + 160 * y + 2 * x] |
+                                                   b.memory.bytes[base + 160 * y + 2 * x + 1] << 8);
+        ASSERT_EQ(got, want) << frame << " " << x << "," << y;
+      }
+  }
+  EXPECT_EQ(b.memory.writes, 16u);  // a 128-byte burst per line
+  EXPECT_EQ(b.access(false, VDMA_S2MM_SR) & 0xFF0u, 0u);
 }
 
 TEST(VdmaModel, ALineThatFindsTheLineBufferFullIsDropped) {

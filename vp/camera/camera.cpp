@@ -44,6 +44,10 @@ void Camera::deliver(uint64_t frame, uint32_t y, uint32_t x, uint32_t count) {
   beat.pixel_clock = &pixel_clock_;
   beat.first_edge = timing_.pixel_edge(frame, y, x);
   for (VideoSink* sink : sinks_) sink->on_video(beat);
+  if (depth_sinks_.empty()) return;
+  beat.bytes_per_pixel = 2;
+  beat.pixels = depth_.ptr<uint8_t>(static_cast<int>(y)) + 2 * x;
+  for (VideoSink* sink : depth_sinks_) sink->on_video(beat);
 }
 
 void Camera::run() {
@@ -60,6 +64,14 @@ void Camera::run() {
       report_error("slamvp/camera", "frame " + std::to_string(n) + ": " + e.what());
     }
     image_ = f.grey;
+    if (!depth_sinks_.empty()) {
+      if (f.depth.empty())
+        depth_ = cv::Mat::zeros(f.grey.size(), CV_16UC1);
+      else if (!f.depth.isContinuous() || f.depth.type() != CV_16UC1)
+        depth_ = f.depth.clone();
+      else
+        depth_ = f.depth;
+    }
     truth_.record(n, f);
     frames_.start(n, start);
     frame_started.notify(sc_core::SC_ZERO_TIME);

@@ -34,6 +34,10 @@ class Camera : public sc_core::sc_module {
          StatsRegistry& stats, Tracer& tracer);
 
   void subscribe(VideoSink& sink) { sinks_.push_back(&sink); }
+  // The depth stream (16-bit pixels) into `sink`, beat for beat with the
+  // grey one: the source's depth image, or zeros (no measurement) for a
+  // frame without one.
+  void subscribe_depth(VideoSink& sink) { depth_sinks_.push_back(&sink); }
 
   const VideoTiming& timing() const { return timing_; }
   // Time of pixel (x, y) of frame n.
@@ -59,8 +63,8 @@ class Camera : public sc_core::sc_module {
   int readout_column_;
   uint64_t frames_read_out_ = 0;
   bool exhausted_ = false;
-  cv::Mat image_;
-  std::vector<VideoSink*> sinks_;
+  cv::Mat image_, depth_;
+  std::vector<VideoSink*> sinks_, depth_sinks_;
   Counter& lines_;
   Tracer& tracer_;
   TraceTrack track_;

@@ -23,6 +23,8 @@ class PlatformContext {
   virtual const Scenario& scenario() const = 0;
   // The camera's stream into `sink`, after the sinks subscribed before.
   virtual void subscribe_to_camera(VideoSink& sink) = 0;
+  // The camera's depth stream (16-bit pixels, the same timing) into `sink`.
+  virtual void subscribe_to_camera_depth(VideoSink& sink) = 0;
   // A bus master onto the bus port `port` (checked by the protocol checker
   // with run.protocol_checks), named `master` in bus.masters.
   virtual void attach_master(tlm::tlm_initiator_socket<>& socket, const std::string& port,

@@ -40,6 +40,8 @@
     "GIC-lite, where the Zynq's GIC distributor sits")                                          \
   D(AXI_DMA, "dma", 0x40400000u, 0x10000u, 5, 6, "AXI DMA: interrupts MM2S, S2MM")              \
   D(VDMA, "vdma", 0x43000000u, 0x10000u, 4, SLAMVP_NO_IRQ, "AXI VDMA, write channel (S2MM)")    \
+  D(DEPTH_VDMA, "depth_vdma", 0x43010000u, 0x10000u, 11, SLAMVP_NO_IRQ,                         \
+    "AXI VDMA for the depth stream (S2MM)")                                                     \
   D(FAST_BRIEF, "fast_brief", 0x43C00000u, 0x10000u, 7, SLAMVP_NO_IRQ,                          \
     "FAST + BRIEF extractor (a custom AXI4-Lite IP)")                                           \
   D(CORRELATOR, "correlator", 0x43C10000u, 0x10000u, 8, SLAMVP_NO_IRQ, "BRIEF correlator")      \

@@ -7,6 +7,7 @@
 
 #define SLAMVP_COMPONENTS(C) \
   C(vdma)                    \
+  C(depth_vdma)              \
   C(dma)                     \
   C(fast_brief)              \
   C(correlator)              \

@@ -92,6 +92,7 @@ class Platform : public sc_core::sc_module, private PlatformContext {
   const Services& services() const override { return services_; }
   const Scenario& scenario() const override { return scenario_; }
   void subscribe_to_camera(VideoSink& sink) override { camera.subscribe(sink); }
+  void subscribe_to_camera_depth(VideoSink& sink) override { camera.subscribe_depth(sink); }
   void attach_master(tlm::tlm_initiator_socket<>& socket, const std::string& port,
                      const std::string& master) override;
   unsigned port_bytes(const std::string& port) const override;

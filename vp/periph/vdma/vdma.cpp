@@ -156,8 +156,10 @@ void Vdma::queue_burst(const VideoBeat& beat, uint32_t last_index) {
 void Vdma::on_video(const VideoBeat& beat) {
   if (beat.start_of_frame) start_frame(beat.frame);
   if (!in_frame_ || beat.frame != frame_) return;  // not running, or waiting for a frame start
-  for (uint32_t i = 0; i < beat.count; ++i) {
-    const uint32_t x = beat.first_pixel + i;
+  // The stream's bytes: a pixel is beat.bytes_per_pixel of them (HSIZE counts bytes).
+  const uint32_t bpp = beat.bytes_per_pixel, bytes = beat.count * bpp;
+  for (uint32_t i = 0; i < bytes; ++i) {
+    const uint32_t x = beat.first_pixel * bpp + i;
     if (x == 0) {
       // A new line: too many for the frame, or no room in the line buffer?
       line_bytes_ = 0;
@@ -175,7 +177,7 @@ void Vdma::on_video(const VideoBeat& beat) {
         }
       }
     }
-    const bool last_of_line = beat.end_of_line && i + 1 == beat.count;
+    const bool last_of_line = beat.end_of_line && i + 1 == bytes;
     if (!line_dropped_ && x < hsize_) {
       if (assembling_.empty())
         assembling_address_ = uint64_t{start_address(buffer_)} + uint64_t{line_} * stride_ + x;
@@ -183,14 +185,16 @@ void Vdma::on_video(const VideoBeat& beat) {
       ++line_bytes_;
       ++fifo_bytes_;
       if (assembling_.size() == master.burst_bytes() || x + 1 == hsize_ || last_of_line)
-        queue_burst(beat, i);
+        queue_burst(beat, i / bpp);
     }
     if (last_of_line) {
       ++stream_lines_;
       if (!line_dropped_ && x + 1 != hsize_) {
         geometry_error(x + 1 < hsize_ ? VDMA_SR_EOL_EARLY : VDMA_SR_EOL_LATE, frame_,
-                       "line " + std::to_string(beat.line) + " has " + std::to_string(x + 1) +
-                           " pixels, HSIZE is " + std::to_string(hsize_) + " bytes (EOL " +
+                       "line " + std::to_string(beat.line) + " has " +
+                           std::to_string((x + 1) / bpp) + " pixels" +
+                           (bpp > 1 ? " (" + std::to_string(x + 1) + " bytes)" : std::string()) +
+                           ", HSIZE is " + std::to_string(hsize_) + " bytes (EOL " +
                            (x + 1 < hsize_ ? "early" : "late") + ")");
       }
       if (line_ < vsize_ && ++line_ == vsize_) close_frame(frame_);
@@ -277,6 +281,16 @@ std::unique_ptr<Device> make_vdma(PlatformContext& platform, const config::Compo
       std::make_unique<Vdma>("vdma", platform.services(), config, platform.port_bytes(config.port));
   platform.subscribe_to_camera(*vdma);
   platform.attach_master(vdma->master.socket, config.port, "vdma");
+  return vdma;
+}
+
+std::unique_ptr<Device> make_depth_vdma(PlatformContext& platform,
+                                        const config::ComponentConfig& c) {
+  const DepthVdmaConfig& config = config_of<DepthVdmaConfig>(c);
+  auto vdma = std::make_unique<Vdma>("depth_vdma", platform.services(), config,
+                                     platform.port_bytes(config.port));
+  platform.subscribe_to_camera_depth(*vdma);
+  platform.attach_master(vdma->master.socket, config.port, "depth_vdma");
   return vdma;
 }
 

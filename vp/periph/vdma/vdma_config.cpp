@@ -1,6 +1,7 @@
 #include "vdma_config.h"
 
 #include "vp/scenario/components.h"
+#include "vp/scenario/scenario.h"
 
 namespace vp::config {
 
@@ -19,6 +20,34 @@ void bind(Binder& b, VdmaConfig& c) {
 }
 
 }  // namespace vp::config
+
+namespace vp::config {
+void bind(Binder& b, DepthVdmaConfig& c) {
+  bind(b, static_cast<VdmaConfig&>(c));
+}
+}  // namespace vp::config
+
+namespace vp {
+namespace {
+void validate_depth(const Scenario& s, config::Problems& p) {
+  const std::string& kind = s.camera.source.kind;
+  if (kind != "synthetic" && kind != "tum")
+    p.add("platform.depth_vdma.enabled",
+          "the depth stream needs a camera source with depth (synthetic or tum), not " + kind);
+}
+}  // namespace
+}  // namespace vp
+
+const vp::ComponentSection& vp::depth_vdma_section() {
+  static const ComponentSection section{
+      "depth_vdma",
+      "platform",
+      "a second AXI VDMA write channel: the RGB-D camera's depth stream (16-bit) into DDR",
+      default_config<DepthVdmaConfig>,
+      bus_port_of<DepthVdmaConfig>,
+      validate_depth};
+  return section;
+}
 
 const vp::ComponentSection& vp::vdma_section() {
   return master_section<VdmaConfig>("vdma", "platform",

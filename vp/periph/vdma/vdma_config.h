@@ -24,8 +24,15 @@ struct VdmaConfig {
   bool stop_on_geometry_error = true;
 };
 
+// A second AXI VDMA for an RGB-D camera's depth stream (platform.depth_vdma):
+// the same engine on its own port (HP1 by default), with its own bandwidth.
+struct DepthVdmaConfig : VdmaConfig {
+  DepthVdmaConfig() { port = "hp1"; }
+};
+
 namespace config {
 void bind(Binder& b, VdmaConfig& c);
+void bind(Binder& b, DepthVdmaConfig& c);
 }  // namespace config
 
 }  // namespace vp

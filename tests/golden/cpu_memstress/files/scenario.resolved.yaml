@@ -119,6 +119,13 @@ platform:  # processor, bus and memory
     max_burst_beats: 16  # longest write burst, in data beats
     outstanding: 8  # writes in flight at most
     stop_on_geometry_error: true  # a frame not of the programmed HSIZE x VSIZE (SOF/EOL early or late) ends the run naming both sizes; false: VDMASR's error bits and ErrIrq only
+  depth_vdma:  # a second AXI VDMA write channel: the RGB-D camera's depth stream (16-bit) into DDR
+    enabled: false  # put the VDMA in the platform, fed by the camera
+    port: "hp1"  # the bus port (platform.bus.ports.N.name) its AXI master drives
+    line_buffer: 4 KiB  # stream FIFO in front of the AXI master; a line that does not fit is dropped
+    max_burst_beats: 16  # longest write burst, in data beats
+    outstanding: 8  # writes in flight at most
+    stop_on_geometry_error: true  # a frame not of the programmed HSIZE x VSIZE (SOF/EOL early or late) ends the run naming both sizes; false: VDMASR's error bits and ErrIrq only
   dma:  # the AXI DMA: memory to stream and stream to memory
     enabled: false  # put the AXI DMA in the platform
     port: "hp2"  # the bus port (platform.bus.ports.N.name) its AXI master drives

@@ -23,6 +23,8 @@ PACKAGES="
   libunicorn-dev
   gcc-arm-none-eabi
   libnewlib-arm-none-eabi
+  libstdc++-arm-none-eabi-newlib
+  libeigen3-dev
   python3
 "
 if [ "${1:-}" = "fuzz" ]; then

@@ -2,9 +2,18 @@
 # of the top-level build. Each app becomes <app>.elf in the firmware output
 # directory, where scenarios find it by name (software.firmware: hello).
 cmake_minimum_required(VERSION 3.22)
-project(slamvp_firmware C ASM)
+project(slamvp_firmware C CXX ASM)
 
 set(CMAKE_C_STANDARD 11)
+set(CMAKE_CXX_STANDARD 17)
+# Eigen (fixed-size only: no heap) for the SLAM firmware's math. Its NEON
+# packet math does not compile for arm-none-eabi (int32_t is long there), and
+# the math is in double, which the Cortex-A9's NEON does not vectorise:
+# scalar VFP code.
+find_path(SLAMVP_EIGEN_INCLUDE Eigen/Dense PATHS /usr/include/eigen3 NO_CMAKE_FIND_ROOT_PATH REQUIRED)
+add_library(eigen_fixed INTERFACE)
+target_include_directories(eigen_fixed SYSTEM INTERFACE ${SLAMVP_EIGEN_INCLUDE})
+target_compile_definitions(eigen_fixed INTERFACE EIGEN_DONT_VECTORIZE EIGEN_NO_MALLOC)
 add_compile_options(-Wall -Wextra -O2 -g)
 
 set(SLAMVP_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/..)
@@ -36,3 +45,8 @@ foreach(app hello fault_unmapped timer_irq compute selftest exit_code memstress 
             dma_test features bad_report track vga_capture hoofr)
   slamvp_app(${app} apps/${app}/main.c)
 endforeach()
+
+# C++ apps (apps/NAME/main.cpp).
+slamvp_app(eigen_check apps/eigen_check/main.cpp)
+target_link_libraries(eigen_check PRIVATE eigen_fixed)
+target_link_options(eigen_check PRIVATE -u _printf_float)  # nano printf with %g

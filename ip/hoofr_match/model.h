@@ -48,9 +48,6 @@ class HoofrMatchIp : public Device {
     uint32_t count = 0;
     std::vector<uint16_t> offsets;  // the cell index as read
   };
-  struct Pass {
-    int first_row, last_row;  // query cell rows
-  };
 
   void engine();
   Command run_command();

@@ -31,6 +31,12 @@ add_library(vision STATIC vision/fast_brief_sw.c vision/correlator_sw.c vision/h
 target_include_directories(vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/vision)
 target_link_libraries(vision PUBLIC drivers)
 
+# The SLAM front end's pose code (C++, fixed-size Eigen): also built for the
+# host by tests/, where its unit tests run.
+add_library(slam STATIC slam/geometry.cpp slam/pose.cpp slam/tracker.cpp)
+target_include_directories(slam PUBLIC ${SLAMVP_ROOT})
+target_link_libraries(slam PUBLIC eigen_fixed)
+
 function(slamvp_app name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE vision drivers bsp)

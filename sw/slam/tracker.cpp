@@ -1,0 +1,78 @@
+#include "tracker.h"
+
+namespace slam {
+
+void Tracker::make_keyframe(const Pixel* keypoints, unsigned count, const DepthImage& depth,
+                            const Rigid& world_from_camera) {
+  keyframe_set_ = true;
+  keyframe_count_ = count;
+  keyframe_valid_ = 0;
+  for (unsigned i = 0; i < count; ++i) {
+    const double z = depth.at(keypoints[i]);
+    keyframe_has_depth_[i] = z > 0;
+    keyframe_points_[i] = camera_.back_project(keypoints[i].x, keypoints[i].y, z);
+    keyframe_valid_ += z > 0;
+  }
+  world_from_keyframe_ = world_from_camera;
+}
+
+bool Tracker::track(const Pixel* keypoints, unsigned count, const DepthImage& depth,
+                    const uint16_t* match_of_keyframe_point, uint32_t frame, TrackResult* result) {
+  if (count > kCapacity) return false;
+  if (keyframe_set_) {
+    for (unsigned q = 0; q < keyframe_count_; ++q)
+      if (match_of_keyframe_point[q] != kNoMatch && match_of_keyframe_point[q] >= count)
+        return false;
+  }
+  TrackResult r;
+  if (!keyframe_set_ || keyframe_valid_ == 0) {
+    // The first frame, or a keyframe without depth: start (again) here.
+    r.lost = keyframe_set_;
+    r.world_from_camera = world_from_camera_;
+    make_keyframe(keypoints, count, depth, world_from_camera_);
+    r.keyframe = true;
+    *result = r;
+    return true;
+  }
+  unsigned n = 0;
+  for (unsigned q = 0; q < keyframe_count_; ++q) {
+    const uint16_t m = match_of_keyframe_point[q];
+    if (m == kNoMatch || !keyframe_has_depth_[q]) continue;
+    Correspondence& c = correspondences_[n++];
+    c.reference = keyframe_points_[q];
+    c.pixel = Vec2(keypoints[m].x, keypoints[m].y);
+    const double z = depth.at(keypoints[m]);
+    c.has_current = z > 0;
+    c.current = camera_.back_project(keypoints[m].x, keypoints[m].y, z);
+  }
+  r.correspondences = n;
+  // A seed per frame: the same frame draws the same samples on every run.
+  const uint32_t seed = (frame + 1u) * 2654435761u;
+  const PoseEstimate e =
+      estimate_pose(correspondences_, n, camera_, params_.pose, seed, inlier_, scratch_);
+  r.inliers = e.inliers;
+  if (!e.ok) {
+    r.lost = true;
+    r.world_from_camera = world_from_camera_;
+    make_keyframe(keypoints, count, depth, world_from_camera_);
+    r.keyframe = true;
+    *result = r;
+    return true;
+  }
+  world_from_camera_ = world_from_keyframe_.after(e.current_from_reference.inverse());
+  r.world_from_camera = world_from_camera_;
+  const Rigid& motion = e.current_from_reference;
+  const bool moved =
+      motion.t.squaredNorm() > params_.keyframe_translation * params_.keyframe_translation ||
+      rotation_cosine(motion.R) < params_.keyframe_rotation_cos;
+  const bool thin = static_cast<double>(e.inliers) <
+                    params_.keyframe_inlier_ratio * static_cast<double>(keyframe_valid_);
+  if (moved || thin) {
+    make_keyframe(keypoints, count, depth, world_from_camera_);
+    r.keyframe = true;
+  }
+  *result = r;
+  return true;
+}
+
+}  // namespace slam

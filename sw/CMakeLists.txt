@@ -56,3 +56,5 @@ endforeach()
 slamvp_app(eigen_check apps/eigen_check/main.cpp)
 target_link_libraries(eigen_check PRIVATE eigen_fixed)
 target_link_options(eigen_check PRIVATE -u _printf_float)  # nano printf with %g
+slamvp_app(frontend apps/frontend/main.cpp)
+target_link_libraries(frontend PRIVATE slam)

@@ -57,6 +57,7 @@ add_library(slamvp_core STATIC
   camera/synthetic_scene.cpp
   camera/image_source.cpp
   camera/ground_truth.cpp
+  eval/trajectory.cpp
   cpu/cache_model.cpp
   cpu/cortex_a9.cpp
   periph/platform_map.cpp
@@ -76,7 +77,7 @@ add_library(slamvp_core STATIC
   top/run.cpp
 )
 pkg_check_modules(Unicorn REQUIRED IMPORTED_TARGET unicorn)
-target_link_libraries(slamvp_core PUBLIC slamvp_scenario slamvp_systemc nlohmann_json::nlohmann_json PkgConfig::Unicorn ${OpenCV_LIBS}
+target_link_libraries(slamvp_core PUBLIC slamvp_scenario slamvp_systemc nlohmann_json::nlohmann_json PkgConfig::Unicorn ${OpenCV_LIBS} Eigen3::Eigen
                                   PRIVATE slamvp_warnings)
 
 add_executable(slamvp cli/main.cpp)

@@ -2,6 +2,7 @@
 
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "memory_map.h"
 #include "mmio.h"
@@ -26,6 +27,34 @@ struct platform_camera platform_camera(const char* app) {
   }
   c.bytes_per_pixel = 1;
   return c;
+}
+
+static double platform_double(unsigned low) {
+  const uint64_t bits = (uint64_t)platform_register(low) | (uint64_t)platform_register(low + 1)
+                                                               << 32;
+  double value;
+  memcpy(&value, &bits, sizeof value);
+  return value;
+}
+
+struct platform_depth platform_depth(const char* app) {
+  struct platform_depth d;
+  const uint32_t format = platform_register(SIMCTRL_PLATFORM_DEPTH_FORMAT);
+  d.units_per_metre = platform_register(SIMCTRL_PLATFORM_DEPTH_PER_METRE);
+  if (format != SIMCTRL_FORMAT_DEPTH16 || d.units_per_metre == 0) {
+    printf("%s: the platform has no 16-bit depth stream (format %u; platform.depth_vdma)\n", app,
+           (unsigned)format);
+    exit(1);
+  }
+  d.fx = platform_double(SIMCTRL_PLATFORM_FX_LO);
+  d.fy = platform_double(SIMCTRL_PLATFORM_FY_LO);
+  d.cx = platform_double(SIMCTRL_PLATFORM_CX_LO);
+  d.cy = platform_double(SIMCTRL_PLATFORM_CY_LO);
+  if (!(d.fx > 0) || !(d.fy > 0)) {
+    printf("%s: the camera's intrinsics are unknown (camera.source.intrinsics)\n", app);
+    exit(1);
+  }
+  return d;
 }
 
 static void take_memory(void) {

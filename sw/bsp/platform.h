@@ -18,6 +18,15 @@ struct platform_camera {
 /* The camera; ends the run (exit 1, a message) for a format it cannot take. */
 struct platform_camera platform_camera(const char* app);
 
+/* The camera's depth stream and model (an RGB-D camera). */
+struct platform_depth {
+  unsigned units_per_metre; /* 16-bit depth units per metre (TUM: 5000) */
+  double fx, fy, cx, cy;    /* pinhole intrinsics, pixels */
+};
+/* Ends the run (exit 1, a message naming `app`) when the platform has no
+ * 16-bit depth stream or does not know the camera's intrinsics. */
+struct platform_depth platform_depth(const char* app);
+
 /* `bytes` of DDR aligned to `align` (a power of two) from the platform's
  * buffer memory, for `what` (named in the message when it does not fit). */
 uint32_t platform_alloc(uint32_t bytes, uint32_t align, const char* what);

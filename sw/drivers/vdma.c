@@ -3,23 +3,34 @@
 #include "mmio.h"
 #include "vdma/regs.h"
 
-
-void vdma_reset(void) {
-  MMIO32(SLAMVP_VDMA_BASE, VDMA_S2MM_CR) = VDMA_CR_RESET;
+/* Both VDMAs (the grey stream's and the depth stream's) have the same
+ * registers: each function works on one at `base`, inlined into the
+ * public ones with their base a constant. */
+static inline void reset_at(uint32_t base) {
+  MMIO32(base, VDMA_S2MM_CR) = VDMA_CR_RESET;
 }
 
-void vdma_s2mm_start(const struct vdma_s2mm_config* c) {
+static inline void start_at(uint32_t base, const struct vdma_s2mm_config* c) {
   uint32_t cr = VDMA_CR_RS | (c->circular ? VDMA_CR_CIRCULAR : 0u);
   if (c->frames_per_irq)
     cr |= VDMA_CR_FRMCNT_IRQ_EN | ((c->frames_per_irq & 0xFFu) << VDMA_CR_IRQ_FRAME_COUNT_SHIFT);
   if (c->error_irq) cr |= VDMA_CR_ERR_IRQ_EN;
-  MMIO32(SLAMVP_VDMA_BASE, VDMA_S2MM_FRMSTORE) = c->buffer_count;
-  for (unsigned i = 0; i < c->buffer_count; ++i) MMIO32(SLAMVP_VDMA_BASE, VDMA_S2MM_START_ADDRESS(i)) = c->buffers[i];
-  MMIO32(SLAMVP_VDMA_BASE, VDMA_PARK_PTR) = 0;
-  MMIO32(SLAMVP_VDMA_BASE, VDMA_S2MM_CR) = cr;
-  MMIO32(SLAMVP_VDMA_BASE, VDMA_S2MM_HSIZE) = c->hsize;
-  MMIO32(SLAMVP_VDMA_BASE, VDMA_S2MM_FRMDLY_STRIDE) = c->stride;
-  MMIO32(SLAMVP_VDMA_BASE, VDMA_S2MM_VSIZE) = c->vsize; /* starts the channel */
+  MMIO32(base, VDMA_S2MM_FRMSTORE) = c->buffer_count;
+  for (unsigned i = 0; i < c->buffer_count; ++i)
+    MMIO32(base, VDMA_S2MM_START_ADDRESS(i)) = c->buffers[i];
+  MMIO32(base, VDMA_PARK_PTR) = 0;
+  MMIO32(base, VDMA_S2MM_CR) = cr;
+  MMIO32(base, VDMA_S2MM_HSIZE) = c->hsize;
+  MMIO32(base, VDMA_S2MM_FRMDLY_STRIDE) = c->stride;
+  MMIO32(base, VDMA_S2MM_VSIZE) = c->vsize; /* starts the channel */
+}
+
+void vdma_reset(void) {
+  reset_at(SLAMVP_VDMA_BASE);
+}
+
+void vdma_s2mm_start(const struct vdma_s2mm_config* c) {
+  start_at(SLAMVP_VDMA_BASE, c);
 }
 
 void vdma_s2mm_stop(void) {
@@ -42,4 +53,20 @@ unsigned vdma_s2mm_current_buffer(void) {
 
 uint32_t vdma_version(void) {
   return MMIO32(SLAMVP_VDMA_BASE, VDMA_VERSION);
+}
+
+void depth_vdma_reset(void) {
+  reset_at(SLAMVP_DEPTH_VDMA_BASE);
+}
+
+void depth_vdma_s2mm_start(const struct vdma_s2mm_config* c) {
+  start_at(SLAMVP_DEPTH_VDMA_BASE, c);
+}
+
+uint32_t depth_vdma_s2mm_status(void) {
+  return MMIO32(SLAMVP_DEPTH_VDMA_BASE, VDMA_S2MM_SR);
+}
+
+void depth_vdma_s2mm_clear(uint32_t bits) {
+  MMIO32(SLAMVP_DEPTH_VDMA_BASE, VDMA_S2MM_SR) = bits;
 }

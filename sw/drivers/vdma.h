@@ -1,5 +1,7 @@
 /* AXI VDMA write-channel (S2MM) driver: frame buffers, geometry, circular or
- * park mode, frame-count interrupts. Registers: vp/periph/vdma/regs.h. */
+ * park mode, frame-count interrupts. Registers: vp/periph/vdma/regs.h. The
+ * vdma_* functions drive the grey stream's VDMA, depth_vdma_* the depth
+ * stream's. */
 #ifndef SLAMVP_DRIVER_VDMA_H
 #define SLAMVP_DRIVER_VDMA_H
 
@@ -26,5 +28,12 @@ void vdma_s2mm_clear(uint32_t bits);
 /* The frame buffer being written (PARK_PTR.WrFrmStore). */
 unsigned vdma_s2mm_current_buffer(void);
 uint32_t vdma_version(void);
+
+/* The depth stream's VDMA (platform.depth_vdma, SLAMVP_DEPTH_VDMA_BASE):
+ * the same channel; hsize and stride count bytes of its 16-bit pixels. */
+void depth_vdma_reset(void);
+void depth_vdma_s2mm_start(const struct vdma_s2mm_config* config);
+uint32_t depth_vdma_s2mm_status(void);
+void depth_vdma_s2mm_clear(uint32_t bits);
 
 #endif

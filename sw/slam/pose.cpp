@@ -55,6 +55,17 @@ Rigid refine_pose(const Correspondence* c, unsigned n, const uint8_t* use, const
       J.rightCols<3>() = -dpi * skew(p);
       H += J.transpose() * J;
       g += J.transpose() * r;
+      if (c[i].has_current) {
+        // The measured depth, in pixel units at the point's distance
+        // (fx / z pixels per metre): it tells a turn from a sideways move,
+        // which the reprojection of a distant, flat scene barely does.
+        const double w = camera.fx * iz;
+        const double rz = w * (p.z() - c[i].current.z());
+        Eigen::Matrix<double, 1, 6> Jz;
+        Jz << 0, 0, w, w * p.y(), -w * p.x(), 0;  // row z of [I | -[p]x]
+        H += Jz.transpose() * Jz;
+        g += Jz.transpose() * rz;
+      }
       ++used;
     }
     if (used < 3) break;

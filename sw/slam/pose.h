@@ -1,11 +1,10 @@
 // The relative pose of the current frame against the keyframe from matched
 // keypoints: RANSAC over minimal 3-D-3-D samples (three matches with depth
 // in both frames, Umeyama's alignment), scored by reprojection into the
-// current image; then Gauss-Newton on the inliers' reprojection error (the
-// 3-D-2-D problem: the keyframe's points against the current pixels, so a
-// match without current depth still counts), the inliers re-chosen with the
-// refined pose between rounds. The sampler is a seeded xorshift32: the same
-// matches give the same pose on every run, on the ISS and on the host.
+// current image; then Gauss-Newton on the inliers' reprojection and depth
+// errors (a match without current depth still counts by its reprojection),
+// the inliers re-chosen with the refined pose between rounds. The sampler is a seeded xorshift32:
+// the same matches give the same pose on every run, on the ISS and on the host.
 #pragma once
 
 #include <cstdint>
@@ -43,9 +42,11 @@ PoseEstimate estimate_pose(const Correspondence* c, unsigned n, const Camera& ca
                            const PoseParams& params, uint32_t seed, uint8_t* inlier,
                            uint16_t* scratch);
 
-// Gauss-Newton on the reprojection error of the flagged correspondences,
-// starting from `pose`: `iterations` steps, each a 6 x 6 normal-equation
-// solve and a left update (Cayley rotation, translation). Exposed for tests.
+// Gauss-Newton on the flagged correspondences from `pose`: the reprojection
+// error into the current image and, where the current frame has depth, the
+// depth error (in pixels at the point's distance, fx / z per metre).
+// `iterations` steps, each a 6 x 6 normal-equation solve and a left update
+// (Cayley rotation, translation). Exposed for tests.
 Rigid refine_pose(const Correspondence* c, unsigned n, const uint8_t* use, const Camera& camera,
                   Rigid pose, unsigned iterations);
 

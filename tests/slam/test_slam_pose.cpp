@@ -166,6 +166,45 @@ TEST(SlamPose, GaussNewtonConvergesFromAPerturbedStart) {
   EXPECT_LT((got.R * got.R.transpose() - Mat3::Identity()).norm(), 1e-14);
 }
 
+TEST(SlamPose, TheDepthTellsATurnFromASidewaysMove) {
+  // A flat wall 2 m ahead, a small turn: with half-pixel noise on the
+  // pixels, reprojection alone confuses the turn with a sideways move (the
+  // error goes along that direction); the depth residual pins it down.
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(0, 639), v(0, 479), noise(-0.5, 0.5);
+  const Rigid truth = motion(Vec3(0, 1, 0), 0.017, Vec3(0.016, 0, 0));
+  std::vector<slam::Correspondence> with_depth, without_depth;
+  for (int i = 0; i < 300; ++i) {
+    const Vec3 p = kCamera.back_project(u(rng), v(rng), 2.0);
+    const Vec3 q = truth.apply(p);
+    const Vec2 px = kCamera.project(q) + Vec2(noise(rng), noise(rng));
+    with_depth.push_back({p, px, kCamera.back_project(px.x(), px.y(), q.z()), true});
+    without_depth.push_back({p, px, Vec3::Zero(), false});
+  }
+  std::vector<uint8_t> use(300, 1);
+  const Rigid a = slam::refine_pose(with_depth.data(), 300, use.data(), kCamera, Rigid{}, 10);
+  const Rigid b = slam::refine_pose(without_depth.data(), 300, use.data(), kCamera, Rigid{}, 10);
+  const double error_with = (a.t - truth.t).norm(), error_without = (b.t - truth.t).norm();
+  EXPECT_LT(error_with, 0.3e-3);
+  EXPECT_LT(error_with * 3, error_without);
+}
+
+TEST(SlamPose, GaussNewtonConvergesQuadratically) {
+  // From a start 2 degrees and 3 cm off, three steps reach the truth to
+  // rounding: only with the right Jacobian.
+  std::mt19937 rng(10);
+  const Rigid truth = motion(Vec3(0.3, 1, 0.2), 0.05, Vec3(0.04, -0.01, 0.02));
+  const auto c = exact_correspondences(scene_points(200, rng), truth);
+  std::vector<uint8_t> use(c.size(), 1);
+  Rigid start = truth;
+  start.R = axis_angle(Vec3(1, 1, 0), 0.035) * start.R;
+  start.t += Vec3(-0.02, 0.02, 0.01);
+  const Rigid got =
+      slam::refine_pose(c.data(), static_cast<unsigned>(c.size()), use.data(), kCamera, start, 3);
+  EXPECT_LT(rotation_error(got.R, truth.R), 1e-9);
+  EXPECT_LT((got.t - truth.t).norm(), 1e-9);
+}
+
 TEST(SlamPose, TooFewCorrespondencesGiveNoPose) {
   std::mt19937 rng(6);
   const Rigid truth = motion(Vec3(0, 1, 0), 0.02, Vec3(0.01, 0, 0));

@@ -10,23 +10,25 @@
 #include "vp/top/firmware_reports.h"
 
 namespace {
+// Distinct settings in every PARAM and PLATFORM register (doubles in two words).
+constexpr std::array<uint32_t, SIMCTRL_PARAMS> kParams{
+    20, 1, 12,         30,          3,           16,          64,          80, 100,
+    12, 0, 0x40000000, 0x9999999Au, 0x3FB99999u, 0x8F5C28F6u, 0x3FEFF5C2u, 0,  0x3FE00000};
+constexpr std::array<uint32_t, SIMCTRL_PLATFORMS> kPlatform{
+    752,  480,       SIMCTRL_FORMAT_GREY8, 20000, 0x02000000, 0x1E000000, SIMCTRL_FORMAT_DEPTH16,
+    5000, 0,         0x40806000,           0,     0x40806800, 0,          0x4073F800,
+    0,    0x406DF000};
 struct Bench : test::DeviceBench<vp::SimControl> {
   vp::SimControl& simctrl = device;
-  Bench()
-      : DeviceBench("simctrl", SIMCTRL_MAPPING_CORRELATE_SW,
-                    std::array<uint32_t, SIMCTRL_PARAMS>{20, 1, 12, 30, 3, 16, 64, 80},
-                    std::array<uint32_t, SIMCTRL_PLATFORMS>{752, 480, SIMCTRL_FORMAT_GREY8, 20000,
-                                                            0x02000000, 0x1E000000}) {}
+  Bench() : DeviceBench("simctrl", SIMCTRL_MAPPING_CORRELATE_SW, kParams, kPlatform) {}
 };
 }  // namespace
 
 TEST(SimControl, RegistersFollowTheirTableWithTheScenariosSettings) {
   Bench b;
   std::map<uint32_t, uint32_t> settings{{SIMCTRL_MAPPING, SIMCTRL_MAPPING_CORRELATE_SW}};
-  const uint32_t params[SIMCTRL_PARAMS] = {20, 1, 12, 30, 3, 16, 64, 80};
-  for (unsigned i = 0; i < SIMCTRL_PARAMS; ++i) settings[SIMCTRL_PARAM(i)] = params[i];
-  const uint32_t platform[] = {752, 480, SIMCTRL_FORMAT_GREY8, 20000, 0x02000000, 0x1E000000};
-  for (unsigned i = 0; i < SIMCTRL_PLATFORMS; ++i) settings[SIMCTRL_PLATFORM(i)] = platform[i];
+  for (unsigned i = 0; i < SIMCTRL_PARAMS; ++i) settings[SIMCTRL_PARAM(i)] = kParams[i];
+  for (unsigned i = 0; i < SIMCTRL_PLATFORMS; ++i) settings[SIMCTRL_PLATFORM(i)] = kPlatform[i];
   test::expect_register_table_behaviour(b.simctrl, b.cpu, settings);
 }
 

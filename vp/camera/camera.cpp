@@ -105,8 +105,16 @@ void Camera::run() {
   exhausted_ = true;
 }
 
+std::optional<PinholeIntrinsics> Camera::intrinsics() const {
+  const CameraSourceConfig::Intrinsics& k = config_.source.intrinsics;
+  if (k.given())
+    return PinholeIntrinsics{
+        k.fx, k.fy, k.cx, k.cy, static_cast<int>(config_.width), static_cast<int>(config_.height)};
+  return source_->intrinsics();
+}
+
 void Camera::finish() {
-  truth_.finish(source_->intrinsics());
+  truth_.finish(intrinsics());
 }
 
 }  // namespace vp

@@ -48,6 +48,10 @@ class Camera : public sc_core::sc_module {
   // True once a finite source has delivered its last frame and it has been read out.
   bool source_exhausted() const { return exhausted_; }
 
+  // The camera model of the streamed images: camera.source.intrinsics when
+  // given, else the source's (nullopt: unknown).
+  std::optional<PinholeIntrinsics> intrinsics() const;
+
   void finish();
 
  private:

@@ -67,6 +67,17 @@ void bind(Binder& b, CameraSourceConfig& c) {
   b.value(field("noise_sigma", c.noise_sigma, "synthetic: Gaussian noise, grey levels (seeded)")
               .range(0, 100));
   b.value(field("blur_sigma", c.blur_sigma, "synthetic: Gaussian blur, pixels").range(0, 20));
+  bind_section(b, "intrinsics",
+               "the pinhole camera of the images as the camera streams them (all four, in "
+               "pixels), for a data set that does not give it; unset: the source's own",
+               c.intrinsics);
+}
+
+void bind(Binder& b, CameraSourceConfig::Intrinsics& c) {
+  b.value(field("fx", c.fx, "focal length, x, pixels").range(0, 1e5));
+  b.value(field("fy", c.fy, "focal length, y, pixels").range(0, 1e5));
+  b.value(field("cx", c.cx, "principal point, x, pixels").range(-1e5, 1e5));
+  b.value(field("cy", c.cy, "principal point, y, pixels").range(-1e5, 1e5));
 }
 
 }  // namespace vp::config

@@ -27,6 +27,12 @@ struct CameraSourceConfig {
   double speed_mps = 0.5;             // along the trajectory (rotation: rad/s = speed / 1 m)
   double noise_sigma = 0.0;           // grey levels, Gaussian, seeded
   double blur_sigma = 0.0;            // pixels, Gaussian
+  // The camera model for a data set that has none (TUM publishes its
+  // cameras' intrinsics apart from the sequences); zeros: the source's own.
+  struct Intrinsics {
+    double fx = 0, fy = 0, cx = 0, cy = 0;
+    bool given() const { return fx != 0 || fy != 0 || cx != 0 || cy != 0; }
+  } intrinsics;
 };
 
 struct CameraConfig {
@@ -56,6 +62,7 @@ std::string source_index(const std::string& kind);
 namespace config {
 void bind(Binder& b, CameraConfig& c);
 void bind(Binder& b, CameraSourceConfig& c);
+void bind(Binder& b, CameraSourceConfig::Intrinsics& c);
 }  // namespace config
 
 }  // namespace vp

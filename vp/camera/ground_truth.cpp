@@ -8,14 +8,21 @@
 
 namespace vp {
 
+std::string stamp_text(double stamp, const std::string& data_set_text) {
+  if (!data_set_text.empty()) return data_set_text;
+  char text[64];
+  std::snprintf(text, sizeof text, "%.9f", stamp);
+  return text;
+}
+
 void GroundTruthRecorder::record(uint64_t frame, const SourceFrame& f) {
+  if (keep_frames_) frames_[frame] = {f.stamp, stamp_text(f.stamp, f.stamp_text), f.pose};
   if (dir_.empty()) return;
   if (f.pose) {
     const cv::Vec4d q = quaternion_of(f.pose->R);
-    char stamp[64], line[256];
-    std::snprintf(stamp, sizeof stamp, "%.9f", f.stamp);
+    char line[256];
     std::snprintf(line, sizeof line, "%s %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n",
-                  f.stamp_text.empty() ? stamp : f.stamp_text.c_str(), f.pose->t[0], f.pose->t[1],
+                  stamp_text(f.stamp, f.stamp_text).c_str(), f.pose->t[0], f.pose->t[1],
                   f.pose->t[2], q[0], q[1], q[2], q[3]);
     poses_ += line;
   }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -13,6 +14,10 @@
 #include "image_source.h"
 
 namespace vp {
+
+// A frame's timestamp as the truth and the trajectory write it: the data
+// set's own text, or seconds with 9 decimals.
+std::string stamp_text(double stamp, const std::string& data_set_text);
 
 class GroundTruthRecorder {
  public:
@@ -22,13 +27,28 @@ class GroundTruthRecorder {
       : dir_(std::move(dir)), write_depth_(write_depth) {}
 
   void record(uint64_t frame, const SourceFrame& f);
+
+  // What the evaluation of a trajectory needs of each frame (kept with
+  // keep_frames(true) only: memory grows with the run).
+  struct FrameTruth {
+    double stamp;
+    std::string stamp_text;  // as groundtruth.tum writes it
+    std::optional<Pose> pose;
+  };
+  void keep_frames(bool keep) { keep_frames_ = keep; }
+  const FrameTruth* frame(uint64_t n) const {
+    const auto it = frames_.find(n);
+    return it == frames_.end() ? nullptr : &it->second;
+  }
   // Writes groundtruth.tum and intrinsics.yaml (if there is anything to say).
   void finish(const std::optional<PinholeIntrinsics>& intrinsics);
 
  private:
   std::filesystem::path dir_;
   bool write_depth_;
+  bool keep_frames_ = false;
   std::string poses_;
+  std::map<uint64_t, FrameTruth> frames_;
 };
 
 }  // namespace vp

@@ -66,6 +66,25 @@ void bind(Binder& b, SoftwareConfig& c) {
   bind_section(b, "track", "the feature tracker (the track app)", c.track);
   bind_section(b, "hoofr", "the HOOFR front end (the hoofr app): which matches it accepts",
                c.hoofr);
+  bind_section(b, "frontend",
+               "the RGB-D front end (the frontend app): pose estimation and keyframes", c.frontend);
+}
+
+void bind(Binder& b, SoftwareConfig::Frontend& c) {
+  b.value(field("hypotheses", c.hypotheses, "RANSAC samples (three matches each) per frame")
+              .range(1, 10000));
+  b.value(field("inlier_pixels", c.inlier_pixels, "reprojection error of an inlier, pixels")
+              .range(0.1, 100));
+  b.value(
+      field("min_inliers", c.min_inliers, "fewer inliers: no pose (tracking lost)").range(3, 4096));
+  b.value(field("keyframe_translation_m", c.keyframe_translation_m,
+                "a new keyframe when the camera has moved this far from the last")
+              .range(0.001, 100));
+  b.value(field("keyframe_rotation_deg", c.keyframe_rotation_deg, "...or turned this far")
+              .range(0.1, 90));
+  b.value(field("keyframe_inlier_ratio", c.keyframe_inlier_ratio,
+                "...or fewer inliers than this share of the keyframe's points with depth")
+              .range(0, 1));
 }
 
 void bind(Binder& b, SoftwareConfig::Hoofr& c) {

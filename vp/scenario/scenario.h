@@ -63,6 +63,16 @@ struct SoftwareConfig {
     uint64_t max_distance = 64;  // a match's Hamming distance at most (of 256)
     double ratio = 0.8;          // and below ratio x the second best's
   } hoofr;
+  // The RGB-D front end (sw/apps/frontend, sw/slam): pose estimation and
+  // the keyframe rule.
+  struct Frontend {
+    uint64_t hypotheses = 100;   // RANSAC samples per frame
+    double inlier_pixels = 2.0;  // reprojection error of an inlier
+    uint64_t min_inliers = 12;   // fewer: tracking lost
+    double keyframe_translation_m = 0.10;
+    double keyframe_rotation_deg = 5.0;
+    double keyframe_inlier_ratio = 0.5;  // of the keyframe's points with depth
+  } frontend;
   // The feature tracker (sw/apps/track).
   struct Track {
     uint64_t max_tracks = 20;
@@ -108,6 +118,7 @@ void bind(Binder& b, RunConfig& c);
 void bind(Binder& b, PlatformConfig& c);
 void bind(Binder& b, SoftwareConfig& c);
 void bind(Binder& b, SoftwareConfig::Mapping& c);
+void bind(Binder& b, SoftwareConfig::Frontend& c);
 void bind(Binder& b, SoftwareConfig::Track& c);
 void bind(Binder& b, SoftwareConfig::Hoofr& c);
 void bind(Binder& b, Scenario& c);

@@ -159,6 +159,11 @@ std::vector<std::string> Scenario::validate() const {
           format_real(s.software.hoofr.ratio) +
               " is not a multiple of 0.01 (the firmware takes it in percent)");
 
+  const CameraSourceConfig::Intrinsics& k = s.camera.source.intrinsics;
+  if (k.given() && (k.fx <= 0 || k.fy <= 0))
+    p.add("camera.source.intrinsics", "fx and fy must both be given and positive (fx " +
+                                          format_real(k.fx) + ", fy " + format_real(k.fy) + ")");
+
   bool firmware_file = false;
   if (!s.software.firmware.empty()) {
     const std::string path = config::firmware_path(s);

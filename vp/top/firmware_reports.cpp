@@ -1,6 +1,7 @@
 #include "firmware_reports.h"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
@@ -10,7 +11,10 @@
 #include "ip/fast_brief/model.h"
 #include "ip/hoofr_extract/model.h"
 #include "ip/hoofr_match/regs.h"
+#include "vp/camera/geometry.h"
+#include "vp/camera/ground_truth.h"
 #include "vp/config/units.h"
+#include "vp/eval/trajectory.h"
 #include "vp/kernel/clock.h"
 #include "vp/kernel/files.h"
 #include "vp/kernel/stats.h"
@@ -18,7 +22,7 @@
 namespace vp {
 
 namespace {
-constexpr const char* kStageNames[SIMCTRL_STAGES] = {"extract", "match"};
+constexpr const char* kStageNames[SIMCTRL_STAGES] = {"extract", "match", "pose"};
 }  // namespace
 
 FirmwareReports::FirmwareReports(FrameTable& frames, StatsRegistry& stats, uint64_t ddr_base,
@@ -58,9 +62,21 @@ FirmwareReports::FirmwareReports(FrameTable& frames, StatsRegistry& stats, uint6
     matches_column_ = frames.add_count_column("matches");
   }
   if (hoofr_.enabled) {
-    for (uint32_t i = 0; i < SIMCTRL_STAGES; ++i) {
+    // The stages' durations, and when the extraction and the matching ended
+    // (the pose's end is t_pose_ns, the frame's end).
+    const uint32_t stages = hoofr_.frontend ? SIMCTRL_STAGES : SIMCTRL_STAGE_POSE;
+    for (uint32_t i = 0; i < stages; ++i) {
       stage_columns_[i] = frames.add_count_column(std::string(kStageNames[i]) + "_ns");
       stage_times_[i] = &stats.histogram(std::string("stages.") + kStageNames[i] + "_ms", 1e-9);
+    }
+    for (uint32_t i = 0; i < SIMCTRL_STAGE_POSE; ++i)
+      stage_done_columns_[i] =
+          frames.add_time_column(std::string("t_") + kStageNames[i] + "_ns", false);
+    if (hoofr_.frontend) {
+      lost_column_ = frames.add_count_column("tracking_lost");
+      keyframe_column_ = frames.add_count_column("keyframe");
+      inliers_column_ = frames.add_count_column("inliers");
+      stats.value("slam", [this] { return slam_; });
     }
     keypoints_per_frame_ = &stats.histogram("hoofr.keypoints_per_frame");
     extract_latency_ = &stats.histogram("hoofr.extract_latency_ms", 1e-9);
@@ -89,6 +105,8 @@ std::string FirmwareReports::take_report(const SimControl::Report& r) {
       return take_keypoint_report(r);
     case SIMCTRL_REPORT_MATCHES:
       return take_match_report(r);
+    case SIMCTRL_REPORT_POSE:
+      return take_pose_report(r);
     default:
       return take_track_report(r);
   }
@@ -269,14 +287,93 @@ std::string FirmwareReports::take_match_report(const SimControl::Report& r) {
 std::string FirmwareReports::take_stage(const SimControl::Stage& st) {
   const std::string name = kStageNames[st.stage];
   if (!hoofr_.enabled) return "stage " + name + ": no HOOFR IP in this platform";
+  if (stage_columns_[st.stage] < 0)
+    return "stage " + name + ": no depth stream in this platform (platform.depth_vdma)";
   if (!frames_.has_started(st.frame))
     return "stage " + name + " for frame " + std::to_string(st.frame) +
            ": the camera has not started it";
   const uint64_t ps = to_ps(st.end - st.begin);
   stage_times_[st.stage]->add(ps);
   frames_.set_count(st.frame, stage_columns_[st.stage], ps / 1000);
+  if (stage_done_columns_[st.stage] >= 0)
+    frames_.set_time(st.frame, stage_done_columns_[st.stage], st.end);
   if (st.stage == SIMCTRL_STAGE_MATCH) match_stage_ps_ += ps;
   return {};
+}
+
+std::string FirmwareReports::take_pose_report(const SimControl::Report& r) {
+  static_assert(sizeof(simctrl_pose) == 112);
+  const std::string what = "pose report for frame " + std::to_string(r.frame) + ": ";
+  if (!hoofr_.frontend)
+    return what + "no depth stream in this platform (platform.depth_vdma), so no front end";
+  if (r.count != 1) return what + std::to_string(r.count) + " poses, a report has one";
+  if (!frames_.has_started(r.frame)) return what + "the camera has not started that frame";
+  if (const std::string problem = outside_ddr(r.address, sizeof(simctrl_pose)); !problem.empty())
+    return what + problem;
+  simctrl_pose pose;
+  read_(r.address, reinterpret_cast<uint8_t*>(&pose), sizeof pose);
+  if (pose.frame != r.frame)
+    return what + "the pose at " + format_hex(r.address) + " is of frame " +
+           std::to_string(pose.frame);
+  for (double v : pose.rotation)
+    if (!std::isfinite(v)) return what + "the rotation is not finite";
+  for (double v : pose.translation)
+    if (!std::isfinite(v)) return what + "the translation is not finite";
+  if (poses_.count(r.frame)) return what + "the frame has a pose already";
+  poses_[r.frame] = pose;
+  frames_.set_count(r.frame, lost_column_, (pose.flags & SIMCTRL_POSE_LOST) ? 1 : 0);
+  frames_.set_count(r.frame, keyframe_column_, (pose.flags & SIMCTRL_POSE_KEYFRAME) ? 1 : 0);
+  frames_.set_count(r.frame, inliers_column_, pose.inliers);
+  return {};
+}
+
+void FirmwareReports::finish_trajectory() {
+  if (!hoofr_.frontend) return;
+  // trajectory.tum: the frames' capture timestamps, camera to world, all
+  // the digits a double has (the co-verification compares them as text).
+  std::string text =
+      "# estimated trajectory: timestamp tx ty tz qx qy qz qw (camera to world, "
+      "metres; the first frame's camera is the world)\n";
+  std::vector<TimedPose> estimate, truth;
+  uint64_t lost = 0, keyframes = 0;
+  for (const auto& [frame, p] : poses_) {
+    const GroundTruthRecorder::FrameTruth* t = hoofr_.truth ? hoofr_.truth->frame(frame) : nullptr;
+    const cv::Matx33d R(p.rotation);
+    const cv::Vec4d q = quaternion_of(R);
+    char line[320];
+    std::snprintf(line, sizeof line, "%s %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
+                  t ? t->stamp_text.c_str() : std::to_string(frame).c_str(), p.translation[0],
+                  p.translation[1], p.translation[2], q[0], q[1], q[2], q[3]);
+    text += line;
+    lost += (p.flags & SIMCTRL_POSE_LOST) ? 1 : 0;
+    keyframes += (p.flags & SIMCTRL_POSE_KEYFRAME) ? 1 : 0;
+    if (t && t->pose) {
+      TimedPose e{t->stamp,
+                  Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(p.rotation),
+                  Eigen::Vector3d(p.translation[0], p.translation[1], p.translation[2])};
+      TimedPose g{t->stamp, Eigen::Matrix3d(),
+                  Eigen::Vector3d(t->pose->t[0], t->pose->t[1], t->pose->t[2])};
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) g.R(i, j) = t->pose->R(i, j);
+      estimate.push_back(e);
+      truth.push_back(g);
+    }
+  }
+  nlohmann::json slam;
+  slam["frames"] = poses_.size();
+  slam["tracking_lost"] = lost;
+  slam["keyframes"] = keyframes;
+  slam["with_ground_truth"] = estimate.size();
+  if (estimate.size() >= 3) {
+    const nlohmann::json error = to_json(trajectory_error(estimate, truth));
+    for (const auto& [key, value] : error.items()) slam[key] = value;
+  } else {
+    slam["ate_m"] = nullptr;  // fewer than three poses with ground truth: no alignment
+  }
+  slam_ = slam;
+  if (output_dir_.empty()) return;
+  write_text_file(output_dir_ / "trajectory.tum", text);
+  write_text_file(output_dir_ / "ate.json", slam.dump(2) + "\n");
 }
 
 void FirmwareReports::finish_dumps() {

@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "vp/kernel/frame_table.h"
@@ -17,6 +19,7 @@
 namespace vp {
 
 class FastBriefIp;
+class GroundTruthRecorder;
 class HoofrExtractIp;
 class StatsRegistry;
 class Counter;
@@ -32,11 +35,17 @@ class FirmwareReports {
   // With the HOOFR IPs (`hoofr`), frames.csv gains the stages' durations
   // (extract_ns, match_ns) and metrics the front end's figures (`stats`,
   // `cpu_hz`: the CPU's clock, for cycles per match).
+  // With the RGB-D front end (`frontend`: the platform has a depth stream),
+  // the firmware reports each frame's pose: frames.csv gains pose_ns,
+  // tracking_lost, keyframe and inliers, and the run trajectory.tum and
+  // ate.json (against `truth`), metrics "slam".
   struct Hoofr {
     bool enabled = false;
     const HoofrExtractIp* extractor = nullptr;
     bool dump_matches = false;
     uint64_t cpu_hz = 0;
+    bool frontend = false;
+    const GroundTruthRecorder* truth = nullptr;
   };
   FirmwareReports(FrameTable& frames, StatsRegistry& stats, uint64_t ddr_base, uint64_t ddr_size,
                   DebugRead read, const FastBriefIp* fast_brief, bool has_vision_ip,
@@ -52,12 +61,17 @@ class FirmwareReports {
   // this completes them. Throws std::runtime_error naming a file it could
   // not write.
   void finish_dumps();
+  // The front end's trajectory.tum and ate.json (and metrics' "slam"), from
+  // the poses reported; called at the end of the run, before the metrics
+  // are written. Throws std::runtime_error naming a file it cannot write.
+  void finish_trajectory();
 
  private:
   std::string take_feature_report(const SimControl::Report& r);
   std::string take_track_report(const SimControl::Report& r);
   std::string take_keypoint_report(const SimControl::Report& r);
   std::string take_match_report(const SimControl::Report& r);
+  std::string take_pose_report(const SimControl::Report& r);
   std::string outside_ddr(uint64_t address, uint64_t bytes) const;
 
   FrameTable& frames_;
@@ -75,8 +89,12 @@ class FirmwareReports {
   Dump tracks_, correlations_;  // open with dump_tracks and an output directory
   Dump matches_;                // open with dump_matches and an output directory
   Hoofr hoofr_;
-  int stage_columns_[SIMCTRL_STAGES] = {-1, -1};
-  Histogram* stage_times_[SIMCTRL_STAGES] = {nullptr, nullptr};
+  int stage_columns_[SIMCTRL_STAGES] = {-1, -1, -1};
+  int stage_done_columns_[SIMCTRL_STAGES] = {-1, -1, -1};  // t_NAME_ns: when it ended
+  Histogram* stage_times_[SIMCTRL_STAGES] = {nullptr, nullptr, nullptr};
+  int lost_column_ = -1, keyframe_column_ = -1, inliers_column_ = -1;
+  std::map<uint32_t, simctrl_pose> poses_;  // by frame
+  nlohmann::json slam_ = nullptr;           // metrics' "slam", once finish_trajectory ran
   Histogram *keypoints_per_frame_ = nullptr, *matches_per_frame_ = nullptr;
   Histogram* extract_latency_ = nullptr;  // frame start to its keypoints in memory
   Counter* comparisons_ = nullptr;

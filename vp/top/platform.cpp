@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "ip/hoofr_extract/model.h"
+#include "vp/camera/synthetic_scene.h"
 #include "vp/camera/video_timing.h"
 #include "vp/kernel/files.h"
 #include "vp/kernel/report.h"
@@ -16,9 +17,45 @@
 namespace vp {
 
 namespace {
-// Sim control's PLATFORM registers: the camera as the VDMA receives it and
-// the DDR above the firmware's own region, for its buffers.
-std::array<uint32_t, SIMCTRL_PLATFORMS> platform_information(const Scenario& s) {
+// A double in two registers, the low word first.
+template <size_t N>
+void put_double(std::array<uint32_t, N>& regs, unsigned low, double value) {
+  uint64_t bits;
+  std::memcpy(&bits, &value, sizeof bits);
+  regs.at(low) = static_cast<uint32_t>(bits);
+  regs.at(low + 1) = static_cast<uint32_t>(bits >> 32);
+}
+
+// Sim control's PARAM registers: the software's settings.
+std::array<uint32_t, SIMCTRL_PARAMS> software_parameters(const Scenario& s) {
+  const SoftwareConfig::Track& t = s.software.track;
+  const SoftwareConfig::Hoofr& hoofr = s.software.hoofr;
+  const SoftwareConfig::Frontend& f = s.software.frontend;
+  std::array<uint32_t, SIMCTRL_PARAMS> p{};
+  p[SIMCTRL_PARAM_MAX_TRACKS] = static_cast<uint32_t>(t.max_tracks);
+  p[SIMCTRL_PARAM_DROP_LATE_FRAMES] = t.drop_late_frames ? 1u : 0u;
+  p[SIMCTRL_PARAM_WINDOW] = static_cast<uint32_t>(t.window);
+  p[SIMCTRL_PARAM_MAX_DISTANCE] = static_cast<uint32_t>(t.max_distance);
+  p[SIMCTRL_PARAM_MAX_MISSES] = static_cast<uint32_t>(t.max_misses);
+  p[SIMCTRL_PARAM_MIN_SEPARATION] = static_cast<uint32_t>(t.min_separation);
+  p[SIMCTRL_PARAM_HOOFR_MAX_DISTANCE] = static_cast<uint32_t>(hoofr.max_distance);
+  p[SIMCTRL_PARAM_HOOFR_RATIO_PERCENT] = static_cast<uint32_t>(std::lround(hoofr.ratio * 100));
+  p[SIMCTRL_PARAM_FRONTEND_HYPOTHESES] = static_cast<uint32_t>(f.hypotheses);
+  p[SIMCTRL_PARAM_FRONTEND_MIN_INLIERS] = static_cast<uint32_t>(f.min_inliers);
+  put_double(p, SIMCTRL_PARAM_FRONTEND_INLIER_PIXELS_LO, f.inlier_pixels);
+  put_double(p, SIMCTRL_PARAM_FRONTEND_KEYFRAME_METRES_LO, f.keyframe_translation_m);
+  // The cosine, so the firmware needs no trigonometry (and no libm of its own).
+  put_double(p, SIMCTRL_PARAM_FRONTEND_KEYFRAME_COS_LO,
+             std::cos(f.keyframe_rotation_deg * M_PI / 180.0));
+  put_double(p, SIMCTRL_PARAM_FRONTEND_KEYFRAME_RATIO_LO, f.keyframe_inlier_ratio);
+  return p;
+}
+
+// Sim control's PLATFORM registers: the camera as the VDMA receives it (its
+// grey and depth streams, its intrinsics when known) and the DDR above the
+// firmware's own region, for its buffers.
+std::array<uint32_t, SIMCTRL_PLATFORMS> platform_information(
+    const Scenario& s, bool depth_stream, const std::optional<PinholeIntrinsics>& intrinsics) {
   std::array<uint32_t, SIMCTRL_PLATFORMS> info{};
   info[SIMCTRL_PLATFORM_CAMERA_WIDTH] = static_cast<uint32_t>(s.camera.width);
   info[SIMCTRL_PLATFORM_CAMERA_HEIGHT] = static_cast<uint32_t>(s.camera.height);
@@ -29,6 +66,16 @@ std::array<uint32_t, SIMCTRL_PLATFORMS> platform_information(const Scenario& s) 
   const uint64_t ddr_end = s.platform.ddr.base + s.platform.ddr.size.bytes;
   info[SIMCTRL_PLATFORM_BUFFER_BASE] = static_cast<uint32_t>(base);
   info[SIMCTRL_PLATFORM_BUFFER_SIZE] = static_cast<uint32_t>(ddr_end > base ? ddr_end - base : 0);
+  if (depth_stream) {
+    info[SIMCTRL_PLATFORM_DEPTH_FORMAT] = SIMCTRL_FORMAT_DEPTH16;
+    info[SIMCTRL_PLATFORM_DEPTH_PER_METRE] = static_cast<uint32_t>(SyntheticScene::kDepthScale);
+  }
+  if (intrinsics) {
+    put_double(info, SIMCTRL_PLATFORM_FX_LO, intrinsics->fx);
+    put_double(info, SIMCTRL_PLATFORM_FY_LO, intrinsics->fy);
+    put_double(info, SIMCTRL_PLATFORM_CX_LO, intrinsics->cx);
+    put_double(info, SIMCTRL_PLATFORM_CY_LO, intrinsics->cy);
+  }
   return info;
 }
 }  // namespace
@@ -187,28 +234,24 @@ void Platform::build_cpu(const Scenario& s, bool console) {
                                      services_.tracer);
     cpu_bus = std::make_unique<Router>("cpu_bus");
     uart = std::make_unique<Uart>("uart", services_, console);
-    const SoftwareConfig::Track& t = s.software.track;
     const uint32_t mapping =
         (s.software.mapping.extract == "sw" ? SIMCTRL_MAPPING_EXTRACT_SW : 0u) |
         (s.software.mapping.correlate == "sw" ? SIMCTRL_MAPPING_CORRELATE_SW : 0u) |
         (s.software.mapping.hoofr_extract == "sw" ? SIMCTRL_MAPPING_HOOFR_EXTRACT_SW : 0u) |
         (s.software.mapping.hoofr_match == "sw" ? SIMCTRL_MAPPING_HOOFR_MATCH_SW : 0u);
-    const SoftwareConfig::Hoofr& hoofr = s.software.hoofr;
     simctrl = std::make_unique<SimControl>(
-        "simctrl", services_, mapping,
-        std::array<uint32_t, SIMCTRL_PARAMS>{
-            static_cast<uint32_t>(t.max_tracks), t.drop_late_frames ? 1u : 0u,
-            static_cast<uint32_t>(t.window), static_cast<uint32_t>(t.max_distance),
-            static_cast<uint32_t>(t.max_misses), static_cast<uint32_t>(t.min_separation),
-            static_cast<uint32_t>(hoofr.max_distance),
-            static_cast<uint32_t>(std::lround(hoofr.ratio * 100))},
-        platform_information(s));
+        "simctrl", services_, mapping, software_parameters(s),
+        platform_information(s, device("depth_vdma") != nullptr, camera.intrinsics()));
     // With a vision IP and a firmware, a frame is done when the firmware has processed it.
     FirmwareReports::Hoofr hoofr_reports;
     hoofr_reports.enabled = device("hoofr_extract") || device("hoofr_match");
     hoofr_reports.extractor = component<HoofrExtractIp>("hoofr_extract");
     hoofr_reports.dump_matches = s.run.dump_matches;
     hoofr_reports.cpu_hz = s.platform.cpu.clock.hz;
+    // The RGB-D front end: the HOOFR IPs with the camera's depth stream.
+    hoofr_reports.frontend = hoofr_reports.enabled && device("depth_vdma");
+    hoofr_reports.truth = &truth;
+    truth.keep_frames(hoofr_reports.frontend);
     reports_ = std::make_unique<FirmwareReports>(
         services_.frames, services_.stats, ddr_base_, ddr_size_,
         [this](uint64_t address, uint8_t* data, unsigned length) {
@@ -290,6 +333,7 @@ HostMemory& Platform::ddr_storage() {
 
 void Platform::finish(const sc_core::sc_time& end) {
   camera.finish();
+  if (reports_) reports_->finish_trajectory();
   if (tracemark) tracemark->finish(end);
   if (ddr3) ddr3->finish(end);
   if (fixed_ddr) fixed_ddr->finish_trace(end);

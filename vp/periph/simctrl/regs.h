@@ -35,10 +35,12 @@
 #define SIMCTRL_STAGE_END 0x34u
 #define SIMCTRL_STAGE_EXTRACT 0u /* "extract": keypoints of a frame (IP: waiting for its list) */
 #define SIMCTRL_STAGE_MATCH 1u   /* "match": matching against the previous frame */
-#define SIMCTRL_STAGES 2u
+#define SIMCTRL_STAGE_POSE 2u    /* "pose": the frame's pose from its matches */
+#define SIMCTRL_STAGES 3u
 
-/* Software parameters (read only): software.track and software.hoofr, by
- * SIMCTRL_PARAM_* index. */
+/* Software parameters (read only): software.track, software.hoofr and
+ * software.frontend, by SIMCTRL_PARAM_* index. A real-valued parameter is an
+ * IEEE double in two words, the low word first (SIMCTRL_PARAM_*_LO). */
 #define SIMCTRL_PARAM(n) (0x40u + 4u * (n))
 #define SIMCTRL_PARAM_MAX_TRACKS 0u
 #define SIMCTRL_PARAM_DROP_LATE_FRAMES 1u
@@ -46,23 +48,37 @@
 #define SIMCTRL_PARAM_MAX_DISTANCE 3u
 #define SIMCTRL_PARAM_MAX_MISSES 4u
 #define SIMCTRL_PARAM_MIN_SEPARATION 5u
-#define SIMCTRL_PARAM_HOOFR_MAX_DISTANCE 6u  /* software.hoofr.max_distance */
-#define SIMCTRL_PARAM_HOOFR_RATIO_PERCENT 7u /* software.hoofr.ratio, in percent */
-#define SIMCTRL_PARAMS 8u
+#define SIMCTRL_PARAM_HOOFR_MAX_DISTANCE 6u           /* software.hoofr.max_distance */
+#define SIMCTRL_PARAM_HOOFR_RATIO_PERCENT 7u          /* software.hoofr.ratio, in percent */
+#define SIMCTRL_PARAM_FRONTEND_HYPOTHESES 8u          /* software.frontend.hypotheses */
+#define SIMCTRL_PARAM_FRONTEND_MIN_INLIERS 9u         /* software.frontend.min_inliers */
+#define SIMCTRL_PARAM_FRONTEND_INLIER_PIXELS_LO 10u   /* double: inlier_pixels */
+#define SIMCTRL_PARAM_FRONTEND_KEYFRAME_METRES_LO 12u /* double: keyframe_translation_m */
+#define SIMCTRL_PARAM_FRONTEND_KEYFRAME_COS_LO 14u    /* double: cos(keyframe_rotation_deg) */
+#define SIMCTRL_PARAM_FRONTEND_KEYFRAME_RATIO_LO 16u  /* double: keyframe_inlier_ratio */
+#define SIMCTRL_PARAMS 18u
 
 /* What the platform is (read only), by SIMCTRL_PLATFORM_* index: the
  * camera's geometry as the VDMA receives it (no firmware has an image size
  * of its own) and the DDR the firmware may use for its buffers (above its
  * own image, SLAMVP_FIRMWARE_BASE/SIZE, to the end of the DDR). */
-#define SIMCTRL_PLATFORM(n) (0x80u + 4u * (n))
-#define SIMCTRL_PLATFORM_CAMERA_WIDTH 0u     /* active pixels per line */
-#define SIMCTRL_PLATFORM_CAMERA_HEIGHT 1u    /* active lines per frame */
-#define SIMCTRL_PLATFORM_CAMERA_FORMAT 2u    /* SIMCTRL_FORMAT_* */
-#define SIMCTRL_PLATFORM_CAMERA_FPS_MILLI 3u /* frame rate in mHz (30 fps: 30000) */
-#define SIMCTRL_PLATFORM_BUFFER_BASE 4u      /* free DDR for buffers: first byte */
-#define SIMCTRL_PLATFORM_BUFFER_SIZE 5u      /* ...and its size in bytes */
-#define SIMCTRL_PLATFORMS 6u
-#define SIMCTRL_FORMAT_GREY8 1u /* one byte per pixel */
+#define SIMCTRL_PLATFORM(n) (0xC0u + 4u * (n)) /* up to 16: PARAM may grow to 32 */
+#define SIMCTRL_PLATFORM_CAMERA_WIDTH 0u       /* active pixels per line */
+#define SIMCTRL_PLATFORM_CAMERA_HEIGHT 1u      /* active lines per frame */
+#define SIMCTRL_PLATFORM_CAMERA_FORMAT 2u      /* SIMCTRL_FORMAT_* */
+#define SIMCTRL_PLATFORM_CAMERA_FPS_MILLI 3u   /* frame rate in mHz (30 fps: 30000) */
+#define SIMCTRL_PLATFORM_BUFFER_BASE 4u        /* free DDR for buffers: first byte */
+#define SIMCTRL_PLATFORM_BUFFER_SIZE 5u        /* ...and its size in bytes */
+#define SIMCTRL_PLATFORM_DEPTH_FORMAT 6u       /* the depth stream: SIMCTRL_FORMAT_*, 0: none */
+#define SIMCTRL_PLATFORM_DEPTH_PER_METRE 7u    /* depth units per metre (TUM: 5000) */
+/* The camera's intrinsics in pixels (doubles, low word first; all 0: unknown). */
+#define SIMCTRL_PLATFORM_FX_LO 8u
+#define SIMCTRL_PLATFORM_FY_LO 10u
+#define SIMCTRL_PLATFORM_CX_LO 12u
+#define SIMCTRL_PLATFORM_CY_LO 14u
+#define SIMCTRL_PLATFORMS 16u
+#define SIMCTRL_FORMAT_GREY8 1u   /* one byte per pixel */
+#define SIMCTRL_FORMAT_DEPTH16 2u /* 16-bit little-endian depth, 0: no measurement */
 
 #define SIMCTRL_ID_VALUE 0x534C5650u               /* "SLVP" */
 #define SIMCTRL_MAPPING_EXTRACT_SW (1u << 0)       /* software.mapping.extract: sw */
@@ -74,6 +90,7 @@
 #define SIMCTRL_REPORT_CORRELATIONS 3u /* COUNT struct simctrl_correlation: correlations.csv */
 #define SIMCTRL_REPORT_KEYPOINTS 4u    /* COUNT 48-byte HOOFR records: hoofr/frame_NNNNNN.csv */
 #define SIMCTRL_REPORT_MATCHES 5u      /* COUNT struct simctrl_match: matches.csv */
+#define SIMCTRL_REPORT_POSE 6u         /* one struct simctrl_pose: trajectory.tum, frames.csv */
 
 /* The register table: name, offset, count, stride, access, reset, mask,
  * meaning (the columns and rules: vp/bus/register_bank.h). MAPPING, PARAM
@@ -94,9 +111,12 @@
   R(STAGE_FRAME, SIMCTRL_STAGE_FRAME, 1, 0, WO, 0, 0xFFFFFFFFu, "stage: the camera frame")     \
   R(STAGE_END, SIMCTRL_STAGE_END, 1, 0, WO, 0, 0, "write the id: it ends")                     \
   R(PARAM, SIMCTRL_PARAM(0), SIMCTRL_PARAMS, 4, RO, 0, 0,                                      \
-    "software.track and software.hoofr, SIMCTRL_PARAM_* order")                                \
+    "software.track, .hoofr and .frontend, SIMCTRL_PARAM_* order")                             \
   R(PLATFORM, SIMCTRL_PLATFORM(0), SIMCTRL_PLATFORMS, 4, RO, 0, 0,                             \
-    "camera geometry and buffer memory, SIMCTRL_PLATFORM_* order")
+    "camera geometry and model, buffer memory, SIMCTRL_PLATFORM_* order")
+
+typedef char
+    simctrl_params_below_platform[SIMCTRL_PARAM(SIMCTRL_PARAMS) <= SIMCTRL_PLATFORM(0) ? 1 : -1];
 
 #include <stdint.h>
 struct simctrl_track { /* 12 bytes, little-endian */
@@ -118,6 +138,16 @@ struct simctrl_match { /* 12 bytes: one query's match (0xFFFF: none) */
   uint16_t candidates; /* comparisons made */
   uint8_t accepted;    /* 1: passed the threshold and the ratio test */
   uint8_t reserved;
+};
+#define SIMCTRL_POSE_LOST 1u     /* no pose for the frame: the last one held */
+#define SIMCTRL_POSE_KEYFRAME 2u /* the frame became the keyframe */
+struct simctrl_pose {            /* 112 bytes: a frame's camera-to-world pose */
+  uint32_t frame;                /* camera frame */
+  uint32_t flags;                /* SIMCTRL_POSE_* */
+  uint32_t correspondences;      /* matches with keyframe depth */
+  uint32_t inliers;              /* of them, explained by the pose */
+  double rotation[9];            /* row-major: p_world = R p_camera + t */
+  double translation[3];         /* metres */
 };
 
 #endif

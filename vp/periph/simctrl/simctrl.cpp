@@ -58,7 +58,7 @@ SimControl::SimControl(sc_core::sc_module_name name, const Services& services, u
     });
   });
   regs_.on_write(SIMCTRL_REPORT_COMMIT, [this](const RegisterEvent& e) {
-    if (e.data < SIMCTRL_REPORT_FEATURES || e.data > SIMCTRL_REPORT_MATCHES)
+    if (e.data < SIMCTRL_REPORT_FEATURES || e.data > SIMCTRL_REPORT_POSE)
       throw RegisterError("simctrl: unknown report kind " + std::to_string(e.data));
     hand_over("report", [&] {
       const Report report{e.data, regs_.get(SIMCTRL_REPORT_FRAME),

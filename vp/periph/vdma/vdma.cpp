@@ -25,7 +25,7 @@ Vdma::Vdma(sc_core::sc_module_name name, const Services& services, const VdmaCon
       vsize_(regs_.at(VDMA_S2MM_VSIZE)),
       hsize_(regs_.at(VDMA_S2MM_HSIZE)),
       stride_(regs_.at(VDMA_S2MM_FRMDLY_STRIDE)),
-      vdma_column_(frames_.add_time_column("t_vdma_ns", true)),
+      vdma_column_(frames_.add_time_column("t_" + std::string(basename()) + "_ns", true)),
       dropped_lines_(stats_.counter(stat("dropped_lines"))),
       frames_counter_(stats_.counter(stat("frames"))),
       track_(track("frames")) {

@@ -191,6 +191,11 @@ camera:  # the camera's video timing
     speed_mps: 0.5  # synthetic: speed along the trajectory
     noise_sigma: 0  # synthetic: Gaussian noise, grey levels (seeded)
     blur_sigma: 0  # synthetic: Gaussian blur, pixels
+    intrinsics:  # the pinhole camera of the images as the camera streams them (all four, in pixels), for a data set that does not give it; unset: the source's own
+      fx: 0  # focal length, x, pixels
+      fy: 0  # focal length, y, pixels
+      cx: 0  # principal point, x, pixels
+      cy: 0  # principal point, y, pixels
 traffic:  # traffic generators: AXI masters that load the bus
   - name: "tg0"  # master name, used in metrics.json and trace.json
     port: "hp0"  # the bus port (platform.bus.ports.N.name) the generator drives
@@ -240,6 +245,13 @@ software:  # what the CPU runs
   hoofr:  # the HOOFR front end (the hoofr app): which matches it accepts
     max_distance: 64  # a match's Hamming distance at most (of 256)
     ratio: 0.8  # ratio test: a match's distance below ratio x the second best's (0.01 steps)
+  frontend:  # the RGB-D front end (the frontend app): pose estimation and keyframes
+    hypotheses: 100  # RANSAC samples (three matches each) per frame
+    inlier_pixels: 2  # reprojection error of an inlier, pixels
+    min_inliers: 12  # fewer inliers: no pose (tracking lost)
+    keyframe_translation_m: 0.1  # a new keyframe when the camera has moved this far from the last
+    keyframe_rotation_deg: 5  # ...or turned this far
+    keyframe_inlier_ratio: 0.5  # ...or fewer inliers than this share of the keyframe's points with depth
 run:  # how long to run, the seed and the trace
   frames: 0  # stop after this many frames are done; 0 = no frame limit
   sim_time: 500 us  # stop at this simulated time; 0 s = no time limit

@@ -16,6 +16,14 @@ struct XorShift32 {
   unsigned below(unsigned n) { return next() % n; }
 };
 
+// x^k by squaring: the same IEEE operations everywhere (no libm pow or log).
+double power(double x, unsigned k) {
+  double result = 1.0;
+  for (; k; k >>= 1, x *= x)
+    if (k & 1) result *= x;
+  return result;
+}
+
 }  // namespace
 
 unsigned count_inliers(const Correspondence* c, unsigned n, const Camera& camera, const Rigid& pose,
@@ -95,6 +103,11 @@ PoseEstimate estimate_pose(const Correspondence* c, unsigned n, const Camera& ca
   Rigid best_pose;
   unsigned best_count = 0;
   for (unsigned h = 0; h < params.hypotheses; ++h) {
+    if (best_count > 0) {
+      const double w = static_cast<double>(best_count) / n;
+      if (power(1.0 - w * w * w, h) <= 1.0 - params.confidence) break;
+    }
+    ++best.hypotheses;
     unsigned pick[3];
     pick[0] = nth_candidate(random.below(best.candidates));
     pick[1] = nth_candidate(random.below(best.candidates));
@@ -119,7 +132,10 @@ PoseEstimate estimate_pose(const Correspondence* c, unsigned n, const Camera& ca
     pose = refine_pose(c, n, inlier, camera, pose, params.iterations);
   }
   best.inliers = count_inliers(c, n, camera, pose, params.inlier_pixels, inlier);
-  if (best.inliers < params.min_inliers || !pose.R.allFinite() || !pose.t.allFinite()) {
+  // A pose most matches disagree with is a wrong one that found a few
+  // accidental supporters, not a measurement.
+  const bool agreed = static_cast<double>(best.inliers) >= params.min_inlier_ratio * n;
+  if (best.inliers < params.min_inliers || !agreed || !pose.R.allFinite() || !pose.t.allFinite()) {
     for (unsigned i = 0; i < n; ++i) inlier[i] = 0;
     best.inliers = 0;
     return best;

@@ -21,12 +21,16 @@ struct Correspondence {
 };
 
 struct PoseParams {
-  unsigned hypotheses = 100;   // RANSAC samples drawn
-  double inlier_pixels = 2.0;  // reprojection error of an inlier
-  unsigned min_inliers = 12;   // fewer: no pose (tracking lost)
-  unsigned rounds = 2;         // refinement rounds (inliers re-chosen before each)
-  unsigned iterations = 5;     // Gauss-Newton steps per round
-  double min_spread = 0.05;    // metres: a sample's points at least this far apart
+  unsigned hypotheses = 100;  // RANSAC samples drawn at most
+  // ...stopping once a sample of three inliers has been drawn with this
+  // probability at the best hypothesis' inlier share w: (1 - w^3)^k <= 1 - confidence.
+  double confidence = 0.99;
+  double inlier_pixels = 2.0;     // reprojection error of an inlier
+  unsigned min_inliers = 12;      // fewer: no pose (tracking lost)
+  double min_inlier_ratio = 0.5;  // ...or fewer than this share of the correspondences
+  unsigned rounds = 2;            // refinement rounds (inliers re-chosen before each)
+  unsigned iterations = 5;        // Gauss-Newton steps per round
+  double min_spread = 0.05;       // metres: a sample's points at least this far apart
 };
 
 struct PoseEstimate {
@@ -34,6 +38,7 @@ struct PoseEstimate {
   Rigid current_from_reference;  // p_current = R p_reference + t
   unsigned inliers = 0;
   unsigned candidates = 0;  // correspondences with depth in both frames
+  unsigned hypotheses = 0;  // RANSAC samples drawn
 };
 
 // `inlier` (n flags) receives which correspondences the pose explains;

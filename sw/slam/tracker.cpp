@@ -10,10 +10,12 @@ void Tracker::make_keyframe(const Pixel* keypoints, unsigned count, const DepthI
   for (unsigned i = 0; i < count; ++i) {
     const double z = depth.at(keypoints[i]);
     keyframe_has_depth_[i] = z > 0;
+    keyframe_pixels_[i] = keypoints[i];
     keyframe_points_[i] = camera_.back_project(keypoints[i].x, keypoints[i].y, z);
     keyframe_valid_ += z > 0;
   }
   world_from_keyframe_ = world_from_camera;
+  last_flow_ = 0;
 }
 
 bool Tracker::track(const Pixel* keypoints, unsigned count, const DepthImage& depth,
@@ -38,6 +40,7 @@ bool Tracker::track(const Pixel* keypoints, unsigned count, const DepthImage& de
   for (unsigned q = 0; q < keyframe_count_; ++q) {
     const uint16_t m = match_of_keyframe_point[q];
     if (m == kNoMatch || !keyframe_has_depth_[q]) continue;
+    query_of_[n] = static_cast<uint16_t>(q);
     Correspondence& c = correspondences_[n++];
     c.reference = keyframe_points_[q];
     c.pixel = Vec2(keypoints[m].x, keypoints[m].y);
@@ -67,7 +70,18 @@ bool Tracker::track(const Pixel* keypoints, unsigned count, const DepthImage& de
       rotation_cosine(motion.R) < params_.keyframe_rotation_cos;
   const bool thin = static_cast<double>(e.inliers) <
                     params_.keyframe_inlier_ratio * static_cast<double>(keyframe_valid_);
-  if (moved || thin) {
+  double flow = 0;
+  for (unsigned i = 0; i < n; ++i) {
+    if (!inlier_[i]) continue;
+    const Pixel& k = keyframe_pixels_[query_of_[i]];
+    flow += (correspondences_[i].pixel - Vec2(k.x, k.y)).norm();
+  }
+  flow /= e.inliers;
+  r.flow_pixels = flow;
+  const double step = flow > last_flow_ ? flow - last_flow_ : 0.0;
+  const bool out_of_reach = params_.max_flow_pixels > 0 && flow + step > params_.max_flow_pixels;
+  last_flow_ = flow;
+  if (moved || thin || out_of_reach) {
     make_keyframe(keypoints, count, depth, world_from_camera_);
     r.keyframe = true;
   }

@@ -7,9 +7,13 @@
 //
 // The keyframe rule: the current frame becomes the keyframe when it has
 // moved more than `keyframe_translation` or turned more than
-// `keyframe_rotation_cos` from it, or when fewer than `keyframe_inlier_ratio`
-// of the keyframe's points with depth are still inliers. A camera at rest
-// keeps its keyframe, so its pose does not drift.
+// `keyframe_rotation_cos` from it, when fewer than `keyframe_inlier_ratio`
+// of the keyframe's points with depth are still inliers, or when the next
+// frame would be out of the matcher's reach: the inliers' mean image motion
+// from the keyframe, plus the last frame's step of it (constant velocity),
+// above `max_flow_pixels` (the matcher looks for a keypoint in its cell and
+// the eight around it, so one cell is the motion it always covers). A camera
+// at rest keeps its keyframe, so its pose does not drift.
 //
 // Tracking lost (no pose: too few correspondences or inliers, or a frame
 // without depth): the pose is held (the last one), the frame is flagged, and
@@ -48,13 +52,15 @@ struct TrackerParams {
   double keyframe_translation = 0.10;            // metres
   double keyframe_rotation_cos = 0.99619469809;  // cos 5 degrees
   double keyframe_inlier_ratio = 0.5;
+  double max_flow_pixels = 0;  // 0: no motion rule
 };
 
 struct TrackResult {
   Rigid world_from_camera;  // camera to world (held when lost)
   unsigned correspondences = 0, inliers = 0;
-  bool keyframe = false;  // this frame became the keyframe
-  bool lost = false;      // no pose for this frame
+  double flow_pixels = 0;  // the inliers' mean image motion from the keyframe
+  bool keyframe = false;   // this frame became the keyframe
+  bool lost = false;       // no pose for this frame
 };
 
 class Tracker {
@@ -83,10 +89,13 @@ class Tracker {
   bool keyframe_set_ = false;
   unsigned keyframe_count_ = 0, keyframe_valid_ = 0;
   Vec3 keyframe_points_[kCapacity];
+  Pixel keyframe_pixels_[kCapacity];
+  double last_flow_ = 0;  // the previous frame's flow from this keyframe (0: it was the keyframe)
   uint8_t keyframe_has_depth_[kCapacity];
   Rigid world_from_keyframe_, world_from_camera_;
   // Per-frame working storage (static size: no heap on the firmware).
   Correspondence correspondences_[kCapacity];
+  uint16_t query_of_[kCapacity];  // each correspondence's keyframe keypoint
   uint8_t inlier_[kCapacity];
   uint16_t scratch_[kCapacity];
 };

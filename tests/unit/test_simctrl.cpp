@@ -12,8 +12,9 @@
 namespace {
 // Distinct settings in every PARAM and PLATFORM register (doubles in two words).
 constexpr std::array<uint32_t, SIMCTRL_PARAMS> kParams{
-    20, 1, 12,         30,          3,           16,          64,          80, 100,
-    12, 0, 0x40000000, 0x9999999Au, 0x3FB99999u, 0x8F5C28F6u, 0x3FEFF5C2u, 0,  0x3FE00000};
+    20, 1,  12,         30,          3,           16,          64,          80,         100,
+    12, 0,  0x40000000, 0x9999999Au, 0x3FB99999u, 0x8F5C28F6u, 0x3FEFF5C2u, 0,          0x3FE00000,
+    1,  32, 0,          0x3FD00000,  0,           0x3FF00000,  0x7AE147AEu, 0x3FEFAE14u};
 constexpr std::array<uint32_t, SIMCTRL_PLATFORMS> kPlatform{
     752,  480,       SIMCTRL_FORMAT_GREY8, 20000, 0x02000000, 0x1E000000, SIMCTRL_FORMAT_DEPTH16,
     5000, 0,         0x40806000,           0,     0x40806800, 0,          0x4073F800,

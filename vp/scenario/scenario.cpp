@@ -71,12 +71,20 @@ void bind(Binder& b, SoftwareConfig& c) {
 }
 
 void bind(Binder& b, SoftwareConfig::Frontend& c) {
-  b.value(field("hypotheses", c.hypotheses, "RANSAC samples (three matches each) per frame")
-              .range(1, 10000));
+  b.value(
+      field("hypotheses", c.hypotheses, "RANSAC samples (three matches each) per frame, at most")
+          .range(1, 10000));
+  b.value(field("ransac_confidence", c.ransac_confidence,
+                "...fewer once a sample of three inliers has been drawn with this probability "
+                "(at the best hypothesis' inlier share)")
+              .range(0, 0.999999));
   b.value(field("inlier_pixels", c.inlier_pixels, "reprojection error of an inlier, pixels")
               .range(0.1, 100));
   b.value(
       field("min_inliers", c.min_inliers, "fewer inliers: no pose (tracking lost)").range(3, 4096));
+  b.value(field("min_inlier_ratio", c.min_inlier_ratio,
+                "...or fewer than this share of the matches with depth in both frames")
+              .range(0, 1));
   b.value(field("keyframe_translation_m", c.keyframe_translation_m,
                 "a new keyframe when the camera has moved this far from the last")
               .range(0.001, 100));
@@ -85,6 +93,18 @@ void bind(Binder& b, SoftwareConfig::Frontend& c) {
   b.value(field("keyframe_inlier_ratio", c.keyframe_inlier_ratio,
                 "...or fewer inliers than this share of the keyframe's points with depth")
               .range(0, 1));
+  b.value(field("keyframe_flow_cells", c.keyframe_flow_cells,
+                "...or when the next frame's predicted image motion from the keyframe (the "
+                "inliers' mean, plus the last step) exceeds this many extractor cells (the "
+                "matcher's reach is one cell); 0: no such rule")
+              .range(0, 10));
+  b.value(field("drop_late_frames", c.drop_late_frames,
+                "CPU extraction behind the camera: true takes the newest frame and skips the "
+                "ones between; false takes every frame in order (latency grows; the run ends "
+                "when the ring is overrun)"));
+  b.value(
+      field("frame_buffers", c.frame_buffers, "frame buffers of each VDMA's ring (grey and depth)")
+          .range(3, 32));
 }
 
 void bind(Binder& b, SoftwareConfig::Hoofr& c) {

@@ -66,12 +66,19 @@ struct SoftwareConfig {
   // The RGB-D front end (sw/apps/frontend, sw/slam): pose estimation and
   // the keyframe rule.
   struct Frontend {
-    uint64_t hypotheses = 100;   // RANSAC samples per frame
-    double inlier_pixels = 2.0;  // reprojection error of an inlier
-    uint64_t min_inliers = 12;   // fewer: tracking lost
+    uint64_t hypotheses = 100;        // RANSAC samples per frame, at most
+    double ransac_confidence = 0.99;  // ...fewer once an all-inlier sample is this likely
+    double inlier_pixels = 2.0;       // reprojection error of an inlier
+    uint64_t min_inliers = 12;        // fewer: tracking lost
+    double min_inlier_ratio = 0.5;    // ...or fewer than this share of the correspondences
     double keyframe_translation_m = 0.10;
     double keyframe_rotation_deg = 5.0;
     double keyframe_inlier_ratio = 0.5;  // of the keyframe's points with depth
+    double keyframe_flow_cells = 1.0;    // predicted image motion, in extractor cells
+    // CPU extraction behind the camera: take the newest frame (skipping the
+    // ones between) or every frame in order from a ring of frame_buffers.
+    bool drop_late_frames = true;
+    uint64_t frame_buffers = 8;
   } frontend;
   // The feature tracker (sw/apps/track).
   struct Track {

@@ -48,6 +48,11 @@ std::array<uint32_t, SIMCTRL_PARAMS> software_parameters(const Scenario& s) {
   put_double(p, SIMCTRL_PARAM_FRONTEND_KEYFRAME_COS_LO,
              std::cos(f.keyframe_rotation_deg * M_PI / 180.0));
   put_double(p, SIMCTRL_PARAM_FRONTEND_KEYFRAME_RATIO_LO, f.keyframe_inlier_ratio);
+  p[SIMCTRL_PARAM_FRONTEND_DROP_LATE_FRAMES] = f.drop_late_frames ? 1u : 0u;
+  p[SIMCTRL_PARAM_FRONTEND_FRAME_BUFFERS] = static_cast<uint32_t>(f.frame_buffers);
+  put_double(p, SIMCTRL_PARAM_FRONTEND_INLIER_RATIO_LO, f.min_inlier_ratio);
+  put_double(p, SIMCTRL_PARAM_FRONTEND_FLOW_CELLS_LO, f.keyframe_flow_cells);
+  put_double(p, SIMCTRL_PARAM_FRONTEND_CONFIDENCE_LO, f.ransac_confidence);
   return p;
 }
 

@@ -50,8 +50,8 @@ SLAMVP_NEEDS_WHEN("hoofr_match", "hoofr_match", "hw");
 
 namespace {
 
-constexpr unsigned kFrameBuffers = 8;
-constexpr unsigned kLists = 3; /* the IP's lists: previous, current, next */
+constexpr unsigned kMaxFrameBuffers = 32; /* the VDMA's FRMSTORE */
+constexpr unsigned kLists = 3;            /* the IP's lists: previous, current, next */
 constexpr unsigned kWakeups = 100000000u;
 
 volatile int vdma_frames, depth_frames, lists_done, dma_errors, overflows, matches_done;
@@ -168,6 +168,20 @@ int main() {
   params.keyframe_translation = param_double(SIMCTRL_PARAM_FRONTEND_KEYFRAME_METRES_LO);
   params.keyframe_rotation_cos = param_double(SIMCTRL_PARAM_FRONTEND_KEYFRAME_COS_LO);
   params.keyframe_inlier_ratio = param_double(SIMCTRL_PARAM_FRONTEND_KEYFRAME_RATIO_LO);
+  params.pose.min_inlier_ratio = param_double(SIMCTRL_PARAM_FRONTEND_INLIER_RATIO_LO);
+  params.pose.confidence = param_double(SIMCTRL_PARAM_FRONTEND_CONFIDENCE_LO);
+  // The matcher's reach, one extractor cell (the grid spans the frame less
+  // the 31-pixel border each side), in the smaller of its two sizes.
+  const double cell_width = double(camera.width - 62) / config.cells_x;
+  const double cell_height = double(camera.height - 62) / config.cells_y;
+  params.max_flow_pixels = param_double(SIMCTRL_PARAM_FRONTEND_FLOW_CELLS_LO) *
+                           (cell_width < cell_height ? cell_width : cell_height);
+  const bool drop_late_frames = param(SIMCTRL_PARAM_FRONTEND_DROP_LATE_FRAMES) != 0;
+  const unsigned frame_buffers = param(SIMCTRL_PARAM_FRONTEND_FRAME_BUFFERS);
+  if (frame_buffers < 3 || frame_buffers > kMaxFrameBuffers) {
+    printf("frontend: %u frame buffers: the VDMA takes 3 to %u\n", frame_buffers, kMaxFrameBuffers);
+    return 1;
+  }
   const slam::Camera model{depth_stream.fx, depth_stream.fy, depth_stream.cx, depth_stream.cy};
   slam::Tracker& tracker = *new (tracker_storage) slam::Tracker(model, params);
 
@@ -199,10 +213,10 @@ int main() {
 
   const uint32_t line_bytes = camera.width * camera.bytes_per_pixel;
   const uint32_t depth_line_bytes = camera.width * 2u;
-  static uint32_t buffers[kFrameBuffers], depth_buffers[kFrameBuffers];
-  for (unsigned i = 0; i < kFrameBuffers; ++i)
+  static uint32_t buffers[kMaxFrameBuffers], depth_buffers[kMaxFrameBuffers];
+  for (unsigned i = 0; i < frame_buffers; ++i)
     buffers[i] = platform_alloc(line_bytes * camera.height, 4096, "a frame buffer");
-  for (unsigned i = 0; i < kFrameBuffers; ++i)
+  for (unsigned i = 0; i < frame_buffers; ++i)
     depth_buffers[i] = platform_alloc(depth_line_bytes * camera.height, 4096, "a depth buffer");
   const uint32_t list_bytes = capacity * HOOFR_RECORD_BYTES;
   uint32_t lists[kLists];
@@ -223,9 +237,9 @@ int main() {
       platform_alloc(capacity * (uint32_t)sizeof(simctrl_match), 64, "the match report"));
 
   const vdma_s2mm_config capture = {
-      buffers, kFrameBuffers, line_bytes, camera.height, line_bytes, 1, 1, 1};
+      buffers, frame_buffers, line_bytes, camera.height, line_bytes, 1, 1, 1};
   const vdma_s2mm_config depth_capture = {
-      depth_buffers, kFrameBuffers, depth_line_bytes, camera.height, depth_line_bytes, 1, 1, 1};
+      depth_buffers, frame_buffers, depth_line_bytes, camera.height, depth_line_bytes, 1, 1, 1};
   depth_vdma_reset();
   depth_vdma_s2mm_start(&depth_capture);
   capture_start_frames(&capture);
@@ -265,15 +279,20 @@ int main() {
       trace_begin(1, "wait for the frame");
       wait_for_interrupt_count(&vdma_frames, (int)frame + 1, kWakeups);
       trace_end(1);
-      if (vdma_frames - 1 > (int)frame) frame = (unsigned)vdma_frames - 1; /* the newest */
+      if (drop_late_frames && vdma_frames - 1 > (int)frame)
+        frame = (unsigned)vdma_frames - 1; /* the newest */
       list = lists[0];
       trace_begin(2, "extract (CPU)");
       const hoofr_extract_result r =
-          hoofr_extract_sw(at<const uint8_t>(buffers[frame % kFrameBuffers]), camera.width,
+          hoofr_extract_sw(at<const uint8_t>(buffers[frame % frame_buffers]), camera.width,
                            camera.height, line_bytes, &config, scratch, at<hoofr_record>(list));
       trace_end(2);
-      if (vdma_frames > (int)(frame + kFrameBuffers - 1)) {
-        printf("frontend: frame %u was overwritten before its extraction ended\n", frame);
+      /* Frame f + N goes into frame f's buffer once frame f + N - 1 is done. */
+      if (vdma_frames > (int)(frame + frame_buffers - 1)) {
+        printf(
+            "frontend: frame %u was overwritten before its extraction ended (%u frame "
+            "buffers, the camera is at frame %d)\n",
+            frame, frame_buffers, vdma_frames);
         return 1;
       }
       count = r.keypoints;
@@ -341,7 +360,7 @@ int main() {
     trace_end(4);
     trace_begin(5, "pose (CPU)");
     for (unsigned i = 0; i < count; ++i) pixels[i] = {records[i].x, records[i].y};
-    const slam::DepthImage depth = {at<const uint16_t>(depth_buffers[frame % kFrameBuffers]),
+    const slam::DepthImage depth = {at<const uint16_t>(depth_buffers[frame % frame_buffers]),
                                     camera.width, camera.height, camera.width,
                                     1.0 / depth_stream.units_per_metre};
     slam::TrackResult result;
@@ -350,7 +369,7 @@ int main() {
       printf("frontend: frame %u: the tracker refused %u keypoints\n", frame, count);
       return 1;
     }
-    if (depth_frames > (int)(frame + kFrameBuffers - 1)) {
+    if (depth_frames > (int)(frame + frame_buffers - 1)) {
       printf("frontend: frame %u's depth was overwritten before its pose was done\n", frame);
       return 1;
     }

@@ -56,7 +56,12 @@
 #define SIMCTRL_PARAM_FRONTEND_KEYFRAME_METRES_LO 12u /* double: keyframe_translation_m */
 #define SIMCTRL_PARAM_FRONTEND_KEYFRAME_COS_LO 14u    /* double: cos(keyframe_rotation_deg) */
 #define SIMCTRL_PARAM_FRONTEND_KEYFRAME_RATIO_LO 16u  /* double: keyframe_inlier_ratio */
-#define SIMCTRL_PARAMS 18u
+#define SIMCTRL_PARAM_FRONTEND_DROP_LATE_FRAMES 18u   /* software.frontend.drop_late_frames */
+#define SIMCTRL_PARAM_FRONTEND_FRAME_BUFFERS 19u      /* software.frontend.frame_buffers */
+#define SIMCTRL_PARAM_FRONTEND_INLIER_RATIO_LO 20u    /* double: min_inlier_ratio */
+#define SIMCTRL_PARAM_FRONTEND_FLOW_CELLS_LO 22u      /* double: keyframe_flow_cells */
+#define SIMCTRL_PARAM_FRONTEND_CONFIDENCE_LO 24u      /* double: ransac_confidence */
+#define SIMCTRL_PARAMS 26u
 
 /* What the platform is (read only), by SIMCTRL_PLATFORM_* index: the
  * camera's geometry as the VDMA receives it (no firmware has an image size

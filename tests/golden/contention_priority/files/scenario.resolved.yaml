@@ -210,12 +210,17 @@ software:  # what the CPU runs
     max_distance: 64  # a match's Hamming distance at most (of 256)
     ratio: 0.8  # ratio test: a match's distance below ratio x the second best's (0.01 steps)
   frontend:  # the RGB-D front end (the frontend app): pose estimation and keyframes
-    hypotheses: 100  # RANSAC samples (three matches each) per frame
+    hypotheses: 100  # RANSAC samples (three matches each) per frame, at most
+    ransac_confidence: 0.99  # ...fewer once a sample of three inliers has been drawn with this probability (at the best hypothesis' inlier share)
     inlier_pixels: 2  # reprojection error of an inlier, pixels
     min_inliers: 12  # fewer inliers: no pose (tracking lost)
+    min_inlier_ratio: 0.5  # ...or fewer than this share of the matches with depth in both frames
     keyframe_translation_m: 0.1  # a new keyframe when the camera has moved this far from the last
     keyframe_rotation_deg: 5  # ...or turned this far
     keyframe_inlier_ratio: 0.5  # ...or fewer inliers than this share of the keyframe's points with depth
+    keyframe_flow_cells: 1  # ...or when the next frame's predicted image motion from the keyframe (the inliers' mean, plus the last step) exceeds this many extractor cells (the matcher's reach is one cell); 0: no such rule
+    drop_late_frames: true  # CPU extraction behind the camera: true takes the newest frame and skips the ones between; false takes every frame in order (latency grows; the run ends when the ring is overrun)
+    frame_buffers: 8  # frame buffers of each VDMA's ring (grey and depth)
 run:  # how long to run, the seed and the trace
   frames: 0  # stop after this many frames are done; 0 = no frame limit
   sim_time: 500 us  # stop at this simulated time; 0 s = no time limit

@@ -54,6 +54,7 @@ slamvp_test_binary(slamvp_model_tests model
   unit/test_hoofr_match_core.cpp
   unit/test_hoofr_match_model.cpp
   unit/test_hoofr_sw.cpp
+  unit/test_trajectory_error.cpp
   unit/test_fast_brief_model.cpp
   unit/test_correlator_core.cpp
   unit/test_correlator_model.cpp
@@ -104,9 +105,10 @@ slamvp_test_binary(slamvp_contention_tests contention
   integration/test_features.cpp
   integration/test_tracking.cpp
   integration/test_hoofr.cpp
+  integration/test_frontend.cpp
   integration/test_metrics.cpp
 )
-target_link_libraries(slamvp_contention_tests PRIVATE slamvp_core GTest::gtest slamvp_warnings)
+target_link_libraries(slamvp_contention_tests PRIVATE slamvp_core slamvp_slam_host GTest::gtest slamvp_warnings)
 
 #Golden outputs : every scenario for a few frames, every output file(but
 #metrics.json's host) equal to tests/golden/<scenario>/ (tests/golden/README.md).

@@ -57,8 +57,15 @@ bool Tracker::track(const Pixel* keypoints, unsigned count, const DepthImage& de
   if (!e.ok) {
     r.lost = true;
     r.world_from_camera = world_from_camera_;
-    make_keyframe(keypoints, count, depth, world_from_camera_);
-    r.keyframe = true;
+    // A frame that could anchor the tracking becomes the keyframe (at the
+    // held pose); one without (no depth, no keypoints) leaves the keyframe
+    // as it is, for the next frame to try again.
+    unsigned with_depth = 0;
+    for (unsigned i = 0; i < count; ++i) with_depth += depth.at(keypoints[i]) > 0;
+    if (with_depth >= params_.pose.min_inliers) {
+      make_keyframe(keypoints, count, depth, world_from_camera_);
+      r.keyframe = true;
+    }
     *result = r;
     return true;
   }

@@ -16,9 +16,11 @@
 // at rest keeps its keyframe, so its pose does not drift.
 //
 // Tracking lost (no pose: too few correspondences or inliers, or a frame
-// without depth): the pose is held (the last one), the frame is flagged, and
-// the frame becomes the keyframe if it has depth, so tracking resumes from
-// there.
+// without depth): the pose is held (the last one) and the frame flagged. A
+// lost frame with min_inliers keypoints with depth becomes the keyframe, so
+// tracking resumes from there; one without keeps the keyframe, so a single
+// bad frame (its depth all zeros, an image without keypoints) costs only
+// itself.
 #pragma once
 
 #include <cstdint>

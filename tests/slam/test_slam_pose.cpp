@@ -205,6 +205,51 @@ TEST(SlamPose, GaussNewtonConvergesQuadratically) {
   EXPECT_LT((got.t - truth.t).norm(), 1e-9);
 }
 
+TEST(SlamPose, RansacStopsOnceAnAllInlierSampleIsLikely) {
+  std::mt19937 rng(11);
+  const Rigid truth = motion(Vec3(0, 1, 0), 0.03, Vec3(0.02, 0, 0));
+  auto c = exact_correspondences(scene_points(200, rng), truth);
+  std::vector<uint8_t> inlier(c.size());
+  std::vector<uint16_t> scratch(c.size());
+  const auto n = static_cast<unsigned>(c.size());
+  // All inliers: the first sample explains every match, (1 - 1)^1 = 0.
+  auto e = slam::estimate_pose(c.data(), n, kCamera, {}, 3, inlier.data(), scratch.data());
+  ASSERT_TRUE(e.ok);
+  EXPECT_EQ(e.hypotheses, 1u);
+  // Every second match wrong (w = 1/2): 0.875^34 = 0.0107 > 0.01 >= 0.875^35.
+  for (size_t i = 0; i < c.size(); i += 2) c[i].pixel += Vec2(80, -70);
+  slam::PoseParams lenient;
+  lenient.min_inlier_ratio = 0.4;
+  e = slam::estimate_pose(c.data(), n, kCamera, lenient, 3, inlier.data(), scratch.data());
+  ASSERT_TRUE(e.ok);
+  EXPECT_EQ(e.inliers, 100u);
+  EXPECT_EQ(e.hypotheses, 35u);
+}
+
+TEST(SlamPose, APoseFewMatchesAgreeWithIsRefused) {
+  // 30 matches agree on a motion, 70 are scattered: 30 % support.
+  std::mt19937 rng(12);
+  const Rigid truth = motion(Vec3(0, 1, 0), 0.02, Vec3(0.01, 0, 0));
+  auto c = exact_correspondences(scene_points(100, rng), truth);
+  std::uniform_real_distribution<double> u(0, 639), v(0, 479), z(1, 4);
+  for (size_t i = 30; i < c.size(); ++i) {
+    c[i].pixel = Vec2(u(rng), v(rng));
+    c[i].current = kCamera.back_project(c[i].pixel.x(), c[i].pixel.y(), z(rng));
+  }
+  std::vector<uint8_t> inlier(c.size());
+  std::vector<uint16_t> scratch(c.size());
+  const auto n = static_cast<unsigned>(c.size());
+  slam::PoseParams params;
+  params.hypotheses = 1000;
+  EXPECT_FALSE(
+      slam::estimate_pose(c.data(), n, kCamera, params, 4, inlier.data(), scratch.data()).ok);
+  params.min_inlier_ratio = 0.25;
+  const auto e =
+      slam::estimate_pose(c.data(), n, kCamera, params, 4, inlier.data(), scratch.data());
+  ASSERT_TRUE(e.ok);
+  EXPECT_EQ(e.inliers, 30u);
+}
+
 TEST(SlamPose, TooFewCorrespondencesGiveNoPose) {
   std::mt19937 rng(6);
   const Rigid truth = motion(Vec3(0, 1, 0), 0.02, Vec3(0.01, 0, 0));
@@ -334,6 +379,43 @@ TEST(SlamTracker, AMovingCameraChainsKeyframesAlongItsPath) {
   EXPECT_LT(rotation_error(last.R, truth.R), 0.01);
 }
 
+TEST(SlamTracker, AKeyframeIsTakenBeforeTheMotionLeavesTheMatchersReach) {
+  // A turn of 10 pixels a frame at the image centre (at f = 525): after
+  // frame 1 the keypoints have moved about 11 px on average and the next
+  // frame is predicted at 22 (< 24); after frame 2 at 33 (> 24).
+  const World world(600);
+  slam::TrackerParams params;
+  params.max_flow_pixels = 24;
+  for (const bool rule : {true, false}) {
+    if (!rule) params.max_flow_pixels = 0;
+    slam::Tracker tracker(kCamera, params);
+    World::Frame keyframe;
+    std::vector<uint32_t> keyframes;
+    for (uint32_t frame = 0; frame < 4; ++frame) {
+      const World::Frame f = world.see(motion(Vec3(0, 1, 0), 10.0 / 525 * frame, Vec3::Zero()));
+      const std::vector<uint16_t> m = frame ? matches(keyframe, f) : std::vector<uint16_t>();
+      slam::TrackResult r;
+      ASSERT_TRUE(tracker.track(f.keypoints.data(), static_cast<unsigned>(f.keypoints.size()),
+                                f.image(), frame ? m.data() : nullptr, frame, &r));
+      ASSERT_FALSE(r.lost);
+      if (frame == 1) {
+        // 10 px at the centre, up to 1.4 times that at the sides: below
+        // 12, so twice it is still within the 24.
+        EXPECT_GT(r.flow_pixels, 10);
+        EXPECT_LT(r.flow_pixels, 12);
+      }
+      if (r.keyframe) {
+        keyframe = f;
+        keyframes.push_back(frame);
+      }
+    }
+    if (rule)
+      EXPECT_EQ(keyframes, (std::vector<uint32_t>{0, 2}));
+    else
+      EXPECT_EQ(keyframes, (std::vector<uint32_t>{0}));
+  }
+}
+
 TEST(SlamTracker, AFrameWithoutDepthHoldsThePoseAndIsLost) {
   const World world(400);
   slam::Tracker tracker(kCamera, {});
@@ -346,27 +428,26 @@ TEST(SlamTracker, AFrameWithoutDepthHoldsThePoseAndIsLost) {
   ASSERT_TRUE(tracker.track(f1.keypoints.data(), static_cast<unsigned>(f1.keypoints.size()),
                             f1.image(), matches(f0, f1).data(), 1, &r));
   ASSERT_FALSE(r.lost);
+  const bool first_was_keyframe = r.keyframe;
   const Rigid held = r.world_from_camera;
   // Frame 2: all depth zero, so no correspondence has current depth.
   World::Frame f2 = world.see(motion(Vec3(0, 1, 0), 0.02, Vec3(0.04, 0, 0)));
   std::fill(f2.depth.begin(), f2.depth.end(), 0);
   ASSERT_TRUE(tracker.track(f2.keypoints.data(), static_cast<unsigned>(f2.keypoints.size()),
-                            f2.image(), matches(r.keyframe ? f1 : f0, f2).data(), 2, &r));
+                            f2.image(), matches(first_was_keyframe ? f1 : f0, f2).data(), 2, &r));
   EXPECT_TRUE(r.lost);
   EXPECT_TRUE(r.world_from_camera.t.allFinite() && r.world_from_camera.R.allFinite());
   EXPECT_EQ(r.world_from_camera.t, held.t);
-  // Frame 3 against frame 2 (the new keyframe, without depth): lost again,
-  // and it becomes the keyframe; frame 4 tracks against frame 3.
-  World::Frame f3 = world.see(motion(Vec3(0, 1, 0), 0.03, Vec3(0.06, 0, 0)));
+  EXPECT_FALSE(r.keyframe);  // no depth: it cannot anchor the tracking
+  // Frame 3 tracks against the keyframe before the bad frame, from the
+  // true pose on (nothing carried over from frame 2).
+  const World::Frame& keyframe = first_was_keyframe ? f1 : f0;
+  const Rigid truth3 = motion(Vec3(0, 1, 0), 0.03, Vec3(0.06, 0, 0));
+  World::Frame f3 = world.see(truth3);
   ASSERT_TRUE(tracker.track(f3.keypoints.data(), static_cast<unsigned>(f3.keypoints.size()),
-                            f3.image(), matches(f2, f3).data(), 3, &r));
-  EXPECT_TRUE(r.lost);
-  EXPECT_TRUE(r.keyframe);
-  World::Frame f4 = world.see(motion(Vec3(0, 1, 0), 0.04, Vec3(0.08, 0, 0)));
-  ASSERT_TRUE(tracker.track(f4.keypoints.data(), static_cast<unsigned>(f4.keypoints.size()),
-                            f4.image(), matches(f3, f4).data(), 4, &r));
+                            f3.image(), matches(keyframe, f3).data(), 3, &r));
   EXPECT_FALSE(r.lost);
-  EXPECT_TRUE(r.world_from_camera.t.allFinite());
+  EXPECT_LT((r.world_from_camera.t - truth3.t).norm(), 2e-3);
 }
 
 TEST(SlamTracker, AMatchIndexOutOfRangeIsRefused) {

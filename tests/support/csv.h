@@ -32,4 +32,29 @@ inline std::string csv_cell(const std::string& csv, size_t row, const std::strin
   return column < cells.size() ? cells[column] : std::string();
 }
 
+// A whole CSV file: the header's column names and the rows' cells.
+class CsvTable {
+ public:
+  explicit CsvTable(const std::string& csv) {
+    std::istringstream in(csv);
+    std::string line;
+    std::getline(in, line);
+    names_ = split_csv_line(line);
+    while (std::getline(in, line)) rows_.push_back(split_csv_line(line));
+  }
+  size_t rows() const { return rows_.size(); }
+  // Row `row`'s cell in column `name` ("" when the row is short).
+  std::string cell(size_t row, const std::string& name) const {
+    size_t column = 0;
+    while (column < names_.size() && names_[column] != name) ++column;
+    if (column == names_.size()) throw std::runtime_error("no column " + name);
+    const std::vector<std::string>& cells = rows_.at(row);
+    return column < cells.size() ? cells[column] : std::string();
+  }
+
+ private:
+  std::vector<std::string> names_;
+  std::vector<std::vector<std::string>> rows_;
+};
+
 }  // namespace test

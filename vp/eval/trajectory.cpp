@@ -45,12 +45,21 @@ TrajectoryError trajectory_error(const std::vector<TimedPose>& estimate,
   }
   e.ate_rmse = std::sqrt(sum2 / static_cast<double>(n));
   e.ate_mean = sum / static_cast<double>(n);
-  // RPE: each pose against the first one at least rpe_delta_s later.
+  // RPE: each pose against the one closest to rpe_delta_s later (as TUM's
+  // evaluate_rpe pairs them), if it is within half the shortest frame
+  // interval of that instant (so a run's end makes no pairs of its own).
+  double min_gap = 0;
+  for (size_t i = 1; i < n; ++i) {
+    const double gap = truth[i].stamp - truth[i - 1].stamp;
+    if (i == 1 || gap < min_gap) min_gap = gap;
+  }
   double t2 = 0, r2 = 0;
-  for (size_t i = 0, j = 0; i < n; ++i) {
-    j = std::max(j, i + 1);
-    while (j < n && truth[j].stamp < truth[i].stamp + rpe_delta_s) ++j;
-    if (j >= n) break;
+  for (size_t i = 0; i < n; ++i) {
+    const double target = truth[i].stamp + rpe_delta_s;
+    size_t j = i;
+    for (size_t k = i + 1; k < n; ++k)
+      if (std::abs(truth[k].stamp - target) < std::abs(truth[j].stamp - target)) j = k;
+    if (j == i || std::abs(truth[j].stamp - target) > min_gap / 2) continue;
     // (Q_i^-1 Q_j)^-1 (P_i^-1 P_j), Q the truth, P the estimate.
     const Eigen::Matrix3d dq = truth[i].R.transpose() * truth[j].R;
     const Eigen::Vector3d tq = truth[i].R.transpose() * (truth[j].t - truth[i].t);

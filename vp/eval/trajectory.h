@@ -23,7 +23,7 @@ struct TrajectoryError {
   Eigen::Matrix3d align_R = Eigen::Matrix3d::Identity();  // truth ~ align_R * estimate + align_t
   Eigen::Vector3d align_t = Eigen::Vector3d::Zero();
   double ate_rmse = 0, ate_mean = 0, ate_max = 0;  // metres
-  size_t rpe_pairs = 0;                            // pose pairs 1 s apart
+  size_t rpe_pairs = 0;                            // pose pairs 1 s apart (the closest)
   double rpe_translation_rmse = 0;                 // metres per second
   double rpe_rotation_rmse_deg = 0;                // degrees per second
   double path_length = 0;                          // metres, along the truth

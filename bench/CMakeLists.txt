@@ -25,3 +25,8 @@ set_target_properties(slamvp_bench_correlator PROPERTIES RUNTIME_OUTPUT_DIRECTOR
 add_executable(slamvp_bench_hoofr bench_hoofr.cpp bench_main.cpp)
 target_link_libraries(slamvp_bench_hoofr PRIVATE slamvp_core hoofr_extract_core hoofr_match_core benchmark::benchmark slamvp_warnings)
 set_target_properties(slamvp_bench_hoofr PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# No SystemC in the pose code: Google Benchmark's own main.
+add_executable(slamvp_bench_slam bench_slam.cpp)
+target_link_libraries(slamvp_bench_slam PRIVATE slamvp_slam_host benchmark::benchmark_main slamvp_warnings)
+set_target_properties(slamvp_bench_slam PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

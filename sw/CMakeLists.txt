@@ -31,6 +31,12 @@ add_library(vision STATIC vision/fast_brief_sw.c vision/correlator_sw.c vision/h
 target_include_directories(vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/vision)
 target_link_libraries(vision PUBLIC drivers)
 
+# The HOOFR front end's extraction and matching, shared by the hoofr and
+# frontend apps.
+add_library(hoofr_pipeline STATIC pipeline/hoofr_pipeline.c)
+target_include_directories(hoofr_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/pipeline)
+target_link_libraries(hoofr_pipeline PUBLIC vision drivers bsp)
+
 # The SLAM front end's pose code (C++, fixed-size Eigen): also built for the
 # host by tests/, where its unit tests run.
 add_library(slam STATIC slam/geometry.cpp slam/pose.cpp slam/tracker.cpp)
@@ -51,10 +57,11 @@ foreach(app hello fault_unmapped timer_irq compute selftest exit_code memstress 
             dma_test features bad_report track vga_capture hoofr)
   slamvp_app(${app} apps/${app}/main.c)
 endforeach()
+target_link_libraries(hoofr PRIVATE hoofr_pipeline)
 
 # C++ apps (apps/NAME/main.cpp).
 slamvp_app(eigen_check apps/eigen_check/main.cpp)
 target_link_libraries(eigen_check PRIVATE eigen_fixed)
 target_link_options(eigen_check PRIVATE -u _printf_float)  # nano printf with %g
 slamvp_app(frontend apps/frontend/main.cpp)
-target_link_libraries(frontend PRIVATE slam)
+target_link_libraries(frontend PRIVATE slam hoofr_pipeline)

@@ -19,6 +19,13 @@ SECTIONS
     *(.rodata .rodata.*)
   } > RAM
   .ARM.exidx : { *(.ARM.exidx* .gnu.linkonce.armexidx.*) } > RAM
+  /* C++ static constructors, run by startup.S before main. */
+  .init_array : ALIGN(4) {
+    __init_array_start = .;
+    KEEP(*(SORT(.init_array.*)))
+    KEEP(*(.init_array))
+    __init_array_end = .;
+  } > RAM
   .data : ALIGN(8) {
     __data_start = .;
     *(.data .data.*)

@@ -1,5 +1,6 @@
 /* Reset and exception vectors, per-mode stacks, VFP/NEON enable, .bss clear,
- * then main(); main's return value is the exit code. The image is loaded
+ * the static constructors (.init_array, C++), then main(); main's return
+ * value is the exit code. The image is loaded
  * whole (the .data load address is its run address), so nothing is copied. */
     .syntax unified
     .arm
@@ -44,7 +45,15 @@ _start:
 1:  cmp r0, r1
     strlo r2, [r0], #4
     blo 1b
-    bl main
+    /* Static constructors, in order (no _init: -nostartfiles). */
+    ldr r4, =__init_array_start
+    ldr r5, =__init_array_end
+2:  cmp r4, r5
+    bhs 3f
+    ldr r3, [r4], #4
+    blx r3
+    b 2b
+3:  bl main
     bl _exit                       /* never returns */
 
     /* Unexpected exceptions end the run with a recognisable code. */

@@ -24,6 +24,7 @@ TEST(CpuEigen, TheIssAndTheHostGiveTheSameSvdToTheLastBit) {
   const Eigen::Matrix3d u_vt = svd.matrixU() * svd.matrixV().transpose();
   char want[512];
   std::snprintf(want, sizeof want,
+                "eigen_check: static constructor ran\n"
                 "eigen_check: singular values %.17g %.17g %.17g\n"
                 "eigen_check: U V^T row 0 %.17g %.17g %.17g\n",
                 s(0), s(1), s(2), u_vt(0, 0), u_vt(0, 1), u_vt(0, 2));

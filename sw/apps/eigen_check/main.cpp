@@ -1,12 +1,22 @@
 // C++ on the ISS: fixed-size Eigen (no heap, no exceptions) as the SLAM
 // firmware will use it. The SVD of a fixed 3 x 3 matrix (Horn's and
 // Umeyama's alignment needs one) and the rotation it gives, printed to 17
-// significant digits; tests/integration/test_cpu.cpp computes the same on the
-// host and compares the text.
+// significant digits; tests/integration/test_cpu_eigen.cpp computes the same
+// on the host and compares the text. A static object's constructor has run.
 #include <Eigen/Dense>
 #include <cstdio>
 
+namespace {
+// A static object with a constructor: startup runs .init_array before main.
+struct Constructed {
+  int value;
+  Constructed() : value(17) {}
+} constructed;
+}  // namespace
+
 int main() {
+  std::printf("eigen_check: static constructor %s\n",
+              constructed.value == 17 ? "ran" : "did not run");
   Eigen::Matrix3d m;
   m << 4, 1, 2, 1, 5, 3, 2, 3, 6;
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);

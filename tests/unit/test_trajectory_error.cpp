@@ -54,6 +54,24 @@ TEST(TrajectoryError, AConstantDriftShowsInTheRelativeError) {
   EXPECT_GT(e.ate_rmse, 0.0);
 }
 
+TEST(TrajectoryError, AScaledCopyNeedsTheSim3Alignment) {
+  // A monocular estimate at half the scale, rigidly moved: SE(3) leaves an
+  // error, Sim(3) takes it out and reports the scale that does.
+  const auto truth = circle(60, 30);
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  std::vector<vp::TimedPose> estimate = truth;
+  for (auto& p : estimate) {
+    p.R = R * p.R;
+    p.t = 0.5 * (R * p.t) + Eigen::Vector3d(1, 2, 3);
+  }
+  EXPECT_GT(vp::trajectory_error(estimate, truth).ate_rmse, 0.1);
+  const vp::TrajectoryError e = vp::trajectory_error(estimate, truth, 1.0, true);
+  EXPECT_NEAR(e.scale, 2.0, 1e-12);
+  EXPECT_LT(e.ate_rmse, 1e-12);
+  EXPECT_LT(e.rpe_translation_rmse, 1e-12);
+  EXPECT_EQ(vp::to_json(e)["alignment"]["scale"].get<double>(), e.scale);
+}
+
 TEST(TrajectoryError, TooFewOrUnpairedPosesAreRefused) {
   const auto truth = circle(5, 30);
   EXPECT_THROW(

@@ -17,7 +17,8 @@ double rotation_angle_deg(const Eigen::Matrix3d& R) {
 }  // namespace
 
 TrajectoryError trajectory_error(const std::vector<TimedPose>& estimate,
-                                 const std::vector<TimedPose>& truth, double rpe_delta_s) {
+                                 const std::vector<TimedPose>& truth, double rpe_delta_s,
+                                 bool with_scale) {
   if (estimate.size() != truth.size())
     throw std::invalid_argument(std::to_string(estimate.size()) + " estimated poses against " +
                                 std::to_string(truth.size()) + " of the truth");
@@ -32,12 +33,14 @@ TrajectoryError trajectory_error(const std::vector<TimedPose>& estimate,
     from.col(static_cast<Eigen::Index>(i)) = estimate[i].t;
     to.col(static_cast<Eigen::Index>(i)) = truth[i].t;
   }
-  const Eigen::Matrix4d T = Eigen::umeyama(from, to, false);
-  e.align_R = T.topLeftCorner<3, 3>();
+  const Eigen::Matrix4d T = Eigen::umeyama(from, to, with_scale);
+  e.with_scale = with_scale;
+  e.scale = with_scale ? T.topLeftCorner<3, 3>().col(0).norm() : 1.0;
+  e.align_R = T.topLeftCorner<3, 3>() / e.scale;
   e.align_t = T.topRightCorner<3, 1>();
   double sum2 = 0, sum = 0;
   for (size_t i = 0; i < n; ++i) {
-    const double d = (e.align_R * estimate[i].t + e.align_t - truth[i].t).norm();
+    const double d = (e.scale * (e.align_R * estimate[i].t) + e.align_t - truth[i].t).norm();
     sum2 += d * d;
     sum += d;
     e.ate_max = std::max(e.ate_max, d);
@@ -64,7 +67,8 @@ TrajectoryError trajectory_error(const std::vector<TimedPose>& estimate,
     const Eigen::Matrix3d dq = truth[i].R.transpose() * truth[j].R;
     const Eigen::Vector3d tq = truth[i].R.transpose() * (truth[j].t - truth[i].t);
     const Eigen::Matrix3d dp = estimate[i].R.transpose() * estimate[j].R;
-    const Eigen::Vector3d tp = estimate[i].R.transpose() * (estimate[j].t - estimate[i].t);
+    const Eigen::Vector3d tp =
+        e.scale * (estimate[i].R.transpose() * (estimate[j].t - estimate[i].t));
     const Eigen::Matrix3d err_R = dq.transpose() * dp;
     const Eigen::Vector3d err_t = dq.transpose() * (tp - tq);
     t2 += err_t.squaredNorm();
@@ -82,7 +86,9 @@ TrajectoryError trajectory_error(const std::vector<TimedPose>& estimate,
 nlohmann::json to_json(const TrajectoryError& e) {
   nlohmann::json j;
   j["poses"] = e.poses;
-  j["alignment"] = {{"method", "SE(3) least squares (Umeyama, no scale)"},
+  j["alignment"] = {{"method", e.with_scale ? "Sim(3) least squares (Umeyama, with scale)"
+                                            : "SE(3) least squares (Umeyama, no scale)"},
+                    {"scale", e.scale},
                     {"rotation",
                      {{e.align_R(0, 0), e.align_R(0, 1), e.align_R(0, 2)},
                       {e.align_R(1, 0), e.align_R(1, 1), e.align_R(1, 2)},

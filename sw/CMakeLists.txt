@@ -39,7 +39,8 @@ target_link_libraries(hoofr_pipeline PUBLIC vision drivers bsp)
 
 # The SLAM front end's pose code (C++, fixed-size Eigen): also built for the
 # host by tests/, where its unit tests run.
-add_library(slam STATIC slam/geometry.cpp slam/pose.cpp slam/tracker.cpp slam/ekf.cpp)
+add_library(slam STATIC slam/geometry.cpp slam/pose.cpp slam/tracker.cpp slam/ekf.cpp
+            slam/active_search.cpp)
 target_include_directories(slam PUBLIC ${SLAMVP_ROOT})
 target_link_libraries(slam PUBLIC eigen_fixed)
 

@@ -6,6 +6,7 @@
 
 #include "memory_map.h"
 #include "mmio.h"
+#include "simctrl.h"
 #include "simctrl/regs.h"
 
 static uint32_t next_free, memory_end;
@@ -29,14 +30,6 @@ struct platform_camera platform_camera(const char* app) {
   return c;
 }
 
-static double platform_double(unsigned low) {
-  const uint64_t bits = (uint64_t)platform_register(low) | (uint64_t)platform_register(low + 1)
-                                                               << 32;
-  double value;
-  memcpy(&value, &bits, sizeof value);
-  return value;
-}
-
 struct platform_depth platform_depth(const char* app) {
   struct platform_depth d;
   const uint32_t format = platform_register(SIMCTRL_PLATFORM_DEPTH_FORMAT);
@@ -46,10 +39,10 @@ struct platform_depth platform_depth(const char* app) {
            (unsigned)format);
     exit(1);
   }
-  d.fx = platform_double(SIMCTRL_PLATFORM_FX_LO);
-  d.fy = platform_double(SIMCTRL_PLATFORM_FY_LO);
-  d.cx = platform_double(SIMCTRL_PLATFORM_CX_LO);
-  d.cy = platform_double(SIMCTRL_PLATFORM_CY_LO);
+  d.fx = simctrl_read_double(SIMCTRL_PLATFORM(SIMCTRL_PLATFORM_FX_LO));
+  d.fy = simctrl_read_double(SIMCTRL_PLATFORM(SIMCTRL_PLATFORM_FY_LO));
+  d.cx = simctrl_read_double(SIMCTRL_PLATFORM(SIMCTRL_PLATFORM_CX_LO));
+  d.cy = simctrl_read_double(SIMCTRL_PLATFORM(SIMCTRL_PLATFORM_CY_LO));
   if (!(d.fx > 0) || !(d.fy > 0)) {
     printf("%s: the camera's intrinsics are unknown (camera.source.intrinsics)\n", app);
     exit(1);

@@ -20,12 +20,18 @@ static inline uint32_t simctrl_param(unsigned n) {
   return MMIO32(SLAMVP_SIMCTRL_BASE, SIMCTRL_PARAM(n));
 }
 
-/* A real-valued parameter: an IEEE double, the low word at PARAM(low). */
-static inline double simctrl_param_double(unsigned low) {
-  const uint64_t bits = (uint64_t)simctrl_param(low) | (uint64_t)simctrl_param(low + 1) << 32;
+/* An IEEE double in two registers, the low word at `offset`. */
+static inline double simctrl_read_double(uint32_t offset) {
+  const uint64_t bits = (uint64_t)MMIO32(SLAMVP_SIMCTRL_BASE, offset) |
+                        (uint64_t)MMIO32(SLAMVP_SIMCTRL_BASE, offset + 4u) << 32;
   double value;
   memcpy(&value, &bits, sizeof value);
   return value;
+}
+
+/* A real-valued parameter, its low word at PARAM(low). */
+static inline double simctrl_param_double(unsigned low) {
+  return simctrl_read_double(SIMCTRL_PARAM(low));
 }
 
 /* `count` records of SIMCTRL_REPORT_* `kind` at `address`, for camera frame `frame`. */

@@ -19,11 +19,13 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
+#include "ip/hoofr_extract/config.h"
 #include "sw/slam/tracker.h"
 #include "tests/support/csv.h"
 #include "tests/support/process.h"
 #include "vp/camera/geometry.h"
 #include "vp/camera/synthetic_scene.h"
+#include "vp/scenario/scenario.h"
 
 namespace fs = std::filesystem;
 
@@ -252,18 +254,23 @@ TEST(FrontendCoverification, TheHostComputesTheIssPosesToTheLastBit) {
                           {"run.frames=20", "run.dump_features=true", "run.dump_matches=true"});
   ASSERT_EQ(r.result.exit_code, 0) << r.result.err;
   const vp::PinholeIntrinsics k = vp::PinholeIntrinsics::from_fov(640, 480, 60);
-  // The scenario's software.frontend and ips.hoofr_extract defaults, as the
-  // firmware receives them.
+  // The scenario's software.frontend and ips.hoofr_extract (frontend_rgbd_hw
+  // leaves them at their defaults), as the platform hands them to the firmware.
+  const vp::SoftwareConfig::Frontend f;
+  const vp::HoofrExtractConfig grid;
   slam::TrackerParams params;
-  params.pose.hypotheses = 100;
-  params.pose.confidence = 0.99;
-  params.pose.inlier_pixels = 2.0;
-  params.pose.min_inliers = 12;
-  params.pose.min_inlier_ratio = 0.5;
-  params.keyframe_translation = 0.10;
-  params.keyframe_rotation_cos = std::cos(5.0 * M_PI / 180.0);
-  params.keyframe_inlier_ratio = 0.5;
-  params.max_flow_pixels = 1.0 * std::min((640.0 - 62) / 24, (480.0 - 62) / 14);
+  params.pose.hypotheses = static_cast<unsigned>(f.hypotheses);
+  params.pose.confidence = f.ransac_confidence;
+  params.pose.inlier_pixels = f.inlier_pixels;
+  params.pose.min_inliers = static_cast<unsigned>(f.min_inliers);
+  params.pose.min_inlier_ratio = f.min_inlier_ratio;
+  params.keyframe_translation = f.keyframe_translation_m;
+  params.keyframe_rotation_cos = std::cos(f.keyframe_rotation_deg * M_PI / 180.0);
+  params.keyframe_inlier_ratio = f.keyframe_inlier_ratio;
+  params.max_flow_pixels =
+      f.keyframe_flow_cells *
+      std::min(double(640 - 2 * grid.border) / static_cast<double>(grid.cells_x),
+               double(480 - 2 * grid.border) / static_cast<double>(grid.cells_y));
   auto tracker = std::make_unique<slam::Tracker>(slam::Camera{k.fx, k.fy, k.cx, k.cy}, params);
 
   std::map<uint32_t, std::map<uint16_t, uint16_t>> accepted;  // frame -> query -> best

@@ -103,9 +103,9 @@ int main() {
   params.keyframe_rotation_cos = simctrl_param_double(SIMCTRL_PARAM_FRONTEND_KEYFRAME_COS_LO);
   params.keyframe_inlier_ratio = simctrl_param_double(SIMCTRL_PARAM_FRONTEND_KEYFRAME_RATIO_LO);
   // The matcher's reach, one extractor cell (the grid spans the frame less
-  // the 31-pixel border each side), in the smaller of its two sizes.
-  const double cell_width = double(camera.width - 62) / config.cells_x;
-  const double cell_height = double(camera.height - 62) / config.cells_y;
+  // the extractor's border each side), in the smaller of its two sizes.
+  const double cell_width = double(camera.width - 2 * config.border) / config.cells_x;
+  const double cell_height = double(camera.height - 2 * config.border) / config.cells_y;
   params.max_flow_pixels = simctrl_param_double(SIMCTRL_PARAM_FRONTEND_FLOW_CELLS_LO) *
                            (cell_width < cell_height ? cell_width : cell_height);
   const slam::Camera model{depth_stream.fx, depth_stream.fy, depth_stream.cx, depth_stream.cy};

@@ -40,7 +40,7 @@ target_link_libraries(hoofr_pipeline PUBLIC vision drivers bsp)
 # The SLAM front end's pose code (C++, fixed-size Eigen): also built for the
 # host by tests/, where its unit tests run.
 add_library(slam STATIC slam/geometry.cpp slam/pose.cpp slam/tracker.cpp slam/ekf.cpp
-            slam/active_search.cpp)
+            slam/active_search.cpp slam/mono_slam.cpp)
 target_include_directories(slam PUBLIC ${SLAMVP_ROOT})
 target_link_libraries(slam PUBLIC eigen_fixed)
 
@@ -66,3 +66,6 @@ target_link_libraries(eigen_check PRIVATE eigen_fixed)
 target_link_options(eigen_check PRIVATE -u _printf_float)  # nano printf with %g
 slamvp_app(frontend apps/frontend/main.cpp)
 target_link_libraries(frontend PRIVATE slam hoofr_pipeline)
+slamvp_app(slam_ekf apps/slam_ekf/main.cpp)
+target_link_libraries(slam_ekf PRIVATE slam)
+target_link_options(slam_ekf PRIVATE -u _printf_float)  # %g in its settings line

@@ -106,6 +106,7 @@ slamvp_test_binary(slamvp_contention_tests contention
   integration/test_tracking.cpp
   integration/test_hoofr.cpp
   integration/test_frontend.cpp
+  integration/test_slam_ekf.cpp
   integration/test_metrics.cpp
 )
 target_link_libraries(slamvp_contention_tests PRIVATE slamvp_core slamvp_slam_host GTest::gtest slamvp_warnings)
@@ -148,11 +149,12 @@ endforeach()
 # ARM) built for the host, and its tests: plain GoogleTest, no SystemC.
 add_library(slamvp_slam_host STATIC ${PROJECT_SOURCE_DIR}/sw/slam/geometry.cpp
             ${PROJECT_SOURCE_DIR}/sw/slam/pose.cpp ${PROJECT_SOURCE_DIR}/sw/slam/tracker.cpp
-            ${PROJECT_SOURCE_DIR}/sw/slam/ekf.cpp ${PROJECT_SOURCE_DIR}/sw/slam/active_search.cpp)
+            ${PROJECT_SOURCE_DIR}/sw/slam/ekf.cpp ${PROJECT_SOURCE_DIR}/sw/slam/active_search.cpp
+            ${PROJECT_SOURCE_DIR}/sw/slam/mono_slam.cpp)
 target_include_directories(slamvp_slam_host PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(slamvp_slam_host PUBLIC EIGEN_DONT_VECTORIZE EIGEN_NO_MALLOC)
 target_link_libraries(slamvp_slam_host PUBLIC Eigen3::Eigen PRIVATE slamvp_warnings)
 add_executable(slamvp_slam_tests slam/test_slam_pose.cpp slam/test_slam_ekf.cpp
-               slam/test_slam_active_search.cpp)
+               slam/test_slam_active_search.cpp slam/test_slam_mono.cpp)
 target_link_libraries(slamvp_slam_tests PRIVATE slamvp_slam_host GTest::gtest_main slamvp_warnings)
 gtest_discover_tests(slamvp_slam_tests TEST_PREFIX "slam." DISCOVERY_TIMEOUT 30)

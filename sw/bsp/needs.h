@@ -13,14 +13,18 @@
 #define SLAMVP_NEEDS_H
 
 #if defined(__arm__)
-#define SLAMVP_NEEDS_RECORD_(text)                                                \
-  __asm__(".pushsection .slamvp.needs,\"\",%progbits\n\t.asciz \"" text "\"\n\t" \
+#define SLAMVP_NEEDS_RECORD_(text)                                      \
+  __asm__(".pushsection .slamvp.needs,\"\",%progbits\n\t.asciz \"" text \
+          "\"\n\t"                                                      \
           ".popsection")
 #else /* a host build of the same source: nothing to record */
 #define SLAMVP_NEEDS_RECORD_(text) extern int slamvp_needs_host_
 #endif
 
 #define SLAMVP_NEEDS(device) SLAMVP_NEEDS_RECORD_(device)
+/* Not a need but a declaration: the app reports its poses
+ * (SIMCTRL_REPORT_POSE), so the platform writes trajectory.tum and ate.json. */
+#define SLAMVP_REPORTS_POSES() SLAMVP_NEEDS_RECORD_("+poses")
 #define SLAMVP_NEEDS_WHEN(device, stage, value) SLAMVP_NEEDS_RECORD_(device " " stage "=" value)
 
 #endif

@@ -39,15 +39,25 @@ struct platform_depth platform_depth(const char* app) {
            (unsigned)format);
     exit(1);
   }
-  d.fx = simctrl_read_double(SIMCTRL_PLATFORM(SIMCTRL_PLATFORM_FX_LO));
-  d.fy = simctrl_read_double(SIMCTRL_PLATFORM(SIMCTRL_PLATFORM_FY_LO));
-  d.cx = simctrl_read_double(SIMCTRL_PLATFORM(SIMCTRL_PLATFORM_CX_LO));
-  d.cy = simctrl_read_double(SIMCTRL_PLATFORM(SIMCTRL_PLATFORM_CY_LO));
-  if (!(d.fx > 0) || !(d.fy > 0)) {
+  const struct platform_intrinsics k = platform_intrinsics(app);
+  d.fx = k.fx;
+  d.fy = k.fy;
+  d.cx = k.cx;
+  d.cy = k.cy;
+  return d;
+}
+
+struct platform_intrinsics platform_intrinsics(const char* app) {
+  struct platform_intrinsics k;
+  k.fx = simctrl_read_double(SIMCTRL_PLATFORM(SIMCTRL_PLATFORM_FX_LO));
+  k.fy = simctrl_read_double(SIMCTRL_PLATFORM(SIMCTRL_PLATFORM_FY_LO));
+  k.cx = simctrl_read_double(SIMCTRL_PLATFORM(SIMCTRL_PLATFORM_CX_LO));
+  k.cy = simctrl_read_double(SIMCTRL_PLATFORM(SIMCTRL_PLATFORM_CY_LO));
+  if (!(k.fx > 0) || !(k.fy > 0)) {
     printf("%s: the camera's intrinsics are unknown (camera.source.intrinsics)\n", app);
     exit(1);
   }
-  return d;
+  return k;
 }
 
 static void take_memory(void) {

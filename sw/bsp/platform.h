@@ -18,6 +18,14 @@ struct platform_camera {
 /* The camera; ends the run (exit 1, a message) for a format it cannot take. */
 struct platform_camera platform_camera(const char* app);
 
+/* The camera's pinhole model, pixels. */
+struct platform_intrinsics {
+  double fx, fy, cx, cy;
+};
+/* Ends the run (exit 1, a message naming `app`) when the platform does not
+ * know them (camera.source.intrinsics). */
+struct platform_intrinsics platform_intrinsics(const char* app);
+
 /* The camera's depth stream and model (an RGB-D camera). */
 struct platform_depth {
   unsigned units_per_metre; /* 16-bit depth units per metre (TUM: 5000) */

@@ -16,6 +16,10 @@ static inline void simctrl_write(uint32_t offset, uint32_t value) {
   MMIO32(SLAMVP_SIMCTRL_BASE, offset) = value;
 }
 
+static inline uint32_t simctrl_read(uint32_t offset) {
+  return MMIO32(SLAMVP_SIMCTRL_BASE, offset);
+}
+
 static inline uint32_t simctrl_param(unsigned n) {
   return MMIO32(SLAMVP_SIMCTRL_BASE, SIMCTRL_PARAM(n));
 }

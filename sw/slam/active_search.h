@@ -11,8 +11,6 @@
 
 namespace slam {
 
-using Mat2 = Eigen::Matrix2d;
-
 struct SearchWindow {
   int x0 = 0, y0 = 0, x1 = -1, y1 = -1;  // inclusive pixel bounds
   bool valid() const { return x1 >= x0 && y1 >= y0; }

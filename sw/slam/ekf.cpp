@@ -1,5 +1,7 @@
 #include "ekf.h"
 
+#include <cmath>
+
 namespace slam {
 
 namespace {
@@ -66,6 +68,7 @@ Ekf::Ekf(const Camera& camera, const EkfParams& params) : camera_(camera), param
 
 void Ekf::reset(double velocity_sigma, double angular_velocity_sigma) {
   landmarks_ = 0;
+  states_ = kCameraStates;
   x_ = StateVector::Zero(kCameraStates);
   x_(3) = 1;  // the identity rotation
   CovarianceMap P = P_();
@@ -131,35 +134,75 @@ void Ekf::predict(double dt) {
 }
 
 Vec3 Ekf::landmark_point(int i) const {
-  const int k = kCameraStates + kLandmarkStates * i;
+  const int k = offset_[i];
+  if (is_point(i)) return x_.segment<3>(k);
   const Vec3 m(x_(k + 3), x_(k + 4), 1.0);
   return x_.segment<3>(k) + anchor_rotation_[i] * m / x_(k + 5);
 }
 
 double Ekf::landmark_inverse_depth(int i) const {
-  return x_(kCameraStates + kLandmarkStates * i + 5);
+  if (is_point(i)) return 1.0 / (landmark_point(i) - position()).norm();
+  return x_(offset_[i] + 5);
+}
+
+bool Ekf::observe(int i, ObservationModel* out) const {
+  const int k = offset_[i];
+  const Vec3 r = position();
+  const Quat q = orientation();
+  const Mat3 M = rotation_of(q).transpose();
+  // d: the ray to the landmark in the world, scaled by rho for inverse depth
+  // (the projection does not see the scale).
+  Vec3 d;
+  double rho = 1.0;
+  if (is_point(i)) {
+    d = x_.segment<3>(k) - r;
+  } else {
+    rho = x_(k + 5);
+    d = rho * (x_.segment<3>(k) - r) + anchor_rotation_[i] * Vec3(x_(k + 3), x_(k + 4), 1.0);
+  }
+  const Vec3 c = M * d;
+  if (!(c.z() > 1e-6 * d.norm())) return false;
+  out->pixel = camera_.project(c);
+  out->offset = k;
+  out->size = size_[i];
+  const Eigen::Matrix<double, 2, 3> Jp = projection_jacobian(camera_, c);
+  const Eigen::Matrix<double, 2, 3> JpM = Jp * M;
+  out->camera.leftCols<3>() = -rho * JpM;
+  out->camera.rightCols<4>() = Jp * rotate_jacobian(q, d, true);
+  out->landmark.setZero();
+  out->landmark.leftCols<3>() = rho * JpM;
+  if (!is_point(i)) {
+    const Mat3& Ra = anchor_rotation_[i];
+    out->landmark.col(3) = JpM * Ra.col(0);
+    out->landmark.col(4) = JpM * Ra.col(1);
+    out->landmark.col(5) = JpM * (x_.segment<3>(k) - r);
+  }
+  return true;
 }
 
 bool Ekf::observe(int i, Vec2* pixel, ObservationJacobian* H) const {
-  const int k = kCameraStates + kLandmarkStates * i;
-  const Vec3 r = position(), p0 = x_.segment<3>(k);
-  const Quat q = orientation();
-  const double rho = x_(k + 5);
-  const Mat3& Ra = anchor_rotation_[i];
-  const Vec3 d = rho * (p0 - r) + Ra * Vec3(x_(k + 3), x_(k + 4), 1.0);
-  const Mat3 M = rotation_of(q).transpose();
-  const Vec3 c = M * d;  // the landmark's direction in the camera, scaled by rho
-  if (!(c.z() > 1e-6 * d.norm())) return false;
-  *pixel = camera_.project(c);
+  ObservationModel m;
+  if (!observe(i, &m)) return false;
+  *pixel = m.pixel;
   if (!H) return true;
-  const Eigen::Matrix<double, 2, 3> Jp = projection_jacobian(camera_, c);
   *H = ObservationJacobian::Zero(2, states());
-  H->block<2, 3>(0, 0) = Jp * (-rho * M);
-  H->block<2, 4>(0, 3) = Jp * rotate_jacobian(q, d, true);
-  H->block<2, 3>(0, k) = Jp * (rho * M);
-  H->col(k + 3) = Jp * (M * Ra.col(0));
-  H->col(k + 4) = Jp * (M * Ra.col(1));
-  H->col(k + 5) = Jp * (M * (p0 - r));
+  H->leftCols<7>() = m.camera;
+  H->middleCols(m.offset, m.size) = m.landmark.leftCols(m.size);
+  return true;
+}
+
+bool Ekf::innovation(int i, Vec2* pixel, Mat2* S) const {
+  ObservationModel m;
+  if (!observe(i, &m)) return false;
+  *pixel = m.pixel;
+  const ConstCovarianceMap P = covariance();
+  const int k = m.offset, n = m.size;
+  const auto Hl = m.landmark.leftCols(n);
+  const Mat2 cc = m.camera * P.topLeftCorner<7, 7>() * m.camera.transpose();
+  const Mat2 cl = m.camera * P.block(0, k, 7, n) * Hl.transpose();
+  const Mat2 ll = Hl * P.block(k, k, n, n) * Hl.transpose();
+  *S = cc + cl + cl.transpose() + ll;
+  S->diagonal().array() += params_.pixel_sigma * params_.pixel_sigma;
   return true;
 }
 
@@ -175,10 +218,8 @@ bool Ekf::add_landmark(const Vec2& pixel, double inverse_depth, double inverse_d
   const Vec3 m((pixel.x() - camera_.cx) / camera_.fx, (pixel.y() - camera_.cy) / camera_.fy, 1.0);
   // The new landmark y = (p0, a, b, rho) = (r, m.x, m.y, rho0) and its
   // Jacobians: by the camera's r and q (the ray R(q) m seen in the fixed
-  // anchor Ra), by the pixel, by the inverse-depth prior.
-  Eigen::Matrix<double, kLandmarkStates, Eigen::Dynamic, 0, kLandmarkStates, kMaxStates> Jx =
-      Eigen::Matrix<double, kLandmarkStates, Eigen::Dynamic, 0, kLandmarkStates, kMaxStates>::Zero(
-          kLandmarkStates, n);
+  // anchor Ra; nothing else of the state), by the pixel, by the prior.
+  Eigen::Matrix<double, kLandmarkStates, 7> Jx = Eigen::Matrix<double, kLandmarkStates, 7>::Zero();
   Jx.block<3, 3>(0, 0) = Mat3::Identity();
   Eigen::Matrix<double, 2, 3> dab_dd;  // at d = m (d.z = 1)
   dab_dd << 1, 0, -m.x(), 0, 1, -m.y();
@@ -194,12 +235,16 @@ bool Ekf::add_landmark(const Vec2& pixel, double inverse_depth, double inverse_d
   anchor_rotation_[landmarks_] = Ra;
 
   const Eigen::Matrix<double, kLandmarkStates, Eigen::Dynamic, 0, kLandmarkStates, kMaxStates>
-      cross = Jx * covariance();
-  Eigen::Matrix<double, kLandmarkStates, kLandmarkStates> Pyy = cross * Jx.transpose();
+      cross = Jx * covariance().topRows<7>();
+  Eigen::Matrix<double, kLandmarkStates, kLandmarkStates> Pyy =
+      cross.leftCols<7>() * Jx.transpose();
   Pyy(3, 3) += px2 / (camera_.fx * camera_.fx);
   Pyy(4, 4) += px2 / (camera_.fy * camera_.fy);
   Pyy(5, 5) += rho2;
+  offset_[landmarks_] = k;
+  size_[landmarks_] = kLandmarkStates;
   ++landmarks_;  // the map now spans the new rows and columns
+  states_ += kLandmarkStates;
   CovarianceMap P = P_();
   P.block(k, 0, kLandmarkStates, n) = cross;
   P.block(0, k, n, kLandmarkStates) = cross.transpose();
@@ -208,42 +253,97 @@ bool Ekf::add_landmark(const Vec2& pixel, double inverse_depth, double inverse_d
   return true;
 }
 
-void Ekf::remove_landmark(int i) {
-  const int n = states(), k = kCameraStates + kLandmarkStates * i, tail = n - k - kLandmarkStates;
+void Ekf::remove_states(int first, int count) {
+  const int n = states(), tail = n - first - count;
   if (tail > 0) {
-    x_.segment(k, tail) = x_.segment(k + kLandmarkStates, tail).eval();
+    x_.segment(first, tail) = x_.segment(first + count, tail).eval();
     CovarianceMap P = P_();
     for (int r = 0; r < n; ++r)  // columns left, then rows up (no aliasing)
-      for (int c = k; c < k + tail; ++c) P(r, c) = P(r, c + kLandmarkStates);
-    for (int r = k; r < k + tail; ++r)
-      for (int c = 0; c < n - kLandmarkStates; ++c) P(r, c) = P(r + kLandmarkStates, c);
-    for (int j = i; j + 1 < landmarks_; ++j) anchor_rotation_[j] = anchor_rotation_[j + 1];
+      for (int c = first; c < first + tail; ++c) P(r, c) = P(r, c + count);
+    for (int r = first; r < first + tail; ++r)
+      for (int c = 0; c < n - count; ++c) P(r, c) = P(r + count, c);
+  }
+  states_ -= count;
+  x_.conservativeResize(states_);
+}
+
+void Ekf::remove_landmark(int i) {
+  const int k = offset_[i], size = size_[i];
+  remove_states(k, size);
+  for (int j = i; j + 1 < landmarks_; ++j) {
+    anchor_rotation_[j] = anchor_rotation_[j + 1];
+    offset_[j] = offset_[j + 1] - size;
+    size_[j] = size_[j + 1];
   }
   --landmarks_;
-  x_.conservativeResize(n - kLandmarkStates);
+}
+
+double Ekf::linearity_index(int i) const {
+  if (is_point(i)) return 0;
+  const int k = offset_[i];
+  const double rho = x_(k + 5);
+  if (!(rho > 0)) return 1e300;
+  const Vec3 m = anchor_rotation_[i] * Vec3(x_(k + 3), x_(k + 4), 1.0);
+  const Vec3 h = x_.segment<3>(k) + m / rho - position();
+  const double d = h.norm();
+  const double sigma_rho = std::sqrt(covariance()(k + 5, k + 5));
+  const double cos_alpha = m.dot(h) / (m.norm() * d);
+  return 4.0 * sigma_rho / (rho * rho) / d * (cos_alpha < 0 ? -cos_alpha : cos_alpha);
+}
+
+void Ekf::convert_to_point(int i) {
+  if (is_point(i)) return;
+  const int k = offset_[i];
+  const double rho = x_(k + 5);
+  const Mat3& Ra = anchor_rotation_[i];
+  const Vec3 m = Ra * Vec3(x_(k + 3), x_(k + 4), 1.0);
+  // X = p0 + Ra (a, b, 1) / rho and its Jacobian by (p0, a, b, rho).
+  Eigen::Matrix<double, 3, kLandmarkStates> J;
+  J.leftCols<3>() = Mat3::Identity();
+  J.col(3) = Ra.col(0) / rho;
+  J.col(4) = Ra.col(1) / rho;
+  J.col(5) = -m / (rho * rho);
+  const Vec3 X = x_.segment<3>(k) + m / rho;
+  CovarianceMap P = P_();
+  const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxStates> rows = J * P.middleRows<6>(k);
+  const Mat3 Pxx = rows.middleCols<6>(k) * J.transpose();
+  P.middleRows<3>(k) = rows;
+  P.middleCols<3>(k) = rows.transpose();
+  P.block<3, 3>(k, k) = Pxx;
+  x_.segment<3>(k) = X;
+  remove_states(k + 3, kLandmarkStates - 3);
+  size_[i] = 3;
+  for (int j = i + 1; j < landmarks_; ++j) offset_[j] -= kLandmarkStates - 3;
+  symmetrise(P_());
 }
 
 bool Ekf::update(const int* landmark, const Vec2* measured, int count) {
   constexpr int kMaxRows = kMaxObservationRows;
   const int n = states(), m = 2 * count;
   if (count <= 0 || m > kMaxRows) return false;
-  auto& H = H_;
-  H.resize(m, n);
+  ObservationModel models[kMaxRows / 2];
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxRows, 1> innovation(m);
   for (int j = 0; j < count; ++j) {
-    Vec2 predicted;
-    ObservationJacobian Hj;
-    if (!observe(landmark[j], &predicted, &Hj)) return false;
-    H.middleRows<2>(2 * j) = Hj;
-    innovation.segment<2>(2 * j) = measured[j] - predicted;
+    if (!observe(landmark[j], &models[j])) return false;
+    innovation.segment<2>(2 * j) = measured[j] - models[j].pixel;
   }
-  // PHt = P H^T (n x m), S = H P H^T + R (m x m).
+  // PHt = P H^T (n x m) from H's non-zero blocks, S = H P H^T + R (m x m).
   CovarianceMap P = P_();
   auto& PHt = PHt_;
   PHt.resize(n, m);
-  PHt.noalias() = P * H.transpose();
+  for (int j = 0; j < count; ++j) {
+    const ObservationModel& o = models[j];
+    PHt.middleCols<2>(2 * j).noalias() = P.leftCols<7>() * o.camera.transpose();
+    PHt.middleCols<2>(2 * j).noalias() +=
+        P.middleCols(o.offset, o.size) * o.landmark.leftCols(o.size).transpose();
+  }
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRows, kMaxRows> S(m, m);
-  S.noalias() = H * PHt;
+  for (int j = 0; j < count; ++j) {
+    const ObservationModel& o = models[j];
+    S.middleRows<2>(2 * j).noalias() = o.camera * PHt.topRows<7>();
+    S.middleRows<2>(2 * j).noalias() +=
+        o.landmark.leftCols(o.size) * PHt.middleRows(o.offset, o.size);
+  }
   S.diagonal().array() += params_.pixel_sigma * params_.pixel_sigma;
   const Eigen::LLT<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRows, kMaxRows>>
       llt(S);

@@ -14,6 +14,7 @@ namespace slam {
 using Vec2 = Eigen::Vector2d;
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
+using Mat2 = Eigen::Matrix2d;
 
 // OpenCV conventions: x right, y down, z forward; pixel centres at integers.
 struct Camera {

@@ -37,6 +37,9 @@ struct ElfImage {
 // The firmware's records of what it needs of the platform: a non-loaded
 // section of NUL-terminated strings, read by the validator before simulating.
 inline constexpr const char* kNeedsSection = ".slamvp.needs";
+// A record of that section that declares, rather than needs: the firmware
+// reports its poses (SLAMVP_REPORTS_POSES).
+inline constexpr const char* kReportsPoses = "+poses";
 
 // Throws std::runtime_error("PATH: what is wrong").
 ElfImage load_elf(const std::string& path, uint64_t ram_base, uint64_t ram_size);

@@ -68,6 +68,53 @@ void bind(Binder& b, SoftwareConfig& c) {
                c.hoofr);
   bind_section(b, "frontend",
                "the RGB-D front end (the frontend app): pose estimation and keyframes", c.frontend);
+  bind_section(b, "slam",
+               "monocular EKF-SLAM with active search (the slam_ekf app): map, search and filter",
+               c.slam);
+}
+
+void bind(Binder& b, SoftwareConfig::Slam& c) {
+  b.value(field("max_landmarks", c.max_landmarks, "the short-term map's landmarks at most")
+              .range(1, 20));
+  b.value(field("max_updates", c.max_updates,
+                "observations per EKF update at most (the most uncertain found first)")
+              .range(1, 12));
+  b.value(field("search_sigma", c.search_sigma,
+                "search window: the bounding box of this many sigmas of the innovation; a match "
+                "outside that ellipse is not taken")
+              .range(1, 10));
+  b.value(field("max_window", c.max_window, "the window's half-size cap, pixels").range(2, 200));
+  b.value(field("max_distance", c.max_distance, "a match's Hamming distance at most (of 128)")
+              .at_most(128));
+  b.value(field("max_misses", c.max_misses,
+                "failed searches in a row a landmark survives; one more deletes it")
+              .range(0, 100));
+  b.value(field("min_separation", c.min_separation,
+                "new landmarks start at FAST corners at least this many pixels from the others")
+              .range(0, 1000));
+  b.value(field("known_depth_m", c.known_depth_m,
+                "the first frame's landmarks' depth, as a known target gives it (monocular scale "
+                "is otherwise unobservable); later landmarks' prior too")
+              .range(0.05, 1000));
+  b.value(field("known_depth_sigma_m", c.known_depth_sigma_m, "...its 1-sigma, metres")
+              .range(0.0001, 1000));
+  b.value(field("inverse_depth_sigma", c.inverse_depth_sigma,
+                "a later landmark's inverse-depth 1-sigma, 1/m (wide: depth is unknown)")
+              .range(0.0001, 100));
+  b.value(field("linearity_threshold", c.linearity_threshold,
+                "Civera's linearity index below which an inverse-depth landmark becomes a "
+                "Euclidean point; 0: never")
+              .range(0, 10));
+  b.value(field("acceleration_sigma", c.acceleration_sigma,
+                "the constant-velocity model's linear acceleration 1-sigma, m/s^2")
+              .range(0.001, 1000));
+  b.value(field("angular_acceleration_sigma", c.angular_acceleration_sigma, "...angular, rad/s^2")
+              .range(0.001, 1000));
+  b.value(field("pixel_sigma", c.pixel_sigma, "an observation's 1-sigma, pixels").range(0.01, 100));
+  b.value(field("drop_late_frames", c.drop_late_frames,
+                "behind the camera: true skips to the next frame the search can still take; "
+                "false takes every frame in order and ends the run when it cannot"));
+  b.value(field("frame_buffers", c.frame_buffers, "frame buffers of the VDMA's ring").range(3, 32));
 }
 
 void bind(Binder& b, SoftwareConfig::Frontend& c) {

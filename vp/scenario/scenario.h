@@ -80,6 +80,25 @@ struct SoftwareConfig {
     bool drop_late_frames = true;
     uint64_t frame_buffers = 8;
   } frontend;
+  // Monocular EKF-SLAM with active search (sw/apps/slam, sw/slam/mono_slam.h).
+  struct Slam {
+    uint64_t max_landmarks = 20;   // the short-term map
+    uint64_t max_updates = 6;      // observations per EKF update
+    double search_sigma = 3.0;     // the search window and gate, in sigmas of the innovation
+    uint64_t max_window = 24;      // the window's half-size cap, pixels
+    uint64_t max_distance = 20;    // a match: Hamming distance at most this (of 128)
+    uint64_t max_misses = 2;       // failed searches in a row a landmark survives
+    uint64_t min_separation = 20;  // new landmarks this far (px) from the others
+    double known_depth_m = 2.0;    // the first frame's landmarks' depth: the map's scale
+    double known_depth_sigma_m = 0.2;
+    double inverse_depth_sigma = 0.5;  // 1/m: a later landmark's depth prior
+    double linearity_threshold = 0.1;  // Civera's index below which a landmark becomes a point
+    double acceleration_sigma = 4.0;   // m/s^2, the constant-velocity model's impulse
+    double angular_acceleration_sigma = 6.0;  // rad/s^2
+    double pixel_sigma = 1.0;                 // an observation's noise
+    bool drop_late_frames = true;             // behind the camera: the next frame it can still take
+    uint64_t frame_buffers = 8;               // the VDMA's ring (CPU correlation reads from it)
+  } slam;
   // The feature tracker (sw/apps/track).
   struct Track {
     uint64_t max_tracks = 20;
@@ -126,6 +145,7 @@ void bind(Binder& b, PlatformConfig& c);
 void bind(Binder& b, SoftwareConfig& c);
 void bind(Binder& b, SoftwareConfig::Mapping& c);
 void bind(Binder& b, SoftwareConfig::Frontend& c);
+void bind(Binder& b, SoftwareConfig::Slam& c);
 void bind(Binder& b, SoftwareConfig::Track& c);
 void bind(Binder& b, SoftwareConfig::Hoofr& c);
 void bind(Binder& b, Scenario& c);

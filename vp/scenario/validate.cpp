@@ -38,6 +38,7 @@ void check_firmware_needs(const Scenario& s, const ElfImage& image, const std::s
       {"hoofr_extract", s.software.mapping.hoofr_extract},
       {"hoofr_match", s.software.mapping.hoofr_match}};
   for (const std::string& need : image.needs) {
+    if (need == kReportsPoses) continue;  // a declaration, not a need
     const size_t space = need.find(' ');
     const std::string device = need.substr(0, space);
     std::string stage, value;

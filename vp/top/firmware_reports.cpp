@@ -72,12 +72,6 @@ FirmwareReports::FirmwareReports(FrameTable& frames, StatsRegistry& stats, uint6
     for (uint32_t i = 0; i < SIMCTRL_STAGE_POSE; ++i)
       stage_done_columns_[i] =
           frames.add_time_column(std::string("t_") + kStageNames[i] + "_ns", false);
-    if (hoofr_.frontend) {
-      lost_column_ = frames.add_count_column("tracking_lost");
-      keyframe_column_ = frames.add_count_column("keyframe");
-      inliers_column_ = frames.add_count_column("inliers");
-      stats.value("slam", [this] { return slam_; });
-    }
     keypoints_per_frame_ = &stats.histogram("hoofr.keypoints_per_frame");
     extract_latency_ = &stats.histogram("hoofr.extract_latency_ms", 1e-9);
     matches_per_frame_ = &stats.histogram("hoofr.matches_per_frame");
@@ -94,6 +88,12 @@ FirmwareReports::FirmwareReports(FrameTable& frames, StatsRegistry& stats, uint6
                      static_cast<double>(n)
                : 0.0;
     });
+  }
+  if (hoofr_.poses) {
+    lost_column_ = frames.add_count_column("tracking_lost");
+    keyframe_column_ = frames.add_count_column("keyframe");
+    inliers_column_ = frames.add_count_column("inliers");
+    stats.value("slam", [this] { return slam_; });
   }
 }
 
@@ -304,8 +304,8 @@ std::string FirmwareReports::take_stage(const SimControl::Stage& st) {
 std::string FirmwareReports::take_pose_report(const SimControl::Report& r) {
   static_assert(sizeof(simctrl_pose) == 112);
   const std::string what = "pose report for frame " + std::to_string(r.frame) + ": ";
-  if (!hoofr_.frontend)
-    return what + "no depth stream in this platform (platform.depth_vdma), so no front end";
+  if (!hoofr_.poses)
+    return what + "the firmware does not declare pose reports (SLAMVP_REPORTS_POSES, needs.h)";
   if (r.count != 1) return what + std::to_string(r.count) + " poses, a report has one";
   if (!frames_.has_started(r.frame)) return what + "the camera has not started that frame";
   if (const std::string problem = outside_ddr(r.address, sizeof(simctrl_pose)); !problem.empty())
@@ -328,7 +328,7 @@ std::string FirmwareReports::take_pose_report(const SimControl::Report& r) {
 }
 
 void FirmwareReports::finish_trajectory() {
-  if (!hoofr_.frontend) return;
+  if (!hoofr_.poses) return;
   // trajectory.tum: the frames' capture timestamps, camera to world, all
   // the digits a double has (the co-verification compares them as text).
   std::string text =
@@ -336,7 +336,11 @@ void FirmwareReports::finish_trajectory() {
       "metres; the first frame's camera is the world)\n";
   std::vector<TimedPose> estimate, truth;
   uint64_t lost = 0, keyframes = 0;
+  // A monocular estimate has the map's own scale: aligned to the truth by
+  // Sim(3) (Umeyama with scale), the scale reported.
+  bool scale_free = false;
   for (const auto& [frame, p] : poses_) {
+    scale_free = scale_free || (p.flags & SIMCTRL_POSE_SCALE_FREE);
     const GroundTruthRecorder::FrameTruth* t = hoofr_.truth ? hoofr_.truth->frame(frame) : nullptr;
     const cv::Matx33d R(p.rotation);
     const cv::Vec4d q = quaternion_of(R);
@@ -365,7 +369,7 @@ void FirmwareReports::finish_trajectory() {
   slam["keyframes"] = keyframes;
   slam["with_ground_truth"] = estimate.size();
   if (estimate.size() >= 3) {
-    const nlohmann::json error = to_json(trajectory_error(estimate, truth));
+    const nlohmann::json error = to_json(trajectory_error(estimate, truth, 1.0, scale_free));
     for (const auto& [key, value] : error.items()) slam[key] = value;
   } else {
     slam["ate_m"] = nullptr;  // fewer than three poses with ground truth: no alignment

@@ -36,15 +36,19 @@ class FirmwareReports {
   // (extract_ns, match_ns) and metrics the front end's figures (`stats`,
   // `cpu_hz`: the CPU's clock, for cycles per match).
   // With the RGB-D front end (`frontend`: the platform has a depth stream),
-  // the firmware reports each frame's pose: frames.csv gains pose_ns,
-  // tracking_lost, keyframe and inliers, and the run trajectory.tum and
-  // ate.json (against `truth`), metrics "slam".
+  // frames.csv gains pose_ns. A firmware that reports poses (`poses`):
+  // frames.csv gains tracking_lost, keyframe and inliers, and the run
+  // trajectory.tum and ate.json (against `truth`), metrics "slam".
   struct Hoofr {
     bool enabled = false;
     const HoofrExtractIp* extractor = nullptr;
     bool dump_matches = false;
     uint64_t cpu_hz = 0;
-    bool frontend = false;
+    bool frontend = false;  // the RGB-D front end: a depth stream, the three stages
+    // The firmware reports poses (SLAMVP_REPORTS_POSES in its ELF): frames.csv
+    // gains tracking_lost, keyframe and inliers; the run trajectory.tum and
+    // ate.json (against `truth`, Sim(3)-aligned for a scale-free estimate).
+    bool poses = false;
     const GroundTruthRecorder* truth = nullptr;
   };
   FirmwareReports(FrameTable& frames, StatsRegistry& stats, uint64_t ddr_base, uint64_t ddr_size,

@@ -1,5 +1,6 @@
 #include "platform.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -53,6 +54,23 @@ std::array<uint32_t, SIMCTRL_PARAMS> software_parameters(const Scenario& s) {
   put_double(p, SIMCTRL_PARAM_FRONTEND_INLIER_RATIO_LO, f.min_inlier_ratio);
   put_double(p, SIMCTRL_PARAM_FRONTEND_FLOW_CELLS_LO, f.keyframe_flow_cells);
   put_double(p, SIMCTRL_PARAM_FRONTEND_CONFIDENCE_LO, f.ransac_confidence);
+  const SoftwareConfig::Slam& m = s.software.slam;
+  p[SIMCTRL_PARAM_SLAM_MAX_LANDMARKS] = static_cast<uint32_t>(m.max_landmarks);
+  p[SIMCTRL_PARAM_SLAM_MAX_UPDATES] = static_cast<uint32_t>(m.max_updates);
+  p[SIMCTRL_PARAM_SLAM_MAX_WINDOW] = static_cast<uint32_t>(m.max_window);
+  p[SIMCTRL_PARAM_SLAM_MAX_DISTANCE] = static_cast<uint32_t>(m.max_distance);
+  p[SIMCTRL_PARAM_SLAM_MAX_MISSES] = static_cast<uint32_t>(m.max_misses);
+  p[SIMCTRL_PARAM_SLAM_MIN_SEPARATION] = static_cast<uint32_t>(m.min_separation);
+  p[SIMCTRL_PARAM_SLAM_DROP_LATE_FRAMES] = m.drop_late_frames ? 1u : 0u;
+  p[SIMCTRL_PARAM_SLAM_FRAME_BUFFERS] = static_cast<uint32_t>(m.frame_buffers);
+  put_double(p, SIMCTRL_PARAM_SLAM_SEARCH_SIGMA_LO, m.search_sigma);
+  put_double(p, SIMCTRL_PARAM_SLAM_KNOWN_DEPTH_LO, m.known_depth_m);
+  put_double(p, SIMCTRL_PARAM_SLAM_KNOWN_DEPTH_SIGMA_LO, m.known_depth_sigma_m);
+  put_double(p, SIMCTRL_PARAM_SLAM_RHO_SIGMA_LO, m.inverse_depth_sigma);
+  put_double(p, SIMCTRL_PARAM_SLAM_LINEARITY_LO, m.linearity_threshold);
+  put_double(p, SIMCTRL_PARAM_SLAM_ACCELERATION_LO, m.acceleration_sigma);
+  put_double(p, SIMCTRL_PARAM_SLAM_ANGULAR_LO, m.angular_acceleration_sigma);
+  put_double(p, SIMCTRL_PARAM_SLAM_PIXEL_SIGMA_LO, m.pixel_sigma);
   return p;
 }
 
@@ -224,6 +242,8 @@ void Platform::build_cpu(const Scenario& s, bool console) {
     // CPU -> decoder -> {DDR through the interconnect's cpu port, UART, sim control}.
     const std::string elf_path = config::firmware_path(s);
     ElfImage image = load_elf(elf_path, d.base, d.size.bytes);
+    const bool reports_poses =
+        std::find(image.needs.begin(), image.needs.end(), kReportsPoses) != image.needs.end();
     for (size_t i = 0; i < s.software.dump_symbols.size(); ++i) {
       const std::string& symbol = s.software.dump_symbols[i];
       const std::string key = "software.dump_symbols." + std::to_string(i);
@@ -255,8 +275,9 @@ void Platform::build_cpu(const Scenario& s, bool console) {
     hoofr_reports.cpu_hz = s.platform.cpu.clock.hz;
     // The RGB-D front end: the HOOFR IPs with the camera's depth stream.
     hoofr_reports.frontend = hoofr_reports.enabled && device("depth_vdma");
+    hoofr_reports.poses = reports_poses;
     hoofr_reports.truth = &truth;
-    truth.keep_frames(hoofr_reports.frontend);
+    truth.keep_frames(reports_poses);
     reports_ = std::make_unique<FirmwareReports>(
         services_.frames, services_.stats, ddr_base_, ddr_size_,
         [this](uint64_t address, uint8_t* data, unsigned length) {

@@ -42,6 +42,7 @@ SLAMVP_NEEDS("depth_vdma");
 SLAMVP_NEEDS("hoofr_extract"); /* its registers hold the settings of both paths */
 SLAMVP_NEEDS_WHEN("dma", "hoofr_extract", "hw");
 SLAMVP_NEEDS_WHEN("hoofr_match", "hoofr_match", "hw");
+SLAMVP_REPORTS_POSES();
 
 static_assert(HOOFR_MATCH_NONE == slam::kNoMatch, "the matcher's no-match is the tracker's");
 

@@ -38,8 +38,8 @@
 #define SIMCTRL_STAGE_POSE 2u    /* "pose": the frame's pose from its matches */
 #define SIMCTRL_STAGES 3u
 
-/* Software parameters (read only): software.track, software.hoofr and
- * software.frontend, by SIMCTRL_PARAM_* index. A real-valued parameter is an
+/* Software parameters (read only): software.track, software.hoofr,
+ * software.frontend and software.slam, by SIMCTRL_PARAM_* index. A real-valued parameter is an
  * IEEE double in two words, the low word first (SIMCTRL_PARAM_*_LO). */
 #define SIMCTRL_PARAM(n) (0x40u + 4u * (n))
 #define SIMCTRL_PARAM_MAX_TRACKS 0u
@@ -61,21 +61,37 @@
 #define SIMCTRL_PARAM_FRONTEND_INLIER_RATIO_LO 20u    /* double: min_inlier_ratio */
 #define SIMCTRL_PARAM_FRONTEND_FLOW_CELLS_LO 22u      /* double: keyframe_flow_cells */
 #define SIMCTRL_PARAM_FRONTEND_CONFIDENCE_LO 24u      /* double: ransac_confidence */
-#define SIMCTRL_PARAMS 26u
+#define SIMCTRL_PARAM_SLAM_MAX_LANDMARKS 26u          /* software.slam.max_landmarks */
+#define SIMCTRL_PARAM_SLAM_MAX_UPDATES 27u            /* software.slam.max_updates */
+#define SIMCTRL_PARAM_SLAM_MAX_WINDOW 28u             /* software.slam.max_window */
+#define SIMCTRL_PARAM_SLAM_MAX_DISTANCE 29u           /* software.slam.max_distance */
+#define SIMCTRL_PARAM_SLAM_MAX_MISSES 30u             /* software.slam.max_misses */
+#define SIMCTRL_PARAM_SLAM_MIN_SEPARATION 31u         /* software.slam.min_separation */
+#define SIMCTRL_PARAM_SLAM_DROP_LATE_FRAMES 32u       /* software.slam.drop_late_frames */
+#define SIMCTRL_PARAM_SLAM_FRAME_BUFFERS 33u          /* software.slam.frame_buffers */
+#define SIMCTRL_PARAM_SLAM_SEARCH_SIGMA_LO 34u        /* double: search_sigma */
+#define SIMCTRL_PARAM_SLAM_KNOWN_DEPTH_LO 36u         /* double: known_depth_m */
+#define SIMCTRL_PARAM_SLAM_KNOWN_DEPTH_SIGMA_LO 38u   /* double: known_depth_sigma_m */
+#define SIMCTRL_PARAM_SLAM_RHO_SIGMA_LO 40u           /* double: inverse_depth_sigma */
+#define SIMCTRL_PARAM_SLAM_LINEARITY_LO 42u           /* double: linearity_threshold */
+#define SIMCTRL_PARAM_SLAM_ACCELERATION_LO 44u        /* double: acceleration_sigma */
+#define SIMCTRL_PARAM_SLAM_ANGULAR_LO 46u             /* double: angular_acceleration_sigma */
+#define SIMCTRL_PARAM_SLAM_PIXEL_SIGMA_LO 48u         /* double: pixel_sigma */
+#define SIMCTRL_PARAMS 50u
 
 /* What the platform is (read only), by SIMCTRL_PLATFORM_* index: the
  * camera's geometry as the VDMA receives it (no firmware has an image size
  * of its own) and the DDR the firmware may use for its buffers (above its
  * own image, SLAMVP_FIRMWARE_BASE/SIZE, to the end of the DDR). */
-#define SIMCTRL_PLATFORM(n) (0xC0u + 4u * (n)) /* up to 16: PARAM may grow to 32 */
-#define SIMCTRL_PLATFORM_CAMERA_WIDTH 0u       /* active pixels per line */
-#define SIMCTRL_PLATFORM_CAMERA_HEIGHT 1u      /* active lines per frame */
-#define SIMCTRL_PLATFORM_CAMERA_FORMAT 2u      /* SIMCTRL_FORMAT_* */
-#define SIMCTRL_PLATFORM_CAMERA_FPS_MILLI 3u   /* frame rate in mHz (30 fps: 30000) */
-#define SIMCTRL_PLATFORM_BUFFER_BASE 4u        /* free DDR for buffers: first byte */
-#define SIMCTRL_PLATFORM_BUFFER_SIZE 5u        /* ...and its size in bytes */
-#define SIMCTRL_PLATFORM_DEPTH_FORMAT 6u       /* the depth stream: SIMCTRL_FORMAT_*, 0: none */
-#define SIMCTRL_PLATFORM_DEPTH_PER_METRE 7u    /* depth units per metre (TUM: 5000) */
+#define SIMCTRL_PLATFORM(n) (0x140u + 4u * (n)) /* up to 16: PARAM may grow to 64 */
+#define SIMCTRL_PLATFORM_CAMERA_WIDTH 0u        /* active pixels per line */
+#define SIMCTRL_PLATFORM_CAMERA_HEIGHT 1u       /* active lines per frame */
+#define SIMCTRL_PLATFORM_CAMERA_FORMAT 2u       /* SIMCTRL_FORMAT_* */
+#define SIMCTRL_PLATFORM_CAMERA_FPS_MILLI 3u    /* frame rate in mHz (30 fps: 30000) */
+#define SIMCTRL_PLATFORM_BUFFER_BASE 4u         /* free DDR for buffers: first byte */
+#define SIMCTRL_PLATFORM_BUFFER_SIZE 5u         /* ...and its size in bytes */
+#define SIMCTRL_PLATFORM_DEPTH_FORMAT 6u        /* the depth stream: SIMCTRL_FORMAT_*, 0: none */
+#define SIMCTRL_PLATFORM_DEPTH_PER_METRE 7u     /* depth units per metre (TUM: 5000) */
 /* The camera's intrinsics in pixels (doubles, low word first; all 0: unknown). */
 #define SIMCTRL_PLATFORM_FX_LO 8u
 #define SIMCTRL_PLATFORM_FY_LO 10u
@@ -116,7 +132,7 @@
   R(STAGE_FRAME, SIMCTRL_STAGE_FRAME, 1, 0, WO, 0, 0xFFFFFFFFu, "stage: the camera frame")     \
   R(STAGE_END, SIMCTRL_STAGE_END, 1, 0, WO, 0, 0, "write the id: it ends")                     \
   R(PARAM, SIMCTRL_PARAM(0), SIMCTRL_PARAMS, 4, RO, 0, 0,                                      \
-    "software.track, .hoofr and .frontend, SIMCTRL_PARAM_* order")                             \
+    "software.track, .hoofr, .frontend and .slam, SIMCTRL_PARAM_* order")                      \
   R(PLATFORM, SIMCTRL_PLATFORM(0), SIMCTRL_PLATFORMS, 4, RO, 0, 0,                             \
     "camera geometry and model, buffer memory, SIMCTRL_PLATFORM_* order")
 
@@ -144,15 +160,17 @@ struct simctrl_match { /* 12 bytes: one query's match (0xFFFF: none) */
   uint8_t accepted;    /* 1: passed the threshold and the ratio test */
   uint8_t reserved;
 };
-#define SIMCTRL_POSE_LOST 1u     /* no pose for the frame: the last one held */
-#define SIMCTRL_POSE_KEYFRAME 2u /* the frame became the keyframe */
-struct simctrl_pose {            /* 112 bytes: a frame's camera-to-world pose */
-  uint32_t frame;                /* camera frame */
-  uint32_t flags;                /* SIMCTRL_POSE_* */
-  uint32_t correspondences;      /* matches with keyframe depth */
-  uint32_t inliers;              /* of them, explained by the pose */
-  double rotation[9];            /* row-major: p_world = R p_camera + t */
-  double translation[3];         /* metres */
+#define SIMCTRL_POSE_LOST 1u       /* no pose for the frame: the last one held */
+#define SIMCTRL_POSE_KEYFRAME 2u   /* the frame became the keyframe */
+#define SIMCTRL_POSE_SCALE_FREE 4u /* monocular: the map's own scale (the truth aligns by Sim(3)) \
+                                    */
+struct simctrl_pose {              /* 112 bytes: a frame's camera-to-world pose */
+  uint32_t frame;                  /* camera frame */
+  uint32_t flags;                  /* SIMCTRL_POSE_* */
+  uint32_t correspondences;        /* matches with keyframe depth */
+  uint32_t inliers;                /* of them, explained by the pose */
+  double rotation[9];              /* row-major: p_world = R p_camera + t */
+  double translation[3];           /* metres */
 };
 
 #endif

@@ -113,7 +113,7 @@ platform:  # processor, bus and memory
     queue_depth: 16  # ddr3: request queue entries (a request holds one until its last column command)
     preload: []  # files copied into DDR before the run starts
   vdma:  # the AXI VDMA write channel: camera frames into DDR
-    enabled: false  # put the VDMA in the platform, fed by the camera
+    enabled: true  # put the VDMA in the platform, fed by the camera
     port: "hp0"  # the bus port (platform.bus.ports.N.name) its AXI master drives
     line_buffer: 4 KiB  # stream FIFO in front of the AXI master; a line that does not fit is dropped
     max_burst_beats: 16  # longest write burst, in data beats
@@ -127,24 +127,24 @@ platform:  # processor, bus and memory
     outstanding: 8  # writes in flight at most
     stop_on_geometry_error: true  # a frame not of the programmed HSIZE x VSIZE (SOF/EOL early or late) ends the run naming both sizes; false: VDMASR's error bits and ErrIrq only
   dma:  # the AXI DMA: memory to stream and stream to memory
-    enabled: false  # put the AXI DMA in the platform
+    enabled: true  # put the AXI DMA in the platform
     port: "hp2"  # the bus port (platform.bus.ports.N.name) its AXI master drives
     clock: 100 MHz  # the DMA's clock: stream beats and the delay timer
     stream_bytes: 4  # AXI4-Stream data width, bytes per clock
     max_burst_beats: 16  # longest burst, in data beats
     outstanding: 4  # transactions in flight at most
     loopback_fifo: 4 KiB  # the FIFO from the MM2S stream to the S2MM stream
-    scatter_gather: true  # descriptor chains (C_INCLUDE_SG); false: simple mode (address and length)
+    scatter_gather: false  # descriptor chains (C_INCLUDE_SG); false: simple mode (address and length)
 ips:  # the vision IPs in the programmable logic
   fast_brief:  # the FAST + BRIEF extractor IP (seed 001)
-    enabled: false  # put the FAST + BRIEF IP in the platform (camera stream in, records into the AXI DMA's S2MM channel)
+    enabled: true  # put the FAST + BRIEF IP in the platform (camera stream in, records into the AXI DMA's S2MM channel)
     threshold: 20  # FAST threshold t (THRESHOLD's reset value)
     nms: true  # 3 x 3 non-maximum suppression (CONTROL.NMS's reset value)
     max_features: 1000  # features sent per frame at most; later ones are dropped (MAX_FEATURES's reset value)
     pipeline_latency: 12  # pixel clocks from a feature's last window pixel to its record in the FIFO
     fifo: 2 KiB  # the output FIFO in front of the stream
   correlator:  # the N-core BRIEF correlator IP (seed 001)
-    enabled: false  # put the BRIEF correlator IP in the platform (camera stream in)
+    enabled: true  # put the BRIEF correlator IP in the platform (camera stream in)
     n: 20  # correlator cores (the paper's 20)
     popcount: "lut6"  # 128-bit popcount: adder_tree (7 stages, 150.921 MHz), lut6 (5 stages, 160.436 MHz), bram (3 stages, 140 MHz)
     scheduler: false  # let a core serve several windows that share no row (more slots than cores)
@@ -177,18 +177,18 @@ camera:  # the camera's video timing
   h_total: 800  # pixel clocks per line, active + horizontal blanking
   v_total: 525  # lines per frame, active + vertical blanking
   pclk_hz: 25.175 MHz  # pixel clock, with its unit (25.175 MHz)
-  fps: 0  # frame rate; 0 = free-running at pclk_hz / (h_total * v_total); otherwise extra vertical blanking stretches each frame to round(pclk_hz / fps) clocks
-  start: 0 s  # time of the first pixel of frame 0
+  fps: 30  # frame rate; 0 = free-running at pclk_hz / (h_total * v_total); otherwise extra vertical blanking stretches each frame to round(pclk_hz / fps) clocks
+  start: 1 ms  # time of the first pixel of frame 0
   mode: "line"  # line: a stream transaction per active line, carrying each pixel's time; pixel: one per pixel clock (slow; proves line mode exact)
   format: "grey8"  # pixel format: 8-bit grey
   source:  # where the images come from
     kind: "synthetic"  # synthetic: a rendered 3-D room with exact ground truth; folder: images in name order; tum, euroc, kitti: those data sets' layouts, with their ground truth
     path: ~  # the folder or data-set root (relative to the scenario file)
     size_policy: "error"  # an image whose size is not the camera's: error, resize (area), or crop (centred)
-    scene: "room"  # synthetic: a textured room; room_box adds a textured box on the floor
+    scene: "room_box"  # synthetic: a textured room; room_box adds a textured box on the floor
     trajectory: "circle"  # synthetic: circle (looking outwards), line (back and forth), shake (hand-held jitter around a point), rotation (turning on the spot)
     fov_deg: 60  # synthetic: horizontal field of view
-    speed_mps: 0.5  # synthetic: speed along the trajectory
+    speed_mps: 0.3  # synthetic: speed along the trajectory
     noise_sigma: 0  # synthetic: Gaussian noise, grey levels (seeded)
     blur_sigma: 0  # synthetic: Gaussian blur, pixels
     intrinsics:  # the pinhole camera of the images as the camera streams them (all four, in pixels), for a data set that does not give it; unset: the source's own
@@ -198,10 +198,10 @@ camera:  # the camera's video timing
       cy: 0  # principal point, y, pixels
 traffic:  # traffic generators: AXI masters that load the bus
   - name: "video_writer"  # master name, used in metrics.json and trace.json
-    port: "hp0"  # the bus port (platform.bus.ports.N.name) the generator drives
+    port: "hp1"  # the bus port (platform.bus.ports.N.name) the generator drives
     read_fraction: 0  # fraction of transactions that are reads
     pattern: "sequential"  # address pattern inside [base, base + size)
-    base: 0x01000000  # first address of the region the generator touches
+    base: 0x10000000  # first address of the region the generator touches
     size: 600 KiB  # size of the region; addresses wrap inside it
     stride: 0 B  # address step of the strided pattern
     burst_bytes: 128 B  # bytes per transaction
@@ -212,15 +212,15 @@ traffic:  # traffic generators: AXI masters that load the bus
     off: 0 s  # bursty traffic: pause after each `on` period
     start: 0 s  # time of the first transaction
     stop: 0 s  # no transaction is issued at or after this time; 0 s = never stop
-  - name: "cpu_reader"  # master name, used in metrics.json and trace.json
-    port: "cpu"  # the bus port (platform.bus.ports.N.name) the generator drives
+  - name: "display_reader"  # master name, used in metrics.json and trace.json
+    port: "hp3"  # the bus port (platform.bus.ports.N.name) the generator drives
     read_fraction: 1  # fraction of transactions that are reads
-    pattern: "random"  # address pattern inside [base, base + size)
-    base: 0x00100000  # first address of the region the generator touches
-    size: 4 MiB  # size of the region; addresses wrap inside it
+    pattern: "sequential"  # address pattern inside [base, base + size)
+    base: 0x14000000  # first address of the region the generator touches
+    size: 1200 KiB  # size of the region; addresses wrap inside it
     stride: 0 B  # address step of the strided pattern
-    burst_bytes: 32 B  # bytes per transaction
-    bandwidth_MBps: 50  # target bandwidth in MB/s (10^6 bytes/s); 0 = back-to-back
+    burst_bytes: 128 B  # bytes per transaction
+    bandwidth_MBps: 73.7  # target bandwidth in MB/s (10^6 bytes/s); 0 = back-to-back
     outstanding: 1  # transactions in flight at most
     qos: 0  # AxQOS of every transaction (qos arbitration: higher first)
     on: 0 s  # bursty traffic: issue during `on`, then pause for `off`; 0 s = always on
@@ -228,7 +228,7 @@ traffic:  # traffic generators: AXI masters that load the bus
     start: 0 s  # time of the first transaction
     stop: 0 s  # no transaction is issued at or after this time; 0 s = never stop
 software:  # what the CPU runs
-  firmware: ~  # the firmware the CPU runs: an app name (hello) or a path to an ELF; unset: no CPU
+  firmware: "slam_ekf"  # the firmware the CPU runs: an app name (hello) or a path to an ELF; unset: no CPU
   dump_symbols: []  # firmware symbols (data objects) whose memory is written to symbols/NAME.bin when the run ends, as the CPU sees it
   mapping:  # where each vision stage runs: hw (its IP) or sw (the CPU)
     extract: "hw"  # feature extraction: hw (the FAST + BRIEF IP) or sw (the same algorithm on the CPU, over the frame the VDMA wrote)
@@ -257,15 +257,32 @@ software:  # what the CPU runs
     keyframe_flow_cells: 1  # ...or when the next frame's predicted image motion from the keyframe (the inliers' mean, plus the last step) exceeds this many extractor cells (the matcher's reach is one cell); 0: no such rule
     drop_late_frames: true  # CPU extraction behind the camera: true takes the newest frame and skips the ones between; false takes every frame in order (latency grows; the run ends when the ring is overrun)
     frame_buffers: 8  # frame buffers of each VDMA's ring (grey and depth)
+  slam:  # monocular EKF-SLAM with active search (the slam_ekf app): map, search and filter
+    max_landmarks: 20  # the short-term map's landmarks at most
+    max_updates: 6  # observations per EKF update at most (the most uncertain found first)
+    search_sigma: 3  # search window: the bounding box of this many sigmas of the innovation; a match outside that ellipse is not taken
+    max_window: 24  # the window's half-size cap, pixels
+    max_distance: 20  # a match's Hamming distance at most (of 128)
+    max_misses: 2  # failed searches in a row a landmark survives; one more deletes it
+    min_separation: 20  # new landmarks start at FAST corners at least this many pixels from the others
+    known_depth_m: 2  # the first frame's landmarks' depth, as a known target gives it (monocular scale is otherwise unobservable); later landmarks' prior too
+    known_depth_sigma_m: 0.2  # ...its 1-sigma, metres
+    inverse_depth_sigma: 0.5  # a later landmark's inverse-depth 1-sigma, 1/m (wide: depth is unknown)
+    linearity_threshold: 0.1  # Civera's linearity index below which an inverse-depth landmark becomes a Euclidean point; 0: never
+    acceleration_sigma: 0.5  # the constant-velocity model's linear acceleration 1-sigma, m/s^2
+    angular_acceleration_sigma: 0.5  # ...angular, rad/s^2
+    pixel_sigma: 1  # an observation's 1-sigma, pixels
+    drop_late_frames: true  # behind the camera: true skips to the next frame the search can still take; false takes every frame in order and ends the run when it cannot
+    frame_buffers: 8  # frame buffers of the VDMA's ring
 run:  # how long to run, the seed and the trace
   frames: 3  # stop after this many frames are done; 0 = no frame limit
-  sim_time: 0 s  # stop at this simulated time; 0 s = no time limit
+  sim_time: 4 s  # stop at this simulated time; 0 s = no time limit
   seed: 1  # seed of every random choice in the run
   protocol_checks: true  # check TLM-2.0 base-protocol and AXI rules on every bus socket; a violation ends the run
   dump_features: false  # write features/frame_NNNNNN.csv: each feature list the firmware reports
-  dump_tracks: false  # write tracks.csv (frame,track,x,y,distance): the tracks the firmware reports
+  dump_tracks: true  # write tracks.csv (frame,track,x,y,distance): the tracks the firmware reports
   dump_matches: false  # write matches.csv (frame,query,best,best_distance,second_distance,accepted): the HOOFR matches the firmware reports
   dump_depth: true  # write depth/NNNNNN.png, the camera source's depth images (16-bit, 5000 per metre) when it has them; false for long runs (about 180 kB a VGA frame)
   trace:  # what trace.json records
-    categories: [all]  # trace categories written to trace.json; [] traces nothing, [all] everything
-    counter_window: 100 us  # window over which counter tracks (bandwidth, utilisation) are averaged
+    categories: [camera, frames, fw, ip]  # trace categories written to trace.json; [] traces nothing, [all] everything
+    counter_window: 10 us  # window over which counter tracks (bandwidth, utilisation) are averaged

@@ -227,6 +227,23 @@ software:  # what the CPU runs
     keyframe_flow_cells: 1  # ...or when the next frame's predicted image motion from the keyframe (the inliers' mean, plus the last step) exceeds this many extractor cells (the matcher's reach is one cell); 0: no such rule
     drop_late_frames: true  # CPU extraction behind the camera: true takes the newest frame and skips the ones between; false takes every frame in order (latency grows; the run ends when the ring is overrun)
     frame_buffers: 8  # frame buffers of each VDMA's ring (grey and depth)
+  slam:  # monocular EKF-SLAM with active search (the slam_ekf app): map, search and filter
+    max_landmarks: 20  # the short-term map's landmarks at most
+    max_updates: 6  # observations per EKF update at most (the most uncertain found first)
+    search_sigma: 3  # search window: the bounding box of this many sigmas of the innovation; a match outside that ellipse is not taken
+    max_window: 24  # the window's half-size cap, pixels
+    max_distance: 20  # a match's Hamming distance at most (of 128)
+    max_misses: 2  # failed searches in a row a landmark survives; one more deletes it
+    min_separation: 20  # new landmarks start at FAST corners at least this many pixels from the others
+    known_depth_m: 2  # the first frame's landmarks' depth, as a known target gives it (monocular scale is otherwise unobservable); later landmarks' prior too
+    known_depth_sigma_m: 0.2  # ...its 1-sigma, metres
+    inverse_depth_sigma: 0.5  # a later landmark's inverse-depth 1-sigma, 1/m (wide: depth is unknown)
+    linearity_threshold: 0.1  # Civera's linearity index below which an inverse-depth landmark becomes a Euclidean point; 0: never
+    acceleration_sigma: 4  # the constant-velocity model's linear acceleration 1-sigma, m/s^2
+    angular_acceleration_sigma: 6  # ...angular, rad/s^2
+    pixel_sigma: 1  # an observation's 1-sigma, pixels
+    drop_late_frames: true  # behind the camera: true skips to the next frame the search can still take; false takes every frame in order and ends the run when it cannot
+    frame_buffers: 8  # frame buffers of the VDMA's ring
 run:  # how long to run, the seed and the trace
   frames: 3  # stop after this many frames are done; 0 = no frame limit
   sim_time: 5 s  # stop at this simulated time; 0 s = no time limit

@@ -17,7 +17,7 @@
 #include "vp/scenario/scenario.h"
 
 TEST(CameraTiming, FramePeriodIsHtotalTimesVtotalOverThePixelClock) {
-  const std::string scenario = std::string(SLAMVP_SOURCE_DIR) + "/scenarios/default.yaml";
+  const std::string scenario = std::string(SLAMVP_SOURCE_DIR) + "/scenarios/platform_traffic.yaml";
   const std::vector<std::string> sets = {"traffic=[]",         "camera.pclk_hz=24.999999 MHz",
                                          "camera.h_total=811", "camera.v_total=517",
                                          "run.frames=4",       "run.trace.categories=[]"};
@@ -59,7 +59,7 @@ TEST(CameraTiming, FramePeriodIsHtotalTimesVtotalOverThePixelClock) {
 namespace {
 test::ProcessResult run_default(const std::string& out, const std::vector<std::string>& sets) {
   std::vector<std::string> argv = {
-      SLAMVP_BINARY, "run", std::string(SLAMVP_SOURCE_DIR) + "/scenarios/default.yaml",
+      SLAMVP_BINARY, "run", std::string(SLAMVP_SOURCE_DIR) + "/scenarios/platform_traffic.yaml",
       "--out",       out,   "-q"};
   for (const auto& s : sets) {
     argv.push_back("--set");
@@ -94,7 +94,7 @@ TEST(CameraSources, TheSyntheticSourceWritesItsGroundTruthNextToTheRun) {
   const std::string k = test::read_file(dir + "/run/intrinsics.yaml");
   // fx = (width / 2) / tan(fov / 2), cx = (width - 1) / 2, from the scenario's defaults.
   const vp::Scenario sc = vp::config::load_scenario(
-      std::string(SLAMVP_SOURCE_DIR) + "/scenarios/default.yaml", {"traffic=[]"});
+      std::string(SLAMVP_SOURCE_DIR) + "/scenarios/platform_traffic.yaml", {"traffic=[]"});
   char fx[64], cx[64];
   std::snprintf(fx, sizeof fx, "fx: %.9f\n",
                 0.5 * static_cast<double>(sc.camera.width) /

@@ -22,7 +22,7 @@ using nlohmann::json;
 
 namespace {
 
-const std::string kDefault = std::string(SLAMVP_SOURCE_DIR) + "/scenarios/default.yaml";
+const std::string kDefault = std::string(SLAMVP_SOURCE_DIR) + "/scenarios/platform_traffic.yaml";
 const char* kRunFiles[] = {"metrics.json", "frames.csv", "trace.json", "console.log",
                            "scenario.resolved.yaml"};
 
@@ -56,16 +56,16 @@ TEST(RunOutputs, WithoutOutANewNumberedDirectoryUnderRuns) {
       test::run_process({SLAMVP_BINARY, "run", kDefault, "--set", "run.frames=1"}, dir);
   ASSERT_EQ(first.exit_code, 0) << first.err;
   ASSERT_EQ(second.exit_code, 0) << second.err;
-  EXPECT_EQ(first.out, "run directory: runs/default-001\n");
-  EXPECT_EQ(second.out, "run directory: runs/default-002\n");
-  EXPECT_TRUE(fs::is_regular_file(dir + "/runs/default-002/metrics.json"));
+  EXPECT_EQ(first.out, "run directory: runs/platform_traffic-001\n");
+  EXPECT_EQ(second.out, "run directory: runs/platform_traffic-002\n");
+  EXPECT_TRUE(fs::is_regular_file(dir + "/runs/platform_traffic-002/metrics.json"));
 }
 
 TEST(RunOutputs, MetricsFollowTheContract) {
   const std::string dir = test::fresh_directory("run-metrics");
   ASSERT_EQ(run_default(dir + "/run").exit_code, 0);
   const json m = read_json(dir + "/run/metrics.json");
-  EXPECT_EQ(m["scenario"], "default");
+  EXPECT_EQ(m["scenario"], "platform_traffic");
   EXPECT_EQ(m["seed"], 1);
   EXPECT_EQ(m["status"], "ok");
   EXPECT_EQ(m["end_reason"], "frames");
@@ -237,8 +237,8 @@ TEST(RunOutputs, CheckPrintsTheResolvedScenarioThatRunsWrite) {
   EXPECT_NE(r.out.find("seed: 5"), std::string::npos);
   EXPECT_NE(r.out.find("counter_window: 100 us"), std::string::npos);
   // The resolved scenario runs as it is and resolves to itself.
-  test::write_file(dir + "/default.yaml", r.out);
-  const auto again = test::run_process({SLAMVP_BINARY, "check", dir + "/default.yaml"});
+  test::write_file(dir + "/platform_traffic.yaml", r.out);
+  const auto again = test::run_process({SLAMVP_BINARY, "check", dir + "/platform_traffic.yaml"});
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_EQ(again.out, r.out);
 }

@@ -129,6 +129,100 @@ TEST(SlamEkf, ANewLandmarkLiesOnItsPixelsRayAtTheInitialDepth) {
   EXPECT_LT((pixel - Vec2(10, 20)).norm(), 1e-9);  // the next one moved down
 }
 
+// A filter some way into a run: a few landmarks with their correlations.
+slam::Ekf a_filter_with_landmarks() {
+  slam::Ekf f(kCamera, {});
+  f.reset(0.2, 0.2);
+  const Vec2 pixels[] = {Vec2(400, 300), Vec2(100, 80), Vec2(320, 240), Vec2(550, 400)};
+  for (const Vec2& p : pixels) EXPECT_TRUE(f.add_landmark(p));
+  f.predict(1.0 / 30);
+  const int which[] = {0, 2};
+  const Vec2 measured[] = {Vec2(401, 299), Vec2(321, 241)};
+  EXPECT_TRUE(f.update(which, measured, 2));
+  f.predict(1.0 / 30);
+  return f;
+}
+
+// S from the compact blocks equals H P H^T + R with the whole H.
+TEST(SlamEkf, TheInnovationCovarianceIsHPHtPlusR) {
+  const slam::Ekf f = a_filter_with_landmarks();
+  for (int i = 0; i < f.landmarks(); ++i) {
+    Vec2 pixel, again;
+    slam::Mat2 S;
+    slam::ObservationJacobian H;
+    ASSERT_TRUE(f.innovation(i, &pixel, &S));
+    ASSERT_TRUE(f.observe(i, &again, &H));
+    EXPECT_EQ(pixel, again);
+    const slam::Mat2 want =
+        H * f.covariance() * H.transpose() + slam::Mat2::Identity() * slam::EkfParams{}.pixel_sigma;
+    EXPECT_LT((S - want).cwiseAbs().maxCoeff(), 1e-12 * want.norm()) << i;
+    EXPECT_GT(S.determinant(), 0.0);
+  }
+}
+
+// Converted to a point, a landmark stays where it was, its covariance is
+// J P J^T with J the numeric derivative of its point by its six states, the
+// others' states and the camera's are untouched, and it projects the same.
+TEST(SlamEkf, AConvertedLandmarkKeepsItsPointAndCarriesItsCovariance) {
+  slam::Ekf f = a_filter_with_landmarks();
+  const int i = 1, k = f.landmark_offset(i);
+  const Vec3 point = f.landmark_point(i);
+  Vec2 before;
+  ASSERT_TRUE(f.observe(i, &before, nullptr));
+  Eigen::Matrix<double, 3, 6> J;
+  const double h = 1e-7;
+  for (int j = 0; j < 6; ++j) {
+    slam::Ekf a = f, b = f;
+    slam::StateVector xa = f.state(), xb = f.state();
+    xa(k + j) += h;
+    xb(k + j) -= h;
+    a.set_state(xa);
+    b.set_state(xb);
+    J.col(j) = (a.landmark_point(i) - b.landmark_point(i)) / (2 * h);
+  }
+  const Eigen::Matrix3d want = J * f.covariance().block<6, 6>(k, k) * J.transpose();
+  const Eigen::Matrix<double, 3, 13> cross_want = J * f.covariance().block<6, 13>(k, 0);
+  const slam::StateVector x_before = f.state();
+  const int states = f.states();
+  f.convert_to_point(i);
+  EXPECT_TRUE(f.is_point(i));
+  EXPECT_EQ(f.states(), states - 3);
+  EXPECT_EQ(f.landmark_offset(i + 1), k + 3);
+  EXPECT_LT((f.landmark_point(i) - point).norm(), 1e-12);
+  EXPECT_LT((f.covariance().block<3, 3>(k, k) - want).cwiseAbs().maxCoeff(), 1e-6 * want.norm());
+  EXPECT_LT((f.covariance().block<3, 13>(k, 0) - cross_want).cwiseAbs().maxCoeff(),
+            1e-6 * (1 + cross_want.norm()));
+  EXPECT_EQ(f.state().head(k), x_before.head(k));
+  EXPECT_EQ(f.state().tail(states - k - 6), x_before.tail(states - k - 6));
+  Vec2 after;
+  ASSERT_TRUE(f.observe(i, &after, nullptr));
+  EXPECT_LT((after - before).norm(), 1e-9);
+  EXPECT_EQ(f.linearity_index(i), 0.0);
+}
+
+// The observation Jacobian of a point landmark is its model's derivative too.
+TEST(SlamEkf, APointsObservationJacobianIsTheModelsDerivative) {
+  slam::Ekf f = a_filter_with_landmarks();
+  f.convert_to_point(2);
+  const slam::StateVector x = f.state();
+  Vec2 pixel;
+  slam::ObservationJacobian H;
+  ASSERT_TRUE(f.observe(2, &pixel, &H));
+  const double h = 1e-7;
+  for (int j = 0; j < f.states(); ++j) {
+    slam::StateVector a = x, b = x;
+    a(j) += h;
+    b(j) -= h;
+    slam::Ekf fa = f, fb = f;
+    fa.set_state(a);
+    fb.set_state(b);
+    Vec2 pa, pb;
+    ASSERT_TRUE(fa.observe(2, &pa, nullptr) && fb.observe(2, &pb, nullptr));
+    const Vec2 numeric = (pa - pb) / (2 * h);
+    EXPECT_LT((H.col(j) - numeric).norm(), 1e-4 * (1 + numeric.norm())) << j;
+  }
+}
+
 // The camera translates sideways and turns slowly past a field of points;
 // each frame the filter observes up to six landmarks (exact projections
 // with seeded half-pixel noise), starting new ones as they are needed. The

@@ -282,6 +282,57 @@ TEST(SlamMono, AtMostMaxUpdatesObservationsTheMostUncertainFirst) {
   }
 }
 
+// A match inside the window but outside the n-sigma ellipse (a corner of
+// the box) is not taken: gated, a miss.
+TEST(SlamMono, AMatchInTheBoxButOutsideTheEllipseIsGated) {
+  Scene s;
+  const slam::MonoSlamParams p = params_for_room();
+  slam::MonoSlam m(kCamera, kWidth, kHeight, p);
+  Frame f = corners_at(s, 0);
+  m.add_landmarks(f.corners.data(), static_cast<int>(f.corners.size()));
+  // Twenty frames on, the windows are no longer capped.
+  int frame = 1;
+  for (; frame <= 20; ++frame) {
+    m.predict(kPeriod);
+    m.search_windows();
+    m.correct(correlate(s, m, frame * kPeriod).data(), nullptr);
+    f = corners_at(s, frame * kPeriod);
+    m.add_landmarks(f.corners.data(), static_cast<int>(f.corners.size()));
+  }
+  m.predict(kPeriod);
+  m.search_windows();
+  std::vector<slam::Correlation> c = correlate(s, m, frame * kPeriod);
+  int tested = 0;
+  for (int i = 0; i < m.landmarks() && !tested; ++i) {
+    const slam::SearchWindow& w = m.window(i);
+    Vec2 pixel;
+    slam::Mat2 S;
+    ASSERT_TRUE(m.filter().innovation(i, &pixel, &S));
+    const slam::Mat2 inverse = S.inverse();
+    // The box corner farthest out in S's metric.
+    for (const Vec2& corner :
+         {Vec2(w.x0, w.y0), Vec2(w.x1, w.y0), Vec2(w.x0, w.y1), Vec2(w.x1, w.y1)}) {
+      const Vec2 d = corner - pixel;
+      if (d.dot(inverse * d) <= p.search_sigma * p.search_sigma * 1.2) continue;
+      slam::MonoSlam copy = m;
+      std::vector<slam::Correlation> moved = c;
+      moved[static_cast<size_t>(i)] = {true, 0, static_cast<int>(corner.x()),
+                                       static_cast<int>(corner.y())};
+      std::vector<slam::Outcome> outcomes(static_cast<size_t>(m.landmarks()));
+      copy.correct(moved.data(), outcomes.data());
+      EXPECT_EQ(outcomes[static_cast<size_t>(i)], slam::Outcome::kGated);
+      // ...while the true match, inside the ellipse, is found.
+      slam::MonoSlam other = m;
+      other.correct(c.data(), outcomes.data());
+      EXPECT_TRUE(outcomes[static_cast<size_t>(i)] == slam::Outcome::kUsed ||
+                  outcomes[static_cast<size_t>(i)] == slam::Outcome::kFound);
+      ++tested;
+      break;
+    }
+  }
+  EXPECT_EQ(tested, 1);
+}
+
 // With a looser linearity threshold landmarks become points, and the run
 // stays on the truth and healthy all the same.
 TEST(SlamMono, LandmarksBecomePointsBelowTheLinearityThreshold) {

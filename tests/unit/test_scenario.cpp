@@ -82,7 +82,7 @@ TEST(Scenario, OverridesReplaceCreateAndAppend) {
 
 TEST(Scenario, ResolvedYamlLoadsBackToTheSameScenario) {
   const std::string file = vp::config::resolved_yaml(
-      load_scenario(std::string(SLAMVP_SOURCE_DIR) + "/scenarios/default.yaml", {"run.seed=9"}));
+      load_scenario(std::string(SLAMVP_SOURCE_DIR) + "/scenarios/platform_traffic.yaml", {"run.seed=9"}));
   const std::string again = write_scenario("resolved", file);
   const std::string twice = vp::config::resolved_yaml(load_scenario(again));
   // Identical apart from the scenario name in the header comment.

@@ -12,8 +12,8 @@
  * Settings: software.slam (sim control's PARAM registers); the camera's
  * size, rate and intrinsics from the platform.
  *
- * Phases in the trace (fw slices): predict, search setup, correlate wait
- * (hw) or correlate (CPU), update, init, report.
+ * Phases in the trace (fw slices): correlate wait (hw) or frame wait and
+ * correlate (CPU) (sw), update, init, predict, search setup, report.
  *
  * Frames: with the correlator the windows of frame k + 1 must be armed
  * before it starts; the firmware predicts and arms right after frame k's
@@ -223,7 +223,9 @@ int main() {
   for (;;) {
     // The frame's results: the correlator's (hw), or the pixels in DDR (sw).
     bool searched = slam.landmarks() > 0;
-    trace_begin(kCorrelate, correlate_sw ? "correlate (CPU)" : "correlate wait");
+    // The wait (for the correlator's results, or the frame in DDR), then on
+    // the CPU its own search, each a slice of its own.
+    trace_begin(kCorrelate, correlate_sw ? "frame wait" : "correlate wait");
     if (searched && !correlate_sw) {
       wait_for_interrupt_count(&correlations_done, armed, kWakeups);
       frame = correlator_frame();
@@ -247,10 +249,12 @@ int main() {
       slam.search_windows();
       if (correlate_sw) set_slots(slam);  // the IP searched the windows it was armed with
     }
+    trace_end(kCorrelate);
     if (searched) {
       if (!correlate_sw) {
         for (int i = 0; i < slam.landmarks(); ++i) correlator_result(i, &results[i]);
       } else {
+        trace_begin(kCorrelate, "correlate (CPU)");
         correlator_sw_search(reinterpret_cast<const uint8_t*>(
                                  static_cast<uintptr_t>(buffers[frame % frame_buffers])),
                              camera.width, camera.height, line_bytes, slots,
@@ -260,9 +264,9 @@ int main() {
                  frame, frame_buffers);
           return 1;
         }
+        trace_end(kCorrelate);
       }
     }
-    trace_end(kCorrelate);
     unsigned corner_count = 0;
     const fast_brief_record* list = wait_for_list(frame, &corner_count);
     if (!list) {

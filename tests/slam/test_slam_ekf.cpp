@@ -133,6 +133,9 @@ TEST(SlamEkf, ANewLandmarkLiesOnItsPixelsRayAtTheInitialDepth) {
 slam::Ekf a_filter_with_landmarks() {
   slam::Ekf f(kCamera, {});
   f.reset(0.2, 0.2);
+  slam::StateVector x = f.state();
+  x.segment<3>(7) = Vec3(0.3, 0.0, 0.1);  // moving: the landmarks' depths show in the image
+  f.set_state(x);
   const Vec2 pixels[] = {Vec2(400, 300), Vec2(100, 80), Vec2(320, 240), Vec2(550, 400)};
   for (const Vec2& p : pixels) EXPECT_TRUE(f.add_landmark(p));
   f.predict(1.0 / 30);
@@ -165,7 +168,11 @@ TEST(SlamEkf, TheInnovationCovarianceIsHPHtPlusR) {
 // others' states and the camera's are untouched, and it projects the same.
 TEST(SlamEkf, AConvertedLandmarkKeepsItsPointAndCarriesItsCovariance) {
   slam::Ekf f = a_filter_with_landmarks();
-  const int i = 1, k = f.landmark_offset(i);
+  // An observed landmark: its inverse depth is correlated with the rest (an
+  // unobserved one's is not, and the sign of dX/drho would not show).
+  const int i = 0, k = f.landmark_offset(i);
+  const double rho_camera = f.covariance().block<1, 13>(k + 5, 0).norm();
+  ASSERT_GT(rho_camera, 0.0);
   const Vec3 point = f.landmark_point(i);
   Vec2 before;
   ASSERT_TRUE(f.observe(i, &before, nullptr));

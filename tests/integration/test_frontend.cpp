@@ -23,6 +23,7 @@
 #include "sw/slam/tracker.h"
 #include "tests/support/csv.h"
 #include "tests/support/process.h"
+#include "tests/support/scenario_run.h"
 #include "vp/camera/geometry.h"
 #include "vp/camera/synthetic_scene.h"
 #include "vp/scenario/scenario.h"
@@ -31,30 +32,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct RunResult {
-  std::string dir;
-  test::ProcessResult result;
-};
-
-// slamvp run SCENARIO --out DIR/run, as a user runs it.
-RunResult run(const std::string& scenario, const std::string& name,
-              const std::vector<std::string>& sets = {}) {
-  const std::string dir = test::fresh_directory(name);
-  std::vector<std::string> argv{SLAMVP_BINARY, "run", scenario, "--out", dir + "/run", "-q"};
-  for (const auto& s : sets) {
-    argv.push_back("--set");
-    argv.push_back(s);
-  }
-  return {dir + "/run", test::run_process(argv)};
-}
-
-std::string scenario_file(const std::string& name) {
-  return std::string(SLAMVP_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
-}
-
-nlohmann::json json_file(const std::string& path) {
-  return nlohmann::json::parse(test::read_file(path));
-}
+using test::json_file;
+using test::run_scenario;
+using test::RunResult;
+using test::scenario_file;
 
 // A TUM trajectory line: its timestamp text, translation, quaternion x y z w.
 struct TumPose {
@@ -226,8 +207,9 @@ TEST(FrontendAtVga, EveryMappingTracksTheTruthAndAllGiveTheSameTrajectory) {
                                        "frontend_mapping_reverse"};
   std::vector<std::future<RunResult>> runs;
   for (const std::string& name : names)
-    runs.push_back(std::async(std::launch::async,
-                              [name] { return run(scenario_file(name), "frontend_vga_" + name); }));
+    runs.push_back(std::async(std::launch::async, [name] {
+      return run_scenario(scenario_file(name), "frontend_vga_" + name);
+    }));
   std::vector<RunResult> done;
   for (auto& f : runs) done.push_back(f.get());
   for (size_t i = 0; i < done.size(); ++i) {
@@ -241,7 +223,7 @@ TEST(FrontendAtVga, EveryMappingTracksTheTruthAndAllGiveTheSameTrajectory) {
 }
 
 TEST(FrontendAt720p, BothIpsTrackTheTruth) {
-  expect_a_good_run(run(scenario_file("frontend_rgbd_720p"), "frontend_720p"));
+  expect_a_good_run(run_scenario(scenario_file("frontend_rgbd_720p"), "frontend_720p"));
 }
 
 // The host build of sw/slam, given what the run dumped (hoofr/ keypoints in
@@ -250,8 +232,9 @@ TEST(FrontendAt720p, BothIpsTrackTheTruth) {
 // digits. Everything the pose code computes is +, -, *, / and sqrt, which
 // are IEEE-exact on both.
 TEST(FrontendCoverification, TheHostComputesTheIssPosesToTheLastBit) {
-  const RunResult r = run(scenario_file("frontend_rgbd_hw"), "frontend_coverification",
-                          {"run.frames=20", "run.dump_features=true", "run.dump_matches=true"});
+  const RunResult r =
+      run_scenario(scenario_file("frontend_rgbd_hw"), "frontend_coverification",
+                   {"run.frames=20", "run.dump_features=true", "run.dump_matches=true"});
   ASSERT_EQ(r.result.exit_code, 0) << r.result.err;
   const vp::PinholeIntrinsics k = vp::PinholeIntrinsics::from_fov(640, 480, 60);
   // The scenario's software.frontend and ips.hoofr_extract (frontend_rgbd_hw
@@ -381,7 +364,7 @@ std::string ate_summary(const std::string& dir) {
 
 TEST(FrontendTum, ALayoutWrittenFromTheRendererIsTrackedAsAccurately) {
   const std::string scenario = write_tum_layout("frontend_tum", 61);
-  const RunResult r = run(scenario, "frontend_tum_run");
+  const RunResult r = run_scenario(scenario, "frontend_tum_run");
   expect_a_good_run(r);
   // The poses carry the layout's own timestamps.
   const std::vector<TumPose> estimate = read_tum(r.dir + "/trajectory.tum");
@@ -392,7 +375,7 @@ TEST(FrontendTum, ALayoutWrittenFromTheRendererIsTrackedAsAccurately) {
 
 TEST(FrontendTum, AFrameWithoutDepthOrKeypointsIsLostAndItsPoseHeld) {
   const std::string scenario = write_tum_layout("frontend_tum_lost", 61, {20}, {35});
-  const RunResult r = run(scenario, "frontend_tum_lost_run");
+  const RunResult r = run_scenario(scenario, "frontend_tum_lost_run");
   ASSERT_EQ(r.result.exit_code, 0) << r.result.err;
   const test::CsvTable frames(test::read_file(r.dir + "/frames.csv"));
   const std::vector<TumPose> estimate = read_tum(r.dir + "/trajectory.tum");
@@ -413,8 +396,8 @@ TEST(FrontendTum, AFrameWithoutDepthOrKeypointsIsLostAndItsPoseHeld) {
 }
 
 TEST(FrontendErrors, AFrontEndWithoutADepthStreamOrIntrinsicsIsRefused) {
-  const RunResult no_depth = run(scenario_file("frontend_rgbd_hw"), "frontend_no_depth",
-                                 {"platform.depth_vdma.enabled=false"});
+  const RunResult no_depth = run_scenario(scenario_file("frontend_rgbd_hw"), "frontend_no_depth",
+                                          {"platform.depth_vdma.enabled=false"});
   EXPECT_NE(no_depth.result.exit_code, 0);
   EXPECT_NE(no_depth.result.err.find("depth_vdma"), std::string::npos) << no_depth.result.err;
   // A TUM layout without camera.source.intrinsics: the firmware says so.
@@ -423,7 +406,7 @@ TEST(FrontendErrors, AFrontEndWithoutADepthStreamOrIntrinsicsIsRefused) {
              yaml.find("software:") - yaml.find("    intrinsics:\n"));
   const std::string file = test::fresh_directory("frontend_no_intrinsics_yaml") + "/s.yaml";
   test::write_file(file, yaml);
-  const RunResult no_model = run(file, "frontend_no_intrinsics_run", {"run.frames=2"});
+  const RunResult no_model = run_scenario(file, "frontend_no_intrinsics_run", {"run.frames=2"});
   EXPECT_NE(no_model.result.exit_code, 0);
   EXPECT_NE(test::read_file(no_model.dir + ".failed/console.log").find("intrinsics are unknown"),
             std::string::npos);

@@ -18,57 +18,19 @@
 #include <vector>
 
 #include "sw/slam/mono_slam.h"
+#include "tests/support/covariance.h"
 #include "tests/support/csv.h"
 #include "tests/support/process.h"
+#include "tests/support/scenario_run.h"
 #include "vp/camera/geometry.h"
 #include "vp/scenario/scenario.h"
 
 namespace {
 
-struct RunResult {
-  std::string dir;
-  test::ProcessResult result;
-};
-
-RunResult run(const std::string& scenario, const std::string& name,
-              const std::vector<std::string>& sets = {}) {
-  const std::string dir = test::fresh_directory(name);
-  std::vector<std::string> argv{SLAMVP_BINARY, "run", scenario, "--out", dir + "/run", "-q"};
-  for (const auto& s : sets) {
-    argv.push_back("--set");
-    argv.push_back(s);
-  }
-  return {dir + "/run", test::run_process(argv)};
-}
-
-std::string scenario_file(const std::string& name) {
-  return std::string(SLAMVP_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
-}
-
-nlohmann::json json_file(const std::string& path) {
-  return nlohmann::json::parse(test::read_file(path));
-}
-
-// The two 300-frame runs, once for the whole suite (the HW one with its
-// corner lists dumped for the replay).
-class SlamEkfRuns : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    auto hw = std::async(std::launch::async, [] {
-      return run(scenario_file("slam_ekf_hw_corr"), "slam_ekf_hw", {"run.dump_features=true"});
-    });
-    auto sw = std::async(std::launch::async,
-                         [] { return run(scenario_file("slam_ekf_sw_corr"), "slam_ekf_sw"); });
-    hw_ = std::make_unique<RunResult>(hw.get());
-    sw_ = std::make_unique<RunResult>(sw.get());
-  }
-  static void TearDownTestSuite() {
-    hw_.reset();
-    sw_.reset();
-  }
-  static std::unique_ptr<RunResult> hw_, sw_;
-};
-std::unique_ptr<RunResult> SlamEkfRuns::hw_, SlamEkfRuns::sw_;
+using test::json_file;
+using test::run_scenario;
+using test::RunResult;
+using test::scenario_file;
 
 struct TumPose {
   std::string stamp;
@@ -151,47 +113,6 @@ void expect_a_good_run(const RunResult& r) {
   for (size_t i = 0; i < frames.rows(); ++i) EXPECT_EQ(frames.cell(i, "processed"), "1") << i;
 }
 
-TEST_F(SlamEkfRuns, BothCorrelationsFollowTheCircleAndGiveTheSameTrajectory) {
-  {
-    SCOPED_TRACE("slam_ekf_hw_corr");
-    expect_a_good_run(*hw_);
-  }
-  {
-    SCOPED_TRACE("slam_ekf_sw_corr");
-    expect_a_good_run(*sw_);
-  }
-  EXPECT_EQ(test::read_file(sw_->dir + "/trajectory.tum"),
-            test::read_file(hw_->dir + "/trajectory.tum"));
-  // The same matches, found by the IP or by the CPU.
-  EXPECT_EQ(test::read_file(sw_->dir + "/tracks.csv"), test::read_file(hw_->dir + "/tracks.csv"));
-}
-
-// Symmetric exactly, no negative diagonal, positive semi-definite: a
-// Cholesky of P + 1e-12 trace(P) I (P is singular along the quaternion's
-// norm, which the renormalisation takes out).
-bool healthy(const slam::ConstCovarianceMap& P, std::string* why) {
-  const auto n = static_cast<size_t>(P.rows());
-  for (Eigen::Index i = 0; i < P.rows(); ++i) {
-    if (!(P(i, i) >= 0)) return *why = "negative diagonal " + std::to_string(i), false;
-    for (Eigen::Index j = 0; j < i; ++j)
-      if (P(i, j) != P(j, i)) return *why = "not symmetric", false;
-  }
-  const double eps = 1e-12 * P.trace();
-  std::vector<double> L(n * n, 0.0);
-  for (size_t j = 0; j < n; ++j) {
-    double d = P(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(j)) + eps;
-    for (size_t k = 0; k < j; ++k) d -= L[j * n + k] * L[j * n + k];
-    if (!(d > 0)) return *why = "not positive semi-definite at " + std::to_string(j), false;
-    L[j * n + j] = std::sqrt(d);
-    for (size_t i = j + 1; i < n; ++i) {
-      double v = P(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
-      for (size_t k = 0; k < j; ++k) v -= L[i * n + k] * L[j * n + k];
-      L[i * n + j] = v / L[j * n + j];
-    }
-  }
-  return true;
-}
-
 std::vector<uint8_t> bytes_of_hex(const std::string& hex) {
   std::vector<uint8_t> out;
   for (size_t i = 0; i + 1 < hex.size(); i += 2)
@@ -203,8 +124,8 @@ std::vector<uint8_t> bytes_of_hex(const std::string& hex) {
 // the IP's order) and each frame's correlations (correlations.csv, slot =
 // landmark), makes the app's calls in the app's order and prints the same
 // trajectory to all 17 digits; its covariance is checked every frame.
-TEST_F(SlamEkfRuns, TheHostReplaysTheIssTrajectoryToTheLastBitWithAHealthyCovariance) {
-  ASSERT_EQ(hw_->result.exit_code, 0) << hw_->result.err;
+void expect_the_host_to_replay_the_iss(const RunResult& hw) {
+  ASSERT_EQ(hw.result.exit_code, 0) << hw.result.err;
   const vp::Scenario scenario = vp::config::load_scenario(scenario_file("slam_ekf_hw_corr"));
   const vp::SoftwareConfig::Slam& c = scenario.software.slam;
   slam::MonoSlamParams p;
@@ -228,14 +149,14 @@ TEST_F(SlamEkfRuns, TheHostReplaysTheIssTrajectoryToTheLastBitWithAHealthyCovari
 
   std::map<uint32_t, std::map<int, slam::Correlation>> correlations;
   {
-    const test::CsvTable t(test::read_file(hw_->dir + "/correlations.csv"));
+    const test::CsvTable t(test::read_file(hw.dir + "/correlations.csv"));
     for (size_t i = 0; i < t.rows(); ++i)
       correlations[static_cast<uint32_t>(std::stoul(t.cell(i, "frame")))][std::stoi(
           t.cell(i, "slot"))] = {t.cell(i, "valid") == "1",
                                  static_cast<unsigned>(std::stoul(t.cell(i, "distance"))),
                                  std::stoi(t.cell(i, "x")), std::stoi(t.cell(i, "y"))};
   }
-  const std::vector<TumPose> iss = read_tum(hw_->dir + "/trajectory.tum");
+  const std::vector<TumPose> iss = read_tum(hw.dir + "/trajectory.tum");
   ASSERT_EQ(iss.size(), 300u);
   int unhealthy = 0, points = 0;
   for (uint32_t frame = 0; frame < 300; ++frame) {
@@ -245,7 +166,7 @@ TEST_F(SlamEkfRuns, TheHostReplaysTheIssTrajectoryToTheLastBitWithAHealthyCovari
     filter->correct(results.data(), nullptr);
     char name[64];
     std::snprintf(name, sizeof name, "/features/frame_%06u.csv", frame);
-    const test::CsvTable f(test::read_file(hw_->dir + name));
+    const test::CsvTable f(test::read_file(hw.dir + name));
     std::vector<std::vector<uint8_t>> descriptors;
     std::vector<slam::Corner> corners;
     for (size_t i = 0; i < f.rows(); ++i) {
@@ -255,8 +176,8 @@ TEST_F(SlamEkfRuns, TheHostReplaysTheIssTrajectoryToTheLastBitWithAHealthyCovari
     }
     for (size_t i = 0; i < corners.size(); ++i) corners[i].descriptor = descriptors[i].data();
     filter->add_landmarks(corners.data(), static_cast<int>(corners.size()));
-    std::string why;
-    if (!healthy(filter->filter().covariance(), &why)) {
+    const std::string why = test::covariance_problem(filter->filter().covariance());
+    if (!why.empty()) {
       ++unhealthy;
       ADD_FAILURE() << "frame " << frame << ": " << why;
     }
@@ -278,6 +199,33 @@ TEST_F(SlamEkfRuns, TheHostReplaysTheIssTrajectoryToTheLastBitWithAHealthyCovari
   std::printf("replayed 300 frames; %d landmark-frames as Euclidean points\n", points);
 }
 
+// The two 300-frame runs (the correlator's with its corner lists dumped for
+// the replay), side by side.
+TEST(SlamEkf300Frames, BothCorrelationsFollowTheCircleAlikeAndTheHostReplaysTheIss) {
+  auto hw_run = std::async(std::launch::async, [] {
+    return run_scenario(scenario_file("slam_ekf_hw_corr"), "slam_ekf_hw",
+                        {"run.dump_features=true"});
+  });
+  auto sw_run = std::async(std::launch::async, [] {
+    return run_scenario(scenario_file("slam_ekf_sw_corr"), "slam_ekf_sw");
+  });
+  const RunResult hw = hw_run.get(), sw = sw_run.get();
+  {
+    SCOPED_TRACE("slam_ekf_hw_corr");
+    expect_a_good_run(hw);
+  }
+  {
+    SCOPED_TRACE("slam_ekf_sw_corr");
+    expect_a_good_run(sw);
+  }
+  EXPECT_EQ(test::read_file(sw.dir + "/trajectory.tum"),
+            test::read_file(hw.dir + "/trajectory.tum"));
+  // The same matches, found by the IP or by the CPU.
+  EXPECT_EQ(test::read_file(sw.dir + "/tracks.csv"), test::read_file(hw.dir + "/tracks.csv"));
+  SCOPED_TRACE("the host's replay of slam_ekf_hw_corr");
+  expect_the_host_to_replay_the_iss(hw);
+}
+
 }  // namespace
 
 // slam_ekf_contention at three loads (the two generators nearly idle, then
@@ -290,9 +238,10 @@ TEST(SlamEkfContention, TheLoadStretchesTheBusAndLeavesTheTrajectory) {
   std::vector<std::future<RunResult>> runs;
   for (const auto& [hp1, gp0] : loads) {
     runs.push_back(std::async(std::launch::async, [hp1 = hp1, gp0 = gp0] {
-      return run(scenario_file("slam_ekf_contention"), "slam_ekf_contention_" + std::to_string(hp1),
-                 {"run.frames=5", "traffic.0.bandwidth_MBps=" + std::to_string(hp1),
-                  "traffic.1.bandwidth_MBps=" + std::to_string(gp0)});
+      return run_scenario(scenario_file("slam_ekf_contention"),
+                          "slam_ekf_contention_" + std::to_string(hp1),
+                          {"run.frames=5", "traffic.0.bandwidth_MBps=" + std::to_string(hp1),
+                           "traffic.1.bandwidth_MBps=" + std::to_string(gp0)});
     }));
   }
   std::vector<RunResult> done;

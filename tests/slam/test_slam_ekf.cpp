@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sw/slam/ekf.h"
+#include "tests/support/covariance.h"
 
 namespace {
 
@@ -17,29 +18,6 @@ using slam::Vec2;
 using slam::Vec3;
 
 const slam::Camera kCamera{525.0, 525.0, 319.5, 239.5};
-
-// Positive semi-definite: the covariance is singular along directions the
-// state cannot move in (the quaternion's norm, the world's origin at the
-// start), so the test is a Cholesky by hand (the host build forbids Eigen's
-// heap) of P + eps I, eps a 1e-12 of its trace: any negative eigenvalue
-// larger than that fails it.
-bool positive_definite(const slam::ConstCovarianceMap& P) {
-  const auto n = static_cast<size_t>(P.rows());
-  const double eps = 1e-12 * P.trace();
-  std::vector<double> L(n * n, 0.0);
-  for (size_t j = 0; j < n; ++j) {
-    double d = P(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(j)) + eps;
-    for (size_t k = 0; k < j; ++k) d -= L[j * n + k] * L[j * n + k];
-    if (!(d > 0)) return false;
-    L[j * n + j] = std::sqrt(d);
-    for (size_t i = j + 1; i < n; ++i) {
-      double s = P(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
-      for (size_t k = 0; k < j; ++k) s -= L[i * n + k] * L[j * n + k];
-      L[i * n + j] = s / L[j * n + j];
-    }
-  }
-  return true;
-}
 
 slam::StateVector camera_state(const Vec3& r, const slam::Quat& q, const Vec3& v, const Vec3& w) {
   slam::StateVector x(slam::kCameraStates);
@@ -300,7 +278,7 @@ TEST(SlamEkf, ARunOnAKnownWorldFollowsTheCameraAndStaysPositiveDefinite) {
     // Symmetric, positive definite.
     const slam::ConstCovarianceMap P = f.covariance();
     EXPECT_EQ((P - P.transpose()).cwiseAbs().maxCoeff(), 0.0) << frame;
-    EXPECT_TRUE(positive_definite(P)) << frame;
+    EXPECT_EQ(test::covariance_problem(P), "") << frame;
     EXPECT_GE(P.diagonal().minCoeff(), 0.0) << frame;
     EXPECT_TRUE(f.state().allFinite()) << frame;
     worst = std::max(worst, (f.position() - pose.t).norm());

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sw/slam/mono_slam.h"
+#include "tests/support/covariance.h"
 
 namespace {
 
@@ -127,32 +128,6 @@ std::vector<slam::Correlation> correlate(const Scene& s, const slam::MonoSlam& m
     out[static_cast<size_t>(i)] = {true, 0, static_cast<int>(p.x()), static_cast<int>(p.y())};
   }
   return out;
-}
-
-// Symmetric exactly, no negative diagonal, and positive semi-definite (a
-// Cholesky of P + 1e-12 trace(P) I; the filter's P is singular along the
-// quaternion's norm).
-bool healthy(const slam::ConstCovarianceMap& P) {
-  const auto n = static_cast<size_t>(P.rows());
-  for (Eigen::Index i = 0; i < P.rows(); ++i) {
-    if (!(P(i, i) >= 0)) return false;
-    for (Eigen::Index j = 0; j < i; ++j)
-      if (P(i, j) != P(j, i)) return false;
-  }
-  const double eps = 1e-12 * P.trace();
-  std::vector<double> L(n * n, 0.0);
-  for (size_t j = 0; j < n; ++j) {
-    double d = P(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(j)) + eps;
-    for (size_t k = 0; k < j; ++k) d -= L[j * n + k] * L[j * n + k];
-    if (!(d > 0)) return false;
-    L[j * n + j] = std::sqrt(d);
-    for (size_t i = j + 1; i < n; ++i) {
-      double v = P(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
-      for (size_t k = 0; k < j; ++k) v -= L[i * n + k] * L[j * n + k];
-      L[i * n + j] = v / L[j * n + j];
-    }
-  }
-  return true;
 }
 
 slam::MonoSlamParams params_for_room() {
@@ -351,7 +326,7 @@ TEST(SlamMono, LandmarksBecomePointsBelowTheLinearityThreshold) {
     const std::vector<slam::Correlation> c = correlate(s, m, t);
     const slam::FrameResult r = m.correct(c.data(), nullptr);
     converted += r.converted;
-    if (!healthy(m.filter().covariance())) ++unhealthy;
+    if (!test::covariance_problem(m.filter().covariance()).empty()) ++unhealthy;
     for (int i = 0; i < m.landmarks(); ++i) {
       if (m.filter().is_point(i)) {
         EXPECT_EQ(m.filter().landmark_states(i), 3);
@@ -397,7 +372,7 @@ TEST(SlamMono, FollowsTheCircleFor300FramesWithAHealthyCovariance) {
     converted += r.converted;
     f = corners_at(s, t);
     m.add_landmarks(f.corners.data(), static_cast<int>(f.corners.size()));
-    if (!healthy(m.filter().covariance())) ++unhealthy;
+    if (!test::covariance_problem(m.filter().covariance()).empty()) ++unhealthy;
     const double e = (m.pose().t - s.truth(t).t).norm();
     worst = std::max(worst, e);
     sum2 += e * e;

@@ -2,6 +2,9 @@
 // it serves, the exit, and reports handed over or refused with a reason.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstring>
+
 #include "tests/support/csv.h"
 #include "tests/support/device_bench.h"
 #include "tests/support/services.h"
@@ -148,4 +151,62 @@ TEST(SimControl, AStageTakesTheTimeBetweenItsBeginAndEndWrites) {
   EXPECT_EQ(b.cpu.access(tlm::TLM_WRITE_COMMAND, SIMCTRL_STAGE_END, v),
             tlm::TLM_GENERIC_ERROR_RESPONSE);
   EXPECT_NE(b.cpu.reason.find("the camera has not started it"), std::string::npos) << b.cpu.reason;
+}
+
+namespace {
+// One pose report of frame 0 from a pose at DDR address 0x100, through a
+// platform that does (`declared`) or does not accept poses; the reason.
+std::string report_a_pose(bool declared, const simctrl_pose& pose) {
+  Bench b;
+  vp::FrameTable& frames = b.shared.frames;
+  vp::FirmwareReports::Hoofr h;
+  h.poses = declared;
+  vp::FirmwareReports reports(
+      frames, b.shared.stats, 0, 1 << 20,
+      [&](uint64_t, uint8_t* data, unsigned length) { std::memcpy(data, &pose, length); }, nullptr,
+      true, false, false, h, {});
+  b.simctrl.on_report = [&](const vp::SimControl::Report& r) { return reports.take_report(r); };
+  frames.start(0, sc_core::sc_time(1, sc_core::SC_US));
+  std::string reason = "accepted";
+  for (int twice = 0; twice < 2 && reason == "accepted"; ++twice) {
+    b.cpu.write(SIMCTRL_REPORT_FRAME, 0);
+    b.cpu.write(SIMCTRL_REPORT_ADDRESS, 0x100);
+    b.cpu.write(SIMCTRL_REPORT_COUNT, 1);
+    uint32_t kind = SIMCTRL_REPORT_POSE;
+    if (b.cpu.access(tlm::TLM_WRITE_COMMAND, SIMCTRL_REPORT_COMMIT, kind) != tlm::TLM_OK_RESPONSE) {
+      reason = b.cpu.reason;
+    } else if (twice == 0) {
+      EXPECT_EQ(test::csv_cell(frames.csv(), 0, "inliers"), std::to_string(pose.inliers));
+    }
+  }
+  return reason;
+}
+}  // namespace
+
+// A firmware reports poses only if it says so in its ELF
+// (SLAMVP_REPORTS_POSES); then a frame has one pose, and a pose that is not
+// finite is refused. (A bench a test: one SystemC elaboration a process.)
+simctrl_pose a_pose() {
+  simctrl_pose pose{};
+  pose.frame = 0;
+  pose.flags = SIMCTRL_POSE_SCALE_FREE;
+  pose.inliers = 6;
+  pose.rotation[0] = pose.rotation[4] = pose.rotation[8] = 1.0;
+  return pose;
+}
+
+TEST(SimControl, APoseReportNeedsTheFirmwaresDeclaration) {
+  EXPECT_NE(report_a_pose(false, a_pose())
+                .find("the firmware does not declare pose reports (SLAMVP_REPORTS_POSES"),
+            std::string::npos);
+}
+
+TEST(SimControl, AFrameHasOnePose) {
+  EXPECT_NE(report_a_pose(true, a_pose()).find("the frame has a pose already"), std::string::npos);
+}
+
+TEST(SimControl, APoseThatIsNotFiniteIsRefused) {
+  simctrl_pose pose = a_pose();
+  pose.translation[1] = std::nan("");
+  EXPECT_NE(report_a_pose(true, pose).find("the translation is not finite"), std::string::npos);
 }

@@ -1,12 +1,16 @@
-// The front end's pose code (sw/slam, the host build of the firmware's
-// sources): one frame's pose from N correspondences, a quarter of them
-// wrong, as RANSAC + Gauss-Newton; and the refinement alone. The ISS runs
-// the same code: its time there is the scenarios' stages.pose_ms.
+// The SLAM firmware's estimation code (sw/slam, the host build of the
+// firmware's sources). The RGB-D front end: one frame's pose from N
+// correspondences, a quarter of them wrong, as RANSAC + Gauss-Newton; and
+// the refinement alone (on the ISS: stages.pose_ms). The monocular EKF with
+// a full map (20 landmarks, 133 states): the prediction, the update with N
+// observations, a landmark's initialisation (on the ISS: the fw slices
+// predict, update, init of the slam_ekf scenarios).
 #include <benchmark/benchmark.h>
 
 #include <random>
 #include <vector>
 
+#include "sw/slam/ekf.h"
 #include "sw/slam/pose.h"
 
 namespace {
@@ -56,5 +60,46 @@ void BM_RefinePose(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_RefinePose)->Arg(800)->Unit(benchmark::kMicrosecond);
+
+// A filter with a full map of landmarks spread over the image (static: the
+// covariance is 141 KB).
+slam::Ekf& full_filter() {
+  static slam::Ekf f(kCamera, {});
+  f.reset(0.5, 0.5);
+  for (int i = 0; i < slam::kMaxLandmarks; ++i)
+    f.add_landmark(slam::Vec2(40 + 28 * i, 60 + 18 * (i % 20)));
+  f.predict(1.0 / 30);
+  return f;
+}
+
+void BM_EkfPredict(benchmark::State& state) {
+  slam::Ekf& f = full_filter();
+  for (auto _ : state) {
+    f.predict(1.0 / 30);
+    benchmark::ClobberMemory();
+  }
+  state.counters["states"] = f.states();
+}
+BENCHMARK(BM_EkfPredict)->Unit(benchmark::kMicrosecond);
+
+void BM_EkfUpdate(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  slam::Ekf& f = full_filter();
+  static slam::Ekf start = f;
+  int which[12];
+  slam::Vec2 measured[12];
+  for (int j = 0; j < n; ++j) {
+    which[j] = j * (slam::kMaxLandmarks / n);  // spread over the map
+    f.observe(which[j], &measured[j], nullptr);
+    measured[j] += slam::Vec2(0.5, -0.5);
+  }
+  for (auto _ : state) {
+    state.PauseTiming();
+    f = start;
+    state.ResumeTiming();
+    if (!f.update(which, measured, n)) state.SkipWithError("the update was refused");
+  }
+}
+BENCHMARK(BM_EkfUpdate)->Arg(1)->Arg(6)->Arg(12)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

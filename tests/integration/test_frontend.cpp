@@ -24,6 +24,7 @@
 #include "tests/support/csv.h"
 #include "tests/support/process.h"
 #include "tests/support/scenario_run.h"
+#include "tests/support/tum.h"
 #include "vp/camera/geometry.h"
 #include "vp/camera/synthetic_scene.h"
 #include "vp/scenario/scenario.h"
@@ -37,29 +38,8 @@ using test::run_scenario;
 using test::RunResult;
 using test::scenario_file;
 
-// A TUM trajectory line: its timestamp text, translation, quaternion x y z w.
-struct TumPose {
-  std::string stamp;
-  Eigen::Vector3d t;
-  Eigen::Quaterniond q;
-  std::string text;  // the line after the timestamp
-};
-
-std::vector<TumPose> read_tum(const std::string& path) {
-  std::vector<TumPose> out;
-  std::istringstream in(test::read_file(path));
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream fields(line);
-    TumPose p;
-    double x, y, z, w;
-    fields >> p.stamp >> p.t.x() >> p.t.y() >> p.t.z() >> x >> y >> z >> w;
-    p.q = Eigen::Quaterniond(w, x, y, z);
-    p.text = line.substr(p.stamp.size());
-    out.push_back(p);
-  }
-  return out;
-}
+using test::read_tum;
+using test::TumPose;
 
 // Horn's closed form (J. Opt. Soc. Am. A 4(4), 1987): the rotation taking
 // the centred `from` points onto the centred `to` points is the unit

@@ -22,6 +22,7 @@
 #include "tests/support/csv.h"
 #include "tests/support/process.h"
 #include "tests/support/scenario_run.h"
+#include "tests/support/tum.h"
 #include "vp/camera/geometry.h"
 #include "vp/scenario/scenario.h"
 
@@ -32,25 +33,8 @@ using test::run_scenario;
 using test::RunResult;
 using test::scenario_file;
 
-struct TumPose {
-  std::string stamp;
-  Eigen::Vector3d t;
-  std::string text;  // the line after the timestamp
-};
-
-std::vector<TumPose> read_tum(const std::string& path) {
-  std::vector<TumPose> out;
-  std::istringstream in(test::read_file(path));
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream fields(line);
-    TumPose p;
-    fields >> p.stamp >> p.t.x() >> p.t.y() >> p.t.z();
-    p.text = line.substr(p.stamp.size());
-    out.push_back(p);
-  }
-  return out;
-}
+using test::read_tum;
+using test::TumPose;
 
 // The Sim(3) least-squares alignment of the estimate onto the truth, by
 // this test's own route: the rotation from the SVD of the cross-covariance

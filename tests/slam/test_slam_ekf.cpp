@@ -25,6 +25,28 @@ slam::StateVector camera_state(const Vec3& r, const slam::Quat& q, const Vec3& v
   return x;
 }
 
+// Landmark i's observation Jacobian against the central difference of its
+// predicted pixel by each state.
+void expect_observation_jacobian_is_numeric(const slam::Ekf& f, int i) {
+  const slam::StateVector x = f.state();
+  Vec2 pixel;
+  slam::ObservationJacobian H;
+  ASSERT_TRUE(f.observe(i, &pixel, &H));
+  const double h = 1e-7;
+  for (int j = 0; j < f.states(); ++j) {
+    slam::StateVector a = x, b = x;
+    a(j) += h;
+    b(j) -= h;
+    slam::Ekf fa = f, fb = f;
+    fa.set_state(a);
+    fb.set_state(b);
+    Vec2 pa, pb;
+    ASSERT_TRUE(fa.observe(i, &pa, nullptr) && fb.observe(i, &pb, nullptr));
+    const Vec2 numeric = (pa - pb) / (2 * h);
+    EXPECT_LT((H.col(j) - numeric).norm(), 1e-4 * (1 + numeric.norm())) << i << " " << j;
+  }
+}
+
 TEST(SlamEkf, ThePredictionsJacobianIsTheModelsDerivative) {
   slam::EkfParams noiseless;
   noiseless.linear_acceleration_sigma = 0;
@@ -67,24 +89,7 @@ TEST(SlamEkf, TheObservationsJacobianIsTheModelsDerivative) {
   x(13 + 5) = 0.4;
   x(19 + 5) = 0.7;
   f.set_state(x);
-  for (int i = 0; i < 2; ++i) {
-    Vec2 pixel;
-    slam::ObservationJacobian H;
-    ASSERT_TRUE(f.observe(i, &pixel, &H));
-    const double h = 1e-7;
-    for (int j = 0; j < f.states(); ++j) {
-      slam::StateVector a = x, b = x;
-      a(j) += h;
-      b(j) -= h;
-      slam::Ekf fa = f, fb = f;
-      fa.set_state(a);
-      fb.set_state(b);
-      Vec2 pa, pb;
-      ASSERT_TRUE(fa.observe(i, &pa, nullptr) && fb.observe(i, &pb, nullptr));
-      const Vec2 numeric = (pa - pb) / (2 * h);
-      EXPECT_LT((H.col(j) - numeric).norm(), 1e-4 * (1 + numeric.norm())) << i << " " << j;
-    }
-  }
+  for (int i = 0; i < 2; ++i) expect_observation_jacobian_is_numeric(f, i);
 }
 
 TEST(SlamEkf, ANewLandmarkLiesOnItsPixelsRayAtTheInitialDepth) {
@@ -189,23 +194,7 @@ TEST(SlamEkf, AConvertedLandmarkKeepsItsPointAndCarriesItsCovariance) {
 TEST(SlamEkf, APointsObservationJacobianIsTheModelsDerivative) {
   slam::Ekf f = a_filter_with_landmarks();
   f.convert_to_point(2);
-  const slam::StateVector x = f.state();
-  Vec2 pixel;
-  slam::ObservationJacobian H;
-  ASSERT_TRUE(f.observe(2, &pixel, &H));
-  const double h = 1e-7;
-  for (int j = 0; j < f.states(); ++j) {
-    slam::StateVector a = x, b = x;
-    a(j) += h;
-    b(j) -= h;
-    slam::Ekf fa = f, fb = f;
-    fa.set_state(a);
-    fb.set_state(b);
-    Vec2 pa, pb;
-    ASSERT_TRUE(fa.observe(2, &pa, nullptr) && fb.observe(2, &pb, nullptr));
-    const Vec2 numeric = (pa - pb) / (2 * h);
-    EXPECT_LT((H.col(j) - numeric).norm(), 1e-4 * (1 + numeric.norm())) << j;
-  }
+  expect_observation_jacobian_is_numeric(f, 2);
 }
 
 // The camera translates sideways and turns slowly past a field of points;

@@ -21,6 +21,7 @@ add_library(slamvp_scenario STATIC
   cpu/cpu_config.cpp
   camera/camera_config.cpp
   camera/standard_timing.cpp
+  camera/frame_store.cpp
   cpu/elf_image.cpp
   traffic/traffic_config.cpp
   periph/vdma/vdma_config.cpp
@@ -67,6 +68,7 @@ add_library(slamvp_core STATIC
   periph/gic/gic.cpp
   periph/timer/global_timer.cpp
   periph/vdma/vdma.cpp
+  periph/vdma/vdma_mm2s.cpp
   periph/axi_dma/axi_dma.cpp
   camera/camera.cpp
   kernel/frame_table.cpp

@@ -30,6 +30,15 @@ struct platform_camera platform_camera(const char* app) {
   return c;
 }
 
+struct platform_frame_store platform_frame_store(void) {
+  struct platform_frame_store s;
+  s.base = platform_register(SIMCTRL_PLATFORM_STORE_BASE);
+  s.frames = platform_register(SIMCTRL_PLATFORM_STORE_FRAMES);
+  s.line_stride = platform_register(SIMCTRL_PLATFORM_STORE_LINE_STRIDE);
+  s.frame_stride = platform_register(SIMCTRL_PLATFORM_STORE_FRAME_STRIDE);
+  return s;
+}
+
 struct platform_depth platform_depth(const char* app) {
   struct platform_depth d;
   const uint32_t format = platform_register(SIMCTRL_PLATFORM_DEPTH_FORMAT);

@@ -35,6 +35,16 @@ struct platform_depth {
  * 16-bit depth stream or does not know the camera's intrinsics. */
 struct platform_depth platform_depth(const char* app);
 
+/* camera.delivery: memory: the frame store, every frame of the run in DDR
+ * (frame n at base + n * frame_stride, its line y line_stride further on),
+ * sent to the vision IPs by the VDMA's read channel. frames 0: a live camera. */
+struct platform_frame_store {
+  uint32_t base;
+  unsigned frames;
+  uint32_t line_stride, frame_stride;
+};
+struct platform_frame_store platform_frame_store(void);
+
 /* `bytes` of DDR aligned to `align` (a power of two) from the platform's
  * buffer memory, for `what` (named in the message when it does not fit). */
 uint32_t platform_alloc(uint32_t bytes, uint32_t align, const char* what);

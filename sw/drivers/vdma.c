@@ -51,6 +51,30 @@ unsigned vdma_s2mm_current_buffer(void) {
   return (MMIO32(SLAMVP_VDMA_BASE, VDMA_PARK_PTR) >> VDMA_PARK_WR_STORE_SHIFT) & 0x1Fu;
 }
 
+int vdma_mm2s_send(uint32_t address, uint32_t hsize, uint32_t vsize, uint32_t stride, int irq) {
+  const uint32_t base = SLAMVP_VDMA_BASE;
+  if (!(MMIO32(base, VDMA_MM2S_SR) & VDMA_SR_HALTED)) return -1;
+  MMIO32(base, VDMA_MM2S_FRMSTORE) = 1;
+  MMIO32(base, VDMA_MM2S_START_ADDRESS(0)) = address;
+  /* RdFrmPtrRef 0; the write channel's park buffer kept. */
+  MMIO32(base, VDMA_PARK_PTR) = MMIO32(base, VDMA_PARK_PTR) & (0x1Fu << VDMA_PARK_WR_REF_SHIFT);
+  MMIO32(base, VDMA_MM2S_CR) = VDMA_CR_RS | VDMA_CR_FRAMECNT_EN |
+                               (1u << VDMA_CR_IRQ_FRAME_COUNT_SHIFT) |
+                               (irq ? VDMA_CR_FRMCNT_IRQ_EN | VDMA_CR_ERR_IRQ_EN : 0u);
+  MMIO32(base, VDMA_MM2S_HSIZE) = hsize;
+  MMIO32(base, VDMA_MM2S_FRMDLY_STRIDE) = stride;
+  MMIO32(base, VDMA_MM2S_VSIZE) = vsize; /* starts the channel */
+  return 0;
+}
+
+uint32_t vdma_mm2s_status(void) {
+  return MMIO32(SLAMVP_VDMA_BASE, VDMA_MM2S_SR);
+}
+
+void vdma_mm2s_clear(uint32_t bits) {
+  MMIO32(SLAMVP_VDMA_BASE, VDMA_MM2S_SR) = bits;
+}
+
 uint32_t vdma_version(void) {
   return MMIO32(SLAMVP_VDMA_BASE, VDMA_VERSION);
 }

@@ -253,3 +253,55 @@ TEST(SlamEkfContention, TheLoadStretchesTheBusAndLeavesTheTrajectory) {
   }
   EXPECT_GT(ddr, 0.4);  // the last load keeps the DDR busy
 }
+
+// slam_ekf_paper: frames from memory through the VDMA's read channel at the
+// 80 MHz PL clock. Each frame streams in (479 x 800 + 640) clocks of 12.5 ns
+// = 4,798,000 ns from its first pixel, on a PL clock edge, at least a frame
+// period (525 x 800 clocks, 5.25 ms) after the previous one and only after
+// the firmware has the previous frame's corners; the correlator and the CPU
+// find the same matches, so the trajectories are the same bytes, and the
+// correlator's frames come faster (the rate is the system's: the stream plus
+// the CPU's phases, no camera period).
+TEST(SlamEkfPaper, FramesFromMemoryStreamAtThePlClockAndBothCorrelationsAgree) {
+  auto run = [](const std::string& correlate) {
+    return std::async(std::launch::async, [correlate] {
+      return run_scenario(scenario_file("slam_ekf_paper"), "slam_ekf_paper_" + correlate,
+                          {"run.frames=30", "software.mapping.correlate=" + correlate});
+    });
+  };
+  auto sw_run = run("sw"), hw_run = run("hw");
+  const RunResult sw = sw_run.get(), hw = hw_run.get();
+  double fps[2] = {0, 0};
+  for (const RunResult* r : {&sw, &hw}) {
+    SCOPED_TRACE(r->dir);
+    ASSERT_EQ(r->result.exit_code, 0) << r->result.err;
+    const test::CsvTable frames(test::read_file(r->dir + "/frames.csv"));
+    ASSERT_EQ(frames.rows(), 30u);
+    double previous_start = -1e18;
+    for (size_t i = 0; i < frames.rows(); ++i) {
+      SCOPED_TRACE(i);
+      EXPECT_EQ(frames.cell(i, "frame"), std::to_string(i));
+      EXPECT_EQ(frames.cell(i, "processed"), "1");
+      const double start = std::stod(frames.cell(i, "t_start_ns"));
+      const double end = std::stod(frames.cell(i, "t_end_ns"));
+      EXPECT_DOUBLE_EQ(end - start, 4798000.0);
+      EXPECT_DOUBLE_EQ(std::fmod(start, 12.5), 0.0);
+      EXPECT_GE(start - previous_start, 5250000.0);
+      if (i > 0) {
+        EXPECT_GT(start, std::stod(frames.cell(i - 1, "t_features_ns")));
+      }
+      previous_start = start;
+    }
+    const nlohmann::json m = json_file(r->dir + "/metrics.json");
+    EXPECT_EQ(m["vdma"]["mm2s_frames"], 30);
+    EXPECT_EQ(m["vdma"]["dropped_lines"], 0);
+    fps[r == &hw] = m["frames"]["fps"];
+    const nlohmann::json ate = json_file(r->dir + "/ate.json");
+    EXPECT_EQ(ate["with_ground_truth"], 30);
+    EXPECT_LE(ate["ate_m"]["rmse"].get<double>(), 0.02 * ate["path_length_m"].get<double>());
+  }
+  EXPECT_EQ(test::read_file(sw.dir + "/trajectory.tum"),
+            test::read_file(hw.dir + "/trajectory.tum"));
+  EXPECT_EQ(test::read_file(sw.dir + "/tracks.csv"), test::read_file(hw.dir + "/tracks.csv"));
+  EXPECT_GT(fps[1], fps[0]);
+}

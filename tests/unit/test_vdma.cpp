@@ -239,8 +239,9 @@ TEST(VdmaModel, ParkModeWritesEveryFrameIntoTheParkedBuffer) {
 TEST(Vdma, RegistersFollowTheirTable) {
   test::EngineBench<vp::Vdma, vp::VdmaConfig> b(vp::VdmaConfig{}, "vdma");
   // Halted, and one frame to the next frame-count interrupt (IRQFrameCount 0 acts as 1).
-  test::expect_register_table_behaviour(
-      b.engine, b.cpu, {{VDMA_S2MM_SR, VDMA_SR_HALTED | (1u << VDMA_SR_IRQ_FRAME_COUNT_SHIFT)}});
+  const uint32_t halted = VDMA_SR_HALTED | (1u << VDMA_SR_IRQ_FRAME_COUNT_SHIFT);
+  test::expect_register_table_behaviour(b.engine, b.cpu,
+                                        {{VDMA_S2MM_SR, halted}, {VDMA_MM2S_SR, halted}});
 }
 
 TEST(VdmaModel, AFrameIsInDdrWhenItsLastBurstsWriteIsAnswered) {

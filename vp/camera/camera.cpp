@@ -50,7 +50,34 @@ void Camera::deliver(uint64_t frame, uint32_t y, uint32_t x, uint32_t count) {
   for (VideoSink* sink : depth_sinks_) sink->on_video(beat);
 }
 
+void Camera::fill_store(uint64_t frames,
+                        const std::function<void(uint64_t, const cv::Mat&)>& store) {
+  for (uint64_t n = 0; n < frames; ++n) {
+    SourceFrame f;
+    try {
+      f = source_->frame(n, pixel_time(n, 0, 0).to_seconds());
+    } catch (const std::exception& e) {
+      report_error("slamvp/camera", "frame " + std::to_string(n) + ": " + e.what());
+    }
+    truth_.record(n, f);
+    store(n, f.grey);
+  }
+}
+
+void Camera::stream_started(uint64_t frame, const sc_core::sc_time& first_pixel) {
+  frames_.start(frame, first_pixel);
+  frame_started.notify(sc_core::SC_ZERO_TIME);
+}
+
+void Camera::stream_read_out(uint64_t frame, const sc_core::sc_time& last_pixel_out) {
+  ++frames_read_out_;
+  lines_.add(timing_.height);
+  frames_.set_time(frame, readout_column_, last_pixel_out);
+  frame_read_out.notify(sc_core::SC_ZERO_TIME);
+}
+
 void Camera::run() {
+  if (config_.delivery == "memory") return;  // the VDMA's read channel streams the stored frames
   const std::optional<uint64_t> available = source_->count();
   const bool per_pixel = config_.mode == "pixel";
   const auto width = static_cast<uint32_t>(timing_.width);

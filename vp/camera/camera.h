@@ -7,6 +7,7 @@
 // `frame_read_out` events let consumers follow it.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <systemc>
@@ -45,12 +46,23 @@ class Camera : public sc_core::sc_module {
     return pixel_clock_.edge(timing_.pixel_edge(frame, y, x));
   }
   uint64_t frames_read_out() const { return frames_read_out_; }
+  // The source's frames, if it has a fixed number.
+  std::optional<uint64_t> source_frames() const { return source_->count(); }
   // True once a finite source has delivered its last frame and it has been read out.
   bool source_exhausted() const { return exhausted_; }
 
   // The camera model of the streamed images: camera.source.intrinsics when
   // given, else the source's (nullopt: unknown).
   std::optional<PinholeIntrinsics> intrinsics() const;
+
+  // camera.delivery: memory. `store(n, image)` puts frames 0 .. frames - 1
+  // in memory before the run (each frame's truth recorded as the live camera
+  // would, at its capture time n / fps); the VDMA's read channel streams them
+  // and reports each frame's first pixel and its last pixel out, which are
+  // the frame's t_start_ns and t_end_ns.
+  void fill_store(uint64_t frames, const std::function<void(uint64_t, const cv::Mat&)>& store);
+  void stream_started(uint64_t frame, const sc_core::sc_time& first_pixel);
+  void stream_read_out(uint64_t frame, const sc_core::sc_time& last_pixel_out);
 
   void finish();
 

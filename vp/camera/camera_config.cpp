@@ -46,6 +46,11 @@ void bind(Binder& b, CameraConfig& c) {
                  "line: a stream transaction per active line, carrying each pixel's time; pixel: "
                  "one per pixel clock (slow; proves line mode exact)"));
   b.value(choice("format", c.format, {"grey8"}, "pixel format: 8-bit grey"));
+  b.value(choice("delivery", c.delivery, {"sensor", "memory"},
+                 "sensor: the camera streams each frame live at pclk_hz, at fps; memory: the "
+                 "frames are put in DDR before the run (the frame store) and the VDMA's read "
+                 "channel streams each frame the firmware sends, at pclk_hz (the PL clock), in "
+                 "h_total x v_total clocks; fps is then the recording's rate (its timestamps)"));
   bind_section(b, "source", "where the images come from", c.source);
 }
 

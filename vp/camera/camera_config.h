@@ -48,6 +48,10 @@ struct CameraConfig {
   Duration start{0};
   std::string mode = "line";  // line: one stream transaction per line; pixel: one per pixel clock
   std::string format = "grey8";  // 8-bit grey (colour images converted as IMREAD_GRAYSCALE does)
+  // sensor: a live camera streams at its pixel clock; memory: the frames are
+  // in DDR before the run (the frame store) and the VDMA's read channel
+  // streams each one the firmware sends, at pclk_hz (the PL clock).
+  std::string delivery = "sensor";
   CameraSourceConfig source;
 };
 

@@ -16,6 +16,8 @@
 
 namespace vp {
 
+struct Mm2sVideo;  // vp/periph/vdma/vdma.h
+
 class PlatformContext {
  public:
   virtual ~PlatformContext() = default;
@@ -25,6 +27,9 @@ class PlatformContext {
   virtual void subscribe_to_camera(VideoSink& sink) = 0;
   // The camera's depth stream (16-bit pixels, the same timing) into `sink`.
   virtual void subscribe_to_camera_depth(VideoSink& sink) = 0;
+  // camera.delivery: memory: the stream the VDMA's read channel is to send
+  // (its timing and the frame store's frames); nullptr with a live camera.
+  virtual const Mm2sVideo* memory_video() const = 0;
   // A bus master onto the bus port `port` (checked by the protocol checker
   // with run.protocol_checks), named `master` in bus.masters.
   virtual void attach_master(tlm::tlm_initiator_socket<>& socket, const std::string& port,

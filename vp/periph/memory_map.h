@@ -27,25 +27,25 @@
  * its figures and trace tracks), base, size, its interrupt outputs' GIC-lite
  * inputs (the PL's on the Zynq's IRQ_F2P lines, numbered from 0; the MPCore's
  * global timer is its PPI 27), meaning. */
-#define SLAMVP_DEVICES(D)                                                                       \
-  D(UART1, "uart", 0xE0001000u, 0x1000u, SLAMVP_NO_IRQ, SLAMVP_NO_IRQ,                          \
-    "Zynq UART1 (the ZedBoard's USB-UART): console")                                            \
-  D(SIMCTRL, "simctrl", 0xE00F0000u, 0x1000u, SLAMVP_NO_IRQ, SLAMVP_NO_IRQ,                     \
-    "simulation control: exit code, software settings, reports")                                \
-  D(TRACEMARK, "tracemark", 0xE00F1000u, 0x1000u, SLAMVP_NO_IRQ, SLAMVP_NO_IRQ,                 \
-    "trace marker: firmware phases in trace.json")                                              \
-  D(GTIMER, "global_timer", 0xF8F00200u, 0x100u, 27, SLAMVP_NO_IRQ,                             \
-    "Cortex-A9 MPCore global timer")                                                            \
-  D(GIC, "gic", 0xF8F01000u, 0x1000u, SLAMVP_NO_IRQ, SLAMVP_NO_IRQ,                             \
-    "GIC-lite, where the Zynq's GIC distributor sits")                                          \
-  D(AXI_DMA, "dma", 0x40400000u, 0x10000u, 5, 6, "AXI DMA: interrupts MM2S, S2MM")              \
-  D(VDMA, "vdma", 0x43000000u, 0x10000u, 4, SLAMVP_NO_IRQ, "AXI VDMA, write channel (S2MM)")    \
-  D(DEPTH_VDMA, "depth_vdma", 0x43010000u, 0x10000u, 11, SLAMVP_NO_IRQ,                         \
-    "AXI VDMA for the depth stream (S2MM)")                                                     \
-  D(FAST_BRIEF, "fast_brief", 0x43C00000u, 0x10000u, 7, SLAMVP_NO_IRQ,                          \
-    "FAST + BRIEF extractor (a custom AXI4-Lite IP)")                                           \
-  D(CORRELATOR, "correlator", 0x43C10000u, 0x10000u, 8, SLAMVP_NO_IRQ, "BRIEF correlator")      \
-  D(HOOFR_EXTRACT, "hoofr_extract", 0x43C20000u, 0x10000u, 9, SLAMVP_NO_IRQ, "HOOFR extractor") \
+#define SLAMVP_DEVICES(D)                                                                         \
+  D(UART1, "uart", 0xE0001000u, 0x1000u, SLAMVP_NO_IRQ, SLAMVP_NO_IRQ,                            \
+    "Zynq UART1 (the ZedBoard's USB-UART): console")                                              \
+  D(SIMCTRL, "simctrl", 0xE00F0000u, 0x1000u, SLAMVP_NO_IRQ, SLAMVP_NO_IRQ,                       \
+    "simulation control: exit code, software settings, reports")                                  \
+  D(TRACEMARK, "tracemark", 0xE00F1000u, 0x1000u, SLAMVP_NO_IRQ, SLAMVP_NO_IRQ,                   \
+    "trace marker: firmware phases in trace.json")                                                \
+  D(GTIMER, "global_timer", 0xF8F00200u, 0x100u, 27, SLAMVP_NO_IRQ,                               \
+    "Cortex-A9 MPCore global timer")                                                              \
+  D(GIC, "gic", 0xF8F01000u, 0x1000u, SLAMVP_NO_IRQ, SLAMVP_NO_IRQ,                               \
+    "GIC-lite, where the Zynq's GIC distributor sits")                                            \
+  D(AXI_DMA, "dma", 0x40400000u, 0x10000u, 5, 6, "AXI DMA: interrupts MM2S, S2MM")                \
+  D(VDMA, "vdma", 0x43000000u, 0x10000u, 4, 12, "AXI VDMA: interrupts S2MM (write), MM2S (read)") \
+  D(DEPTH_VDMA, "depth_vdma", 0x43010000u, 0x10000u, 11, SLAMVP_NO_IRQ,                           \
+    "AXI VDMA for the depth stream (S2MM)")                                                       \
+  D(FAST_BRIEF, "fast_brief", 0x43C00000u, 0x10000u, 7, SLAMVP_NO_IRQ,                            \
+    "FAST + BRIEF extractor (a custom AXI4-Lite IP)")                                             \
+  D(CORRELATOR, "correlator", 0x43C10000u, 0x10000u, 8, SLAMVP_NO_IRQ, "BRIEF correlator")        \
+  D(HOOFR_EXTRACT, "hoofr_extract", 0x43C20000u, 0x10000u, 9, SLAMVP_NO_IRQ, "HOOFR extractor")   \
   D(HOOFR_MATCH, "hoofr_match", 0x43C30000u, 0x10000u, 10, SLAMVP_NO_IRQ, "HOOFR matcher")
 
 /* The firmware's constants, from the table: SLAMVP_<ID>_BASE, SLAMVP_<ID>_SIZE,

@@ -9,9 +9,11 @@
 
 #include "components.h"
 #include "scenario.h"
+#include "vp/camera/frame_store.h"
 #include "vp/camera/standard_timing.h"
 #include "vp/config/address_range.h"
 #include "vp/cpu/elf_image.h"
+#include "vp/periph/memory_map.h"
 
 namespace vp {
 
@@ -229,6 +231,23 @@ std::vector<std::string> Scenario::validate() const {
 
   // Video timing.
   const CameraConfig& cam = s.camera;
+  if (cam.delivery == "memory") {
+    // The frames go into DDR before the run and the VDMA's read channel streams them.
+    if (!s.devices.enabled("vdma"))
+      p.add("camera.delivery",
+            "memory needs platform.vdma (its read channel streams the stored frames)");
+    if (s.devices.enabled("depth_vdma"))
+      p.add("camera.delivery",
+            "memory streams the grey images only; platform.depth_vdma needs camera.delivery: "
+            "sensor");
+    if (s.run.frames == 0 && s.camera.source.kind == "synthetic")
+      p.add("camera.delivery", "memory needs run.frames: the frames to put in memory");
+    std::string problem;
+    frame_store_layout(s.run.frames, cam.width, cam.height,
+                       uint64_t{SLAMVP_FIRMWARE_BASE} + SLAMVP_FIRMWARE_SIZE,
+                       s.platform.ddr.base + s.platform.ddr.size.bytes, &problem);
+    if (!problem.empty()) p.add("camera.delivery", "memory: " + problem);
+  }
   if (cam.width > cam.h_total) {
     p.add("camera.h_total",
           std::to_string(cam.h_total) + " is less than camera.width " + std::to_string(cam.width));

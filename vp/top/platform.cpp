@@ -78,7 +78,8 @@ std::array<uint32_t, SIMCTRL_PARAMS> software_parameters(const Scenario& s) {
 // grey and depth streams, its intrinsics when known) and the DDR above the
 // firmware's own region, for its buffers.
 std::array<uint32_t, SIMCTRL_PLATFORMS> platform_information(
-    const Scenario& s, bool depth_stream, const std::optional<PinholeIntrinsics>& intrinsics) {
+    const Scenario& s, bool depth_stream, const std::optional<PinholeIntrinsics>& intrinsics,
+    const FrameStoreLayout& store) {
   std::array<uint32_t, SIMCTRL_PLATFORMS> info{};
   info[SIMCTRL_PLATFORM_CAMERA_WIDTH] = static_cast<uint32_t>(s.camera.width);
   info[SIMCTRL_PLATFORM_CAMERA_HEIGHT] = static_cast<uint32_t>(s.camera.height);
@@ -88,7 +89,13 @@ std::array<uint32_t, SIMCTRL_PLATFORMS> platform_information(
   const uint64_t base = uint64_t{SLAMVP_FIRMWARE_BASE} + SLAMVP_FIRMWARE_SIZE;
   const uint64_t ddr_end = s.platform.ddr.base + s.platform.ddr.size.bytes;
   info[SIMCTRL_PLATFORM_BUFFER_BASE] = static_cast<uint32_t>(base);
-  info[SIMCTRL_PLATFORM_BUFFER_SIZE] = static_cast<uint32_t>(ddr_end > base ? ddr_end - base : 0);
+  const uint64_t buffers_end = store.frames ? store.base : ddr_end;
+  info[SIMCTRL_PLATFORM_BUFFER_SIZE] =
+      static_cast<uint32_t>(buffers_end > base ? buffers_end - base : 0);
+  info[SIMCTRL_PLATFORM_STORE_BASE] = static_cast<uint32_t>(store.base);
+  info[SIMCTRL_PLATFORM_STORE_FRAMES] = static_cast<uint32_t>(store.frames);
+  info[SIMCTRL_PLATFORM_STORE_LINE_STRIDE] = static_cast<uint32_t>(store.line_stride);
+  info[SIMCTRL_PLATFORM_STORE_FRAME_STRIDE] = static_cast<uint32_t>(store.frame_stride);
   if (depth_stream) {
     info[SIMCTRL_PLATFORM_DEPTH_FORMAT] = SIMCTRL_FORMAT_DEPTH16;
     info[SIMCTRL_PLATFORM_DEPTH_PER_METRE] = static_cast<uint32_t>(SyntheticScene::kDepthScale);
@@ -157,6 +164,7 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
   bind_to_ddr(debug_socket);
   ddr_base_ = d.base;
   ddr_size_ = d.size.bytes;
+  if (s.camera.delivery == "memory") fill_frame_store(s);
 
   // The registered components the scenario enables, in their list's order.
   for (const auto& [component, make] :
@@ -195,6 +203,50 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
                                                          tracer, bus.port_bytes(port)));
     attach_master(traffic.back()->socket, t.port, t.name);
   }
+}
+
+void Platform::fill_frame_store(const Scenario& s) {
+  const CameraConfig& cam = s.camera;
+  uint64_t frames = s.run.frames;
+  const std::optional<uint64_t> available = camera.source_frames();
+  if (available && (frames == 0 || *available < frames)) frames = *available;
+  std::string problem;
+  store_ = frame_store_layout(frames, cam.width, cam.height,
+                              uint64_t{SLAMVP_FIRMWARE_BASE} + SLAMVP_FIRMWARE_SIZE,
+                              ddr_base_ + ddr_size_, &problem);
+  if (!problem.empty())
+    throw std::runtime_error(s.source.where("camera.delivery") +
+                             ": camera.delivery: memory: " + problem);
+  HostMemory& storage = ddr_storage();
+  truth.keep_frames(true);  // a bounded number of frames: the store's
+  camera.fill_store(frames, [&](uint64_t n, const cv::Mat& grey) {
+    for (int y = 0; y < grey.rows; ++y)
+      storage.write(store_.address(n) + static_cast<uint64_t>(y) * store_.line_stride - ddr_base_,
+                    grey.ptr<uint8_t>(y), static_cast<size_t>(grey.cols));
+  });
+  mm2s_video_ = std::make_unique<Mm2sVideo>();
+  Mm2sVideo& v = *mm2s_video_;
+  v.width = static_cast<uint32_t>(cam.width);
+  v.height = static_cast<uint32_t>(cam.height);
+  v.h_total = static_cast<uint32_t>(cam.h_total);
+  v.v_total = static_cast<uint32_t>(cam.v_total);
+  v.pixel_clock = cam.pclk_hz;
+  v.frame_of = [this](uint32_t address) { return store_.frame_at(address); };
+  v.on_start = [this](uint64_t frame, const sc_core::sc_time& t) {
+    camera.stream_started(frame, t);
+  };
+  v.on_end = [this](uint64_t frame, const sc_core::sc_time& t) {
+    camera.stream_read_out(frame, t);
+  };
+}
+
+void Platform::subscribe_to_camera(VideoSink& sink) {
+  if (!mm2s_video_) {
+    camera.subscribe(sink);
+    return;
+  }
+  // Validated: camera.delivery: memory has the VDMA, built first.
+  component<Vdma>("vdma")->subscribe_mm2s(sink);
 }
 
 void Platform::attach_master(tlm::tlm_initiator_socket<>& socket, const std::string& port,
@@ -266,7 +318,7 @@ void Platform::build_cpu(const Scenario& s, bool console) {
         (s.software.mapping.hoofr_match == "sw" ? SIMCTRL_MAPPING_HOOFR_MATCH_SW : 0u);
     simctrl = std::make_unique<SimControl>(
         "simctrl", services_, mapping, software_parameters(s),
-        platform_information(s, device("depth_vdma") != nullptr, camera.intrinsics()));
+        platform_information(s, device("depth_vdma") != nullptr, camera.intrinsics(), store_));
     // With a vision IP and a firmware, a frame is done when the firmware has processed it.
     FirmwareReports::Hoofr hoofr_reports;
     hoofr_reports.enabled = device("hoofr_extract") || device("hoofr_match");

@@ -20,6 +20,7 @@
 #include "vp/bus/protocol_checker.h"
 #include "vp/bus/router.h"
 #include "vp/camera/camera.h"
+#include "vp/camera/frame_store.h"
 #include "vp/cpu/cortex_a9.h"
 #include "vp/kernel/frame_table.h"
 #include "vp/kernel/stats.h"
@@ -32,6 +33,7 @@
 #include "vp/periph/timer/global_timer.h"
 #include "vp/periph/tracemark/tracemark.h"
 #include "vp/periph/uart/uart.h"
+#include "vp/periph/vdma/vdma.h"
 #include "vp/scenario/scenario.h"
 #include "vp/traffic/traffic_generator.h"
 
@@ -91,8 +93,12 @@ class Platform : public sc_core::sc_module, private PlatformContext {
   // PlatformContext: what a component's factory may use.
   const Services& services() const override { return services_; }
   const Scenario& scenario() const override { return scenario_; }
-  void subscribe_to_camera(VideoSink& sink) override { camera.subscribe(sink); }
+  // With camera.delivery: memory, the VDMA's read channel is the stream.
+  void subscribe_to_camera(VideoSink& sink) override;
   void subscribe_to_camera_depth(VideoSink& sink) override { camera.subscribe_depth(sink); }
+  const Mm2sVideo* memory_video() const override { return mm2s_video_.get(); }
+  // camera.delivery: memory: the frames into the store at the top of the DDR.
+  void fill_frame_store(const Scenario& s);
   void attach_master(tlm::tlm_initiator_socket<>& socket, const std::string& port,
                      const std::string& master) override;
   unsigned port_bytes(const std::string& port) const override;
@@ -116,6 +122,8 @@ class Platform : public sc_core::sc_module, private PlatformContext {
   std::vector<SymbolDump> dumps_;
   uint64_t ddr_base_ = 0, ddr_size_ = 0;
   std::filesystem::path output_dir_;
+  FrameStoreLayout store_;  // frames 0 without camera.delivery: memory
+  std::unique_ptr<Mm2sVideo> mm2s_video_;
 };
 
 }  // namespace vp

@@ -21,7 +21,14 @@
  * the results are of and predicts on to it, or with drop_late_frames false
  * ends the run. On the CPU it searches every frame in order from the VDMA's
  * ring, or with drop_late_frames the newest, and ends the run when a frame
- * is overwritten while it is searched. */
+ * is overwritten while it is searched.
+ *
+ * Frames from memory (camera.delivery: memory, the platform's frame store):
+ * no live camera; the firmware sends each stored frame through the VDMA's
+ * read channel to the IPs once the previous one is processed and the
+ * correlator armed, so no frame is ever late; on the CPU the search reads the
+ * stored frame while the IP streams it. The run ends after the store's last
+ * frame. */
 #include <new>
 
 extern "C" {
@@ -202,18 +209,40 @@ int main() {
   irq_enable();
 
   const uint32_t line_bytes = camera.width * camera.bytes_per_pixel;
+  const struct platform_frame_store store = platform_frame_store();
+  const bool from_memory = store.frames > 0;
+  const uint32_t stride = from_memory ? store.line_stride : line_bytes;
   static uint32_t buffers[kMaxBuffers];
-  for (unsigned i = 0; i < frame_buffers; ++i)
+  for (unsigned i = 0; !from_memory && i < frame_buffers; ++i)
     buffers[i] = platform_alloc(line_bytes * camera.height, 4096, "a frame buffer");
+  // Where frame f's pixels are: the store's frame, or its buffer in the VDMA's ring.
+  auto frame_pixels = [&](unsigned f) {
+    return reinterpret_cast<const uint8_t*>(static_cast<uintptr_t>(
+        from_memory ? store.base + f * store.frame_stride : buffers[f % frame_buffers]));
+  };
+  // From memory: frame f out to the IPs through the VDMA's read channel.
+  auto send_frame = [&](unsigned f) {
+    if (vdma_mm2s_send(store.base + f * store.frame_stride, line_bytes, camera.height, stride, 0) !=
+        0) {
+      printf("slam_ekf: frame %u: the VDMA's read channel is still sending a frame\n", f);
+      return false;
+    }
+    return true;
+  };
   list_ring = frame_buffers;
   for (unsigned b = 0; b < list_ring; ++b) {
     lists[b] = platform_alloc(capacity * FAST_BRIEF_RECORD_BYTES, 64, "a feature list");
     list_frame[b] = 0xFFFFFFFFu;
   }
-  const vdma_s2mm_config capture = {
-      buffers, frame_buffers, line_bytes, camera.height, line_bytes, 1, 1, 1};
-  capture_start_frames(&capture);
+  if (from_memory) {
+    vdma_reset();
+  } else {
+    const vdma_s2mm_config capture = {
+        buffers, frame_buffers, line_bytes, camera.height, line_bytes, 1, 1, 1};
+    capture_start_frames(&capture);
+  }
   CAPTURE_START_LISTS(lists[0], capacity, &config, 0);
+  if (from_memory && !send_frame(0)) return 1;
 
   int armed = 0;          // correlator armings, each ending in a DONE interrupt
   unsigned frame = 0;     // the frame being processed
@@ -230,7 +259,9 @@ int main() {
       wait_for_interrupt_count(&correlations_done, armed, kWakeups);
       frame = correlator_frame();
     } else {
-      wait_for_interrupt_count(&vdma_frames, static_cast<int>(planned) + 1, kWakeups);
+      // From memory the frame is there already; from the camera, in the ring once written.
+      if (!from_memory)
+        wait_for_interrupt_count(&vdma_frames, static_cast<int>(planned) + 1, kWakeups);
       frame = planned;
       if (drop_late && vdma_frames - 1 > static_cast<int>(planned))
         frame = static_cast<unsigned>(vdma_frames) - 1;
@@ -255,9 +286,7 @@ int main() {
         for (int i = 0; i < slam.landmarks(); ++i) correlator_result(i, &results[i]);
       } else {
         trace_begin(kCorrelate, "correlate (CPU)");
-        correlator_sw_search(reinterpret_cast<const uint8_t*>(
-                                 static_cast<uintptr_t>(buffers[frame % frame_buffers])),
-                             camera.width, camera.height, line_bytes, slots,
+        correlator_sw_search(frame_pixels(frame), camera.width, camera.height, stride, slots,
                              static_cast<unsigned>(slam.landmarks()), results);
         if (vdma_frames > static_cast<int>(frame + frame_buffers - 1)) {
           printf("slam_ekf: frame %u was overwritten while it was searched (%u frame buffers)\n",
@@ -321,6 +350,8 @@ int main() {
       ++armed;
     }
     trace_end(kSearchSetup);
+    const bool last_stored = from_memory && frame + 1 >= store.frames;
+    if (from_memory && !last_stored && !send_frame(frame + 1)) return 1;
 
     trace_begin(kReport, "report");
     unsigned rows = 0;
@@ -355,5 +386,9 @@ int main() {
         result.update_refused ? ", update refused" : "");
     reported = frame + 1;
     planned = frame + 1;
+    if (last_stored) {
+      printf("slam_ekf: the frame store's %u frames are done\n", store.frames);
+      return 0;
+    }
   }
 }

@@ -83,7 +83,7 @@
  * camera's geometry as the VDMA receives it (no firmware has an image size
  * of its own) and the DDR the firmware may use for its buffers (above its
  * own image, SLAMVP_FIRMWARE_BASE/SIZE, to the end of the DDR). */
-#define SIMCTRL_PLATFORM(n) (0x140u + 4u * (n)) /* up to 16: PARAM may grow to 64 */
+#define SIMCTRL_PLATFORM(n) (0x140u + 4u * (n)) /* PARAM may grow to 64 */
 #define SIMCTRL_PLATFORM_CAMERA_WIDTH 0u        /* active pixels per line */
 #define SIMCTRL_PLATFORM_CAMERA_HEIGHT 1u       /* active lines per frame */
 #define SIMCTRL_PLATFORM_CAMERA_FORMAT 2u       /* SIMCTRL_FORMAT_* */
@@ -97,7 +97,14 @@
 #define SIMCTRL_PLATFORM_FY_LO 10u
 #define SIMCTRL_PLATFORM_CX_LO 12u
 #define SIMCTRL_PLATFORM_CY_LO 14u
-#define SIMCTRL_PLATFORMS 16u
+/* camera.delivery: memory, the frame store (all 0 with a live camera):
+ * frame n at STORE_BASE + n * STORE_FRAME_STRIDE, line y of it STORE_LINE_STRIDE
+ * further on; the buffer memory (BUFFER_BASE/SIZE) ends below it. */
+#define SIMCTRL_PLATFORM_STORE_BASE 16u
+#define SIMCTRL_PLATFORM_STORE_FRAMES 17u
+#define SIMCTRL_PLATFORM_STORE_LINE_STRIDE 18u
+#define SIMCTRL_PLATFORM_STORE_FRAME_STRIDE 19u
+#define SIMCTRL_PLATFORMS 20u
 #define SIMCTRL_FORMAT_GREY8 1u   /* one byte per pixel */
 #define SIMCTRL_FORMAT_DEPTH16 2u /* 16-bit little-endian depth, 0: no measurement */
 
@@ -134,7 +141,7 @@
   R(PARAM, SIMCTRL_PARAM(0), SIMCTRL_PARAMS, 4, RO, 0, 0,                                      \
     "software.track, .hoofr, .frontend and .slam, SIMCTRL_PARAM_* order")                      \
   R(PLATFORM, SIMCTRL_PLATFORM(0), SIMCTRL_PLATFORMS, 4, RO, 0, 0,                             \
-    "camera geometry and model, buffer memory, SIMCTRL_PLATFORM_* order")
+    "camera geometry and model, buffer memory, frame store, SIMCTRL_PLATFORM_* order")
 
 typedef char
     simctrl_params_below_platform[SIMCTRL_PARAM(SIMCTRL_PARAMS) <= SIMCTRL_PLATFORM(0) ? 1 : -1];
@@ -160,17 +167,18 @@ struct simctrl_match { /* 12 bytes: one query's match (0xFFFF: none) */
   uint8_t accepted;    /* 1: passed the threshold and the ratio test */
   uint8_t reserved;
 };
-#define SIMCTRL_POSE_LOST 1u       /* no pose for the frame: the last one held */
-#define SIMCTRL_POSE_KEYFRAME 2u   /* the frame became the keyframe */
-#define SIMCTRL_POSE_SCALE_FREE 4u /* monocular: the map's own scale (the truth aligns by Sim(3)) \
-                                    */
-struct simctrl_pose {              /* 112 bytes: a frame's camera-to-world pose */
-  uint32_t frame;                  /* camera frame */
-  uint32_t flags;                  /* SIMCTRL_POSE_* */
-  uint32_t correspondences;        /* matches with keyframe depth */
-  uint32_t inliers;                /* of them, explained by the pose */
-  double rotation[9];              /* row-major: p_world = R p_camera + t */
-  double translation[3];           /* metres */
+#define SIMCTRL_POSE_LOST 1u     /* no pose for the frame: the last one held */
+#define SIMCTRL_POSE_KEYFRAME 2u /* the frame became the keyframe */
+#define SIMCTRL_POSE_SCALE_FREE                                                            \
+  4u                        /* monocular: the map's own scale (the truth aligns by Sim(3)) \
+                             */
+struct simctrl_pose {       /* 112 bytes: a frame's camera-to-world pose */
+  uint32_t frame;           /* camera frame */
+  uint32_t flags;           /* SIMCTRL_POSE_* */
+  uint32_t correspondences; /* matches with keyframe depth */
+  uint32_t inliers;         /* of them, explained by the pose */
+  double rotation[9];       /* row-major: p_world = R p_camera + t */
+  double translation[3];    /* metres */
 };
 
 #endif

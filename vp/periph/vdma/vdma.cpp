@@ -15,7 +15,7 @@ constexpr RegisterInfo kRegisters[] = {VDMA_REGISTERS(SLAMVP_REGISTER)};
 }  // namespace
 
 Vdma::Vdma(sc_core::sc_module_name name, const Services& services, const VdmaConfig& config,
-           unsigned bus_bytes)
+           unsigned bus_bytes, const Mm2sVideo* mm2s)
     : Device(name, services, kRegisters),
       master(services, basename(), bus_bytes, config.outstanding, config.max_burst_beats),
       config_(config),
@@ -25,10 +25,18 @@ Vdma::Vdma(sc_core::sc_module_name name, const Services& services, const VdmaCon
       vsize_(regs_.at(VDMA_S2MM_VSIZE)),
       hsize_(regs_.at(VDMA_S2MM_HSIZE)),
       stride_(regs_.at(VDMA_S2MM_FRMDLY_STRIDE)),
-      vdma_column_(frames_.add_time_column("t_" + std::string(basename()) + "_ns", true)),
+      vdma_column_(mm2s ? -1
+                        : frames_.add_time_column("t_" + std::string(basename()) + "_ns", true)),
       dropped_lines_(stats_.counter(stat("dropped_lines"))),
       frames_counter_(stats_.counter(stat("frames"))),
-      track_(track("frames")) {
+      track_(track("frames")),
+      mm2s_cr_(regs_.at(VDMA_MM2S_CR)),
+      mm2s_sr_(regs_.at(VDMA_MM2S_SR)),
+      mm2s_frmstore_(regs_.at(VDMA_MM2S_FRMSTORE)),
+      mm2s_vsize_(regs_.at(VDMA_MM2S_VSIZE)),
+      mm2s_hsize_(regs_.at(VDMA_MM2S_HSIZE)),
+      mm2s_stride_(regs_.at(VDMA_MM2S_FRMDLY_STRIDE)) {
+  add_interrupt_output(irq_mm2s);
   stats_.value(stat("stall_ns"), [this] { return static_cast<double>(stall_ps_) * 1e-3; });
   stats_.value(stat("max_line_buffer_bytes"), [this] { return max_fifo_; });
   stats_.value(stat("status"), [this] { return static_cast<uint64_t>(status()); });
@@ -56,6 +64,18 @@ Vdma::Vdma(sc_core::sc_module_name name, const Services& services, const VdmaCon
   SC_HAS_PROCESS(Vdma);
   SC_THREAD(writer);
   SC_THREAD(completions);
+  mm2s_control();
+  SC_THREAD(mm2s_reader);
+  if (!mm2s) return;
+  video_ = *mm2s;
+  video_clock_.emplace(std::string(this->name()) + ".video_clock", mm2s->pixel_clock);
+  mm2s_frames_counter_ = &stats_.counter(stat("mm2s_frames"));
+  stats_.value(stat("mm2s_min_lead_ns"), [this] {
+    return mm2s_min_lead_ps_ == UINT64_MAX ? 0.0 : static_cast<double>(mm2s_min_lead_ps_) * 1e-3;
+  });
+  stats_.value(stat("mm2s_status"), [this] { return static_cast<uint64_t>(mm2s_status()); });
+  mm2s_track_ = track("mm2s");
+  SC_THREAD(mm2s_video);
 }
 
 std::optional<uint64_t> Vdma::buffer_of(uint64_t camera_frame) const {
@@ -83,6 +103,9 @@ uint32_t Vdma::park_ref() const {
 
 void Vdma::reset() {
   regs_.reset();
+  mm2s_started_ = false;
+  mm2s_first_frame_ = true;
+  mm2s_frames_to_irq_ = 1;
   started_ = false;
   in_frame_ = false;
   first_frame_ = true;
@@ -277,9 +300,12 @@ namespace vp {
 
 std::unique_ptr<Device> make_vdma(PlatformContext& platform, const config::ComponentConfig& c) {
   const VdmaConfig& config = config_of<VdmaConfig>(c);
-  auto vdma =
-      std::make_unique<Vdma>("vdma", platform.services(), config, platform.port_bytes(config.port));
-  platform.subscribe_to_camera(*vdma);
+  // With camera.delivery: memory the read channel streams the stored frames
+  // and the write channel has no input; else the camera's stream comes in.
+  const Mm2sVideo* video = platform.memory_video();
+  auto vdma = std::make_unique<Vdma>("vdma", platform.services(), config,
+                                     platform.port_bytes(config.port), video);
+  if (!video) platform.subscribe_to_camera(*vdma);
   platform.attach_master(vdma->master.socket, config.port, "vdma");
   return vdma;
 }

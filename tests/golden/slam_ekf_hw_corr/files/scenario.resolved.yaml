@@ -181,6 +181,7 @@ camera:  # the camera's video timing
   start: 1 ms  # time of the first pixel of frame 0
   mode: "line"  # line: a stream transaction per active line, carrying each pixel's time; pixel: one per pixel clock (slow; proves line mode exact)
   format: "grey8"  # pixel format: 8-bit grey
+  delivery: "sensor"  # sensor: the camera streams each frame live at pclk_hz, at fps; memory: the frames are put in DDR before the run (the frame store) and the VDMA's read channel streams each frame the firmware sends, at pclk_hz (the PL clock), in h_total x v_total clocks; fps is then the recording's rate (its timestamps)
   source:  # where the images come from
     kind: "synthetic"  # synthetic: a rendered 3-D room with exact ground truth; folder: images in name order; tum, euroc, kitti: those data sets' layouts, with their ground truth
     path: ~  # the folder or data-set root (relative to the scenario file)

@@ -115,9 +115,9 @@ std::string run_until_error(double until_us = 50) {
 }  // namespace
 
 TEST(VdmaMm2s, SendsTheStoredFrameAtThePlClockWithTheVideoTiming) {
-  // 80 MHz: 12.5 ns a clock, 80 clocks a line. Every line's read goes out at
-  // 0 (a 64-byte burst each, 8 outstanding, a 4 KiB line buffer) and is
-  // answered at 10 ns, so the frame starts at the first edge after: edge 1,
+  // 80 MHz: 12.5 ns a clock, 80 clocks a line. Line 0's read (a 64-byte
+  // burst, a 4 KiB line buffer) goes out at 0 and is answered at 10 ns, so
+  // the frame starts at the first edge after: edge 1,
   // 12.5 ns; line y at edge 1 + 80y; its last pixel out at edge
   // 1 + 7 * 80 + 64 = 625, 7812.5 ns: the end, the interrupt.
   Bench b(80, 80'000'000, 4096);
@@ -149,8 +149,10 @@ TEST(VdmaMm2s, SendsTheStoredFrameAtThePlClockWithTheVideoTiming) {
   EXPECT_TRUE(sr & VDMA_SR_FRMCNT_IRQ);
   EXPECT_EQ(sr & VDMA_SR_ERROR_BITS, 0u);
   EXPECT_EQ(b.cpu.read(VDMA_MM2S_CR) & VDMA_CR_RS, 0u);
-  // The least margin: line 0, whole at 10 ns, out at 12.5 ns.
-  EXPECT_DOUBLE_EQ(b.shared.stats.to_json()["vdma"]["mm2s_min_lead_ns"].get<double>(), 2.5);
+  // The least margin of lines 1..7 (line 0 sets the start): the memory takes
+  // the next request with its answer to the last, so line y is whole at
+  // 10 (y + 1) ns; line 1 at 20 ns, out at 1012.5 ns.
+  EXPECT_DOUBLE_EQ(b.shared.stats.to_json()["vdma"]["mm2s_min_lead_ns"].get<double>(), 992.5);
   EXPECT_EQ(b.shared.stats.to_json()["vdma"]["mm2s_frames"].get<uint64_t>(), 1u);
 }
 
@@ -182,15 +184,18 @@ TEST(VdmaMm2s, BackToBackFramesAreAFramePeriodApartAndTheChannelRestarts) {
 // frame starts there. With room for one 64-byte line, line 1 is read only
 // when line 0's last pixel has gone out (edge 2 + 64 = 66, 330 ns) and is
 // whole at 340 ns, after its first pixel at edge 67 (335 ns): an underflow.
-// With two lines of room, line 1 is read at 0 and line k + 2 as line k
-// ends, 320 ns ahead of its first pixel.
+// With two lines of room, line 1 is read right after line 0 and line k + 2
+// as line k ends.
 TEST(VdmaMm2s, ALineBufferOfTwoLinesKeepsUpWithAFastVideoClock) {
   Bench b(65, 200'000'000, 128);
   b.send({frame_address(0)}, 1);
   EXPECT_EQ(run_until_error(), "no error");
   EXPECT_EQ(b.ends.size(), 1u);
-  EXPECT_EQ(b.starts.at(0).second, ns(10));  // whole at 10 ns, edge 2 exactly: no lead
-  EXPECT_DOUBLE_EQ(b.shared.stats.to_json()["vdma"]["mm2s_min_lead_ns"].get<double>(), 0.0);
+  EXPECT_EQ(b.starts.at(0).second, ns(10));  // whole at 10 ns, edge 2 exactly
+  // Line 1 whole at 20 ns (the memory takes one request at a time), out at
+  // 335 ns: 315 ns ahead, the least margin; line k + 2 whole 10 ns after line
+  // k's end (edge 66 + 65k), out 66 clocks after it: 320 ns ahead.
+  EXPECT_DOUBLE_EQ(b.shared.stats.to_json()["vdma"]["mm2s_min_lead_ns"].get<double>(), 315.0);
 }
 
 TEST(VdmaMm2s, ALineBufferOfOneLineUnderflowsAndTheRunEndsNamingTheLine) {

@@ -165,7 +165,8 @@ class Vdma : public Device, public VideoSink {
   uint64_t mm2s_next_start_edge_ = 0;  // a frame period after the previous frame's start
   std::vector<VideoSink*> mm2s_sinks_;
   Counter* mm2s_frames_counter_ = nullptr;
-  uint64_t mm2s_min_lead_ps_ = UINT64_MAX;  // least time a line was whole before its first pixel
+  uint64_t mm2s_min_lead_ps_ =
+      UINT64_MAX;  // least time a line (after the first) was whole before its first pixel
   TraceTrack mm2s_track_;
 };
 

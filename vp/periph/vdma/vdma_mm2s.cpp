@@ -168,7 +168,8 @@ void Vdma::mm2s_video() {
                                   format_duration(Duration{to_ps(at)}) + " (" +
                                   std::to_string(f->arrived[y]) + " of " + std::to_string(v.width) +
                                   " bytes read): the bus did not keep up with the video clock");
-      mm2s_min_lead_ps_ = std::min(mm2s_min_lead_ps_, to_ps(at - *f->ready[y]));
+      // The margin of the lines after the first (the first sets the frame's start).
+      if (y > 0) mm2s_min_lead_ps_ = std::min(mm2s_min_lead_ps_, to_ps(at - *f->ready[y]));
       VideoBeat beat;
       beat.frame = f->frame;
       beat.line = y;

@@ -25,6 +25,10 @@
 /* Not a need but a declaration: the app reports its poses
  * (SIMCTRL_REPORT_POSE), so the platform writes trajectory.tum and ate.json. */
 #define SLAMVP_REPORTS_POSES() SLAMVP_NEEDS_RECORD_("+poses")
+/* A declaration too: with camera.delivery: memory the app sends the frame
+ * store's frames itself (the VDMA's read channel); a firmware without it
+ * waits for a live camera, so the platform refuses that scenario. */
+#define SLAMVP_SENDS_STORED_FRAMES() SLAMVP_NEEDS_RECORD_("+frame_store")
 #define SLAMVP_NEEDS_WHEN(device, stage, value) SLAMVP_NEEDS_RECORD_(device " " stage "=" value)
 
 #endif

@@ -425,6 +425,29 @@ const BadCase kCases[] = {
      "9:13",
      "software.firmware",
      "track needs the fast_brief device, but ips.fast_brief.enabled is false"},
+    // Issue 18: frames from memory (camera.delivery: memory).
+    {"frames_from_memory_without_the_vdma",
+     "run:\n  frames: 1\ncamera:\n  delivery: memory\nsoftware:\n  firmware: slam_ekf\n",
+     {},
+     "4:13",
+     "camera.delivery",
+     "memory needs platform.vdma (its read channel streams the stored frames)"},
+    {"frames_from_memory_with_a_firmware_that_waits_for_a_camera",
+     "run:\n  frames: 1\nplatform:\n  vdma:\n    enabled: true\n  dma:\n    enabled: true\n"
+     "ips:\n  fast_brief:\n    enabled: true\ncamera:\n  delivery: memory\nsoftware:\n"
+     "  firmware: track\n  mapping:\n    correlate: sw\n",
+     {},
+     "12:13",
+     "camera.delivery",
+     "memory: firmware track does not send stored frames (SLAMVP_SENDS_STORED_FRAMES): it waits "
+     "for a live camera"},
+    {"frames_from_memory_that_do_not_fit",
+     "run:\n  frames: 2000\nplatform:\n  vdma:\n    enabled: true\ncamera:\n"
+     "  delivery: memory\nsoftware:\n  firmware: slam_ekf\n",
+     {},
+     "7:13",
+     "camera.delivery",
+     "memory: 2000 frames of 640x480 need 600000 KiB, the DDR above the firmware has 480 MiB"},
     {"firmware_for_another_machine",
      "run:\n  frames: 1\nsoftware:\n  firmware: /bin/true\n",
      {},

@@ -40,6 +40,10 @@ inline constexpr const char* kNeedsSection = ".slamvp.needs";
 // A record of that section that declares, rather than needs: the firmware
 // reports its poses (SLAMVP_REPORTS_POSES).
 inline constexpr const char* kReportsPoses = "+poses";
+// ... and that the firmware sends the frame store's frames through the
+// VDMA's read channel (SLAMVP_SENDS_STORED_FRAMES): camera.delivery: memory
+// needs one, since nothing else sends them.
+inline constexpr const char* kSendsStoredFrames = "+frame_store";
 
 // Throws std::runtime_error("PATH: what is wrong").
 ElfImage load_elf(const std::string& path, uint64_t ram_base, uint64_t ram_size);

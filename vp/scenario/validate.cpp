@@ -40,7 +40,7 @@ void check_firmware_needs(const Scenario& s, const ElfImage& image, const std::s
       {"hoofr_extract", s.software.mapping.hoofr_extract},
       {"hoofr_match", s.software.mapping.hoofr_match}};
   for (const std::string& need : image.needs) {
-    if (need == kReportsPoses) continue;  // a declaration, not a need
+    if (need == kReportsPoses || need == kSendsStoredFrames) continue;  // declarations
     const size_t space = need.find(' ');
     const std::string device = need.substr(0, space);
     std::string stage, value;
@@ -240,6 +240,8 @@ std::vector<std::string> Scenario::validate() const {
       p.add("camera.delivery",
             "memory streams the grey images only; platform.depth_vdma needs camera.delivery: "
             "sensor");
+    if (s.software.firmware.empty())
+      p.add("camera.delivery", "memory needs a software.firmware that sends the stored frames");
     if (s.run.frames == 0 && s.camera.source.kind == "synthetic")
       p.add("camera.delivery", "memory needs run.frames: the frames to put in memory");
     std::string problem;
@@ -295,6 +297,12 @@ std::vector<std::string> Scenario::validate() const {
     try {
       const ElfImage image = load_elf(path, ddr.base, ddr.size.bytes);
       check_firmware_needs(s, image, path, p);
+      if (cam.delivery == "memory" &&
+          std::find(image.needs.begin(), image.needs.end(), kSendsStoredFrames) ==
+              image.needs.end())
+        p.add("camera.delivery", "memory: firmware " + s.software.firmware +
+                                     " does not send stored frames (SLAMVP_SENDS_STORED_FRAMES): "
+                                     "it waits for a live camera");
       for (size_t i = 0; i < s.software.dump_symbols.size(); ++i) {
         const std::string problem =
             dump_symbol_problem(image, s.software.dump_symbols[i], path, ddr.base, ddr.size.bytes);

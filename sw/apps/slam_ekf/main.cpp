@@ -56,6 +56,7 @@ SLAMVP_NEEDS("fast_brief");
 SLAMVP_NEEDS("dma");
 SLAMVP_NEEDS_WHEN("correlator", "correlate", "hw");
 SLAMVP_REPORTS_POSES();
+SLAMVP_SENDS_STORED_FRAMES();
 
 namespace {
 

@@ -95,10 +95,8 @@ void Vdma::mm2s_reader() {
     f->pixels.assign(uint64_t{hsize} * vsize, 0);
     f->arrived.assign(vsize, 0);
     f->ready.assign(vsize, std::nullopt);
-    if (mm2s_frames_left_ > 0 && --mm2s_frames_left_ == 0) {
-      f->last = true;
+    if (mm2s_frames_left_ > 0 && --mm2s_frames_left_ == 0)
       mm2s_halt();  // FrameCntEn: this is the last frame; no more are read
-    }
     ++mm2s_sending_;
     mm2s_frames_.push_back(f);
     mm2s_line_.notify(sc_core::SC_ZERO_TIME);

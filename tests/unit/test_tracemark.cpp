@@ -15,7 +15,11 @@
 namespace {
 struct Bench : test::DeviceBench<vp::TraceMarker> {
   vp::TraceMarker& marker = device;
-  std::string path = (std::filesystem::temp_directory_path() / "slamvp-tracemark.json").string();
+  // One file per test: ctest runs the tests of this file side by side.
+  std::string path = (std::filesystem::temp_directory_path() /
+                      (std::string("slamvp-tracemark-") +
+                       ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".json"))
+                         .string();
   Bench() : DeviceBench("tracemark", "cpu") {
     shared.tracer.open(path, static_cast<uint32_t>(vp::TraceCategory::Firmware));
   }

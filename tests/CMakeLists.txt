@@ -85,6 +85,7 @@ slamvp_test_binary(slamvp_cli_tests cli
   support/process.cpp
   integration/test_bad_scenarios.cpp
   integration/test_run_outputs.cpp
+  integration/test_run_summary.cpp
   integration/test_cpu.cpp
   integration/test_cpu_eigen.cpp
 )

@@ -77,6 +77,7 @@ add_library(slamvp_core STATIC
   top/platform.cpp
   top/run_directory.cpp
   top/run.cpp
+  top/run_summary.cpp
 )
 pkg_check_modules(Unicorn REQUIRED IMPORTED_TARGET unicorn)
 target_link_libraries(slamvp_core PUBLIC slamvp_scenario slamvp_systemc nlohmann_json::nlohmann_json PkgConfig::Unicorn ${OpenCV_LIBS} Eigen3::Eigen

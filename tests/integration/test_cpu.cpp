@@ -97,5 +97,7 @@ TEST(Cpu, ConsoleFlagEchoesTheUartOnStdout) {
   const auto r = test::run_process(
       {SLAMVP_BINARY, "run", kScenarios + "cpu_hello.yaml", "--out", dir + "/run", "--console"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.out, "hello from the Cortex-A9\nrun directory: " + dir + "/run\n");
+  // The UART's line, then the directory and the summary.
+  EXPECT_EQ(r.out.rfind("hello from the Cortex-A9\nrun directory: " + dir + "/run\nrun ", 0), 0u)
+      << r.out;
 }

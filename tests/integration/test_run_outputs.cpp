@@ -42,7 +42,10 @@ TEST(RunOutputs, DefaultRunWritesEveryFileAndPrintsItsDirectory) {
   const std::string dir = test::fresh_directory("run-default");
   const auto r = run_default(dir + "/run");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.out, "run directory: " + dir + "/run\n");
+  // The directory first, then the summary (tests/integration/test_run_summary.cpp).
+  EXPECT_EQ(r.out.rfind("run directory: " + dir + "/run\nrun            platform_traffic: ok", 0),
+            0u)
+      << r.out;
   EXPECT_TRUE(r.err.empty()) << "stderr is not a terminal, so no progress line: " << r.err;
   for (const char* f : kRunFiles) EXPECT_TRUE(fs::is_regular_file(dir + "/run/" + f)) << f;
   EXPECT_FALSE(fs::exists(dir + "/run.partial"));
@@ -56,8 +59,8 @@ TEST(RunOutputs, WithoutOutANewNumberedDirectoryUnderRuns) {
       test::run_process({SLAMVP_BINARY, "run", kDefault, "--set", "run.frames=1"}, dir);
   ASSERT_EQ(first.exit_code, 0) << first.err;
   ASSERT_EQ(second.exit_code, 0) << second.err;
-  EXPECT_EQ(first.out, "run directory: runs/platform_traffic-001\n");
-  EXPECT_EQ(second.out, "run directory: runs/platform_traffic-002\n");
+  EXPECT_EQ(first.out.rfind("run directory: runs/platform_traffic-001\n", 0), 0u) << first.out;
+  EXPECT_EQ(second.out.rfind("run directory: runs/platform_traffic-002\n", 0), 0u) << second.out;
   EXPECT_TRUE(fs::is_regular_file(dir + "/runs/platform_traffic-002/metrics.json"));
 }
 

@@ -123,6 +123,7 @@ nlohmann::json FrameTable::summary() const {
   nlohmann::json j;
   j["count"] = done_count_;
   j["started"] = rows_.size();
+  j["skipped"] = skipped_count_;
   if (done_count_ >= 2 && *last_done > *first_done) {
     j["fps"] = static_cast<double>(done_count_ - 1) /
                (static_cast<double>(*last_done - *first_done) * 1e-12);

@@ -13,6 +13,7 @@
 
 #include "platform.h"
 #include "run_directory.h"
+#include "run_summary.h"
 #include "vp/kernel/clock.h"
 #include "vp/kernel/frame_table.h"
 #include "vp/kernel/report.h"
@@ -120,6 +121,7 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   std::unique_ptr<Platform> platform;
   ProgressLine progress(options.progress && !options.quiet);
   std::string end_reason;
+  nlohmann::json metrics;  // as metrics.json has them, for the summary
 
   auto write_outputs = [&](const std::string& status) {
     const sc_core::sc_time now = sc_core::sc_time_stamp();
@@ -144,6 +146,7 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
              ? nlohmann::json(static_cast<double>(platform->cpu->instructions()) / wall / 1e6)
              : nlohmann::json(nullptr)}};
     write_text_file(dir->file("metrics.json"), m.dump(2) + "\n");
+    metrics = m;
     write_text_file(dir->file("frames.csv"),
                     frames ? frames->csv() : "frame,t_start_ns,t_end_ns\n");
     // The firmware's UART output (empty without a CPU).
@@ -222,6 +225,7 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
     return kExitRunFailed;
   }
   std::cout << "run directory: " << dir->final_path().string() << std::endl;
+  if (!options.quiet) std::cout << format_run_summary(metrics) << std::flush;
   return kExitOk;
 }
 

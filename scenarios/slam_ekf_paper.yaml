@@ -21,6 +21,7 @@ platform:
     enabled: true
     port: hp2
     scatter_gather: false
+    clock: 80 MHz  # the PL clock too: the corner lists' stream into DDR
 ips:
   fast_brief:
     enabled: true

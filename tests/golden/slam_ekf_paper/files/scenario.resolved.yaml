@@ -129,7 +129,7 @@ platform:  # processor, bus and memory
   dma:  # the AXI DMA: memory to stream and stream to memory
     enabled: true  # put the AXI DMA in the platform
     port: "hp2"  # the bus port (platform.bus.ports.N.name) its AXI master drives
-    clock: 100 MHz  # the DMA's clock: stream beats and the delay timer
+    clock: 80 MHz  # the DMA's clock: stream beats and the delay timer
     stream_bytes: 4  # AXI4-Stream data width, bytes per clock
     max_burst_beats: 16  # longest burst, in data beats
     outstanding: 4  # transactions in flight at most

@@ -269,6 +269,15 @@ TEST(SlamEkfPaper, FramesFromMemoryStreamAtThePlClockAndBothCorrelationsAgree) {
                           {"run.frames=30", "software.mapping.correlate=" + correlate});
     });
   };
+  // The stream's timing from the scenario's parameters: the PL clock and the
+  // video geometry (slam_ekf_paper.yaml's camera section).
+  const vp::Scenario paper = vp::config::load_scenario(scenario_file("slam_ekf_paper"));
+  const double clock_ns = 1e9 / static_cast<double>(paper.camera.pclk_hz.hz);
+  const double stream_ns =
+      static_cast<double>((paper.camera.height - 1) * paper.camera.h_total + paper.camera.width) *
+      clock_ns;
+  const double frame_period_ns =
+      static_cast<double>(paper.camera.h_total * paper.camera.v_total) * clock_ns;
   auto sw_run = run("sw"), hw_run = run("hw");
   const RunResult sw = sw_run.get(), hw = hw_run.get();
   double fps[2] = {0, 0};
@@ -284,9 +293,9 @@ TEST(SlamEkfPaper, FramesFromMemoryStreamAtThePlClockAndBothCorrelationsAgree) {
       EXPECT_EQ(frames.cell(i, "processed"), "1");
       const double start = std::stod(frames.cell(i, "t_start_ns"));
       const double end = std::stod(frames.cell(i, "t_end_ns"));
-      EXPECT_DOUBLE_EQ(end - start, 4798000.0);
-      EXPECT_DOUBLE_EQ(std::fmod(start, 12.5), 0.0);
-      EXPECT_GE(start - previous_start, 5250000.0);
+      EXPECT_NEAR(end - start, stream_ns, 1e-3);  // 4,798,000 ns
+      EXPECT_NEAR(std::fmod(start, clock_ns), 0.0, 1e-3);
+      EXPECT_GE(start - previous_start, frame_period_ns - 1e-3);  // 5.25 ms
       if (i > 0) {
         EXPECT_GT(start, std::stod(frames.cell(i - 1, "t_features_ns")));
       }

@@ -26,6 +26,10 @@ PACKAGES="
   libstdc++-arm-none-eabi-newlib
   libeigen3-dev
   python3
+  python3-matplotlib
+  parallel
+  slurm-wlm
+  munge
 "
 if [ "${1:-}" = "fuzz" ]; then
   PACKAGES="$PACKAGES clang-14 libclang-rt-14-dev"

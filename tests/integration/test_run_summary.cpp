@@ -8,9 +8,9 @@
 #include <cmath>
 #include <filesystem>
 #include <future>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -54,16 +54,36 @@ void expect_printed(const std::string& printed, double value, int decimals,
       << what << ": printed " << printed << ", metrics.json " << value;
 }
 
+// The fields `{}` of `pattern` in `text`: the literal text before the first
+// field is searched for (an empty one anchors at the start), each field runs to
+// the next literal, the last to the end of its word. No std::regex: GCC 12's
+// <regex> trips -Werror=maybe-uninitialized in the sanitizer build.
 std::vector<std::string> match(const std::string& text, const std::string& pattern) {
-  std::smatch m;
-  const std::regex re(pattern);
-  if (!std::regex_search(text, m, re)) {
+  std::vector<std::string> literals;
+  for (size_t from = 0;;) {
+    const size_t hole = pattern.find("{}", from);
+    literals.push_back(pattern.substr(from, hole == std::string::npos ? hole : hole - from));
+    if (hole == std::string::npos) break;
+    from = hole + 2;
+  }
+  std::vector<std::string> fields;
+  size_t pos = literals[0].empty() ? 0 : text.find(literals[0]);
+  bool ok = pos != std::string::npos;
+  if (ok) pos += literals[0].size();
+  for (size_t i = 1; ok && i < literals.size(); ++i) {
+    const size_t end = literals[i].empty() ? std::min(text.find(' ', pos), text.size())
+                                           : text.find(literals[i], pos);
+    ok = end != std::string::npos && end > pos;
+    if (ok) {
+      fields.push_back(text.substr(pos, end - pos));
+      pos = end + literals[i].size();
+    }
+  }
+  if (!ok) {
     ADD_FAILURE() << "'" << text << "' does not match " << pattern;
     return std::vector<std::string>(10, "0");
   }
-  std::vector<std::string> groups;
-  for (size_t i = 1; i < m.size(); ++i) groups.push_back(m[i].matched ? m[i].str() : "");
-  return groups;
+  return fields;
 }
 
 void expect_summary_agrees(const std::string& out, const json& m) {
@@ -73,26 +93,24 @@ void expect_summary_agrees(const std::string& out, const json& m) {
       << lines["run"][0];
   const json& f = m["frames"];
   {
-    const auto g = match(lines.at("frames")[0],
-                         R"((\d+) done, (\d+) skipped of (\d+) started(?:; ([0-9.]+) fps)?)");
+    const auto g = match(lines.at("frames")[0], "{} done, {} skipped of {} started");
     EXPECT_EQ(std::stoull(g[0]), f["count"].get<uint64_t>());
     EXPECT_EQ(std::stoull(g[1]), f["skipped"].get<uint64_t>());
     EXPECT_EQ(std::stoull(g[2]), f["started"].get<uint64_t>());
-    EXPECT_EQ(g[3].empty(), f["fps"].is_null());
-    if (!g[3].empty()) expect_printed(g[3], f["fps"], 3, "fps");
+    const bool fps_printed = lines.at("frames")[0].find(" fps") != std::string::npos;
+    EXPECT_EQ(fps_printed, !f["fps"].is_null());
+    if (fps_printed) expect_printed(match(lines["frames"][0], "; {} fps")[0], f["fps"], 3, "fps");
   }
   EXPECT_EQ(lines.count("latency") == 1, !f["latency_ms"]["p50"].is_null());
   if (lines.count("latency")) {
-    const auto g =
-        match(lines["latency"][0], R"(p50 ([0-9.]+) ms, p99 ([0-9.]+) ms, max ([0-9.]+))");
+    const auto g = match(lines["latency"][0], "p50 {} ms, p99 {} ms, max {} ms");
     expect_printed(g[0], at(f, {"latency_ms", "p50"}), 3, "latency p50");
     expect_printed(g[1], at(f, {"latency_ms", "p99"}), 3, "latency p99");
     expect_printed(g[2], at(f, {"latency_ms", "max"}), 3, "latency max");
   }
   EXPECT_EQ(lines.count("period") == 1, !f["period_ms"]["mean"].is_null());
   if (lines.count("period")) {
-    const auto g =
-        match(lines["period"][0], R"(mean ([0-9.]+) ms, std ([0-9.]+) ms, p99 ([0-9.]+))");
+    const auto g = match(lines["period"][0], "mean {} ms, std {} ms, p99 {} ms");
     expect_printed(g[0], at(f, {"period_ms", "mean"}), 3, "period mean");
     expect_printed(g[1], at(f, {"period_ms", "std"}), 3, "period std");
     expect_printed(g[2], at(f, {"period_ms", "p99"}), 3, "period p99");
@@ -101,21 +119,21 @@ void expect_summary_agrees(const std::string& out, const json& m) {
       m.contains("slam") && m["slam"].contains("ate_m") && !m["slam"]["ate_m"].is_null();
   EXPECT_EQ(lines.count("ate") == 1, ate);
   if (ate) {
-    const auto g = match(lines["ate"][0], R"(rmse ([0-9.]+) mm)");
+    const auto g = match(lines["ate"][0], "rmse {} mm");
     expect_printed(g[0], at(m, {"slam", "ate_m", "rmse"}) * 1e3, 3, "ate rmse");
   }
   EXPECT_EQ(lines.count("cpu") == 1, m.contains("cpu") && m["cpu"].contains("idle_fraction"));
   if (lines.count("cpu")) {
-    const auto g = match(lines["cpu"][0], R"(busy ([0-9.]+) %, ([0-9.]+) M instructions)");
+    const auto g = match(lines["cpu"][0], "busy {} %, {} M instructions");
     expect_printed(g[0], (1 - at(m, {"cpu", "idle_fraction"})) * 100, 2, "cpu busy");
     expect_printed(g[1], at(m, {"cpu", "instructions"}) * 1e-6, 3, "instructions");
   }
   {
-    const auto g = match(lines.at("ddr")[0], R"(([0-9.]+) MB/s, ([0-9.]+) % busy)");
+    const auto g = match(lines.at("ddr")[0], "{} MB/s, {} % busy");
     expect_printed(g[0], at(m, {"ddr", "bandwidth_MBps"}), 3, "ddr MB/s");
     expect_printed(g[1], at(m, {"ddr", "utilization"}) * 100, 2, "ddr busy");
     if (m["ddr"].contains("row_hit_rate") && !m["ddr"]["row_hit_rate"].is_null()) {
-      const auto h = match(lines["ddr"][0], R"(row hits ([0-9.]+) %)");
+      const auto h = match(lines["ddr"][0], "row hits {} %");
       expect_printed(h[0], at(m, {"ddr", "row_hit_rate"}) * 100, 2, "row hits");
     }
   }
@@ -124,7 +142,11 @@ void expect_summary_agrees(const std::string& out, const json& m) {
   ASSERT_EQ(bus.size(), m["bus"]["ports"].size() + 1);
   size_t row = 1;
   for (const auto& [name, p] : m["bus"]["ports"].items()) {
-    const auto g = match(bus[row++], R"(^(\S+)\s+([0-9.]+)\s+([0-9.]+)$)");
+    // A port's row: its name, busy % and MB/s, three words.
+    std::istringstream words(bus[row++]);
+    std::vector<std::string> g(std::istream_iterator<std::string>(words),
+                               std::istream_iterator<std::string>{});
+    ASSERT_EQ(g.size(), 3u) << words.str();
     EXPECT_EQ(g[0], name);
     expect_printed(g[1], at(p, {"utilization"}) * 100, 2, name + " busy");
     expect_printed(g[2], at(p, {"bandwidth_MBps"}), 3, name + " MB/s");
@@ -141,7 +163,7 @@ void expect_summary_agrees(const std::string& out, const json& m) {
   }
   EXPECT_EQ(lines.count("busiest") == 1, !busiest.empty());
   if (!busiest.empty()) {
-    const auto g = match(lines["busiest"][0], R"(^(\S+): ([0-9.]+) MB/s)");
+    const auto g = match(lines["busiest"][0], "{}: {} MB/s");
     EXPECT_EQ(g[0], busiest);
     expect_printed(g[1], at(m, {"bus", "masters", busiest.c_str(), "bandwidth_MBps"}), 3,
                    "busiest MB/s");
@@ -150,11 +172,11 @@ void expect_summary_agrees(const std::string& out, const json& m) {
       m.contains("fast_brief") && !m["fast_brief"]["features_per_frame"]["mean"].is_null();
   EXPECT_EQ(lines.count("fast_brief") == 1, features);
   if (features) {
-    const auto g = match(lines.at("fast_brief")[0], R"(([0-9.]+) features a frame)");
+    const auto g = match(lines.at("fast_brief")[0], "{} features a frame");
     expect_printed(g[0], at(m, {"fast_brief", "features_per_frame", "mean"}), 2, "features");
   }
   if (m.contains("vdma")) {
-    const auto g = match(lines.at("vdma")[0], R"((\d+) frames written, (\d+) lines dropped)");
+    const auto g = match(lines.at("vdma")[0], "{} frames written, {} lines dropped");
     EXPECT_EQ(std::stod(g[0]), at(m, {"vdma", "frames"}));
     EXPECT_EQ(std::stod(g[1]), at(m, {"vdma", "dropped_lines"}));
   }

@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.22)
 project(slamvp VERSION 0.1.0 LANGUAGES C CXX)
+include(GNUInstallDirs)
 
 # SystemC 2.3.4 on Debian is built as C++17; other standards fail to link.
 set(CMAKE_CXX_STANDARD 17)
@@ -72,5 +73,6 @@ add_subdirectory(ip)  # after vp: each IP adds its sources to vp's libraries
 
 enable_testing()
 add_subdirectory(tests)
+add_subdirectory(traces)
 
 add_subdirectory(bench)

@@ -86,3 +86,4 @@ target_link_libraries(slamvp_core PUBLIC slamvp_scenario slamvp_systemc nlohmann
 add_executable(slamvp cli/main.cpp)
 target_link_libraries(slamvp PRIVATE slamvp_core CLI11::CLI11 slamvp_warnings)
 set_target_properties(slamvp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+install(TARGETS slamvp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(slamvp_config_tests
   unit/test_units.cpp
   unit/test_scenario.cpp
+  unit/test_sweep_spec.cpp
 )
 target_link_libraries(slamvp_config_tests PRIVATE slamvp_scenario GTest::gtest_main slamvp_warnings)
 target_compile_definitions(slamvp_config_tests PRIVATE SLAMVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -86,6 +87,7 @@ slamvp_test_binary(slamvp_cli_tests cli
   integration/test_bad_scenarios.cpp
   integration/test_run_outputs.cpp
   integration/test_run_summary.cpp
+  integration/test_sweep.cpp
   integration/test_cpu.cpp
   integration/test_cpu_eigen.cpp
 )

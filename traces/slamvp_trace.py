@@ -578,23 +578,35 @@ def plot_sweep(sweep, dest, metrics, out):
     for r in ok:
         label = ", ".join(f"{k}={r[k]}" for k in keys[1:])
         groups.setdefault(label, []).append(r)
+    x_numeric = all(as_float(r[x_key]) is not None for r in ok)
+
+    def group_order(label):
+        # Numbers in numeric order (5 before 10), the rest as text.
+        values = [as_float(v.split("=", 1)[-1]) for v in label.split(", ")] if label else []
+        return ([(0, v, "") if v is not None else (1, 0.0, t)
+                 for v, t in zip(values, label.split(", "))])
+
     for m in metrics:
         fig, ax = plt.subplots(figsize=(7, 4))
-        for label in sorted(groups):
-            pts = [(r[x_key], r[m]) for r in groups[label] if r.get(m) not in (None, "")]
-            try:
-                pts.sort(key=lambda p: float(p[0]))
-            except ValueError:
-                pass
-            ax.plot([p[0] for p in pts], [float(p[1]) for p in pts], marker="o",
-                    label=label or None)
-        if any(groups):
+        for label in sorted(groups, key=group_order):
+            pts = [(r[x_key], float(r[m])) for r in groups[label] if r.get(m) not in (None, "")]
+            if x_numeric:
+                pts = sorted((float(x), y) for x, y in pts)
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], marker="o", label=label or None)
+        if len(groups) > 1 or any(groups):
             ax.legend(fontsize="small")
         ax.set_xlabel(x_key)
         ax.set_ylabel(m)
         ax.set_title(f"{m} against {x_key}")
         safe = "".join(c if c.isalnum() or c in "._-" else "_" for c in m)
         save(plt, fig, os.path.join(dest, f"sweep_{safe}.png"), out)
+
+
+def as_float(text):
+    try:
+        return float(text)
+    except (TypeError, ValueError):
+        return None
 
 
 def plot(target, dest, metrics, out):

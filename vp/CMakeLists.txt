@@ -4,6 +4,7 @@ add_library(slamvp_config STATIC
   config/binder.cpp
   config/document.cpp
   config/loader.cpp
+  config/sweep.cpp
 )
 target_include_directories(slamvp_config PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slamvp_config PUBLIC yaml-cpp PRIVATE slamvp_warnings)
@@ -78,6 +79,7 @@ add_library(slamvp_core STATIC
   top/run_directory.cpp
   top/run.cpp
   top/run_summary.cpp
+  top/sweep.cpp
 )
 pkg_check_modules(Unicorn REQUIRED IMPORTED_TARGET unicorn)
 target_link_libraries(slamvp_core PUBLIC slamvp_scenario slamvp_systemc nlohmann_json::nlohmann_json PkgConfig::Unicorn ${OpenCV_LIBS} Eigen3::Eigen

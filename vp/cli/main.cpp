@@ -1,6 +1,9 @@
 // slamvp: the command line of the virtual platform.
 //   slamvp run SCENARIO [--set k=v ...] [--out DIR] [--quiet]
 //   slamvp check SCENARIO [--set k=v ...]
+//   slamvp sweep SCENARIO [--grid k=v1,v2 ...] [--zip k=v1,v2 ...] [--jobs N]
+//                [--engine local|parallel|slurm] [--out DIR] [--no-wait]
+//   slamvp sweep --collect DIR
 //   slamvp keys
 #include <unistd.h>
 
@@ -12,6 +15,7 @@
 
 #include "vp/scenario/scenario.h"
 #include "vp/top/run.h"
+#include "vp/top/sweep.h"
 
 namespace {
 
@@ -53,6 +57,50 @@ int sc_main(int argc, char* argv[]) {
   check->add_option("--set", overrides, "override a scenario key: path.to.key=value (repeatable)")
       ->type_name("KEY=VALUE");
 
+  vp::SweepOptions sweep_options;
+  std::vector<std::string> grid_text, zip_text;
+  std::string collect_dir;
+  auto* sweep = app.add_subcommand(
+      "sweep", "run a scenario's sweep: one run directory per point, sweep.csv and plots");
+  sweep->add_option("SCENARIO", sweep_options.scenario_file,
+                    "scenario YAML file (its sweep: section, or --grid/--zip)");
+  sweep->add_option("--set", sweep_options.overrides, "override a scenario key in every point")
+      ->type_name("KEY=VALUE");
+  sweep
+      ->add_option("--grid", grid_text,
+                   "sweep KEY over the values (cartesian product; replaces the section's "
+                   "grid and zip; repeatable)")
+      ->type_name("KEY=V1,V2,...");
+  sweep
+      ->add_option("--zip", zip_text,
+                   "vary KEY with the other --zip keys, one value of each per step (repeatable)")
+      ->type_name("KEY=V1,V2,...");
+  sweep->add_option("--metric", sweep_options.metrics,
+                    "a metrics.json path for sweep.csv, e.g. frames.fps (repeatable; replaces "
+                    "the section's metrics)");
+  sweep->add_option("--out", sweep_options.out,
+                    "sweep directory (resumed if it holds this sweep); default "
+                    "runs/<scenario>-sweep-NNN");
+  auto* jobs_option = sweep->add_option("--jobs,-j", sweep_options.jobs,
+                                        "points run at once (default: the host's core count)");
+  sweep
+      ->add_option("--engine", sweep_options.engine,
+                   "local (processes here), parallel (GNU parallel), slurm (a job array)")
+      ->check(CLI::IsMember({"local", "parallel", "slurm"}));
+  sweep->add_option("--sshlogin", sweep_options.sshlogins,
+                    "--engine parallel: run points on these hosts too (GNU parallel's "
+                    "--sshlogin; the paths must be shared)");
+  sweep->add_option("--sbatch-option", sweep_options.sbatch_options,
+                    "--engine slurm: an option for sbatch, e.g. --partition=debug (repeatable)");
+  bool no_wait = false;
+  sweep->add_flag("--no-wait", no_wait,
+                  "--engine slurm: return once submitted; gather later with --collect DIR");
+  sweep->add_option("--collect", collect_dir,
+                    "write sweep.csv and the plots of the sweep in DIR as its points are now");
+  sweep->add_flag("-q,--quiet", sweep_options.quiet, "no progress lines on stderr");
+  sweep->add_flag("--list", sweep_options.list,
+                  "print each point (name and --set values), every one checked; run nothing");
+
   auto* keys = app.add_subcommand(
       "keys", "list every scenario key with its type, default, range and meaning");
 
@@ -66,6 +114,40 @@ int sc_main(int argc, char* argv[]) {
   if (*keys) {
     std::cout << vp::config::key_reference();
     return vp::kExitOk;
+  }
+
+  if (*sweep) {
+    if (!collect_dir.empty()) {
+      if (!sweep_options.scenario_file.empty()) {
+        std::fprintf(stderr, "slamvp: error: sweep: --collect DIR takes no SCENARIO\n");
+        return vp::kExitBadInput;
+      }
+      return vp::collect_sweep(collect_dir, sweep_options.quiet);
+    }
+    if (sweep_options.scenario_file.empty()) {
+      std::fprintf(stderr, "slamvp: error: sweep: SCENARIO is required (or --collect DIR)\n");
+      return vp::kExitBadInput;
+    }
+    if (no_wait && sweep_options.engine != "slurm") {
+      std::fprintf(stderr, "slamvp: error: sweep: --no-wait is for --engine slurm\n");
+      return vp::kExitBadInput;
+    }
+    if (jobs_option->count() && sweep_options.jobs == 0) {
+      std::fprintf(stderr, "slamvp: error: sweep: --jobs 0: at least one point at a time\n");
+      return vp::kExitBadInput;
+    }
+    sweep_options.jobs_given = jobs_option->count() > 0;
+    sweep_options.wait = !no_wait;
+    try {
+      for (const auto& g : grid_text)
+        sweep_options.grid.push_back(vp::config::parse_axis("--grid", g));
+      for (const auto& z : zip_text)
+        sweep_options.zip.push_back(vp::config::parse_axis("--zip", z));
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "slamvp: error: sweep: %s\n", e.what());
+      return vp::kExitBadInput;
+    }
+    return vp::run_sweep(sweep_options);
   }
 
   if (*run && out_option->count() && out_dir.empty()) {

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "binder.h"
+#include "sweep.h"
 
 namespace vp::config {
 
@@ -785,6 +786,14 @@ void load_document(Document& scenario, const std::string& file,
          ": (top level): a scenario is a mapping of sections (platform, camera, traffic, run)"});
   }
   for (const auto& assignment : overrides) apply_override(root, assignment, ctx);
+  // `sweep:` is read by `slamvp sweep` (sweep.h); a run checks its shape and
+  // runs the scenario as written.
+  if (root.IsMap() && root["sweep"]) {
+    std::vector<std::string> problems;
+    parse_sweep(root["sweep"], file, problems);
+    for (const auto& p : problems) ctx.add(p, root["sweep"].Mark().line);
+    root.remove("sweep");
+  }
 
   Loader loader(ctx, root, "", YAML::Mark());
   scenario.bind(loader);
@@ -795,6 +804,20 @@ void load_document(Document& scenario, const std::string& file,
   if (!derived.empty()) throw ScenarioError(derived);
   auto cross = scenario.validate();
   if (!cross.empty()) throw ScenarioError(cross);
+}
+
+SweepSpec load_sweep(const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError({file + ": " + e.msg});
+  }
+  std::vector<std::string> problems;
+  SweepSpec spec;
+  if (root.IsMap() && root["sweep"]) spec = parse_sweep(root["sweep"], file, problems);
+  if (!problems.empty()) throw ScenarioError(problems);
+  return spec;
 }
 
 std::string resolved_yaml(const Document& scenario) {

@@ -29,6 +29,11 @@ class ScenarioError : public std::runtime_error {
 void load_document(Document& document, const std::string& file,
                    const std::vector<std::string>& overrides = {});
 
+// The `sweep:` section of a scenario file (sweep.h); empty when it has none.
+// Throws ScenarioError naming file and line.
+struct SweepSpec;
+SweepSpec load_sweep(const std::string& file);
+
 // The document as YAML with every default filled in, keys in declaration
 // order, each with its documentation as a comment. Loading it gives the same
 // document back.

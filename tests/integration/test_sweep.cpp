@@ -3,12 +3,18 @@
 // metrics.json say — with local processes, through GNU parallel and through a
 // Slurm job array on a private single-node cluster (slurm_cluster below);
 // resume, failed points, refusals.
+#include <arpa/inet.h>
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -257,4 +263,169 @@ TEST(Sweep, ShippedSweepScenariosListTheirPoints) {
                        "'ips.correlator.popcount=bram' --set 'camera.pclk_hz=140 MHz'\n"),
             std::string::npos)
       << r.out;
+}
+
+namespace {
+
+// A private single-node Slurm cluster for one test: munged, slurmctld and
+// slurmd from Debian's slurm-wlm and munge, with their key, config, state,
+// sockets and logs in a temporary directory and ports the kernel picked.
+// Nothing of the machine's own Slurm (if any) is used: SLURM_CONF points here.
+class SlurmCluster {
+ public:
+  static std::string missing() {
+    for (const char* p : {"munged", "slurmctld", "slurmd", "sbatch", "sinfo"})
+      if (!installed(p))
+        return std::string(p) +
+               " is not installed (Debian's slurm-wlm and munge; scripts/setup.sh)";
+    if (::geteuid() != 0) return "slurmd runs jobs as any user only as root";
+    return {};
+  }
+
+  SlurmCluster() {
+    char tmpl[] = "/tmp/slamvp-slurm-XXXXXX";  // short: munge's socket path has a limit
+    dir_ = ::mkdtemp(tmpl);
+    ::chmod(dir_.c_str(), 0755);
+    fs::create_directories(dir_ + "/state");
+    fs::create_directories(dir_ + "/spool");
+    {
+      std::ofstream key(dir_ + "/munge.key", std::ios::binary);
+      std::ifstream random("/dev/urandom", std::ios::binary);
+      std::vector<char> bytes(1024);
+      random.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+      key.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    }
+    ::chmod((dir_ + "/munge.key").c_str(), 0600);
+    const auto munge = test::run_process(
+        {"/usr/sbin/munged", "--force", "--socket=" + dir_ + "/munge.socket",
+         "--key-file=" + dir_ + "/munge.key", "--log-file=" + dir_ + "/munged.log",
+         "--pid-file=" + dir_ + "/munged.pid", "--seed-file=" + dir_ + "/munged.seed"});
+    if (munge.exit_code != 0) {
+      error_ = "munged did not start: " + munge.err;
+      return;
+    }
+    char host[256] = {};
+    ::gethostname(host, sizeof host - 1);
+    const std::string name = std::string(host).substr(0, std::string(host).find('.'));
+    const int ctld_port = free_port(), slurmd_port = free_port();
+    std::ofstream conf(dir_ + "/slurm.conf");
+    conf << "ClusterName=slamvptest\n"
+         << "SlurmctldHost=" << name << "(127.0.0.1)\n"
+         << "SlurmUser=root\nSlurmdUser=root\n"
+         << "AuthType=auth/munge\nCredType=cred/munge\n"
+         << "AuthInfo=socket=" << dir_ << "/munge.socket\n"
+         << "SlurmctldPort=" << ctld_port << "\nSlurmdPort=" << slurmd_port << "\n"
+         << "StateSaveLocation=" << dir_ << "/state\nSlurmdSpoolDir=" << dir_ << "/spool\n"
+         << "SlurmctldPidFile=" << dir_ << "/slurmctld.pid\n"
+         << "SlurmdPidFile=" << dir_ << "/slurmd.pid\n"
+         << "SlurmctldLogFile=" << dir_ << "/slurmctld.log\n"
+         << "SlurmdLogFile=" << dir_ << "/slurmd.log\n"
+         << "ProctrackType=proctrack/linuxproc\nTaskPlugin=task/none\n"
+         << "JobAcctGatherType=jobacct_gather/none\n"
+         << "AccountingStorageType=accounting_storage/none\nJobCompType=jobcomp/none\n"
+         << "SchedulerType=sched/backfill\nSelectType=select/cons_tres\n"
+         << "SelectTypeParameters=CR_Core\nReturnToService=2\nMpiDefault=none\n"
+         << "NodeName=" << name
+         << " NodeAddr=127.0.0.1 CPUs=" << std::max(1u, std::thread::hardware_concurrency())
+         << " State=UNKNOWN\n"
+         << "PartitionName=test Nodes=" << name << " Default=YES MaxTime=INFINITE State=UP\n";
+    conf.close();
+    ::setenv("SLURM_CONF", (dir_ + "/slurm.conf").c_str(), 1);
+    ctld_ = start({"/usr/sbin/slurmctld", "-D", "-i", "-f", dir_ + "/slurm.conf"},
+                  dir_ + "/slurmctld.out");
+    slurmd_ = start({"/usr/sbin/slurmd", "-D", "-f", dir_ + "/slurm.conf", "-N", name},
+                    dir_ + "/slurmd.out");
+    // Up when the node is idle (a few seconds).
+    for (int i = 0; i < 120; ++i) {
+      const auto r = test::run_process({"/usr/bin/sinfo", "-h", "-o", "%t"});
+      if (r.exit_code == 0 && r.out.rfind("idle", 0) == 0) return;
+      std::this_thread::sleep_for(std::chrono::milliseconds(250));
+    }
+    error_ = "the node did not come up in 30 s:\n" + test::read_file(dir_ + "/slurmctld.log") +
+             test::read_file(dir_ + "/slurmd.log");
+  }
+
+  ~SlurmCluster() {
+    for (pid_t pid : {slurmd_, ctld_})
+      if (pid > 0) {
+        ::kill(pid, SIGTERM);
+        ::waitpid(pid, nullptr, 0);
+      }
+    const std::string munged_pid = test::read_file(dir_ + "/munged.pid");
+    if (!munged_pid.empty()) ::kill(std::stoi(munged_pid), SIGTERM);
+    ::unsetenv("SLURM_CONF");
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+
+  const std::string& error() const { return error_; }
+
+ private:
+  static int free_port() {
+    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr);
+    socklen_t len = sizeof addr;
+    ::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len);
+    ::close(fd);
+    return ntohs(addr.sin_port);
+  }
+
+  static pid_t start(const std::vector<std::string>& argv, const std::string& log) {
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      ::dup2(fd, STDOUT_FILENO);
+      ::dup2(fd, STDERR_FILENO);
+      std::vector<char*> args;
+      for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+      args.push_back(nullptr);
+      ::execv(args[0], args.data());
+      ::_exit(127);
+    }
+    return pid;
+  }
+
+  std::string dir_, error_;
+  pid_t ctld_ = -1, slurmd_ = -1;
+};
+
+}  // namespace
+
+TEST(Sweep, SlurmJobArrayOnAPrivateClusterGivesTheSameCsv) {
+  if (const std::string why = SlurmCluster::missing(); !why.empty()) GTEST_SKIP() << why;
+  SlurmCluster cluster;
+  ASSERT_EQ(cluster.error(), "");
+  const std::string dir = test::fresh_directory("sweep_slurm") + "/sweep";
+  std::vector<std::string> argv = sweep_command(dir);
+  argv.insert(argv.end(), {"--engine", "slurm"});
+  const auto r = test::run_process(argv);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_six_runs(dir);
+  EXPECT_EQ(test::read_file(dir + "/sweep.csv"), expected_csv());
+  // One array task per point, each with its own output file.
+  size_t tasks = 0;
+  for (const auto& e : fs::directory_iterator(dir))
+    tasks += e.path().filename().string().rfind("slurm-", 0) == 0 && e.path().extension() == ".out";
+  EXPECT_EQ(tasks, 6u);
+
+  // --no-wait returns once submitted; --collect gathers what is done.
+  const std::string later = test::fresh_directory("sweep_slurm_nowait") + "/sweep";
+  std::vector<std::string> submit = sweep_command(later);
+  submit.insert(submit.end(), {"--engine", "slurm", "--no-wait"});
+  const auto s = test::run_process(submit);
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  EXPECT_NE(s.out.find("array tasks submitted; when they are done: slamvp sweep --collect"),
+            std::string::npos)
+      << s.out;
+  for (int i = 0; i < 240; ++i) {
+    const auto q = test::run_process({"/usr/bin/squeue", "-h"});
+    if (q.exit_code == 0 && q.out.empty()) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(250));
+  }
+  const auto c = test::run_process({SLAMVP_BINARY, "sweep", "--collect", later});
+  ASSERT_EQ(c.exit_code, 0) << c.out << c.err;
+  EXPECT_EQ(test::read_file(later + "/sweep.csv"), expected_csv());
 }

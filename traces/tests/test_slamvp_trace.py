@@ -200,6 +200,17 @@ class Plot(unittest.TestCase):
                     self.assertEqual(x.read(), y.read(), n)
 
 
+    def test_sweep_plots(self):
+        with tempfile.TemporaryDirectory() as d:
+            r = run_tool("plot", "sweep", "--out", d)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertEqual(r.stdout.replace(d, "OUT"), expected("plot_sweep.txt"))
+            self.assertEqual(sorted(os.listdir(d)), ["sweep_frames.fps.png",
+                                                     "sweep_frames.latency_ms.p50.png"])
+            for n in os.listdir(d):
+                self.assertEqual(png_size(os.path.join(d, n)), (700, 400), n)
+
+
 class BadInput(unittest.TestCase):
     def setUp(self):
         self.dir = tempfile.mkdtemp()

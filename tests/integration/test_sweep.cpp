@@ -148,7 +148,8 @@ TEST(Sweep, ResumeSkipsCompletePointsAndRunsOnlyNewOnes) {
   again.erase(std::find(again.begin(), again.end(), "-q"));
   const auto r = test::run_process(again);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.find("sweep: 6 points, 6 complete, running 0"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("sweep: 6 points, 6 complete, 0 invalid, running 0"), std::string::npos)
+      << r.err;
   EXPECT_EQ(test::read_file(dir + "/sweep.csv"), csv);
   struct stat after {};
   ASSERT_EQ(::stat((dir + "/fps=15,n=5/metrics.json").c_str(), &after), 0);
@@ -160,7 +161,8 @@ TEST(Sweep, ResumeSkipsCompletePointsAndRunsOnlyNewOnes) {
   *std::find(wider.begin(), wider.end(), "ips.correlator.n=5,10,20") = "ips.correlator.n=5,10,20,8";
   const auto w = test::run_process(wider);
   ASSERT_EQ(w.exit_code, 0) << w.err;
-  EXPECT_NE(w.err.find("sweep: 8 points, 6 complete, running 2"), std::string::npos) << w.err;
+  EXPECT_NE(w.err.find("sweep: 8 points, 6 complete, 0 invalid, running 2"), std::string::npos)
+      << w.err;
   EXPECT_TRUE(fs::exists(dir + "/fps=30,n=8/metrics.json"));
 
   // Another --set is another sweep: refused, nothing touched.
@@ -188,6 +190,95 @@ TEST(Sweep, FailedPointIsReportedAndTheOthersRun) {
                 first + "\",\n" + "firmware=hello,hello,ok,," +
                 hello["cpu"]["instructions"].dump() + "\n");
   EXPECT_NE(r.out.find("points         2: 1 ok, 1 failed, 0 not run"), std::string::npos) << r.out;
+}
+
+TEST(Sweep, InvalidPointIsReportedAndTheOthersRun) {
+  // correlator_pclk runs at 150 MHz: above the bram variant's 140 MHz fmax.
+  const std::string dir = test::fresh_directory("sweep_invalid") + "/sweep";
+  const auto r = test::run_process({SLAMVP_BINARY, "sweep", test::scenario_file("correlator_pclk"),
+                                    "--out", dir, "-q", "--grid",
+                                    "ips.correlator.popcount=lut6,bram", "--metric", "sim_time_s"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const std::string why = test::scenario_file("correlator_pclk") +
+                          ":14:12: camera.pclk_hz: 150 MHz is above the correlator's fmax 140 MHz "
+                          "(ips.correlator.popcount: bram); ips.correlator.allow_overclock makes "
+                          "it a warning";
+  const json lut6 = test::json_file(dir + "/popcount=lut6/metrics.json");
+  EXPECT_EQ(test::read_file(dir + "/sweep.csv"),
+            "point,ips.correlator.popcount,status,error,sim_time_s\n"
+            "popcount=lut6,lut6,ok,," +
+                lut6["sim_time_s"].dump() +
+                "\n"
+                "popcount=bram,bram,invalid," +
+                why + ",\n");
+  EXPECT_FALSE(fs::exists(dir + "/popcount=bram"));
+  EXPECT_NE(r.out.find("points         2: 1 ok, 0 failed, 0 not run, 1 invalid\n"
+                       "invalid        popcount=bram: " +
+                       why + "\n"),
+            std::string::npos)
+      << r.out;
+}
+
+TEST(Sweep, InterruptedSweepResumesWhereItStopped) {
+  const std::string dir = test::fresh_directory("sweep_interrupted") + "/sweep";
+  std::vector<std::string> argv = {SLAMVP_BINARY,
+                                   "sweep",
+                                   test::scenario_file("track_hw_corr"),
+                                   "--out",
+                                   dir,
+                                   "-q",
+                                   "--jobs",
+                                   "1",
+                                   "--grid",
+                                   "run.seed=1,2,3,4",
+                                   "--set",
+                                   "run.frames=12",
+                                   "--set",
+                                   "run.dump_depth=false",
+                                   "--metric",
+                                   "frames.count"};
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, STDOUT_FILENO);
+    ::dup2(null, STDERR_FILENO);
+    std::vector<char*> args;
+    for (auto& a : argv) args.push_back(a.data());
+    args.push_back(nullptr);
+    ::execv(args[0], args.data());
+    ::_exit(127);
+  }
+  // Interrupted once the first point is complete and the second is running.
+  for (int i = 0; i < 600 && !fs::exists(dir + "/seed=2.partial"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_TRUE(fs::exists(dir + "/seed=1/metrics.json"));
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT);
+  // The running point ended as an interrupted run; the later ones never started.
+  EXPECT_TRUE(fs::exists(dir + "/seed=2.failed/error.txt"));
+  EXPECT_FALSE(fs::exists(dir + "/seed=3.log"));
+  const std::string csv = test::read_file(dir + "/sweep.csv");
+  EXPECT_NE(csv.find("\nseed=2,2,failed,interrupted by signal 2"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\nseed=3,3,not run,,\n"), std::string::npos) << csv;
+  struct stat first {};
+  ASSERT_EQ(::stat((dir + "/seed=1/metrics.json").c_str(), &first), 0);
+
+  argv.erase(std::find(argv.begin(), argv.end(), "-q"));
+  const auto r = test::run_process(argv);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("sweep: 4 points, 1 complete, 0 invalid, running 3"), std::string::npos)
+      << r.err;
+  struct stat again {};
+  ASSERT_EQ(::stat((dir + "/seed=1/metrics.json").c_str(), &again), 0);
+  EXPECT_EQ(first.st_ino, again.st_ino);
+  EXPECT_FALSE(fs::exists(dir + "/seed=2.failed"));
+  for (const char* seed : {"1", "2", "3", "4"}) {
+    const json m = test::json_file(dir + "/seed=" + seed + "/metrics.json");
+    EXPECT_EQ(m["frames"]["count"], 12) << seed;
+  }
 }
 
 TEST(Sweep, ZipVariesItsKeysTogetherTimesTheGrid) {
@@ -221,9 +312,9 @@ TEST(Sweep, BadPointsAreRefusedBeforeAnythingIsWritten) {
       {{"--grid", "software.firmwar=hello"},
        "sweep: point firmwar=hello: --set software.firmwar=hello: software.firmwar: unknown key "
        "'firmwar' (did you mean 'firmware'?)\n"},
-      {{"--grid", "run.frames=1,-1"},
+      {{"--grid", "run.frames=-1,-2"},
        "sweep: point frames=-1: --set run.frames=-1: run.frames: expected a non-negative "
-       "integer, got '-1'\n"},
+       "integer, got '-1' (and every other point is refused too)\n"},
       {{"--zip", "run.seed=1,2", "--zip", "run.frames=1"},
        "sweep: zip 'run.frames' has 1 values, 'run.seed' 2\n"},
       {{"--grid", "run.seed=1,1"}, "sweep: 'run.seed' lists the value '1' twice\n"},

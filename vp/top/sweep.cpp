@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -29,6 +30,28 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
+
+// SIGINT/SIGTERM/SIGHUP: stop starting points, pass the signal to the running
+// ones (each ends as an interrupted run: DIR.failed), write sweep.csv as it
+// stands. A rerun resumes.
+volatile std::sig_atomic_t g_interrupted = 0;
+extern "C" void on_interrupt(int sig) {
+  g_interrupted = sig;
+}
+
+struct InterruptGuard {
+  static constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
+  InterruptGuard() {
+    g_interrupted = 0;
+    struct sigaction sa {};
+    sa.sa_handler = on_interrupt;  // no SA_RESTART: waitpid returns EINTR
+    sigemptyset(&sa.sa_mask);
+    for (int sig : kSignals) ::sigaction(sig, &sa, nullptr);
+  }
+  ~InterruptGuard() {
+    for (int sig : kSignals) std::signal(sig, SIG_DFL);
+  }
+};
 
 // sweep.csv's metrics when neither the section nor --metric names any.
 const std::vector<std::string> kDefaultMetrics = {
@@ -108,8 +131,13 @@ pid_t spawn(const std::vector<std::string>& argv, const fs::path& log) {
 
 int wait_for(pid_t pid) {
   int status = 0;
+  bool passed_on = false;
   while (::waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR) return -1;
+    if (g_interrupted && !passed_on) {
+      ::kill(pid, static_cast<int>(g_interrupted));
+      passed_on = true;
+    }
   }
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
@@ -181,7 +209,7 @@ Sweep from_json(const fs::path& dir, const json& j) {
 // A point's state as its run directory says (vp/top/run_directory.h): DIR
 // complete, DIR.failed with error.txt, DIR.partial, or only the job's log.
 struct Status {
-  std::string status;  // ok | failed | running | not run
+  std::string status;  // ok | invalid | failed | running | not run
   std::string error;
 };
 
@@ -199,6 +227,9 @@ std::string last_line(const std::string& text) {
 Status status_of(const Sweep& s, const Point& p) {
   const fs::path run = s.dir / p.name;
   if (fs::is_directory(run) && fs::exists(run / "metrics.json")) return {"ok", ""};
+  // A point whose values the scenario refuses (a pixel clock above a variant's fmax).
+  if (fs::exists(s.dir / (p.name + ".invalid")))
+    return {"invalid", first_line(read_text(s.dir / (p.name + ".invalid")))};
   const fs::path failed = s.dir / (p.name + ".failed");
   if (fs::is_directory(failed)) {
     std::string why = first_line(read_text(failed / "error.txt"));
@@ -280,12 +311,13 @@ int collect(const Sweep& s, bool quiet) {
   std::printf("sweep directory: %s\n", s.dir.c_str());
   std::printf("points         %zu: %d ok, %d failed, %d not run", s.points.size(), counts["ok"],
               counts["failed"], counts["not run"]);
+  if (counts["invalid"] > 0) std::printf(", %d invalid", counts["invalid"]);
   if (counts["running"] > 0) std::printf(", %d running", counts["running"]);
   std::printf("\n");
   for (const auto& p : s.points) {
     const Status st = status_of(s, p);
-    if (st.status == "failed")
-      std::printf("failed         %s: %s\n", p.name.c_str(), st.error.c_str());
+    if (st.status == "failed" || st.status == "invalid")
+      std::printf("%-15s%s: %s\n", st.status.c_str(), p.name.c_str(), st.error.c_str());
   }
   return counts["ok"] == static_cast<int>(s.points.size()) ? kExitOk : kExitRunFailed;
 }
@@ -303,11 +335,17 @@ fs::path default_directory(const std::string& scenario_name) {
 void run_local(const Sweep& s, const std::vector<const Point*>& pending, unsigned jobs) {
   std::map<pid_t, const Point*> running;
   size_t next = 0;
-  while (next < pending.size() || !running.empty()) {
-    while (next < pending.size() && running.size() < jobs) {
+  bool passed_on = false;
+  while ((next < pending.size() && !g_interrupted) || !running.empty()) {
+    while (next < pending.size() && running.size() < jobs && !g_interrupted) {
       const Point* p = pending[next++];
       running[spawn(s.command(*p), s.log(*p))] = p;
     }
+    if (g_interrupted && !passed_on) {
+      for (const auto& [pid, point] : running) ::kill(pid, static_cast<int>(g_interrupted));
+      passed_on = true;
+    }
+    if (running.empty()) break;
     int status = 0;
     const pid_t done = ::waitpid(-1, &status, 0);
     if (done < 0) {
@@ -395,6 +433,10 @@ int run_sweep(const SweepOptions& o) {
       throw BadInput(o.scenario_file +
                      ": nothing to sweep: no sweep: section (grid, zip) and no --grid or --zip");
     const std::vector<config::SweepPoint> points = config::expand(spec);
+    // Every point loaded first. One the scenario refuses is reported as
+    // invalid and the others run; if every point is refused, the sweep
+    // itself is wrong (a key that does not exist): bad input, nothing written.
+    std::map<std::string, std::string> invalid;
     for (const auto& p : points) {
       std::vector<std::string> all = o.overrides;
       for (const auto& v : p.overrides()) all.push_back(v);
@@ -403,14 +445,17 @@ int run_sweep(const SweepOptions& o) {
       } catch (const config::ScenarioError& e) {
         std::string why;
         for (const auto& line : e.lines()) why += (why.empty() ? "" : "; ") + line;
-        throw BadInput("sweep: point " + p.name + ": " + why);
+        invalid[p.name] = why;
       }
     }
-
+    if (invalid.size() == points.size())
+      throw BadInput("sweep: point " + points.front().name + ": " + invalid[points.front().name] +
+                     (points.size() > 1 ? " (and every other point is refused too)" : ""));
     if (o.list) {
       for (const auto& p : points) {
         std::printf("%s", p.name.c_str());
         for (const auto& v : p.overrides()) std::printf(" --set %s", shell_quote(v).c_str());
+        if (invalid.count(p.name)) std::printf("  # invalid: %s", invalid[p.name].c_str());
         std::printf("\n");
       }
       return kExitOk;
@@ -450,16 +495,30 @@ int run_sweep(const SweepOptions& o) {
     fs::create_directories(s.dir);
     write_text(record, to_json(s, scenario_print).dump(2) + "\n");
 
+    for (const auto& p : s.points) {
+      const fs::path mark = s.dir / (p.name + ".invalid");
+      if (invalid.count(p.name))
+        write_text(mark, invalid[p.name] + "\n");
+      else
+        fs::remove(mark);
+    }
     std::vector<const Point*> pending;
-    for (const auto& p : s.points)
-      if (status_of(s, p).status != "ok") pending.push_back(&p);
-    // A failed point runs again: its old log and DIR.failed go (run_directory replaces the latter).
-    for (const Point* p : pending) fs::remove(s.log(*p));
+    for (const auto& p : s.points) {
+      const std::string st = status_of(s, p).status;
+      if (st != "ok" && st != "invalid") pending.push_back(&p);
+    }
+    // A failed point runs again from nothing: its old log and DIR.failed go.
+    for (const Point* p : pending) {
+      fs::remove(s.log(*p));
+      fs::remove_all(s.dir / (p->name + ".failed"));
+    }
     const unsigned jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
     if (!o.quiet)
-      std::fprintf(stderr, "sweep: %zu points, %zu complete, running %zu (%s, %u at a time)\n",
-                   s.points.size(), s.points.size() - pending.size(), pending.size(),
-                   o.engine.c_str(), jobs);
+      std::fprintf(stderr,
+                   "sweep: %zu points, %zu complete, %zu invalid, running %zu (%s, %u at a time)\n",
+                   s.points.size(), s.points.size() - pending.size() - invalid.size(),
+                   invalid.size(), pending.size(), o.engine.c_str(), jobs);
+    InterruptGuard guard;
     if (!pending.empty()) {
       if (o.engine == "local") {
         run_local(s, pending, jobs);
@@ -476,7 +535,13 @@ int run_sweep(const SweepOptions& o) {
         }
       }
     }
-    return collect(s, o.quiet);
+    const int code = collect(s, o.quiet);
+    if (g_interrupted) {
+      std::fprintf(stderr, "sweep: interrupted by signal %d (%s): run it again to resume\n",
+                   static_cast<int>(g_interrupted), strsignal(static_cast<int>(g_interrupted)));
+      return 128 + static_cast<int>(g_interrupted);
+    }
+    return code;
   } catch (const BadInput& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;

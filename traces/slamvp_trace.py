@@ -21,6 +21,34 @@ import os
 import sys
 
 
+BINS = 2000  # time bins of a plotted counter (the figure is 800 pixels wide)
+
+
+class CounterBins:
+    """A counter track over [0, span) us in `bins` bins, filled one sample at a
+    time in any order: each bin shows the mean of its samples; a bin without
+    one shows what the counter holds there, the latest sample before it."""
+
+    def __init__(self, span, bins):
+        self.span, self.bins = span, bins
+        self.sums, self.counts = [0.0] * bins, [0] * bins
+        self.latest = [(-1.0, 0.0)] * bins
+
+    def add(self, ts, v):
+        b = min(self.bins - 1, max(0, int(ts / self.span * self.bins))) if self.span > 0 else 0
+        self.sums[b] += v
+        self.counts[b] += 1
+        if ts >= self.latest[b][0]:
+            self.latest[b] = (ts, v)
+
+    def values(self):
+        out, held = [], 0.0
+        for total, n, (_, last) in zip(self.sums, self.counts, self.latest):
+            out.append(total / n if n else held)
+            held = last if n else held
+        return out
+
+
 class TraceError(Exception):
     """Bad input: the message names the file (and line)."""
 
@@ -503,17 +531,26 @@ def plot_run(run, dest, out):
     save(plt, fig, os.path.join(dest, "latency_period.png"), out)
 
     tracks = Tracks()
+    # Counters are binned as they stream past (BINS over the run's simulated
+    # time, each bin the mean of its samples; a bin without one shows what the
+    # counter holds: the latest sample before it), so memory does not grow
+    # with the trace.
+    span = float(read_metrics(run).get("sim_time_s") or 0.0) * 1e6
     util, ddr = {}, {}
     stages = []
+
+    def add(series_map, name, ts, v):
+        series_map.setdefault(name, CounterBins(span, BINS)).add(ts, v)
+
     for _, e in events(trace_path(run)):
         if tracks.see(e):
             continue
         if e["ph"] == "C" and e["name"].endswith("utilization") and e.get("cat") == "bus":
-            for series, v in e["args"].items():
-                util.setdefault(e["name"].replace(" utilization", ""), []).append((e["ts"], v))
+            for v in e["args"].values():
+                add(util, e["name"].replace(" utilization", ""), e["ts"], v)
         elif e["ph"] == "C" and e.get("cat") == "mem" and e["name"] == "ddr bandwidth":
             for series, v in e["args"].items():
-                ddr.setdefault(series, []).append((e["ts"], v))
+                add(ddr, series, e["ts"], v)
         elif e["ph"] == "X":
             s = Slice(tracks.name(e), tracks.process.get(e["pid"], ""), e)
             if is_stage(s):
@@ -534,8 +571,9 @@ def plot_run(run, dest, out):
                                      ("DDR bandwidth", ddr, "MB/s", "ddr_bandwidth.png")):
         fig, ax = plt.subplots(figsize=(8, 4))
         for series in sorted(data):
-            pts = sorted(data[series])
-            ax.step([t * 1e-3 for t, _ in pts], [v for _, v in pts], where="post", label=series)
+            values = data[series].values()
+            times = [i * span / BINS * 1e-3 for i in range(BINS)]
+            ax.step(times, values, where="post", label=series)
         if data:
             ax.legend(fontsize="small")
         else:

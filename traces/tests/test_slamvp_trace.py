@@ -16,6 +16,7 @@ import re
 import shutil
 import struct
 import subprocess
+import sys
 import tempfile
 import unittest
 
@@ -209,6 +210,18 @@ class Plot(unittest.TestCase):
                                                      "sweep_frames.latency_ms.p50.png"])
             for n in os.listdir(d):
                 self.assertEqual(png_size(os.path.join(d, n)), (700, 400), n)
+
+
+    def test_counter_bins_hold_the_latest_sample_across_a_gap(self):
+        sys.path.insert(0, os.path.dirname(HERE))
+        from slamvp_trace import CounterBins
+        bins = CounterBins(span=100.0, bins=10)
+        # Out of order, as the trace writes counters: busy 0.5 and 0.3 in the
+        # first bin, 0.6 then the zero that opens an idle gap in the second,
+        # busy again at 75 us. The gap shows the zero, not the second bin's mean.
+        for ts, v in ((75.0, 0.8), (15.0, 0.0), (0.0, 0.5), (12.0, 0.6), (5.0, 0.3)):
+            bins.add(ts, v)
+        self.assertEqual(bins.values(), [0.4, 0.3, 0.0, 0.0, 0.0, 0.0, 0.0, 0.8, 0.8, 0.8])
 
 
 class BadInput(unittest.TestCase):

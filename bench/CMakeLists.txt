@@ -30,3 +30,11 @@ set_target_properties(slamvp_bench_hoofr PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${P
 add_executable(slamvp_bench_slam bench_slam.cpp)
 target_link_libraries(slamvp_bench_slam PRIVATE slamvp_slam_host benchmark::benchmark_main slamvp_warnings)
 set_target_properties(slamvp_bench_slam PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The scenario benchmark: slamvp run as a user runs it, figures from metrics.json and wait4.
+add_executable(slamvp_bench_scenarios bench_scenarios.cpp)
+target_link_libraries(slamvp_bench_scenarios PRIVATE nlohmann_json::nlohmann_json slamvp_warnings)
+target_compile_definitions(slamvp_bench_scenarios PRIVATE SLAMVP_BINARY="$<TARGET_FILE:slamvp>"
+                                                          SLAMVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(slamvp_bench_scenarios PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+add_dependencies(slamvp_bench_scenarios slamvp firmware)

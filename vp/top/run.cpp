@@ -139,6 +139,8 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
     const double wall = wall_seconds();
     m["host"] = {
         {"wall_time_s", wall},
+        // The kernel's delta cycles: the scenario benchmark's event rate (per wall second).
+        {"delta_cycles", static_cast<uint64_t>(sc_core::sc_delta_count())},
         {"realtime_factor",
          wall > 0 ? nlohmann::json(now.to_seconds() / wall) : nlohmann::json(nullptr)},
         {"host_mips",

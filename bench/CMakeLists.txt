@@ -38,3 +38,7 @@ target_compile_definitions(slamvp_bench_scenarios PRIVATE SLAMVP_BINARY="$<TARGE
                                                           SLAMVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(slamvp_bench_scenarios PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 add_dependencies(slamvp_bench_scenarios slamvp firmware)
+
+add_executable(slamvp_bench_render bench_render.cpp bench_main.cpp)
+target_link_libraries(slamvp_bench_render PRIVATE slamvp_core benchmark::benchmark slamvp_warnings)
+set_target_properties(slamvp_bench_render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -115,6 +115,44 @@ TEST(SyntheticScene, ProjectedCornersLandWhereTheRendererDrewThem) {
   std::printf("checked %zu corners: worst %.3f px, %.3f mm\n", corners, worst_px, worst_m * 1e3);
 }
 
+TEST(SyntheticScene, RowRendererDrawsWhatCastingEveryRayDraws) {
+  // render() finds each sample's face from the row's face intervals; the
+  // reference casts every sample's ray against every face. They may part
+  // only where a sample lies within rounding of a cell or face edge: a few
+  // edge pixels by one sample's share, and depth by one unit.
+  const vp::SyntheticScene scene("room_box", 3);
+  size_t pixels = 0, grey_differ = 0, depth_differ = 0;
+  double worst_grey = 0, worst_depth = 0;
+  for (const auto& [w, h] : {std::pair{640, 480}, std::pair{1241, 376}, std::pair{753, 481}}) {
+    const vp::PinholeIntrinsics k = vp::PinholeIntrinsics::from_fov(w, h, 60);
+    for (const char* kind : {"circle", "line", "shake", "rotation"}) {
+      const vp::Trajectory trajectory(kind, 0.5, 3);
+      for (double t : {0.0, 0.7, 2.3, 5.1}) {
+        cv::Mat grey, depth, ref_grey, ref_depth;
+        const vp::Pose pose = trajectory.at(t);
+        scene.render(pose, k, grey, depth);
+        scene.render_reference(pose, k, ref_grey, ref_depth);
+        cv::Mat dg, dd;
+        cv::absdiff(grey, ref_grey, dg);
+        cv::absdiff(depth, ref_depth, dd);
+        pixels += grey.total();
+        grey_differ += static_cast<size_t>(cv::countNonZero(dg));
+        depth_differ += static_cast<size_t>(cv::countNonZero(dd));
+        worst_grey = std::max(worst_grey, cv::norm(dg, cv::NORM_INF));
+        worst_depth = std::max(worst_depth, cv::norm(dd, cv::NORM_INF));
+        // Nothing but the room and the box: every pixel sees a surface.
+        EXPECT_EQ(cv::countNonZero(depth == 0), 0) << kind << " at " << t;
+      }
+    }
+  }
+  std::printf("%zu pixels: grey differs at %zu (worst %.0f), depth at %zu (worst %.0f)\n", pixels,
+              grey_differ, worst_grey, depth_differ, worst_depth);
+  EXPECT_LE(grey_differ, pixels / 10000);  // 0.01 %
+  EXPECT_LE(worst_grey, 215.0 / 16 + 1);   // one sample of 16 in the neighbouring cell
+  EXPECT_LE(depth_differ, pixels / 10000);
+  EXPECT_LE(worst_depth, 1.0);
+}
+
 TEST(SyntheticScene, TheSeedPicksTheTextureAndTheSameSeedRepeatsIt) {
   const vp::PinholeIntrinsics k = vp::PinholeIntrinsics::from_fov(160, 120, 60);
   const vp::Pose pose = vp::Trajectory("circle", 0.5, 1).at(0.4);

@@ -79,13 +79,17 @@ double SyntheticScene::intersect(const cv::Vec3d& o, const cv::Vec3d& d, int* fa
   return best_face < 0 ? -1.0 : best;
 }
 
+uint8_t SyntheticScene::level(int face, int64_t i, int64_t j) const {
+  const uint64_t h = mix(mix(mix(seed_, static_cast<uint64_t>(face)), static_cast<uint64_t>(i)),
+                         static_cast<uint64_t>(j));
+  return static_cast<uint8_t>(20 + h % 216);
+}
+
 uint8_t SyntheticScene::texture(int face, const cv::Vec3d& p) const {
   const Face& f = faces_[static_cast<size_t>(face)];
   const auto i = static_cast<int64_t>(std::floor((p[f.u_axis] - f.u_min) / f.cell));
   const auto j = static_cast<int64_t>(std::floor((p[f.v_axis] - f.v_min) / f.cell));
-  const uint64_t h = mix(mix(mix(seed_, static_cast<uint64_t>(face)), static_cast<uint64_t>(i)),
-                         static_cast<uint64_t>(j));
-  return static_cast<uint8_t>(20 + h % 216);
+  return level(face, i, j);
 }
 
 uint64_t SyntheticScene::cell_key(int face, const cv::Vec3d& p) const {
@@ -97,8 +101,8 @@ uint64_t SyntheticScene::cell_key(int face, const cv::Vec3d& p) const {
          static_cast<uint64_t>(j & 0xFFFFFF);
 }
 
-void SyntheticScene::render(const Pose& pose, const PinholeIntrinsics& k, cv::Mat& grey,
-                            cv::Mat& depth) const {
+void SyntheticScene::render_reference(const Pose& pose, const PinholeIntrinsics& k, cv::Mat& grey,
+                                      cv::Mat& depth) const {
   grey.create(k.height, k.width, CV_8UC1);
   depth.create(k.height, k.width, CV_16UC1);
   constexpr int n = kSamplesPerAxis;
@@ -149,6 +153,222 @@ void SyntheticScene::render(const Pose& pose, const PinholeIntrinsics& k, cv::Ma
         // The centre ray is R (u, v, 1): its camera-frame z is t itself.
         const double zc = face < 0 ? 0.0 : (pose.R.t() * (centre - pose.t))[2];
         z[x] = static_cast<uint16_t>(std::min(65535.0, std::round(zc * kDepthScale)));
+      }
+    }
+  });
+}
+
+namespace {
+
+// The faces one row of samples sees. Along image row v the ray of column u is
+// d(u) = A + u B (world frame, not normalised: t is in units of |d| and the
+// camera-frame z of a hit is t itself). For a face on the plane
+// world[a] = p, t(u) = (p - o_a) / d_a(u) and the hit's in-plane coordinates
+// are o_U + t(u) d_U(u), o_V + t(u) d_V(u): each bound of the face is a linear
+// inequality in u, so the face covers one interval of the row.
+struct RowFace {
+  int face;
+  double lo, hi;  // the interval of u
+  int a, ua, va;
+  double c;  // p - o_a
+  double Aa, Ba, Au, Bu, Av, Bv, ou, ov;
+  double umin, vmin, inv_cell;
+  bool box;  // a box face: nearer than any room face it overlaps
+};
+
+// floor() of a value well inside int64's range, without a libm call.
+inline int64_t floor_int(double x) {
+  const auto i = static_cast<int64_t>(x);
+  return i - (x < static_cast<double>(i));
+}
+
+struct Row {
+  std::vector<RowFace> faces;  // the box's first
+};
+
+// The u where alpha + beta u >= 0 holds, intersected into [lo, hi].
+void keep(double alpha, double beta, double& lo, double& hi) {
+  if (beta > 0) {
+    lo = std::max(lo, -alpha / beta);
+  } else if (beta < 0) {
+    hi = std::min(hi, -alpha / beta);
+  } else if (alpha < 0) {
+    lo = 1, hi = 0;  // never
+  }
+}
+
+}  // namespace
+
+void SyntheticScene::render(const Pose& pose, const PinholeIntrinsics& k, cv::Mat& grey,
+                            cv::Mat& depth) const {
+  grey.create(k.height, k.width, CV_8UC1);
+  depth.create(k.height, k.width, CV_16UC1);
+  constexpr int n = kSamplesPerAxis;
+  const cv::Vec3d o = pose.t;
+  const cv::Vec3d B = pose.R * cv::Vec3d(1.0 / k.fx, 0, 0);
+  const double u_first = -0.5, u_last = k.width - 0.5;
+  const size_t box_from = faces_.size() > 6 ? 6 : faces_.size();
+
+  // The faces row v sees, each with its interval of u (slightly widened: a
+  // sample between two intervals by rounding finds its face by ray casting).
+  auto setup = [&](double v, Row& row) {
+    row.faces.clear();
+    const cv::Vec3d A = pose.R * cv::Vec3d(-k.cx / k.fx, (v - k.cy) / k.fy, 1.0);
+    for (size_t i = 0; i < faces_.size(); ++i) {
+      const Face& f = faces_[i];
+      RowFace r;
+      r.face = static_cast<int>(i);
+      r.a = f.axis, r.ua = f.u_axis, r.va = f.v_axis;
+      r.c = f.position - o[f.axis];
+      if (r.c * f.facing >= 0) continue;  // the camera is behind the face's plane
+      r.Aa = A[r.a], r.Ba = B[r.a], r.Au = A[r.ua], r.Bu = B[r.ua], r.Av = A[r.va], r.Bv = B[r.va];
+      r.ou = o[r.ua], r.ov = o[r.va];
+      r.umin = f.u_min, r.vmin = f.v_min, r.inv_cell = 1.0 / f.cell;
+      r.box = i >= box_from;
+      // Rays towards the face's visible side: s d_a > 0 with s = -facing.
+      const double s = -f.facing;
+      double lo = u_first - 1.0, hi = u_last + 1.0;
+      keep(s * r.Aa, s * r.Ba, lo, hi);
+      // In-plane bounds: s (c N - q D) >= 0 for coordinate >= its minimum,
+      // s (q D - c N) >= 0 for <= its maximum (q: the bound minus o).
+      const double qu0 = f.u_min - r.ou, qu1 = f.u_max - r.ou;
+      const double qv0 = f.v_min - r.ov, qv1 = f.v_max - r.ov;
+      keep(s * (r.c * r.Au - qu0 * r.Aa), s * (r.c * r.Bu - qu0 * r.Ba), lo, hi);
+      keep(s * (qu1 * r.Aa - r.c * r.Au), s * (qu1 * r.Ba - r.c * r.Bu), lo, hi);
+      keep(s * (r.c * r.Av - qv0 * r.Aa), s * (r.c * r.Bv - qv0 * r.Ba), lo, hi);
+      keep(s * (qv1 * r.Aa - r.c * r.Av), s * (qv1 * r.Ba - r.c * r.Bv), lo, hi);
+      if (!(lo <= hi)) continue;
+      r.lo = lo, r.hi = hi;
+      row.faces.push_back(r);
+    }
+    std::stable_sort(row.faces.begin(), row.faces.end(),
+                     [](const RowFace& x, const RowFace& y) { return x.box > y.box; });
+  };
+
+  // One sample: the face and cell it sees (cell_key's form) and the distance
+  // t. `hint` is the index in row.faces found last.
+  struct Sample {
+    uint64_t key;
+    double t;
+    int face;
+    int64_t i, j;
+  };
+  // The grey level of a sample's cell; consecutive samples mostly share a
+  // cell, so the last one is remembered (the level's hash is not free).
+  struct LevelCache {
+    uint64_t key = ~uint64_t{0};
+    uint8_t grey = 0;
+  };
+  auto grey_of = [&](const Sample& smp, LevelCache& cache) -> uint8_t {
+    if (smp.face < 0) return 0;
+    if (smp.key != cache.key) {
+      cache.key = smp.key;
+      cache.grey = level(smp.face, smp.i, smp.j);
+    }
+    return cache.grey;
+  };
+  auto sample = [&](const Row& row, double u, double v, size_t& hint) {
+    const RowFace* rf = nullptr;
+    if (hint < row.faces.size() && !row.faces[hint].box && u >= row.faces[hint].lo &&
+        u <= row.faces[hint].hi) {
+      // A room face seen last: still it unless a box face covers u.
+      rf = &row.faces[hint];
+      for (const RowFace& b : row.faces) {
+        if (!b.box) break;
+        if (u >= b.lo && u <= b.hi) {
+          rf = &b;
+          break;
+        }
+      }
+    } else {
+      for (size_t i = 0; i < row.faces.size(); ++i) {
+        if (u >= row.faces[i].lo && u <= row.faces[i].hi) {
+          rf = &row.faces[i];
+          hint = i;
+          break;
+        }
+      }
+    }
+    Sample out{~uint64_t{0}, -1.0, -1, 0, 0};
+    if (rf == nullptr) {
+      // Between two faces' intervals by rounding: cast the ray.
+      const cv::Vec3d d = pose.R * k.ray(u, v);
+      int face = -1;
+      const double t = intersect(o, d, &face);
+      if (face < 0) return out;
+      const cv::Vec3d p = o + t * d;
+      const Face& f = faces_[static_cast<size_t>(face)];
+      return Sample{cell_key(face, p), t, face,
+                    static_cast<int64_t>(std::floor((p[f.u_axis] - f.u_min) / f.cell)),
+                    static_cast<int64_t>(std::floor((p[f.v_axis] - f.v_min) / f.cell))};
+    }
+    const double t = rf->c / (rf->Aa + u * rf->Ba);
+    const double pu = rf->ou + t * (rf->Au + u * rf->Bu);
+    const double pv = rf->ov + t * (rf->Av + u * rf->Bv);
+    const int64_t i = floor_int((pu - rf->umin) * rf->inv_cell);
+    const int64_t j = floor_int((pv - rf->vmin) * rf->inv_cell);
+    out.key = (static_cast<uint64_t>(rf->face) << 48) ^
+              (static_cast<uint64_t>(i & 0xFFFFFF) << 24) ^ static_cast<uint64_t>(j & 0xFFFFFF);
+    out.t = t;
+    out.face = rf->face;
+    out.i = i;
+    out.j = j;
+    return out;
+  };
+
+  // The cell seen at every pixel corner: a pixel whose four corners and
+  // centre see the same cell of the same face lies inside it (cells are
+  // convex planar patches) and takes its grey level; the others average
+  // 4 x 4 samples.
+  const size_t stride = static_cast<size_t>(k.width) + 1;
+  std::vector<uint64_t> corner_cells(stride * (static_cast<size_t>(k.height) + 1));
+  cv::parallel_for_(cv::Range(0, k.height + 1), [&](const cv::Range& rows) {
+    Row row;
+    for (int y = rows.start; y < rows.end; ++y) {
+      const double v = y - 0.5;
+      setup(v, row);
+      size_t hint = 0;
+      for (int x = 0; x <= k.width; ++x)
+        corner_cells[static_cast<size_t>(y) * stride + x] = sample(row, x - 0.5, v, hint).key;
+    }
+  });
+  // Rows are independent: parallel, and the result does not depend on the split.
+  cv::parallel_for_(cv::Range(0, k.height), [&](const cv::Range& rows) {
+    Row centre_row;
+    Row sub_rows[n];
+    for (int y = rows.start; y < rows.end; ++y) {
+      auto* g = grey.ptr<uint8_t>(y);
+      auto* z = depth.ptr<uint16_t>(y);
+      const uint64_t* above = &corner_cells[static_cast<size_t>(y) * stride];
+      const uint64_t* below = above + stride;
+      setup(y, centre_row);
+      bool subs_ready = false;
+      size_t hint = 0, sub_hint[n] = {};
+      LevelCache centre_cache, sub_cache[n];
+      for (int x = 0; x < k.width; ++x) {
+        const Sample c = sample(centre_row, x, y, hint);
+        const bool uniform = above[x] == above[x + 1] && above[x] == below[x] &&
+                             above[x] == below[x + 1] && c.key == above[x];
+        if (uniform) {
+          g[x] = grey_of(c, centre_cache);
+        } else {
+          if (!subs_ready) {
+            for (int sy = 0; sy < n; ++sy) setup(y - 0.5 + (sy + 0.5) / n, sub_rows[sy]);
+            subs_ready = true;
+          }
+          int sum = 0;
+          for (int sy = 0; sy < n; ++sy) {
+            const double sv = y - 0.5 + (sy + 0.5) / n;
+            for (int sx = 0; sx < n; ++sx) {
+              // Sample centres spread evenly over the pixel's square.
+              const Sample sub = sample(sub_rows[sy], x - 0.5 + (sx + 0.5) / n, sv, sub_hint[sy]);
+              sum += grey_of(sub, sub_cache[sy]);
+            }
+          }
+          g[x] = static_cast<uint8_t>((sum + n * n / 2) / (n * n));
+        }
+        z[x] = static_cast<uint16_t>(c.face < 0 ? 0
+                                                : std::min(65535.0, std::round(c.t * kDepthScale)));
       }
     }
   });

@@ -6,7 +6,10 @@
 // Rendering casts rays through a pinhole camera: a pixel that lies inside one
 // texture cell takes its grey level, a pixel on a cell or face edge averages
 // 4 x 4 samples (box filter); depth is the camera-frame z where the pixel
-// centre's ray hits.
+// centre's ray hits. render() finds each sample's face from the intervals of
+// its row that each face covers and intersects only that face's plane;
+// render_reference() casts every ray against every face (the test compares
+// them: identical on 18 M pixels of 48 frames at three sizes).
 #pragma once
 
 #include <cstdint>
@@ -32,12 +35,21 @@ class SyntheticScene {
   SyntheticScene(const std::string& scene, uint64_t seed);
 
   // Grey (CV_8UC1) and depth (CV_16UC1, 5000 per metre as TUM; 0: nothing hit).
+  // Row by row: each face a row of samples sees covers one interval of it,
+  // found from the face's bounds as linear inequalities in the column, so a
+  // sample costs one face's plane intersection instead of a ray cast.
   void render(const Pose& pose, const PinholeIntrinsics& k, cv::Mat& grey, cv::Mat& depth) const;
+  // The same image by casting every sample's ray against every face: the
+  // reference render() is tested against (and the renderer before it).
+  void render_reference(const Pose& pose, const PinholeIntrinsics& k, cv::Mat& grey,
+                        cv::Mat& depth) const;
 
   // Distance along `direction` (unit) to the first visible surface, or -1;
   // `face` receives its index.
   double intersect(const cv::Vec3d& origin, const cv::Vec3d& direction, int* face) const;
   uint8_t texture(int face, const cv::Vec3d& world_point) const;
+  // The grey level of cell (i, j) of a face: seeded, 20..235.
+  uint8_t level(int face, int64_t i, int64_t j) const;
   // Which texture cell of which face a point is in (all ones: nothing hit).
   uint64_t cell_key(int face, const cv::Vec3d& world_point) const;
 

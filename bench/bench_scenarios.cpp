@@ -3,7 +3,9 @@
 // off; the median of each figure. Real-time factor and host MIPS are the run's
 // own (metrics.json host), kernel delta cycles per wall second stand for the
 // event rate, peak RSS is the child's (wait4). Prints a Markdown table.
-//   slamvp_bench_scenarios [--repeat N] [--mode written|quiet|both] [SCENARIO ...]
+//   slamvp_bench_scenarios [--repeat N] [--mode written|quiet|both] [--slamvp BINARY]
+//                          [SCENARIO ...]
+// (--slamvp: another build's binary, e.g. the commit before a change.)
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/resource.h>
@@ -107,14 +109,20 @@ int main(int argc, char** argv) {
   int repeat = 3;
   std::string mode = "both";
   std::vector<std::string> scenarios;
+  std::string slamvp = SLAMVP_BINARY;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--repeat" && i + 1 < argc) {
       repeat = std::max(1, std::atoi(argv[++i]));
+    } else if (a == "--slamvp" && i + 1 < argc) {
+      slamvp = argv[++i];
     } else if (a == "--mode" && i + 1 < argc) {
       mode = argv[++i];
     } else if (a == "--help" || a == "-h") {
-      std::printf("usage: %s [--repeat N] [--mode written|quiet|both] [SCENARIO ...]\n", argv[0]);
+      std::printf(
+          "usage: %s [--repeat N] [--mode written|quiet|both] [--slamvp BINARY] "
+          "[SCENARIO ...]\n",
+          argv[0]);
       return 0;
     } else {
       scenarios.push_back(a);
@@ -125,7 +133,6 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (scenarios.empty()) scenarios = kScenarios;
-  const std::string slamvp = SLAMVP_BINARY;
   const fs::path scratch =
       fs::temp_directory_path() / ("slamvp-bench-" + std::to_string(::getpid()));
   fs::create_directories(scratch);

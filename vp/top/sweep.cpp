@@ -150,10 +150,7 @@ bool on_path(const std::string& program) {
   return false;
 }
 
-struct Point {
-  std::string name;
-  std::vector<std::pair<std::string, std::string>> values;
-};
+using Point = config::SweepPoint;
 
 struct Sweep {
   fs::path dir;
@@ -279,8 +276,9 @@ int collect(const Sweep& s, bool quiet) {
   csv += "\n";
   std::map<std::string, int> counts;
   std::map<std::string, bool> metric_seen;
+  std::vector<Status> statuses;  // read once: the table and the list below agree
   for (const auto& p : s.points) {
-    const Status st = status_of(s, p);
+    const Status& st = statuses.emplace_back(status_of(s, p));
     ++counts[st.status];
     csv += csv_cell(p.name);
     for (const auto& [k, v] : p.values) csv += "," + csv_cell(v);
@@ -314,10 +312,10 @@ int collect(const Sweep& s, bool quiet) {
   if (counts["invalid"] > 0) std::printf(", %d invalid", counts["invalid"]);
   if (counts["running"] > 0) std::printf(", %d running", counts["running"]);
   std::printf("\n");
-  for (const auto& p : s.points) {
-    const Status st = status_of(s, p);
+  for (size_t i = 0; i < s.points.size(); ++i) {
+    const Status& st = statuses[i];
     if (st.status == "failed" || st.status == "invalid")
-      std::printf("%-15s%s: %s\n", st.status.c_str(), p.name.c_str(), st.error.c_str());
+      std::printf("%-15s%s: %s\n", st.status.c_str(), s.points[i].name.c_str(), st.error.c_str());
   }
   return counts["ok"] == static_cast<int>(s.points.size()) ? kExitOk : kExitRunFailed;
 }
@@ -467,7 +465,7 @@ int run_sweep(const SweepOptions& o) {
     s.keys = spec.keys();
     s.metrics = spec.metrics;
     s.slamvp = self_executable().string();
-    for (const auto& p : points) s.points.push_back({p.name, p.values});
+    s.points = points;
     const std::string scenario_print = fingerprint(read_text(o.scenario_file));
     s.dir = o.out.empty() ? default_directory(fs::path(o.scenario_file).stem().string())
                           : normalised_out_path(o.out);

@@ -1,13 +1,20 @@
 // The ISS's speed in the platform against unicorn alone, on the same
-// firmware (compute.elf) with the same instruction counting (a block hook
-// calling vp::block_instructions). The platform adds SystemC: quantum
-// synchronisation, the trace-marker and UART MMIO, the bus. Goal: a ratio of
-// at least 0.8. Each benchmark runs the firmware once to its exit.
+// firmware (compute.elf, its loop length software.compute.rounds, the
+// benchmark's argument: 120 M rounds are 1.08e9 guest instructions) with
+// the same instruction counting (a block hook calling vp::block_instructions).
+// The platform adds SystemC: quantum synchronisation, the trace-marker and
+// UART MMIO, the bus. Only execution is timed, from the first instruction
+// to the exit, and only the instructions run in that window are counted:
+// the ELF loading, unicorn's set-up and the platform's elaboration are not.
+// Goal: a ratio of at least 0.9. Each benchmark runs the firmware once to
+// its exit; one platform per process (SystemC elaborates once), so repeat
+// by running the binary again, not with --benchmark_repetitions.
 #include <benchmark/benchmark.h>
 #include <unicorn/unicorn.h>
 
 #include <chrono>
 #include <cstdlib>
+#include <string>
 #include <systemc>
 #include <vector>
 
@@ -24,25 +31,34 @@ namespace {
 const std::string kFirmware = std::string(SLAMVP_FIRMWARE_DIR) + "/compute.elf";
 double g_standalone_mips = 0, g_platform_mips = 0;
 
+constexpr int64_t kRounds = 120000000;
+
 struct Standalone {
+  uint32_t rounds = 0;
   uc_engine* uc = nullptr;
   std::vector<uint8_t> ram = std::vector<uint8_t>(SLAMVP_FIRMWARE_SIZE);
   uint64_t instructions = 0;
+  vp::BlockStates states;  // as the CPU model counts: CPSR read once per new block
   bool exited = false;
 };
 
 void on_block(uc_engine* uc, uint64_t address, uint32_t size, void* user) {
   auto* s = static_cast<Standalone*>(user);
-  uint32_t cpsr = 0;
-  uc_reg_read(uc, UC_ARM_REG_CPSR, &cpsr);
-  s->instructions += vp::block_instructions(s->ram.data() + (address - SLAMVP_FIRMWARE_BASE), size,
-                                            cpsr & (1u << 5));
+  s->instructions +=
+      s->states.count(s->ram.data() + (address - SLAMVP_FIRMWARE_BASE), address, size, [uc] {
+        uint32_t cpsr = 0;
+        uc_reg_read(uc, UC_ARM_REG_CPSR, &cpsr);
+        return (cpsr & (1u << 5)) != 0;
+      });
   if (s->exited) uc_emu_stop(uc);
 }
 
-uint64_t on_mmio_read(uc_engine*, uint64_t, unsigned, void*) {
+// The sim control's loop length; everything else (the UART's status) reads 0: never full.
+uint64_t on_mmio_read(uc_engine*, uint64_t offset, unsigned, void* user) {
+  if (0xE0000000ull + offset == SLAMVP_SIMCTRL_BASE + SIMCTRL_PARAM(SIMCTRL_PARAM_COMPUTE_ROUNDS))
+    return static_cast<Standalone*>(user)->rounds;
   return 0;
-}  // UART never full
+}
 void on_mmio_write(uc_engine* uc, uint64_t offset, unsigned, uint64_t, void* user) {
   if (0xE0000000ull + offset == SLAMVP_SIMCTRL_BASE + SIMCTRL_EXIT) {
     static_cast<Standalone*>(user)->exited = true;
@@ -53,6 +69,7 @@ void on_mmio_write(uc_engine* uc, uint64_t offset, unsigned, uint64_t, void* use
 void BM_UnicornStandalone(benchmark::State& state) {
   for (auto _ : state) {
     Standalone s;
+    s.rounds = static_cast<uint32_t>(state.range(0));
     const vp::ElfImage image = vp::load_elf(kFirmware, SLAMVP_FIRMWARE_BASE, SLAMVP_FIRMWARE_SIZE);
     uc_open(UC_ARCH_ARM, UC_MODE_ARM, &s.uc);
     uc_ctl_set_cpu_model(s.uc, UC_CPU_ARM_CORTEX_A9);
@@ -77,27 +94,33 @@ void BM_UnicornStandalone(benchmark::State& state) {
     uc_close(s.uc);
   }
 }
-BENCHMARK(BM_UnicornStandalone)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_UnicornStandalone)->Arg(kRounds)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 void BM_PlatformIss(benchmark::State& state) {
   for (auto _ : state) {
-    vp::Scenario scenario =
-        vp::config::load_scenario(std::string(SLAMVP_SOURCE_DIR) + "/scenarios/cpu_compute.yaml");
+    vp::Scenario scenario = vp::config::load_scenario(
+        std::string(SLAMVP_SOURCE_DIR) + "/scenarios/cpu_compute.yaml",
+        {"software.compute.rounds=" + std::to_string(state.range(0)), "run.sim_time=3600 s"});
     vp::StatsRegistry stats;
     vp::Tracer tracer;
     vp::FrameTable frames(tracer);
     vp::Platform platform("top", scenario, stats, tracer, frames);
+    // Elaboration and the time-0 deltas (the CPU's first quantum among them)
+    // outside the window; their instructions are not counted either.
+    sc_core::sc_start(sc_core::SC_ZERO_TIME);
+    const uint64_t before = platform.cpu->instructions();
     const auto t0 = std::chrono::steady_clock::now();
-    sc_core::sc_start(vp::to_sc_time(scenario.run.sim_time));
+    sc_core::sc_start();  // to the firmware's exit
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    g_platform_mips = static_cast<double>(platform.cpu->instructions()) / wall / 1e6;
+    const uint64_t run = platform.cpu->instructions() - before;
+    g_platform_mips = static_cast<double>(run) / wall / 1e6;
     state.counters["MIPS"] = g_platform_mips;
-    state.counters["instructions"] = static_cast<double>(platform.cpu->instructions());
+    state.counters["instructions"] = static_cast<double>(run);
     if (g_standalone_mips > 0)
       state.counters["ratio_to_standalone"] = g_platform_mips / g_standalone_mips;
   }
 }
-BENCHMARK(BM_PlatformIss)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlatformIss)->Arg(kRounds)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace

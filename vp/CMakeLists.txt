@@ -59,6 +59,7 @@ add_library(slamvp_core STATIC
   camera/synthetic_scene.cpp
   camera/image_source.cpp
   camera/ground_truth.cpp
+  camera/prefetch.cpp
   eval/trajectory.cpp
   cpu/cache_model.cpp
   cpu/cortex_a9.cpp

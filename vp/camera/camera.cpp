@@ -15,6 +15,7 @@ Camera::Camera(sc_core::sc_module_name name, const CameraConfig& config,
       pixel_clock_(std::string(this->name()) + ".pixel_clock", config.pclk_hz,
                    to_sc_time(config.start)),
       source_(std::move(source)),
+      prefetch_(*source_),
       truth_(truth),
       frames_(frames),
       readout_column_(frames.add_time_column("t_end_ns", true)),
@@ -55,10 +56,11 @@ void Camera::fill_store(uint64_t frames,
   for (uint64_t n = 0; n < frames; ++n) {
     SourceFrame f;
     try {
-      f = source_->frame(n, pixel_time(n, 0, 0).to_seconds());
+      f = prefetch_.frame(n, pixel_time(n, 0, 0).to_seconds());
     } catch (const std::exception& e) {
       report_error("slamvp/camera", "frame " + std::to_string(n) + ": " + e.what());
     }
+    if (n + 1 < frames) prefetch_.ahead(n + 1, pixel_time(n + 1, 0, 0).to_seconds());
     truth_.record(n, f);
     store(n, f.grey);
   }
@@ -77,6 +79,7 @@ void Camera::stream_read_out(uint64_t frame, const sc_core::sc_time& last_pixel_
 }
 
 void Camera::run() {
+  if (!config_.enabled) return;              // no camera: no frames (and never exhausted)
   if (config_.delivery == "memory") return;  // the VDMA's read channel streams the stored frames
   const std::optional<uint64_t> available = source_->count();
   const bool per_pixel = config_.mode == "pixel";
@@ -86,10 +89,12 @@ void Camera::run() {
     wait(start - sc_core::sc_time_stamp());
     SourceFrame f;
     try {
-      f = source_->frame(n, start.to_seconds());
+      f = prefetch_.frame(n, start.to_seconds());
     } catch (const std::exception& e) {
       report_error("slamvp/camera", "frame " + std::to_string(n) + ": " + e.what());
     }
+    if (!available || n + 1 < *available)
+      prefetch_.ahead(n + 1, pixel_time(n + 1, 0, 0).to_seconds());
     image_ = f.grey;
     if (!depth_sinks_.empty()) {
       if (f.depth.empty())
@@ -141,6 +146,8 @@ std::optional<PinholeIntrinsics> Camera::intrinsics() const {
 }
 
 void Camera::finish() {
+  prefetch_.drop();
+  if (!config_.enabled) return;  // no camera, no truth
   truth_.finish(intrinsics());
 }
 

@@ -15,6 +15,7 @@
 
 #include "ground_truth.h"
 #include "image_source.h"
+#include "prefetch.h"
 #include "video_stream.h"
 #include "video_timing.h"
 #include "vp/camera/camera_config.h"
@@ -74,6 +75,7 @@ class Camera : public sc_core::sc_module {
   VideoTiming timing_;
   ClockDomain pixel_clock_;
   std::unique_ptr<ImageSource> source_;
+  FramePrefetcher prefetch_;  // frame n + 1 is fetched while frame n streams
   GroundTruthRecorder& truth_;
   FrameTable& frames_;
   int readout_column_;

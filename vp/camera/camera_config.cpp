@@ -24,6 +24,9 @@ std::string source_index(const std::string& kind) {
 namespace vp::config {
 
 void bind(Binder& b, CameraConfig& c) {
+  b.value(field("enabled", c.enabled,
+                "false: no camera at all (a CPU or bus scenario): no image is rendered or read, "
+                "no frame streams, no ground truth is written"));
   b.value(choice(
       "timing", c.timing, {"auto", "vga", "svga", "xga", "720p", "1080p", "cvt_rb", "custom"},
       "where h_total, v_total and pclk_hz come from when not given: a VESA/CEA-861 "

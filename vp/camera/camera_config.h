@@ -36,6 +36,8 @@ struct CameraSourceConfig {
 };
 
 struct CameraConfig {
+  // false: no camera (a CPU or bus scenario): nothing rendered, no frames.
+  bool enabled = true;
   // auto | vga | svga | xga | 720p | 1080p | cvt_rb | custom; after loading,
   // the rule that was applied (auto never remains). See vp/camera/README.md.
   std::string timing = "auto";

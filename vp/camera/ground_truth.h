@@ -5,10 +5,14 @@
 // frame that has depth.
 #pragma once
 
+#include <condition_variable>
+#include <deque>
 #include <filesystem>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 
 #include "geometry.h"
 #include "image_source.h"
@@ -25,6 +29,9 @@ class GroundTruthRecorder {
   // `write_depth` false: poses and intrinsics only (run.dump_depth).
   explicit GroundTruthRecorder(std::filesystem::path dir, bool write_depth = true)
       : dir_(std::move(dir)), write_depth_(write_depth) {}
+  ~GroundTruthRecorder();
+  GroundTruthRecorder(const GroundTruthRecorder&) = delete;
+  GroundTruthRecorder& operator=(const GroundTruthRecorder&) = delete;
 
   void record(uint64_t frame, const SourceFrame& f);
 
@@ -40,12 +47,32 @@ class GroundTruthRecorder {
     const auto it = frames_.find(n);
     return it == frames_.end() ? nullptr : &it->second;
   }
-  // Writes groundtruth.tum and intrinsics.yaml (if there is anything to say).
+  // Writes groundtruth.tum and intrinsics.yaml (if there is anything to say)
+  // once every depth image is written. Throws std::runtime_error naming a
+  // depth image that could not be written (as record() does for one that
+  // failed before it).
   void finish(const std::optional<PinholeIntrinsics>& intrinsics);
 
  private:
+  // Depth PNGs are encoded on a host thread of their own (zlib is a tenth of
+  // a streaming run's time), at most kDepthQueue frames behind the camera so
+  // memory stays flat; the files are the same bytes imwrite gives inline.
+  static constexpr size_t kDepthQueue = 4;
+  struct DepthImage {
+    std::string path;
+    cv::Mat depth;  // the source's frame: nobody writes to it after record()
+  };
+  void write_depth_images();
+  void wait_for_depth_images();  // all queued written; throws the first failure
+
   std::filesystem::path dir_;
   bool write_depth_;
+  std::mutex depth_mutex_;
+  std::condition_variable depth_changed_;
+  std::deque<DepthImage> depth_queue_;
+  bool depth_busy_ = false, depth_stop_ = false;
+  std::string depth_error_;  // the first image that could not be written
+  std::thread depth_writer_;
   bool keep_frames_ = false;
   std::string poses_;
   std::map<uint64_t, FrameTruth> frames_;

@@ -141,30 +141,41 @@ void CortexA9::fault(const std::string& what, uint64_t address) {
 
 void CortexA9::on_block(uc_engine* uc, uint64_t address, uint32_t size, void* user) {
   auto* self = static_cast<CortexA9*>(user);
-  uint32_t cpsr = 0;
-  uc_reg_read(uc, UC_ARM_REG_CPSR, &cpsr);
   // Stopping here keeps this block from running (it runs on resume, and is
-  // counted then): decide before counting it.
-  if (!(cpsr & (1u << 7)) && self->irq.read()) {  // an IRQ is deliverable and not masked
-    self->irq_entry_ = true;
-    self->hook_stopped_ = true;
-    uc_emu_stop(uc);
-    return;
+  // counted then): decide before counting it. The IRQ line only moves while
+  // SystemC runs (irq_level_ is refreshed each time the ISS yields), and
+  // CPSR is read only when it is high.
+  if (self->irq_level_) {
+    uint32_t cpsr = 0;
+    uc_reg_read(uc, UC_ARM_REG_CPSR, &cpsr);
+    if (!(cpsr & (1u << 7))) {  // an IRQ is deliverable and not masked
+      self->irq_entry_ = true;
+      self->hook_stopped_ = true;
+      uc_emu_stop(uc);
+      return;
+    }
   }
   if (self->halted_ || self->quantum_instructions_ >= self->config_.quantum_instructions) {
     self->hook_stopped_ = true;
     uc_emu_stop(uc);
     return;
   }
-  const uint64_t count =
-      block_instructions(self->ram_ + (address - self->ram_base_), size, (cpsr & (1u << 5)) != 0);
+  bool thumb = false;
+  const uint64_t count = self->block_states_.count(
+      self->ram_ + (address - self->ram_base_), address, size,
+      [uc] {
+        uint32_t cpsr = 0;
+        uc_reg_read(uc, UC_ARM_REG_CPSR, &cpsr);
+        return (cpsr & (1u << 5)) != 0;
+      },
+      &thumb);
   // Time is derived from the count when it is needed (MMIO, sync), not per block.
   self->instructions_ += count;
   self->quantum_instructions_ += count;
   self->span_instructions_ += count;
   self->block_address_ = static_cast<uint32_t>(address);
   self->block_size_ = size;
-  self->block_thumb_ = (cpsr & (1u << 5)) != 0;
+  self->block_thumb_ = thumb;
   // The block's instructions are fetched through the cache: one lookup per line.
   if (self->cache_ && !self->replaying_) self->cache_access(address, size, false);
 }
@@ -241,6 +252,7 @@ void CortexA9::transport(tlm::tlm_generic_payload& gp) {
   const sc_core::sc_time stamp = sc_core::sc_time_stamp();
   sc_core::sc_time delay = local_time();
   socket->b_transport(gp, delay);
+  irq_level_ = irq.read();  // a target that waited let SystemC run
   base_time_ = delay;
   span_instructions_ = 0;
   // A target that waited has brought SystemC time up to the ISS: a new quantum starts.
@@ -277,6 +289,7 @@ uint64_t CortexA9::mmio(bool write, uint64_t address, unsigned size, uint64_t va
   // Let what the access changed (the GIC's IRQ line after an acknowledge or an
   // end of interrupt) settle before the next instruction looks at it.
   wait(sc_core::SC_ZERO_TIME);
+  irq_level_ = irq.read();
   if (gp.is_response_error()) {
     faulted_ = true;
     fault_ = std::string("bus error (") + gp.get_response_string() + ") on " +
@@ -453,6 +466,7 @@ void CortexA9::run() {
   uint32_t pc = image_.entry;
   while (!halted_) {
     hook_stopped_ = false;
+    irq_level_ = irq.read();
     const uc_err err = uc_emu_start(uc_, pc, 0xFFFFFFFFull, 0, 0);
     uint32_t cpsr = 0;
     uc_reg_read(uc_, UC_ARM_REG_PC, &pc);

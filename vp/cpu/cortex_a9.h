@@ -37,6 +37,7 @@
 #include "vp/bus/master_stats.h"
 #include "vp/bus/transaction_timing.h"
 #include "vp/cpu/cpu_config.h"
+#include "vp/cpu/instruction_count.h"
 #include "vp/kernel/clock.h"
 #include "vp/kernel/stats.h"
 #include "vp/kernel/trace.h"
@@ -149,6 +150,8 @@ class CortexA9 : public sc_core::sc_module {
   uint32_t skip_breakpoint_at_ = kNoPc;          // resuming from a breakpoint does not hit it again
   uint32_t block_address_ = 0, block_size_ = 0;  // the block being run (counted)
   bool block_thumb_ = false;
+  BlockStates block_states_;  // each block's ARM/Thumb state, read from CPSR once
+  bool irq_level_ = false;    // irq as SystemC left it when the ISS last yielded
 
   Tracer& tracer_;
   TraceTrack track_;

@@ -71,6 +71,14 @@ void bind(Binder& b, SoftwareConfig& c) {
   bind_section(b, "slam",
                "monocular EKF-SLAM with active search (the slam_ekf app): map, search and filter",
                c.slam);
+  bind_section(b, "compute", "the compute app's loop (the ISS benchmark)", c.compute);
+}
+
+void bind(Binder& b, SoftwareConfig::Compute& c) {
+  b.value(field("rounds", c.rounds,
+                "iterations of the hash-and-accumulate loop (about 9 "
+                "instructions each)")
+              .range(1, 0xFFFFFFFFu));
 }
 
 void bind(Binder& b, SoftwareConfig::Slam& c) {

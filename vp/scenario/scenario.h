@@ -99,6 +99,11 @@ struct SoftwareConfig {
     bool drop_late_frames = true;             // behind the camera: the next frame it can still take
     uint64_t frame_buffers = 8;               // the VDMA's ring (CPU correlation reads from it)
   } slam;
+  // The ISS benchmark's loop (sw/apps/compute): its length in guest
+  // instructions is about 9 per round.
+  struct Compute {
+    uint64_t rounds = 5000000;
+  } compute;
   // The feature tracker (sw/apps/track).
   struct Track {
     uint64_t max_tracks = 20;
@@ -146,6 +151,7 @@ void bind(Binder& b, SoftwareConfig& c);
 void bind(Binder& b, SoftwareConfig::Mapping& c);
 void bind(Binder& b, SoftwareConfig::Frontend& c);
 void bind(Binder& b, SoftwareConfig::Slam& c);
+void bind(Binder& b, SoftwareConfig::Compute& c);
 void bind(Binder& b, SoftwareConfig::Track& c);
 void bind(Binder& b, SoftwareConfig::Hoofr& c);
 void bind(Binder& b, Scenario& c);

@@ -224,6 +224,20 @@ std::vector<std::string> Scenario::validate() const {
                                          format_byte_size(cache.size));
   }
 
+  // No camera: nothing may wait for its frames.
+  if (!s.camera.enabled) {
+    if (s.run.frames > 0)
+      p.add("camera.enabled", "false, but run.frames asks for " + std::to_string(s.run.frames) +
+                                  " frames; set run.frames: 0 and end the run by run.sim_time "
+                                  "or the firmware's exit");
+    if (s.camera.delivery == "memory")
+      p.add("camera.enabled", "false, but camera.delivery: memory streams the camera's frames");
+    for (const char* consumer : {"vdma", "depth_vdma", "fast_brief", "correlator", "hoofr_extract"})
+      if (s.devices.enabled(consumer))
+        p.add("camera.enabled",
+              std::string("false, but ") + consumer + " is enabled and takes the camera's stream");
+  }
+
   // Run limits: something must end the run (a data set ends it when it runs out).
   if (s.run.frames == 0 && s.run.sim_time.ps == 0 && s.camera.source.kind == "synthetic") {
     p.add("run.frames", "nothing would end the run: set run.frames or run.sim_time above 0");
@@ -297,9 +311,8 @@ std::vector<std::string> Scenario::validate() const {
     try {
       const ElfImage image = load_elf(path, ddr.base, ddr.size.bytes);
       check_firmware_needs(s, image, path, p);
-      if (cam.delivery == "memory" &&
-          std::find(image.needs.begin(), image.needs.end(), kSendsStoredFrames) ==
-              image.needs.end())
+      if (cam.delivery == "memory" && std::find(image.needs.begin(), image.needs.end(),
+                                                kSendsStoredFrames) == image.needs.end())
         p.add("camera.delivery", "memory: firmware " + s.software.firmware +
                                      " does not send stored frames (SLAMVP_SENDS_STORED_FRAMES): "
                                      "it waits for a live camera");

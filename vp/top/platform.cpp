@@ -71,6 +71,7 @@ std::array<uint32_t, SIMCTRL_PARAMS> software_parameters(const Scenario& s) {
   put_double(p, SIMCTRL_PARAM_SLAM_ACCELERATION_LO, m.acceleration_sigma);
   put_double(p, SIMCTRL_PARAM_SLAM_ANGULAR_LO, m.angular_acceleration_sigma);
   put_double(p, SIMCTRL_PARAM_SLAM_PIXEL_SIGMA_LO, m.pixel_sigma);
+  p[SIMCTRL_PARAM_COMPUTE_ROUNDS] = static_cast<uint32_t>(s.software.compute.rounds);
   return p;
 }
 

@@ -77,7 +77,8 @@
 #define SIMCTRL_PARAM_SLAM_ACCELERATION_LO 44u        /* double: acceleration_sigma */
 #define SIMCTRL_PARAM_SLAM_ANGULAR_LO 46u             /* double: angular_acceleration_sigma */
 #define SIMCTRL_PARAM_SLAM_PIXEL_SIGMA_LO 48u         /* double: pixel_sigma */
-#define SIMCTRL_PARAMS 50u
+#define SIMCTRL_PARAM_COMPUTE_ROUNDS 50u             /* software.compute.rounds */
+#define SIMCTRL_PARAMS 51u
 
 /* What the platform is (read only), by SIMCTRL_PLATFORM_* index: the
  * camera's geometry as the VDMA receives it (no firmware has an image size
@@ -139,7 +140,7 @@
   R(STAGE_FRAME, SIMCTRL_STAGE_FRAME, 1, 0, WO, 0, 0xFFFFFFFFu, "stage: the camera frame")     \
   R(STAGE_END, SIMCTRL_STAGE_END, 1, 0, WO, 0, 0, "write the id: it ends")                     \
   R(PARAM, SIMCTRL_PARAM(0), SIMCTRL_PARAMS, 4, RO, 0, 0,                                      \
-    "software.track, .hoofr, .frontend and .slam, SIMCTRL_PARAM_* order")                      \
+    "software.track, .hoofr, .frontend, .slam and .compute, SIMCTRL_PARAM_* order")                      \
   R(PLATFORM, SIMCTRL_PLATFORM(0), SIMCTRL_PLATFORMS, 4, RO, 0, 0,                             \
     "camera geometry and model, buffer memory, frame store, SIMCTRL_PLATFORM_* order")
 

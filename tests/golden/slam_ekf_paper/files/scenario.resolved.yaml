@@ -171,6 +171,7 @@ ips:  # the vision IPs in the programmable logic
     query_setup_cycles: 1  # clocks a lane spends per query before its first comparison
     pipeline_depth: 4  # clocks from a lane's last comparison to its result (XOR, popcount, compare)
 camera:  # the camera's video timing
+  enabled: true  # false: no camera at all (a CPU or bus scenario): no image is rendered or read, no frame streams, no ground truth is written
   timing: "custom"  # where h_total, v_total and pclk_hz come from when not given: a VESA/CEA-861 preset (which also fixes width and height), cvt_rb (CVT reduced blanking for width x height at fps, or 60 Hz), custom (the keys' own defaults), or auto (the preset of that size if there is one, else cvt_rb; all three given: custom)
   width: 640  # active pixels per line
   height: 480  # active lines per frame
@@ -245,6 +246,8 @@ software:  # what the CPU runs
     pixel_sigma: 1  # an observation's 1-sigma, pixels
     drop_late_frames: false  # behind the camera: true skips to the next frame the search can still take; false takes every frame in order and ends the run when it cannot
     frame_buffers: 8  # frame buffers of the VDMA's ring
+  compute:  # the compute app's loop (the ISS benchmark)
+    rounds: 5000000  # iterations of the hash-and-accumulate loop (about 9 instructions each)
 run:  # how long to run, the seed and the trace
   frames: 3  # stop after this many frames are done; 0 = no frame limit
   sim_time: 30 s  # stop at this simulated time; 0 s = no time limit

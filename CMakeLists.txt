@@ -23,6 +23,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(ZLIB REQUIRED)
 
 add_library(slamvp_warnings INTERFACE)
 target_compile_options(slamvp_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow

@@ -25,6 +25,7 @@ PACKAGES="
   libnewlib-arm-none-eabi
   libstdc++-arm-none-eabi-newlib
   libeigen3-dev
+  zlib1g-dev
   python3
   python3-matplotlib
   parallel

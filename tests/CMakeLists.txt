@@ -92,7 +92,7 @@ slamvp_test_binary(slamvp_cli_tests cli
   integration/test_cpu.cpp
   integration/test_cpu_eigen.cpp
 )
-target_link_libraries(slamvp_cli_tests PRIVATE slamvp_scenario GTest::gtest_main nlohmann_json::nlohmann_json slamvp_warnings
+target_link_libraries(slamvp_cli_tests PRIVATE slamvp_scenario GTest::gtest_main nlohmann_json::nlohmann_json ZLIB::ZLIB slamvp_warnings
                                                Eigen3::Eigen)
 
 #The named scenarios run through the CLI, expected figures derived from

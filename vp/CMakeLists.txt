@@ -83,7 +83,7 @@ add_library(slamvp_core STATIC
   top/sweep.cpp
 )
 pkg_check_modules(Unicorn REQUIRED IMPORTED_TARGET unicorn)
-target_link_libraries(slamvp_core PUBLIC slamvp_scenario slamvp_systemc nlohmann_json::nlohmann_json PkgConfig::Unicorn ${OpenCV_LIBS} Eigen3::Eigen
+target_link_libraries(slamvp_core PUBLIC slamvp_scenario slamvp_systemc nlohmann_json::nlohmann_json PkgConfig::Unicorn ${OpenCV_LIBS} Eigen3::Eigen ZLIB::ZLIB
                                   PRIVATE slamvp_warnings)
 
 add_executable(slamvp cli/main.cpp)

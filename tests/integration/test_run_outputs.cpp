@@ -5,6 +5,7 @@
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <chrono>
@@ -354,4 +355,37 @@ TEST(RunOutputs, WhatAnEarlierRunLeftIsRemovedSayingSo) {
   EXPECT_NE(r.err.find("slamvp: replacing " + out + ".failed of an earlier run\n"),
             std::string::npos)
       << r.err;
+}
+
+namespace {
+std::string gunzip_file(const std::string& path) {
+  gzFile f = gzopen(path.c_str(), "rb");
+  if (!f) return {};
+  std::string out;
+  char buf[1 << 16];
+  for (int n; (n = gzread(f, buf, sizeof buf)) > 0;) out.append(buf, static_cast<size_t>(n));
+  gzclose(f);
+  return out;
+}
+}  // namespace
+
+// run.trace.format: json.gz writes trace.json.gz instead of trace.json: the
+// same trace once decompressed (Perfetto UI and slamvp-trace open it as it
+// is), the same bytes from the same run, and much smaller.
+TEST(RunOutputs, LongRunTraceFormatIsTheSameTraceGzipped) {
+  const std::string dir = test::fresh_directory("run-trace-gz");
+  const std::vector<std::string> set{"--set", "run.frames=3", "-q"};
+  std::vector<std::string> gz = set;
+  gz.insert(gz.end(), {"--set", "run.trace.format=json.gz"});
+  ASSERT_EQ(run_default(dir + "/plain", set).exit_code, 0);
+  const auto a = run_default(dir + "/gz-a", gz), b = run_default(dir + "/gz-b", gz);
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_FALSE(fs::exists(dir + "/gz-a/trace.json"));
+  const std::string plain = test::read_file(dir + "/plain/trace.json");
+  ASSERT_FALSE(plain.empty());
+  EXPECT_EQ(gunzip_file(dir + "/gz-a/trace.json.gz"), plain);
+  EXPECT_EQ(test::read_file(dir + "/gz-a/trace.json.gz"),
+            test::read_file(dir + "/gz-b/trace.json.gz"));
+  EXPECT_LT(fs::file_size(dir + "/gz-a/trace.json.gz") * 5, plain.size());
 }

@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -167,4 +169,60 @@ TEST(WindowedActivity, WindowsAreWrittenDuringTheRunInTimeOrderAndAreFinal) {
   }
   ASSERT_EQ(bandwidth_at.size(), 41u);
   for (size_t i = 0; i < bandwidth_at.size(); ++i) EXPECT_EQ(bandwidth_at[i], double(i));
+}
+
+namespace {
+// Events enough for several of the tracer's 1 MiB blocks, the same each call.
+void write_many_events(Tracer& t, const std::string& path, Tracer::Format format) {
+  t.open(path, static_cast<uint32_t>(TraceCategory::Bus), format);
+  const auto track = t.track("dma", "s2mm");
+  for (uint64_t i = 0; i < 40000; ++i)
+    t.complete(TraceCategory::Bus, track, i % 3 ? "write" : "read", ps_time(i * 1'000'000),
+               ps_time(i * 1'000'000 + 640'000),
+               {{"addr", i * 128}, {"wait_ns", 0.125 * static_cast<double>(i)}});
+  t.close();
+}
+
+std::string gunzip(const std::string& path) {
+  gzFile f = gzopen(path.c_str(), "rb");
+  EXPECT_NE(f, nullptr) << path;
+  std::string out;
+  char buf[1 << 16];
+  for (int n; (n = gzread(f, buf, sizeof buf)) > 0;) out.append(buf, static_cast<size_t>(n));
+  gzclose(f);
+  return out;
+}
+
+std::string bytes_of(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+}  // namespace
+
+// run.trace.format: json.gz is the JSON trace, gzip-compressed: the same
+// text once decompressed, the same compressed bytes run after run.
+TEST(Tracer, GzipFormatIsTheJsonTraceCompressedTheSameEachTime) {
+  const std::string plain = temp_file("many"), gz1 = plain + ".1.gz", gz2 = plain + ".2.gz";
+  for (const auto& [path, format] :
+       {std::pair{plain, Tracer::Format::Json}, std::pair{gz1, Tracer::Format::JsonGz},
+        std::pair{gz2, Tracer::Format::JsonGz}}) {
+    Tracer t;  // a run's tracer: opened once
+    write_many_events(t, path, format);
+  }
+  const std::string json = bytes_of(plain);
+  ASSERT_GT(json.size(), 3u << 20);  // several blocks through the writer thread
+  EXPECT_EQ(gunzip(gz1), json);
+  EXPECT_EQ(bytes_of(gz1), bytes_of(gz2));
+  EXPECT_EQ(read_json(plain).at("traceEvents").size(), 4u + 40000u);  // 4 metadata
+}
+
+TEST(Tracer, GzipTraceThatCannotBeCreatedNamesTheFile) {
+  Tracer t;
+  try {
+    t.open("/nonexistent-dir/trace.json.gz", 0, Tracer::Format::JsonGz);
+    FAIL() << "open should fail";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent-dir/trace.json.gz: cannot create"),
+              std::string::npos);
+  }
 }

@@ -1,5 +1,7 @@
 #include "trace.h"
 
+#include <zlib.h>
+
 #include <cerrno>
 #include <charconv>
 #include <cstdio>
@@ -11,12 +13,17 @@
 
 namespace vp {
 
+Tracer::Tracer() = default;
+
 Tracer::~Tracer() {
   close();
 }
 
 namespace {
 constexpr size_t kFlushBytes = 1 << 20;
+constexpr size_t kQueuedBlocks = 4;
+// Fast and already about 9x on a trace (level 6 gives 10x at twice the time).
+constexpr int kGzipLevel = Z_BEST_SPEED;
 
 void append_uint(std::string& out, uint64_t v) {
   char buf[24];
@@ -26,11 +33,22 @@ void append_uint(std::string& out, uint64_t v) {
 }
 }  // namespace
 
-void Tracer::open(const std::string& path, uint32_t mask) {
+void Tracer::open(const std::string& path, uint32_t mask, Format format) {
   close();
   file_ = std::fopen(path.c_str(), "w");
   if (!file_)
     throw std::runtime_error(path + ": cannot create trace file: " + std::strerror(errno));
+  format_ = format;
+  if (format == Format::JsonGz) {
+    zstream_ = std::make_unique<z_stream_s>();
+    // windowBits 15 + 16: a gzip member, its header without a name or time
+    // (the same run gives the same bytes).
+    if (deflateInit2(zstream_.get(), kGzipLevel, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) !=
+        Z_OK)
+      throw std::runtime_error(path + ": cannot start the trace's compression");
+    writer_stop_ = false;
+    writer_ = std::thread([this] { compress_blocks(); });
+  }
   path_ = path;
   mask_ = mask;
   events_ = 0;
@@ -42,15 +60,68 @@ void Tracer::open(const std::string& path, uint32_t mask) {
 }
 
 void Tracer::flush() {
+  if (format_ == Format::JsonGz) {
+    std::unique_lock<std::mutex> lock(blocks_mutex_);
+    blocks_changed_.wait(lock, [this] { return blocks_.size() < kQueuedBlocks; });
+    blocks_.push_back(std::move(out_));
+    blocks_changed_.notify_all();
+    out_ = std::string();
+    out_.reserve(kFlushBytes + 4096);
+    return;
+  }
   if (!out_.empty() && std::fwrite(out_.data(), 1, out_.size(), file_) != out_.size())
     write_failed_ = true;
   out_.clear();
+}
+
+void Tracer::compress_blocks() {
+  std::unique_lock<std::mutex> lock(blocks_mutex_);
+  for (;;) {
+    blocks_changed_.wait(lock, [this] { return writer_stop_ || !blocks_.empty(); });
+    if (blocks_.empty()) break;  // stopped, and every block written
+    std::string block = std::move(blocks_.front());
+    blocks_.pop_front();
+    blocks_changed_.notify_all();
+    lock.unlock();
+    deflate_block(block, false);
+    lock.lock();
+  }
+  lock.unlock();
+  deflate_block(std::string(), true);
+}
+
+void Tracer::deflate_block(const std::string& block, bool last) {
+  z_stream_s& z = *zstream_;
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(block.data()));
+  z.avail_in = static_cast<uInt>(block.size());
+  compressed_.resize(1 << 18);
+  int status = Z_OK;
+  do {
+    z.next_out = reinterpret_cast<Bytef*>(compressed_.data());
+    z.avail_out = static_cast<uInt>(compressed_.size());
+    status = deflate(&z, last ? Z_FINISH : Z_NO_FLUSH);
+    const size_t produced = compressed_.size() - z.avail_out;
+    if (status == Z_STREAM_ERROR ||
+        (produced && std::fwrite(compressed_.data(), 1, produced, file_) != produced))
+      write_failed_ = true;  // read by close() after the writer has joined
+  } while (z.avail_out == 0 || (last && status == Z_OK));
 }
 
 void Tracer::close() {
   if (!file_) return;
   out_ += "\n]}\n";
   flush();
+  if (format_ == Format::JsonGz) {
+    {
+      std::lock_guard<std::mutex> lock(blocks_mutex_);
+      writer_stop_ = true;
+    }
+    blocks_changed_.notify_all();
+    writer_.join();
+    deflateEnd(zstream_.get());
+    zstream_.reset();
+    format_ = Format::Json;
+  }
   const bool failed = write_failed_ || std::ferror(file_) != 0;
   std::fclose(file_);
   file_ = nullptr;

@@ -6,15 +6,22 @@
 // `on()` is one AND and nothing is formatted.
 #pragma once
 
+#include <condition_variable>
 #include <cstdio>
+#include <deque>
 #include <initializer_list>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <string_view>
 #include <systemc>
+#include <thread>
 #include <vector>
 
 #include "trace_categories.h"
+
+struct z_stream_s;
 
 namespace vp {
 
@@ -40,14 +47,19 @@ struct TraceArg {
 
 class Tracer {
  public:
-  Tracer() = default;
+  Tracer();
   ~Tracer();
   Tracer(const Tracer&) = delete;
   Tracer& operator=(const Tracer&) = delete;
 
+  // How the file is written: JSON as it is, or gzip-compressed (Perfetto UI
+  // and slamvp-trace read both; about 9x smaller) by a host thread of its
+  // own, so compressing costs the simulation nothing on a second core.
+  enum class Format { Json, JsonGz };
+
   // Starts writing `path` recording the categories in `mask`. Throws
   // std::runtime_error naming the file if it cannot be created.
-  void open(const std::string& path, uint32_t mask);
+  void open(const std::string& path, uint32_t mask, Format format = Format::Json);
   // Terminates the JSON document; safe to call twice.
   void close();
 
@@ -65,7 +77,6 @@ class Tracer {
   void counter(TraceCategory c, TraceTrack t, std::string_view name, const sc_core::sc_time& at,
                std::initializer_list<TraceArg> series);
 
-
  private:
   void begin_event();
   void event_head(const char* phase, TraceCategory c, std::string_view name, TraceTrack t,
@@ -78,8 +89,20 @@ class Tracer {
   const char* category_name(TraceCategory c) const;
 
   void flush();
+  void compress_blocks();  // the writer thread of Format::JsonGz
+  void deflate_block(const std::string& block, bool last);
 
   std::FILE* file_ = nullptr;
+  Format format_ = Format::Json;
+  // Format::JsonGz: blocks of out_ waiting for the writer thread (at most
+  // kQueuedBlocks, so memory stays flat when it falls behind).
+  std::unique_ptr<z_stream_s> zstream_;
+  std::deque<std::string> blocks_;
+  std::mutex blocks_mutex_;
+  std::condition_variable blocks_changed_;
+  bool writer_stop_ = false;
+  std::thread writer_;
+  std::string compressed_;
   std::string out_;  // events are formatted here and written in large blocks
   bool write_failed_ = false;
   std::string path_;

@@ -19,6 +19,10 @@ void bind(Binder& b, TraceConfig& c) {
   b.value(
       choice_list("categories", c.categories, trace_category_choices(),
                   "trace categories written to trace.json; [] traces nothing, [all] everything"));
+  b.value(choice("format", c.format, {"json", "json.gz"},
+                 "json: trace.json as it is; json.gz: trace.json.gz, gzip-compressed on a host "
+                 "thread of its own (about 9x smaller, for long runs; Perfetto UI and "
+                 "slamvp-trace open it as it is)"));
   b.value(field("counter_window", c.counter_window,
                 "window over which counter tracks (bandwidth, utilisation) are averaged")
               .at_least(1000));

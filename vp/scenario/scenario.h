@@ -25,6 +25,7 @@ using config::SourceMap;
 
 struct TraceConfig {
   std::vector<std::string> categories{"all"};
+  std::string format = "json";  // json: trace.json; json.gz: trace.json.gz (long runs)
   Duration counter_window = Duration::from_us(10);
 };
 

@@ -159,8 +159,10 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
 
   try {
     write_text_file(dir->file("scenario.resolved.yaml"), config::resolved_yaml(scenario));
-    tracer.open(dir->file("trace.json").string(),
-                trace_category_mask(scenario.run.trace.categories));
+    const bool gzip_trace = scenario.run.trace.format == "json.gz";
+    tracer.open(dir->file(gzip_trace ? "trace.json.gz" : "trace.json").string(),
+                trace_category_mask(scenario.run.trace.categories),
+                gzip_trace ? Tracer::Format::JsonGz : Tracer::Format::Json);
     frames = std::make_unique<FrameTable>(tracer);
     platform = std::make_unique<Platform>("top", scenario, stats, tracer, *frames, options.console,
                                           dir->file("."));

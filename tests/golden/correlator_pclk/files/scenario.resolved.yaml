@@ -259,4 +259,5 @@ run:  # how long to run, the seed and the trace
   dump_depth: true  # write depth/NNNNNN.png, the camera source's depth images (16-bit, 5000 per metre) when it has them; false for long runs (about 180 kB a VGA frame)
   trace:  # what trace.json records
     categories: [camera, ip]  # trace categories written to trace.json; [] traces nothing, [all] everything
+    format: "json"  # json: trace.json as it is; json.gz: trace.json.gz, gzip-compressed on a host thread of its own (about 9x smaller, for long runs; Perfetto UI and slamvp-trace open it as it is)
     counter_window: 10 us  # window over which counter tracks (bandwidth, utilisation) are averaged

@@ -49,6 +49,7 @@ slamvp_test_binary(slamvp_model_tests model
   unit/test_synthetic_scene.cpp
   unit/test_image_sources.cpp
   unit/test_prefetch.cpp
+  unit/test_pool.cpp
   unit/test_vdma.cpp
   unit/test_vdma_mm2s.cpp
   unit/test_fast_brief_core.cpp

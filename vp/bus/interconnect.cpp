@@ -20,7 +20,7 @@ struct Interconnect::Port {
   unsigned reads = 0, writes = 0;                          // outstanding
   std::deque<Transaction*> waiting_reads, waiting_writes;  // beyond the outstanding limit
   std::unique_ptr<tlm_utils::peq_with_get<tlm::tlm_generic_payload>> responses;
-  std::map<tlm::tlm_generic_payload*, Transaction*> finished;
+  InFlightMap<tlm::tlm_generic_payload, Transaction> finished;
   sc_core::sc_event end_resp;
   int binding = -1;
   Counter* read_bytes = nullptr;
@@ -135,11 +135,7 @@ Interconnect::Interconnect(sc_core::sc_module_name name, const BusConfig& bus, c
   }
 }
 
-Interconnect::~Interconnect() {
-  // Transactions still in flight when the simulation ends.
-  for (Transaction* t : live_transactions_) delete t;
-  for (Piece* p : live_pieces_) delete p;
-}
+Interconnect::~Interconnect() = default;  // the pools free what is still in flight
 
 void Interconnect::set_binding(int port, int binding) {
   if (port < 0)
@@ -152,22 +148,18 @@ void Interconnect::set_binding(int port, int binding) {
 }
 
 Interconnect::Transaction* Interconnect::new_transaction() {
-  auto* t = new Transaction{};
-  live_transactions_.insert(t);
-  return t;
+  return transaction_pool_.acquire();
 }
 void Interconnect::delete_transaction(Transaction* t) {
-  live_transactions_.erase(t);
-  delete t;
+  transaction_pool_.release(t);
 }
 Interconnect::Piece* Interconnect::new_piece(const Piece& p) {
-  auto* piece = new Piece(p);
-  live_pieces_.insert(piece);
+  Piece* piece = piece_record_pool_.acquire();
+  *piece = p;
   return piece;
 }
 void Interconnect::delete_piece(Piece* p) {
-  live_pieces_.erase(p);
-  delete p;
+  piece_record_pool_.release(p);
 }
 
 int Interconnect::port_index(const std::string& name) const {
@@ -196,7 +188,7 @@ tlm::tlm_sync_enum Interconnect::nb_transport_fw(int binding, tlm::tlm_generic_p
     t->gp = &gp;
     t->port = port;
     t->write = gp.is_write();
-    arriving_[&gp] = t;
+    arriving_.insert(&gp, t);
     arrivals_.notify(gp, delay);
     return tlm::TLM_ACCEPTED;
   }
@@ -218,7 +210,7 @@ void Interconnect::b_transport(int binding, tlm::tlm_generic_payload& gp, sc_cor
   t->port = port_of_binding_.at(static_cast<size_t>(binding));
   t->write = gp.is_write();
   t->done = &done;
-  arriving_[&gp] = t;
+  arriving_.insert(&gp, t);
   arrivals_.notify(gp);
   wait(done);
 }
@@ -227,8 +219,7 @@ void Interconnect::arrival_thread() {
   while (true) {
     wait(arrivals_.get_event());
     while (tlm::tlm_generic_payload* gp = arrivals_.get_next_transaction()) {
-      Transaction* t = arriving_.at(gp);
-      arriving_.erase(gp);
+      Transaction* t = arriving_.take(gp);
       t->arrival = sc_core::sc_time_stamp();
       request(t);
     }
@@ -285,7 +276,7 @@ void Interconnect::accept(Transaction* t) {
     t->finished = port.clock.edge(data_in + port.config.request_latency_cycles +
                                   port.config.response_latency_cycles);
     t->pieces_left = 0;
-    port.finished[&gp] = t;
+    port.finished.insert(&gp, t);
     port.responses->notify(gp, t->finished - now);
     return;
   }
@@ -322,7 +313,7 @@ void Interconnect::accept(Transaction* t) {
     Piece* piece =
         new_piece(Piece{t, child, port.clock.edge(in + port.config.request_latency_cycles),
                         next_sequence_++, axi.qos});
-    pieces_[child] = piece;
+    pieces_.insert(child, piece);
     child->acquire();
     ready_pieces_.notify(*child, piece->ready - now);
   }
@@ -464,12 +455,12 @@ void Interconnect::piece_done(Piece* piece, const sc_core::sc_time& at) {
     t->gp->set_response_status(gp.get_response_status());
   }
   t->finished = std::max(t->finished, finished);
-  pieces_.erase(&gp);
+  pieces_.take(&gp);
   delete_piece(piece);
   gp.release();
   if (--t->pieces_left == 0) {
     if (!t->error) t->gp->set_response_status(tlm::TLM_OK_RESPONSE);
-    port.finished[t->gp] = t;
+    port.finished.insert(t->gp, t);
     port.responses->notify(*t->gp, t->finished - sc_core::sc_time_stamp());
   }
 }
@@ -481,8 +472,7 @@ void Interconnect::response_thread(int index) {
   while (true) {
     wait(port.responses->get_event());
     while (tlm::tlm_generic_payload* gp = port.responses->get_next_transaction()) {
-      Transaction* t = port.finished.at(gp);
-      port.finished.erase(gp);
+      Transaction* t = port.finished.take(gp);
       transaction_done(t);
       if (t->done) {
         t->done->notify();

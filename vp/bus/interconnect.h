@@ -40,6 +40,7 @@
 #include "axi.h"
 #include "vp/bus/bus_config.h"
 #include "vp/kernel/clock.h"
+#include "vp/kernel/pool.h"
 #include "vp/kernel/stats.h"
 #include "vp/kernel/trace.h"
 #include "vp/kernel/windowed.h"
@@ -135,10 +136,11 @@ class Interconnect : public sc_core::sc_module, public tlm::tlm_mm_interface {
   std::vector<int> port_of_binding_;
   uint64_t next_sequence_ = 0;
 
-  std::map<tlm::tlm_generic_payload*, Transaction*> arriving_;
-  std::map<tlm::tlm_generic_payload*, Piece*> pieces_;
-  std::set<Transaction*> live_transactions_;  // owned; freed when done or at destruction
-  std::set<Piece*> live_pieces_;
+  // In flight: records reused from pools, found by payload without a tree.
+  InFlightMap<tlm::tlm_generic_payload, Transaction> arriving_;
+  InFlightMap<tlm::tlm_generic_payload, Piece> pieces_;
+  ObjectPool<Transaction> transaction_pool_;  // owns every record; freed with the interconnect
+  ObjectPool<Piece> piece_record_pool_;
   tlm_utils::peq_with_get<tlm::tlm_generic_payload> arrivals_;
   tlm_utils::peq_with_get<tlm::tlm_generic_payload> ready_pieces_;
   std::vector<std::unique_ptr<tlm::tlm_generic_payload>> piece_pool_;

@@ -2,6 +2,7 @@
 
 #include <elf.h>
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -81,11 +82,16 @@ void read_sections(const std::string& file, const Elf32_Ehdr& eh, Fail fail, Elf
 }  // namespace
 
 ElfImage load_elf(const std::string& path, uint64_t ram_base, uint64_t ram_size) {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw std::runtime_error(path + ": cannot open the firmware file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parse_elf(buffer.str(), path, ram_base, ram_size);
+  // One read of the whole file: the C++ firmware's debug information makes
+  // it tens of MB, which a stream copy into a stringstream took 100 ms over.
+  const std::streamoff size = in.tellg();
+  std::string file(static_cast<size_t>(std::max<std::streamoff>(size, 0)), '\0');
+  in.seekg(0);
+  if (size < 0 || !in.read(file.data(), size))
+    throw std::runtime_error(path + ": cannot read the firmware file");
+  return parse_elf(file, path, ram_base, ram_size);
 }
 
 ElfImage parse_elf(const std::string& file, const std::string& path, uint64_t ram_base,

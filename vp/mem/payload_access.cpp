@@ -14,6 +14,13 @@ bool apply_payload(HostMemory& storage, tlm::tlm_generic_payload& gp) {
   uint8_t* data = gp.get_data_ptr();
   const uint8_t* be = gp.get_byte_enable_ptr();
   const unsigned be_len = gp.get_byte_enable_length();
+  if (!(be && be_len) && width >= length) {  // the common case: one contiguous copy
+    if (gp.is_read())
+      std::memcpy(data, mem, length);
+    else if (gp.is_write())
+      std::memcpy(mem, data, length);
+    return true;
+  }
   for (unsigned i = 0; i < length; ++i) {
     if (be && be_len && be[i % be_len] == TLM_BYTE_DISABLED) continue;
     uint8_t* cell = mem + (i % width);  // a streaming width shorter than the data repeats the range

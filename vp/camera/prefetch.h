@@ -6,12 +6,17 @@
 // prefetch is the one the source would have given: a request for another
 // frame or time than the one prefetched waits for the prefetch, drops it and
 // asks the source itself. The source is never called from two threads at
-// once. No SystemC here.
+// once. One worker thread for the whole run (a thread per frame let
+// per-thread library state pile up: RSS grew 2 kB a frame). No SystemC here.
 #pragma once
 
+#include <condition_variable>
 #include <cstdint>
-#include <future>
+#include <exception>
+#include <mutex>
 #include <optional>
+#include <thread>
+#include <utility>
 
 #include "image_source.h"
 
@@ -20,30 +25,38 @@ namespace vp {
 class FramePrefetcher {
  public:
   explicit FramePrefetcher(ImageSource& source) : source_(source) {}
-  ~FramePrefetcher() { drop(); }
+  ~FramePrefetcher();
   FramePrefetcher(const FramePrefetcher&) = delete;
   FramePrefetcher& operator=(const FramePrefetcher&) = delete;
 
   // Frame n starting at start_s: the prefetched one when it is that frame,
   // else the source's. Throws what the source throws for that frame.
   SourceFrame frame(uint64_t n, double start_s);
-  // Starts fetching frame n (starting at start_s) on a host thread; a
+  // Starts fetching frame n (starting at start_s) on the worker thread; a
   // prefetch still running is waited for and dropped first.
   void ahead(uint64_t n, double start_s);
-  // Waits for and drops a prefetch (the run ends: no thread outlives it).
+  // Waits for and drops a prefetch.
   void drop();
 
   uint64_t hits() const { return hits_; }
   uint64_t misses() const { return misses_; }
 
  private:
+  void work();
+  void wait_idle(std::unique_lock<std::mutex>& lock);
+
   ImageSource& source_;
-  struct Pending {
-    uint64_t n;
-    double start_s;
-    std::future<SourceFrame> frame;
-  };
-  std::optional<Pending> pending_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::thread worker_;  // started by the first ahead()
+  bool stop_ = false;
+  // The request: frame n at start_s; `busy` while the worker fetches it,
+  // then `ready` with the frame or the exception the source threw.
+  bool requested_ = false, busy_ = false, ready_ = false;
+  uint64_t n_ = 0;
+  double start_s_ = 0;
+  SourceFrame frame_;
+  std::exception_ptr error_;
   uint64_t hits_ = 0, misses_ = 0;
 };
 

@@ -28,10 +28,15 @@ Descriptor LineBuffers::describe(int x, int y) const {
   for (int dy = -4; dy <= 4; ++dy) rows[dy + 4] = line(y + dy);
   Descriptor d{};
   if (x >= 4 && x < width_ - 4) {
-    for (int m = 0; m < BRIEF_PAIRS; ++m) {
-      const signed char* p = brief_pattern[m];
-      const bool bit = rows[p[1] + 4][x + p[0]] < rows[p[3] + 4][x + p[2]];
-      d[static_cast<size_t>(m / 8)] |= static_cast<uint8_t>(bit << (m % 8));
+    // A byte at a time in a register (the IP model's hottest loop: a corner
+    // of every NMS maximum, thousands a frame).
+    for (int byte = 0; byte < BRIEF_PAIRS / 8; ++byte) {
+      unsigned bits = 0;
+      for (int b = 0; b < 8; ++b) {
+        const signed char* p = brief_pattern[byte * 8 + b];
+        bits |= static_cast<unsigned>(rows[p[1] + 4][x + p[0]] < rows[p[3] + 4][x + p[2]]) << b;
+      }
+      d[static_cast<size_t>(byte)] = static_cast<uint8_t>(bits);
     }
     return d;
   }

@@ -170,6 +170,14 @@ void Vdma::queue_burst(const VideoBeat& beat, uint32_t last_index) {
   b.ready = beat.pixel_clock->edge(beat.first_edge + last_index + 1);
   b.address = assembling_address_;
   b.data.swap(assembling_);
+  // The next burst fills a buffer the writer has given back (no allocation per burst).
+  if (!spare_buffers_.empty()) {
+    assembling_.swap(spare_buffers_.back());
+    spare_buffers_.pop_back();
+    assembling_.clear();
+  } else {
+    assembling_.reserve(master.burst_bytes());
+  }
   b.frame = frame_;
   ++progress_[frame_].queued;
   queue_.push_back(std::move(b));
@@ -181,47 +189,56 @@ void Vdma::on_video(const VideoBeat& beat) {
   if (!in_frame_ || beat.frame != frame_) return;  // not running, or waiting for a frame start
   // The stream's bytes: a pixel is beat.bytes_per_pixel of them (HSIZE counts bytes).
   const uint32_t bpp = beat.bytes_per_pixel, bytes = beat.count * bpp;
-  for (uint32_t i = 0; i < bytes; ++i) {
-    const uint32_t x = beat.first_pixel * bpp + i;
-    if (x == 0) {
-      // A new line: too many for the frame, or no room in the line buffer?
-      line_bytes_ = 0;
-      line_dropped_ = line_ >= vsize_;
-      if (line_dropped_ && !late_flagged_) {
-        flag(VDMA_SR_SOF_LATE);
-        late_flagged_ = true;
-      } else if (!line_dropped_ && fifo_bytes_ + hsize_ > config_.line_buffer.bytes) {
-        line_dropped_ = true;
-        dropped_lines_.add();
-        flag(VDMA_SR_INT_ERR);
-        if (tracer_.on(TraceCategory::Memory)) {
-          tracer_.instant(TraceCategory::Memory, track_, "line dropped", sc_core::sc_time_stamp(),
-                          {{"frame", beat.frame}, {"line", static_cast<uint64_t>(beat.line)}});
-        }
+  const uint32_t first = beat.first_pixel * bpp;  // x of the beat's first byte
+  if (first == 0 && bytes > 0) {
+    // A new line: too many for the frame, or no room in the line buffer?
+    line_bytes_ = 0;
+    line_dropped_ = line_ >= vsize_;
+    if (line_dropped_ && !late_flagged_) {
+      flag(VDMA_SR_SOF_LATE);
+      late_flagged_ = true;
+    } else if (!line_dropped_ && fifo_bytes_ + hsize_ > config_.line_buffer.bytes) {
+      line_dropped_ = true;
+      dropped_lines_.add();
+      flag(VDMA_SR_INT_ERR);
+      if (tracer_.on(TraceCategory::Memory)) {
+        tracer_.instant(TraceCategory::Memory, track_, "line dropped", sc_core::sc_time_stamp(),
+                        {{"frame", beat.frame}, {"line", static_cast<uint64_t>(beat.line)}});
       }
     }
-    const bool last_of_line = beat.end_of_line && i + 1 == bytes;
-    if (!line_dropped_ && x < hsize_) {
-      if (assembling_.empty())
-        assembling_address_ = uint64_t{start_address(buffer_)} + uint64_t{line_} * stride_ + x;
-      assembling_.push_back(beat.pixels[i]);
-      ++line_bytes_;
-      ++fifo_bytes_;
-      if (assembling_.size() == master.burst_bytes() || x + 1 == hsize_ || last_of_line)
-        queue_burst(beat, i / bpp);
+  }
+  // The beat's bytes in runs: each run fills the burst being assembled up to
+  // its size, HSIZE or the beat's end (bytes past HSIZE, or of a dropped
+  // line, are not stored). A burst is ready at its last byte's clock edge.
+  for (uint32_t i = 0; i < bytes;) {
+    const uint32_t x = first + i;
+    if (line_dropped_ || x >= hsize_) {
+      i = bytes;
+      break;
     }
-    if (last_of_line) {
-      ++stream_lines_;
-      if (!line_dropped_ && x + 1 != hsize_) {
-        geometry_error(x + 1 < hsize_ ? VDMA_SR_EOL_EARLY : VDMA_SR_EOL_LATE, frame_,
-                       "line " + std::to_string(beat.line) + " has " +
-                           std::to_string((x + 1) / bpp) + " pixels" +
-                           (bpp > 1 ? " (" + std::to_string(x + 1) + " bytes)" : std::string()) +
-                           ", HSIZE is " + std::to_string(hsize_) + " bytes (EOL " +
-                           (x + 1 < hsize_ ? "early" : "late") + ")");
-      }
-      if (line_ < vsize_ && ++line_ == vsize_) close_frame(frame_);
+    if (assembling_.empty())
+      assembling_address_ = uint64_t{start_address(buffer_)} + uint64_t{line_} * stride_ + x;
+    const uint32_t room = static_cast<uint32_t>(master.burst_bytes() - assembling_.size());
+    const uint32_t n = std::min({room, hsize_ - x, bytes - i});
+    assembling_.insert(assembling_.end(), beat.pixels + i, beat.pixels + i + n);
+    line_bytes_ += n;
+    fifo_bytes_ += n;
+    i += n;
+    const bool last_of_line = beat.end_of_line && i == bytes;
+    if (assembling_.size() == master.burst_bytes() || x + n == hsize_ || last_of_line)
+      queue_burst(beat, (i - 1) / bpp);
+  }
+  if (beat.end_of_line && bytes > 0) {
+    const uint32_t end = first + bytes;  // the line's length in bytes
+    ++stream_lines_;
+    if (!line_dropped_ && end != hsize_) {
+      geometry_error(
+          end < hsize_ ? VDMA_SR_EOL_EARLY : VDMA_SR_EOL_LATE, frame_,
+          "line " + std::to_string(beat.line) + " has " + std::to_string(end / bpp) + " pixels" +
+              (bpp > 1 ? " (" + std::to_string(end) + " bytes)" : std::string()) + ", HSIZE is " +
+              std::to_string(hsize_) + " bytes (EOL " + (end < hsize_ ? "early" : "late") + ")");
     }
+    if (line_ < vsize_ && ++line_ == vsize_) close_frame(frame_);
   }
 }
 
@@ -255,8 +272,10 @@ void Vdma::writer() {
                      flag(VDMA_SR_SLV_ERR);
                    maybe_done(frame);
                  });
-    // Accepted by the interconnect: its bytes have left the line buffer.
+    // Accepted by the interconnect: its bytes have left the line buffer (the
+    // master copied them), and the buffer can hold another burst.
     fifo_bytes_ -= bytes;
+    if (spare_buffers_.size() < kSpareBuffers) spare_buffers_.push_back(std::move(b.data));
     stall_ps_ += to_ps(sc_core::sc_time_stamp() - b.ready);
   }
 }

@@ -130,6 +130,8 @@ class Vdma : public Device, public VideoSink {
   // A geometry error (VDMASR bits): flagged, and with stop_on_geometry_error the end of the run.
   void geometry_error(uint32_t bit, uint64_t frame, const std::string& what);
   std::vector<uint8_t> assembling_;  // the burst being filled
+  static constexpr size_t kSpareBuffers = 8;
+  std::vector<std::vector<uint8_t>> spare_buffers_;  // written bursts' buffers, for reuse
   uint64_t assembling_address_ = 0;
   uint32_t line_bytes_ = 0;  // bytes of the current line taken
   uint32_t frames_to_irq_ = 1;

@@ -112,6 +112,9 @@ TEST(CpuSelftest, EveryCheckPassesAndItsResultsMatchTheHost) {
   EXPECT_GE(res.wfi_wakeups, 1u);
   EXPECT_GT(res.timer_ticks, 0u);
   EXPECT_STREQ(res.nested_log, "<.U>L");  // urgent preempted the timer; lazy waited for it
+  // The GIC's line rose in the delta cycle after the write that pended it:
+  // the next instruction is the handler's, not one a quantum later.
+  EXPECT_EQ(res.urgent_spins, 0u);
 
   // A register read back from every peripheral.
   EXPECT_EQ(res.simctrl_id, 0x534C5650u);

@@ -181,6 +181,24 @@ TEST(VdmaModel, GeometryMismatchesSetTheSofAndEolErrors) {
   EXPECT_EQ(b.access(false, VDMA_S2MM_SR) & 0xFFF0u, 0u);
 }
 
+// A line longer than HSIZE (EOLLateErr): only its first HSIZE bytes are
+// stored, each line at its stride; the rest of the line goes nowhere.
+TEST(VdmaModel, ALineLongerThanHsizeStoresHsizeBytesOfIt) {
+  vp::VdmaConfig c = vdma_config(4096, 8, 16);
+  c.stop_on_geometry_error = false;
+  Bench b(c);
+  b.start(VDMA_CR_CIRCULAR, 40, 8);  // 40 of the camera's 64 pixels a line
+  sc_core::sc_start(sc_core::sc_time(32, sc_core::SC_US));
+  EXPECT_EQ(b.access(false, VDMA_S2MM_SR) & VDMA_SR_EOL_LATE, VDMA_SR_EOL_LATE);
+  for (int y = 0; y < 8; ++y) {
+    SCOPED_TRACE(y);
+    const size_t line = 0x1000 + 100 * static_cast<size_t>(y);
+    EXPECT_EQ(b.memory.bytes[line + 0], static_cast<uint8_t>(3 * y));
+    EXPECT_EQ(b.memory.bytes[line + 39], static_cast<uint8_t>(39 + 3 * y));
+    for (size_t x = 40; x < 100; ++x) EXPECT_EQ(b.memory.bytes[line + x], 0) << "x " << x;
+  }
+}
+
 // With stop_on_geometry_error (the default) a mismatch ends the run: the
 // error names the VDMA, the frame and both sizes, after VDMASR has the bit.
 static std::string run_until_geometry_error(uint32_t hsize, uint32_t vsize, uint32_t cr_extra = 0) {

@@ -152,8 +152,10 @@ static void on_timer(unsigned id) {
   }
   log_event('.');
   gic_set_pending(IRQ_URGENT);
-  for (unsigned i = 0; i < SPIN_LIMIT && !urgent_done; ++i) {
+  unsigned spins = 0;
+  for (; spins < SPIN_LIMIT && !urgent_done; ++spins) {
   }
+  selftest_results.urgent_spins = spins;
   log_event('>');
 }
 

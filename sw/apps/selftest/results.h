@@ -40,6 +40,8 @@ struct selftest_results {
   uint32_t gic_priority;     /* PRIORITY(5) after writing 0xA5 */
   uint32_t tracemark_open;   /* OPEN inside one slice */
   uint32_t timer_compare_lo; /* COMPARE_LO after writing 0x12345678 */
+  uint32_t urgent_spins;     /* busy-wait rounds between pending the urgent SGI and its
+                                handler: 0, it preempts the next instruction */
 };
 
 #endif

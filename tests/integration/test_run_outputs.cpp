@@ -5,7 +5,6 @@
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
-#include <zlib.h>
 
 #include <algorithm>
 #include <chrono>
@@ -16,6 +15,7 @@
 #include <thread>
 #include <vector>
 
+#include "tests/support/gzip.h"
 #include "tests/support/process.h"
 
 namespace fs = std::filesystem;
@@ -357,18 +357,6 @@ TEST(RunOutputs, WhatAnEarlierRunLeftIsRemovedSayingSo) {
       << r.err;
 }
 
-namespace {
-std::string gunzip_file(const std::string& path) {
-  gzFile f = gzopen(path.c_str(), "rb");
-  if (!f) return {};
-  std::string out;
-  char buf[1 << 16];
-  for (int n; (n = gzread(f, buf, sizeof buf)) > 0;) out.append(buf, static_cast<size_t>(n));
-  gzclose(f);
-  return out;
-}
-}  // namespace
-
 // run.trace.format: json.gz writes trace.json.gz instead of trace.json: the
 // same trace once decompressed (Perfetto UI and slamvp-trace open it as it
 // is), the same bytes from the same run, and much smaller.
@@ -384,7 +372,7 @@ TEST(RunOutputs, LongRunTraceFormatIsTheSameTraceGzipped) {
   EXPECT_FALSE(fs::exists(dir + "/gz-a/trace.json"));
   const std::string plain = test::read_file(dir + "/plain/trace.json");
   ASSERT_FALSE(plain.empty());
-  EXPECT_EQ(gunzip_file(dir + "/gz-a/trace.json.gz"), plain);
+  EXPECT_EQ(test::gunzip_file(dir + "/gz-a/trace.json.gz"), plain);
   EXPECT_EQ(test::read_file(dir + "/gz-a/trace.json.gz"),
             test::read_file(dir + "/gz-b/trace.json.gz"));
   EXPECT_LT(fs::file_size(dir + "/gz-a/trace.json.gz") * 5, plain.size());

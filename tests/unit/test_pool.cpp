@@ -2,8 +2,14 @@
 // are reused, and a payload's record is found, replaced and taken exactly.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <stdexcept>
+#include <thread>
+#include <vector>
 
+#include "vp/kernel/background_queue.h"
 #include "vp/kernel/pool.h"
 
 namespace {
@@ -45,4 +51,34 @@ TEST(InFlightMap, FindsReplacesAndTakesByKey) {
   EXPECT_EQ(map.size(), 2u);
   EXPECT_THROW(map.at(&k1), std::out_of_range);
   EXPECT_THROW(map.take(&k1), std::out_of_range);
+}
+
+// vp/kernel/background_queue.h: items done in order on one other thread,
+// never more than the capacity waiting, all done by drain() and by the end.
+TEST(BackgroundQueue, DoesItemsInOrderAtMostCapacityBehind) {
+  std::vector<int> done;
+  std::atomic<size_t> most_waiting{0};
+  std::atomic<int> pushed{0};
+  const std::thread::id caller = std::this_thread::get_id();
+  bool other_thread = true;
+  {
+    vp::BackgroundQueue<int> queue(3, [&](int& item) {
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+      if (std::this_thread::get_id() == caller) other_thread = false;
+      most_waiting = std::max<size_t>(most_waiting,
+                                      static_cast<size_t>(std::max(0, pushed.load() - item - 1)));
+      done.push_back(item);
+    });
+    for (int i = 0; i < 20; ++i) {
+      queue.push(i);
+      ++pushed;
+    }
+    queue.drain();
+    EXPECT_EQ(done.size(), 20u);
+    for (int i = 20; i < 25; ++i) queue.push(i);
+  }  // the destructor does what is left
+  ASSERT_EQ(done.size(), 25u);
+  for (int i = 0; i < 25; ++i) EXPECT_EQ(done[static_cast<size_t>(i)], i);
+  EXPECT_LE(most_waiting.load(), 3u);
+  EXPECT_TRUE(other_thread);
 }

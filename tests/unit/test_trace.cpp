@@ -1,5 +1,4 @@
 #include <gtest/gtest.h>
-#include <zlib.h>
 
 #include <filesystem>
 #include <fstream>
@@ -7,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "tests/support/gzip.h"
 #include "vp/kernel/clock.h"
 #include "vp/kernel/trace.h"
 #include "vp/kernel/windowed.h"
@@ -183,16 +183,6 @@ void write_many_events(Tracer& t, const std::string& path, Tracer::Format format
   t.close();
 }
 
-std::string gunzip(const std::string& path) {
-  gzFile f = gzopen(path.c_str(), "rb");
-  EXPECT_NE(f, nullptr) << path;
-  std::string out;
-  char buf[1 << 16];
-  for (int n; (n = gzread(f, buf, sizeof buf)) > 0;) out.append(buf, static_cast<size_t>(n));
-  gzclose(f);
-  return out;
-}
-
 std::string bytes_of(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), {}};
@@ -211,7 +201,7 @@ TEST(Tracer, GzipFormatIsTheJsonTraceCompressedTheSameEachTime) {
   }
   const std::string json = bytes_of(plain);
   ASSERT_GT(json.size(), 3u << 20);  // several blocks through the writer thread
-  EXPECT_EQ(gunzip(gz1), json);
+  EXPECT_EQ(test::gunzip_file(gz1), json);
   EXPECT_EQ(bytes_of(gz1), bytes_of(gz2));
   EXPECT_EQ(read_json(plain).at("traceEvents").size(), 4u + 40000u);  // 4 metadata
 }

@@ -27,60 +27,37 @@ void GroundTruthRecorder::record(uint64_t frame, const SourceFrame& f) {
     poses_ += line;
   }
   if (write_depth_ && !f.depth.empty()) {
+    if (const std::string e = depth_error(); !e.empty()) throw std::runtime_error(e);
+    if (!depth_directory_) {
+      std::filesystem::create_directories(dir_ / "depth");
+      depth_directory_ = true;
+    }
     char name[32];
     std::snprintf(name, sizeof name, "%06llu.png", static_cast<unsigned long long>(frame));
-    std::unique_lock<std::mutex> lock(depth_mutex_);
-    if (!depth_error_.empty()) throw std::runtime_error(depth_error_);
-    if (!depth_writer_.joinable()) {
-      std::filesystem::create_directories(dir_ / "depth");
-      depth_writer_ = std::thread([this] { write_depth_images(); });
-    }
-    depth_changed_.wait(lock, [this] { return depth_queue_.size() < kDepthQueue; });
-    depth_queue_.push_back({(dir_ / "depth" / name).string(), f.depth});
-    depth_changed_.notify_all();
+    depth_writer_.push({(dir_ / "depth" / name).string(), f.depth});
   }
 }
 
-void GroundTruthRecorder::write_depth_images() {
-  std::unique_lock<std::mutex> lock(depth_mutex_);
-  for (;;) {
-    depth_changed_.wait(lock, [this] { return depth_stop_ || !depth_queue_.empty(); });
-    if (depth_queue_.empty()) return;  // stopped, and nothing left to write
-    DepthImage image = std::move(depth_queue_.front());
-    depth_queue_.pop_front();
-    depth_busy_ = true;
-    lock.unlock();
-    bool written = false;
-    try {
-      written = cv::imwrite(image.path, image.depth);
-    } catch (const cv::Exception&) {
-      written = false;  // reported as one that returned false
-    }
-    lock.lock();
-    depth_busy_ = false;
-    if (!written && depth_error_.empty()) depth_error_ = image.path + ": cannot write";
-    depth_changed_.notify_all();
+void GroundTruthRecorder::write_depth_image(DepthImage& d) {
+  bool written = false;
+  try {
+    written = cv::imwrite(d.path, d.depth);
+  } catch (const cv::Exception&) {
+    written = false;  // reported as one that returned false
   }
+  std::lock_guard<std::mutex> lock(error_mutex_);
+  if (!written && depth_error_.empty()) depth_error_ = d.path + ": cannot write";
 }
 
-void GroundTruthRecorder::wait_for_depth_images() {
-  std::unique_lock<std::mutex> lock(depth_mutex_);
-  depth_changed_.wait(lock, [this] { return depth_queue_.empty() && !depth_busy_; });
-  if (!depth_error_.empty()) throw std::runtime_error(depth_error_);
-}
-
-GroundTruthRecorder::~GroundTruthRecorder() {
-  {
-    std::lock_guard<std::mutex> lock(depth_mutex_);
-    depth_stop_ = true;
-  }
-  depth_changed_.notify_all();
-  if (depth_writer_.joinable()) depth_writer_.join();
+std::string GroundTruthRecorder::depth_error() const {
+  std::lock_guard<std::mutex> lock(error_mutex_);
+  return depth_error_;
 }
 
 void GroundTruthRecorder::finish(const std::optional<PinholeIntrinsics>& k) {
   if (dir_.empty()) return;
-  wait_for_depth_images();
+  depth_writer_.drain();
+  if (const std::string e = depth_error(); !e.empty()) throw std::runtime_error(e);
   if (!poses_.empty()) {
     write_text_file(
         dir_ / "groundtruth.tum",

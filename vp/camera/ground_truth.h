@@ -5,17 +5,15 @@
 // frame that has depth.
 #pragma once
 
-#include <condition_variable>
-#include <deque>
 #include <filesystem>
 #include <map>
 #include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
 
 #include "geometry.h"
 #include "image_source.h"
+#include "vp/kernel/background_queue.h"
 
 namespace vp {
 
@@ -28,8 +26,9 @@ class GroundTruthRecorder {
   // `dir` empty: record nothing (tools and unit tests).
   // `write_depth` false: poses and intrinsics only (run.dump_depth).
   explicit GroundTruthRecorder(std::filesystem::path dir, bool write_depth = true)
-      : dir_(std::move(dir)), write_depth_(write_depth) {}
-  ~GroundTruthRecorder();
+      : dir_(std::move(dir)),
+        write_depth_(write_depth),
+        depth_writer_(kDepthQueue, [this](DepthImage& d) { write_depth_image(d); }) {}
   GroundTruthRecorder(const GroundTruthRecorder&) = delete;
   GroundTruthRecorder& operator=(const GroundTruthRecorder&) = delete;
 
@@ -62,20 +61,19 @@ class GroundTruthRecorder {
     std::string path;
     cv::Mat depth;  // the source's frame: nobody writes to it after record()
   };
-  void write_depth_images();
-  void wait_for_depth_images();  // all queued written; throws the first failure
+  void write_depth_image(DepthImage& d);  // on the writer's thread
+  std::string depth_error() const;        // the first image that could not be written, or ""
 
   std::filesystem::path dir_;
   bool write_depth_;
-  std::mutex depth_mutex_;
-  std::condition_variable depth_changed_;
-  std::deque<DepthImage> depth_queue_;
-  bool depth_busy_ = false, depth_stop_ = false;
-  std::string depth_error_;  // the first image that could not be written
-  std::thread depth_writer_;
+  bool depth_directory_ = false;  // created
+  mutable std::mutex error_mutex_;
+  std::string depth_error_;
+
   bool keep_frames_ = false;
   std::string poses_;
   std::map<uint64_t, FrameTruth> frames_;
+  BackgroundQueue<DepthImage> depth_writer_;  // last: its thread ends before the rest goes
 };
 
 }  // namespace vp

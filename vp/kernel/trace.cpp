@@ -46,8 +46,8 @@ void Tracer::open(const std::string& path, uint32_t mask, Format format) {
     if (deflateInit2(zstream_.get(), kGzipLevel, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) !=
         Z_OK)
       throw std::runtime_error(path + ": cannot start the trace's compression");
-    writer_stop_ = false;
-    writer_ = std::thread([this] { compress_blocks(); });
+    compressor_ = std::make_unique<BackgroundQueue<std::string>>(
+        kQueuedBlocks, [this](std::string& block) { deflate_block(block, false); });
   }
   path_ = path;
   mask_ = mask;
@@ -61,10 +61,7 @@ void Tracer::open(const std::string& path, uint32_t mask, Format format) {
 
 void Tracer::flush() {
   if (format_ == Format::JsonGz) {
-    std::unique_lock<std::mutex> lock(blocks_mutex_);
-    blocks_changed_.wait(lock, [this] { return blocks_.size() < kQueuedBlocks; });
-    blocks_.push_back(std::move(out_));
-    blocks_changed_.notify_all();
+    compressor_->push(std::move(out_));
     out_ = std::string();
     out_.reserve(kFlushBytes + 4096);
     return;
@@ -72,22 +69,6 @@ void Tracer::flush() {
   if (!out_.empty() && std::fwrite(out_.data(), 1, out_.size(), file_) != out_.size())
     write_failed_ = true;
   out_.clear();
-}
-
-void Tracer::compress_blocks() {
-  std::unique_lock<std::mutex> lock(blocks_mutex_);
-  for (;;) {
-    blocks_changed_.wait(lock, [this] { return writer_stop_ || !blocks_.empty(); });
-    if (blocks_.empty()) break;  // stopped, and every block written
-    std::string block = std::move(blocks_.front());
-    blocks_.pop_front();
-    blocks_changed_.notify_all();
-    lock.unlock();
-    deflate_block(block, false);
-    lock.lock();
-  }
-  lock.unlock();
-  deflate_block(std::string(), true);
 }
 
 void Tracer::deflate_block(const std::string& block, bool last) {
@@ -112,12 +93,8 @@ void Tracer::close() {
   out_ += "\n]}\n";
   flush();
   if (format_ == Format::JsonGz) {
-    {
-      std::lock_guard<std::mutex> lock(blocks_mutex_);
-      writer_stop_ = true;
-    }
-    blocks_changed_.notify_all();
-    writer_.join();
+    compressor_.reset();  // every block compressed, the thread ended
+    deflate_block(std::string(), true);
     deflateEnd(zstream_.get());
     zstream_.reset();
     format_ = Format::Json;

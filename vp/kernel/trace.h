@@ -6,19 +6,16 @@
 // `on()` is one AND and nothing is formatted.
 #pragma once
 
-#include <condition_variable>
 #include <cstdio>
-#include <deque>
 #include <initializer_list>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <string_view>
 #include <systemc>
-#include <thread>
 #include <vector>
 
+#include "background_queue.h"
 #include "trace_categories.h"
 
 struct z_stream_s;
@@ -89,19 +86,14 @@ class Tracer {
   const char* category_name(TraceCategory c) const;
 
   void flush();
-  void compress_blocks();  // the writer thread of Format::JsonGz
-  void deflate_block(const std::string& block, bool last);
+  void deflate_block(const std::string& block, bool last);  // on the writer's thread
 
   std::FILE* file_ = nullptr;
   Format format_ = Format::Json;
-  // Format::JsonGz: blocks of out_ waiting for the writer thread (at most
-  // kQueuedBlocks, so memory stays flat when it falls behind).
+  // Format::JsonGz: out_'s blocks compressed and written by a host thread,
+  // at most kQueuedBlocks behind (memory stays flat when it falls behind).
   std::unique_ptr<z_stream_s> zstream_;
-  std::deque<std::string> blocks_;
-  std::mutex blocks_mutex_;
-  std::condition_variable blocks_changed_;
-  bool writer_stop_ = false;
-  std::thread writer_;
+  std::unique_ptr<BackgroundQueue<std::string>> compressor_;
   std::string compressed_;
   std::string out_;  // events are formatted here and written in large blocks
   bool write_failed_ = false;

@@ -47,7 +47,8 @@ const ComponentSection& correlator_section() {
                                         "the N-core BRIEF correlator IP (seed 001)",
                                         default_config<CorrelatorConfig>,
                                         nullptr,
-                                        validate};
+                                        validate,
+                                        true};
   return section;
 }
 

@@ -47,7 +47,8 @@ const ComponentSection& fast_brief_section() {
                                         "the FAST + BRIEF extractor IP (seed 001)",
                                         default_config<FastBriefConfig>,
                                         nullptr,
-                                        validate};
+                                        validate,
+                                        true};
   return section;
 }
 

@@ -71,7 +71,8 @@ const ComponentSection& hoofr_extract_section() {
                                         "the HOOFR extractor IP (seed 000)",
                                         default_config<HoofrExtractConfig>,
                                         nullptr,
-                                        validate};
+                                        validate,
+                                        true};
   return section;
 }
 

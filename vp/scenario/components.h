@@ -24,6 +24,8 @@ struct ComponentSection {
   std::string (*bus_port)(const config::ComponentConfig& config) = nullptr;
   // Rules involving other sections (the camera's blanking, another device), or nullptr.
   void (*validate)(const Scenario& scenario, config::Problems& problems) = nullptr;
+  // It takes the camera's video stream (camera.enabled: false refuses it).
+  bool takes_camera_stream = false;
 };
 
 #define SLAMVP_DECLARE_SECTION(name) const ComponentSection& name##_section();
@@ -48,8 +50,10 @@ std::string bus_port_of(const config::ComponentConfig& c) {
 // The section of a component whose AXI master drives the bus port in its
 // config struct T's `port` (one section per T).
 template <class T>
-const ComponentSection& master_section(const char* name, const char* parent, const char* doc) {
-  static const ComponentSection section{name, parent, doc, default_config<T>, bus_port_of<T>};
+const ComponentSection& master_section(const char* name, const char* parent, const char* doc,
+                                       bool takes_camera_stream = false) {
+  static const ComponentSection section{
+      name, parent, doc, default_config<T>, bus_port_of<T>, nullptr, takes_camera_stream};
   return section;
 }
 

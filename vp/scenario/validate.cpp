@@ -232,10 +232,10 @@ std::vector<std::string> Scenario::validate() const {
                                   "or the firmware's exit");
     if (s.camera.delivery == "memory")
       p.add("camera.enabled", "false, but camera.delivery: memory streams the camera's frames");
-    for (const char* consumer : {"vdma", "depth_vdma", "fast_brief", "correlator", "hoofr_extract"})
-      if (s.devices.enabled(consumer))
+    for (const ComponentSection& c : component_sections())
+      if (c.takes_camera_stream && s.devices.enabled(c.name))
         p.add("camera.enabled",
-              std::string("false, but ") + consumer + " is enabled and takes the camera's stream");
+              std::string("false, but ") + c.name + " is enabled and takes the camera's stream");
   }
 
   // Run limits: something must end the run (a data set ends it when it runs out).

@@ -45,11 +45,12 @@ const vp::ComponentSection& vp::depth_vdma_section() {
       "a second AXI VDMA write channel: the RGB-D camera's depth stream (16-bit) into DDR",
       default_config<DepthVdmaConfig>,
       bus_port_of<DepthVdmaConfig>,
-      validate_depth};
+      validate_depth,
+      true};
   return section;
 }
 
 const vp::ComponentSection& vp::vdma_section() {
   return master_section<VdmaConfig>("vdma", "platform",
-                                    "the AXI VDMA write channel: camera frames into DDR");
+                                    "the AXI VDMA write channel: camera frames into DDR", true);
 }

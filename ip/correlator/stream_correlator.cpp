@@ -47,9 +47,13 @@ void StreamCorrelator::decide_until(int row, int col) {
       spans_ = best_->spans(row_);
       spans_row_ = row_;
     }
-    for (const auto& [x0, x1] : spans_)
-      for (int x = std::max(x0, col_); x <= std::min(x1, last); ++x)
-        best_->offer(x, row_, lines_.describe(x, row_));
+    for (const auto& [x0, x1] : spans_) {
+      const int from = std::max(x0, col_), to = std::min(x1, last);
+      if (to < from) continue;
+      run_.resize(static_cast<size_t>(to - from + 1));
+      lines_.describe_run(from, to - from + 1, row_, run_.data());
+      for (int x = from; x <= to; ++x) best_->offer(x, row_, run_[static_cast<size_t>(x - from)]);
+    }
     col_ = last + 1;
     if (col_ > width - 1) {
       ++row_;

@@ -35,6 +35,7 @@ class StreamCorrelator {
   int next_x_ = 0, next_y_ = 0;
   int row_ = 0, col_ = 0;  // the next pixel whose descriptor is formed
   int spans_row_ = -1;
+  std::vector<fast_brief::Descriptor> run_;  // descriptors of one span, reused
   std::vector<std::pair<int, int>> spans_;
 };
 

@@ -49,4 +49,31 @@ Descriptor LineBuffers::describe(int x, int y) const {
   return d;
 }
 
+void LineBuffers::describe_run(int x0, int count, int y, Descriptor* out) const {
+  // A block of pixels, pair by pair: each comparison is a row of one-byte
+  // lanes the compiler turns into vector compares; a descriptor byte of
+  // every pixel of the block collects eight of them.
+  constexpr int kBlock = 32;
+  const uint8_t* rows[9];
+  for (int dy = -4; dy <= 4; ++dy) rows[dy + 4] = line(y + dy);
+  const int interior_begin = std::max(x0, 4);
+  const int interior_end = std::min(x0 + count, width_ - 4);
+  int x = x0;
+  for (; x < std::min(interior_begin, x0 + count); ++x) out[x - x0] = describe(x, y);
+  for (; x + kBlock <= interior_end; x += kBlock) {
+    for (int byte = 0; byte < BRIEF_PAIRS / 8; ++byte) {
+      uint8_t bits[kBlock] = {};
+      for (int b = 0; b < 8; ++b) {
+        const signed char* p = brief_pattern[byte * 8 + b];
+        const uint8_t* first = rows[p[1] + 4] + x + p[0];
+        const uint8_t* second = rows[p[3] + 4] + x + p[2];
+        const auto bit = static_cast<uint8_t>(1u << b);
+        for (int i = 0; i < kBlock; ++i) bits[i] |= first[i] < second[i] ? bit : 0;
+      }
+      for (int i = 0; i < kBlock; ++i) out[x - x0 + i][static_cast<size_t>(byte)] = bits[i];
+    }
+  }
+  for (; x < x0 + count; ++x) out[x - x0] = describe(x, y);
+}
+
 }  // namespace fast_brief

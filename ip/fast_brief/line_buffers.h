@@ -24,6 +24,10 @@ class LineBuffers {
   const uint8_t* line(int y) const;
   // BRIEF of pixel (x, y): rows y - 4 .. y + 4 (clamped) must be stored.
   Descriptor describe(int x, int y) const;
+  // describe(x, y) of pixels x0 .. x0 + count - 1 into out[0 .. count - 1]:
+  // the same descriptors, the interior ones many pixels at a time (the
+  // correlator describes every pixel of its windows).
+  void describe_run(int x0, int count, int y, Descriptor* out) const;
 
   int width() const { return width_; }
   int height() const { return height_; }

@@ -57,6 +57,14 @@ TEST(Camera, FramesStartAndEndOnPixelClockEdges) {
             "2,33366434.955,,,\n");
 }
 
+TEST(Camera, EveryFrameTheFirstTooComesFromThePrefetch) {
+  // Frame 0 is fetched while the platform is built, frame n + 1 while frame n streams.
+  CameraBench b;
+  sc_core::sc_start(sc_core::sc_time(40, sc_core::SC_MS));  // frames 0, 1 and 2 start
+  EXPECT_EQ(b.camera.prefetch_hits(), 3u);
+  EXPECT_EQ(b.camera.prefetch_misses(), 0u);
+}
+
 TEST(Camera, SetFrameRateAndStartOffsetMoveEveryFrame) {
   vp::CameraConfig c;
   c.fps = 30;

@@ -14,6 +14,7 @@
 
 #include "ip/fast_brief/brief_pattern.h"
 #include "ip/fast_brief/core.h"
+#include "ip/fast_brief/line_buffers.h"
 #include "ip/fast_brief/stream_extractor.h"
 #include "tests/support/brief_reference.h"
 #include "tests/support/image_view.h"
@@ -131,6 +132,39 @@ TEST(FastBriefCore, DescriptorsEqualAReferenceWrittenFromTheDefinition) {
   for_each_synthetic_frame(check);
   EXPECT_GT(checked, 200u);
   if (fs::is_directory(sample_images())) for_each_sample_image(check);
+}
+
+TEST(FastBriefLineBuffers, ARunOfDescriptorsEqualsTheCoresPixelByPixel) {
+  // Every pixel of every line, runs of every alignment against the 32-pixel
+  // blocks and the 4-pixel border (the edge pixels repeated), on random
+  // frames of widths that are no multiple of anything, including one
+  // narrower than a block.
+  for (const int width : {9, 37, 75, 752}) {
+    const int height = 13;
+    cv::Mat grey(height, width, CV_8UC1);
+    cv::randu(grey, 0, 256);
+    fast_brief::LineBuffers lines(width, height);
+    size_t checked = 0;
+    for (int y = 0; y < height + 4; ++y) {
+      if (y < height) lines.store(y, 0, grey.ptr<uint8_t>(y), width);
+      const int row = y - 4;  // its 9 lines are in
+      if (row < 0) continue;
+      for (const int step : {1, 5, 33, width}) {
+        for (int x0 = 0; x0 < width; x0 += step) {
+          const int count = std::min(step, width - x0);
+          std::vector<fast_brief::Descriptor> run(static_cast<size_t>(count));
+          lines.describe_run(x0, count, row, run.data());
+          for (int i = 0; i < count; ++i) {
+            ASSERT_EQ(run[static_cast<size_t>(i)], fast_brief::brief(view(grey), x0 + i, row))
+                << "width " << width << " (" << x0 + i << ", " << row << ") run " << x0 << "+"
+                << count;
+            ++checked;
+          }
+        }
+      }
+    }
+    EXPECT_EQ(checked, 4u * static_cast<size_t>(width * height));
+  }
 }
 
 TEST(FastBriefCore, BriefBitsFollowThePairsAndThePackingRule) {

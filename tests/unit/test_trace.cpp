@@ -59,6 +59,21 @@ TEST(Tracer, WritesChromeTraceEventsWithNanosecondTimestamps) {
   EXPECT_DOUBLE_EQ(ev[6]["args"]["MBps"].get<double>(), 12.5);
 }
 
+TEST(Tracer, NamesWithQuotesBackslashesAndControlCharactersReadBack) {
+  const std::string path = temp_file("escapes");
+  Tracer t;
+  t.open(path, static_cast<uint32_t>(TraceCategory::Bus));
+  const auto track = t.track("p", "t");
+  const std::vector<std::string> names = {"plain", "\"q\" at both ends\"", "back\\slash",
+                                          "tab\tnew\nline\x01\x1f", ""};
+  for (const std::string& n : names) t.instant(TraceCategory::Bus, track, n, ps_time(0));
+  t.close();
+  const nlohmann::json j = read_json(path);
+  const auto& ev = j.at("traceEvents");
+  ASSERT_EQ(ev.size(), 4u + names.size());
+  for (size_t i = 0; i < names.size(); ++i) EXPECT_EQ(ev[4 + i]["name"], names[i]) << i;
+}
+
 TEST(Tracer, CategoriesOffWriteNothingButMetadata) {
   const std::string path = temp_file("off");
   Tracer t;

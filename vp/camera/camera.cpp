@@ -29,6 +29,11 @@ Camera::Camera(sc_core::sc_module_name name, const CameraConfig& config,
     return static_cast<double>(t.frame_clocks) * 1e9 / static_cast<double>(t.pixel_clock_hz);
   });
   stats.value("camera.frames", [this] { return frames_read_out_; });
+  // Frame 0 is fetched while the rest of the platform is built and the
+  // firmware loads, so the first frame, too, comes from the prefetch.
+  const std::optional<uint64_t> available = source_->count();
+  if (config_.enabled && (!available || *available > 0))
+    prefetch_.ahead(0, pixel_time(0, 0, 0).to_seconds());
   SC_HAS_PROCESS(Camera);
   SC_THREAD(run);
 }

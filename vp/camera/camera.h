@@ -51,6 +51,10 @@ class Camera : public sc_core::sc_module {
   std::optional<uint64_t> source_frames() const { return source_->count(); }
   // True once a finite source has delivered its last frame and it has been read out.
   bool source_exhausted() const { return exhausted_; }
+  // Frames taken from the prefetch, and those the source had to be asked for
+  // when they were needed (a frame or time other than the one prefetched).
+  uint64_t prefetch_hits() const { return prefetch_.hits(); }
+  uint64_t prefetch_misses() const { return prefetch_.misses(); }
 
   // The camera model of the streamed images: camera.source.intrinsics when
   // given, else the source's (nullopt: unknown).

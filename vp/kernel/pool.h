@@ -51,6 +51,11 @@ class InFlightMap {
       if (e.first == key) return e.second;
     throw std::out_of_range("no transaction in flight for this payload");
   }
+  bool contains(const Key* key) const {
+    for (const auto& e : entries_)
+      if (e.first == key) return true;
+    return false;
+  }
   // Removes `key` and returns its value (std::out_of_range if absent).
   Value* take(const Key* key) {
     for (auto& e : entries_)

@@ -31,6 +31,13 @@ void append_uint(std::string& out, uint64_t v) {
   (void)ec;
   out.append(buf, ptr);
 }
+// The shortest text that reads back exactly (format_real's), without a temporary.
+void append_real(std::string& out, double v) {
+  char buf[64];
+  auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  (void)ec;
+  out.append(buf, ptr);
+}
 }  // namespace
 
 void Tracer::open(const std::string& path, uint32_t mask, Format format) {
@@ -114,19 +121,23 @@ void Tracer::begin_event() {
 
 void Tracer::write_string(std::string_view s) {
   out_ += '"';
-  for (char ch : s) {
-    const auto c = static_cast<unsigned char>(ch);
+  // Names and categories rarely need escaping: the plain stretches in one go.
+  size_t from = 0;
+  for (size_t i = 0; i < s.size(); ++i) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c != '"' && c != '\\' && c >= 0x20) continue;
+    out_.append(s.data() + from, i - from);
+    from = i + 1;
     if (c == '"' || c == '\\') {
       out_ += '\\';
-      out_ += ch;
-    } else if (c < 0x20) {
+      out_ += s[i];
+    } else {
       char buf[8];
       std::snprintf(buf, sizeof buf, "\\u%04x", c);
       out_ += buf;
-    } else {
-      out_ += ch;
     }
   }
+  out_.append(s.data() + from, s.size() - from);
   out_ += '"';
 }
 
@@ -158,7 +169,7 @@ void Tracer::write_args(std::initializer_list<TraceArg> args) {
         append_uint(out_, a.u);
         break;
       case TraceArg::Type::Real:
-        out_ += format_real(a.d);
+        append_real(out_, a.d);
         break;
       case TraceArg::Type::Text:
         write_string(a.s);

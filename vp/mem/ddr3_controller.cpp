@@ -64,6 +64,7 @@ Ddr3Controller::Ddr3Controller(sc_core::sc_module_name name, const DdrConfig& co
   for (size_t i = 0; i < 2 * config.ports.size(); ++i) {
     ports_.push_back(std::make_unique<Port>());
     Port& port = *ports_[i];
+    port.index = static_cast<int>(i);
     port.config = config.ports[i / 2];
     port.config.name += i % 2 ? ".write" : ".read";
     const std::string id = config.ports[i / 2].name + (i % 2 ? "_write" : "_read");
@@ -117,7 +118,7 @@ tlm::tlm_sync_enum Ddr3Controller::nb_transport_fw(int port, tlm::tlm_generic_pa
                                                    tlm::tlm_phase& phase, sc_core::sc_time& delay) {
   if (phase == tlm::BEGIN_REQ) {
     if (gp.has_mm()) gp.acquire();
-    port_of_[&gp] = port;
+    arriving_.insert(&gp, ports_.at(static_cast<size_t>(port)).get());
     arrivals_.notify(gp, delay);
     return tlm::TLM_ACCEPTED;
   }
@@ -134,8 +135,8 @@ void Ddr3Controller::b_transport(int port, tlm::tlm_generic_payload& gp, sc_core
   wait(delay);
   delay = sc_core::SC_ZERO_TIME;
   sc_core::sc_event done;
-  port_of_[&gp] = port;
-  blocking_done_[&gp] = &done;
+  arriving_.insert(&gp, ports_.at(static_cast<size_t>(port)).get());
+  blocking_done_.insert(&gp, &done);
   arrivals_.notify(gp);
   wait(done);
 }
@@ -144,9 +145,9 @@ void Ddr3Controller::arrival_thread() {
   while (true) {
     wait(arrivals_.get_event());
     while (tlm::tlm_generic_payload* gp = arrivals_.get_next_transaction()) {
-      Request r{gp, port_of_.at(gp), next_sequence_++, sc_core::sc_time_stamp(), nullptr};
-      auto b = blocking_done_.find(gp);
-      if (b != blocking_done_.end()) r.done = b->second;
+      Request r{gp, arriving_.take(gp)->index, next_sequence_++, sc_core::sc_time_stamp(), nullptr};
+      if (blocking_done_.size() > 0 && blocking_done_.contains(gp))
+        r.done = blocking_done_.take(gp);
       admit(r);
     }
   }
@@ -366,8 +367,6 @@ void Ddr3Controller::scheduler_thread() {
     // The entry is free at the last column command; the response follows the data.
     releases_.notify(*r.gp, clock_.edge(last_cas) - sc_core::sc_time_stamp());
     if (r.done) {
-      blocking_done_.erase(r.gp);
-      port_of_.erase(r.gp);
       r.done->notify(clock_.edge(data_end) - sc_core::sc_time_stamp());
     } else {
       port.responses->notify(*r.gp, clock_.edge(data_end) - sc_core::sc_time_stamp());
@@ -398,7 +397,6 @@ void Ddr3Controller::response_thread(int index) {
   while (true) {
     wait(port.responses->get_event());
     while (tlm::tlm_generic_payload* gp = port.responses->get_next_transaction()) {
-      port_of_.erase(gp);
       tlm::tlm_phase phase = tlm::BEGIN_RESP;
       sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
       const tlm::tlm_sync_enum status = socket[index]->nb_transport_bw(*gp, phase, delay);

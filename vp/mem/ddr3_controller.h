@@ -29,6 +29,7 @@
 #include "ddr3_timing.h"
 #include "host_memory.h"
 #include "vp/kernel/clock.h"
+#include "vp/kernel/pool.h"
 #include "vp/kernel/stats.h"
 #include "vp/kernel/trace.h"
 #include "vp/kernel/windowed.h"
@@ -58,6 +59,7 @@ class Ddr3Controller : public sc_core::sc_module {
     sc_core::sc_event* done = nullptr;  // set for b_transport requests
   };
   struct Port {
+    int index = 0;  // its socket binding
     DdrPortConfig config;
     std::deque<Request> queue;
     std::deque<Request> waiting;  // arrived while the queue was full (END_REQ held back)
@@ -105,8 +107,10 @@ class Ddr3Controller : public sc_core::sc_module {
   size_t in_banks_ = 0;        // scheduled, holding a queue entry until their last column command
   uint64_t next_sequence_ = 0;
   int last_port_ = -1;
-  std::map<tlm::tlm_generic_payload*, int> port_of_;  // requests in flight
-  std::map<tlm::tlm_generic_payload*, sc_core::sc_event*> blocking_done_;
+  // Requests between their BEGIN_REQ (or b_transport) and their arrival: the
+  // port they came on, and the blocking caller's event.
+  InFlightMap<tlm::tlm_generic_payload, Port> arriving_;
+  InFlightMap<tlm::tlm_generic_payload, sc_core::sc_event> blocking_done_;
 
   tlm_utils::peq_with_get<tlm::tlm_generic_payload> arrivals_;
   tlm_utils::peq_with_get<tlm::tlm_generic_payload> releases_;

@@ -19,7 +19,7 @@ struct Interconnect::Port {
   uint64_t r_free = 0;
   unsigned reads = 0, writes = 0;                          // outstanding
   std::deque<Transaction*> waiting_reads, waiting_writes;  // beyond the outstanding limit
-  std::unique_ptr<tlm_utils::peq_with_get<tlm::tlm_generic_payload>> responses;
+  std::unique_ptr<PayloadEventQueue<tlm::tlm_generic_payload>> responses;
   InFlightMap<tlm::tlm_generic_payload, Transaction> finished;
   sc_core::sc_event end_resp;
   int binding = -1;
@@ -84,7 +84,7 @@ Interconnect::Interconnect(sc_core::sc_module_name name, const BusConfig& bus, c
     for (size_t d = 0; d < ddr.ports.size(); ++d) {
       if (ddr.ports[d].name == port->config.ddr_port) port->ddr_port = static_cast<int>(d);
     }
-    port->responses = std::make_unique<tlm_utils::peq_with_get<tlm::tlm_generic_payload>>(
+    port->responses = std::make_unique<PayloadEventQueue<tlm::tlm_generic_payload>>(
         ("responses_" + std::to_string(i)).c_str());
     const std::string p = "bus.ports." + port->config.name;
     port->read_bytes = &stats.counter(p + ".read_bytes");

@@ -25,7 +25,6 @@
 #pragma once
 
 #include <tlm_utils/multi_passthrough_target_socket.h>
-#include <tlm_utils/peq_with_get.h>
 #include <tlm_utils/simple_initiator_socket.h>
 
 #include <deque>
@@ -40,6 +39,7 @@
 #include "axi.h"
 #include "vp/bus/bus_config.h"
 #include "vp/kernel/clock.h"
+#include "vp/kernel/payload_queue.h"
 #include "vp/kernel/pool.h"
 #include "vp/kernel/stats.h"
 #include "vp/kernel/trace.h"
@@ -141,8 +141,8 @@ class Interconnect : public sc_core::sc_module, public tlm::tlm_mm_interface {
   InFlightMap<tlm::tlm_generic_payload, Piece> pieces_;
   ObjectPool<Transaction> transaction_pool_;  // owns every record; freed with the interconnect
   ObjectPool<Piece> piece_record_pool_;
-  tlm_utils::peq_with_get<tlm::tlm_generic_payload> arrivals_;
-  tlm_utils::peq_with_get<tlm::tlm_generic_payload> ready_pieces_;
+  PayloadEventQueue<tlm::tlm_generic_payload> arrivals_;
+  PayloadEventQueue<tlm::tlm_generic_payload> ready_pieces_;
   std::vector<std::unique_ptr<tlm::tlm_generic_payload>> piece_pool_;
   std::vector<tlm::tlm_generic_payload*> piece_free_;
 

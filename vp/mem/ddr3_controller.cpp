@@ -68,8 +68,8 @@ Ddr3Controller::Ddr3Controller(sc_core::sc_module_name name, const DdrConfig& co
     port.config = config.ports[i / 2];
     port.config.name += i % 2 ? ".write" : ".read";
     const std::string id = config.ports[i / 2].name + (i % 2 ? "_write" : "_read");
-    port.responses = std::make_unique<tlm_utils::peq_with_get<tlm::tlm_generic_payload>>(
-        ("responses_" + id).c_str());
+    port.responses =
+        std::make_unique<PayloadEventQueue<tlm::tlm_generic_payload>>(("responses_" + id).c_str());
     const std::string p = "ddr.ports." + port.config.name;
     port.bytes = &stats.counter(p + ".bytes");
     port.transactions = &stats.counter(p + ".transactions");

@@ -17,7 +17,6 @@
 #pragma once
 
 #include <tlm_utils/multi_passthrough_target_socket.h>
-#include <tlm_utils/peq_with_get.h>
 
 #include <deque>
 #include <map>
@@ -29,6 +28,7 @@
 #include "ddr3_timing.h"
 #include "host_memory.h"
 #include "vp/kernel/clock.h"
+#include "vp/kernel/payload_queue.h"
 #include "vp/kernel/pool.h"
 #include "vp/kernel/stats.h"
 #include "vp/kernel/trace.h"
@@ -63,7 +63,7 @@ class Ddr3Controller : public sc_core::sc_module {
     DdrPortConfig config;
     std::deque<Request> queue;
     std::deque<Request> waiting;  // arrived while the queue was full (END_REQ held back)
-    std::unique_ptr<tlm_utils::peq_with_get<tlm::tlm_generic_payload>> responses;
+    std::unique_ptr<PayloadEventQueue<tlm::tlm_generic_payload>> responses;
     sc_core::sc_event end_resp;
     Counter* bytes = nullptr;
     Counter* transactions = nullptr;
@@ -112,8 +112,8 @@ class Ddr3Controller : public sc_core::sc_module {
   InFlightMap<tlm::tlm_generic_payload, Port> arriving_;
   InFlightMap<tlm::tlm_generic_payload, sc_core::sc_event> blocking_done_;
 
-  tlm_utils::peq_with_get<tlm::tlm_generic_payload> arrivals_;
-  tlm_utils::peq_with_get<tlm::tlm_generic_payload> releases_;
+  PayloadEventQueue<tlm::tlm_generic_payload> arrivals_;
+  PayloadEventQueue<tlm::tlm_generic_payload> releases_;
   sc_core::sc_event arbiter_wake_;
   sc_core::sc_event scheduler_wake_;
   sc_core::sc_event space_freed_;

@@ -8,7 +8,6 @@
 #pragma once
 
 #include <tlm_utils/multi_passthrough_target_socket.h>
-#include <tlm_utils/peq_with_get.h>
 
 #include <map>
 #include <memory>
@@ -17,6 +16,7 @@
 
 #include "host_memory.h"
 #include "vp/kernel/clock.h"
+#include "vp/kernel/payload_queue.h"
 #include "vp/kernel/stats.h"
 #include "vp/kernel/trace.h"
 #include "vp/kernel/windowed.h"
@@ -65,7 +65,7 @@ class FixedLatencyMemory : public sc_core::sc_module {
   Counter& errors_;
   Histogram& wait_;
 
-  tlm_utils::peq_with_get<tlm::tlm_generic_payload> responses_;
+  PayloadEventQueue<tlm::tlm_generic_payload> responses_;
   std::map<tlm::tlm_generic_payload*, int> binding_of_;
   std::map<int, sc_core::sc_event> end_resp_;
 

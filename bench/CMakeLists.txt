@@ -15,7 +15,7 @@ target_link_libraries(slamvp_bench_camera PRIVATE slamvp_core benchmark::benchma
 set_target_properties(slamvp_bench_camera PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 add_executable(slamvp_bench_fast_brief bench_fast_brief.cpp bench_main.cpp)
-target_link_libraries(slamvp_bench_fast_brief PRIVATE slamvp_core fast_brief_core benchmark::benchmark slamvp_warnings)
+target_link_libraries(slamvp_bench_fast_brief PRIVATE slamvp_core fast_brief_core benchmark::benchmark ${OpenCV_LIBS} slamvp_warnings)
 set_target_properties(slamvp_bench_fast_brief PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 add_executable(slamvp_bench_correlator bench_correlator.cpp bench_main.cpp)

@@ -2,7 +2,8 @@
 // `--repeat` times (default 3) as written and with tracing and protocol checks
 // off; the median of each figure. Real-time factor and host MIPS are the run's
 // own (metrics.json host), kernel delta cycles per wall second stand for the
-// event rate, peak RSS is the child's (wait4). Prints a Markdown table.
+// event rate, peak RSS is the child's (wait4), process s the spawn to exit
+// (start-up and output writing included). Prints a Markdown table.
 //   slamvp_bench_scenarios [--repeat N] [--mode written|quiet|both] [--slamvp BINARY]
 //                          [SCENARIO ...]
 // (--slamvp: another build's binary, e.g. the commit before a change.)
@@ -13,6 +14,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -34,6 +36,7 @@ const std::vector<std::string> kScenarios = {
 
 struct Sample {
   double sim_s = 0, wall_s = 0, rtf = 0, mips = 0, deltas_per_s = 0, rss_mb = 0;
+  double process_s = 0;  // spawn to exit: the run as its user waits for it, start-up included
 };
 
 struct Outcome {
@@ -58,6 +61,7 @@ Outcome run_once(const std::string& slamvp, const std::string& scenario,
                                    O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   pid_t pid = -1;
+  const auto spawned = std::chrono::steady_clock::now();
   const int rc = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   Outcome o;
@@ -68,6 +72,8 @@ Outcome run_once(const std::string& slamvp, const std::string& scenario,
   int status = 0;
   rusage usage{};
   ::wait4(pid, &status, 0, &usage);
+  const double process_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - spawned).count();
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     std::ifstream in(log);
     std::stringstream text;
@@ -88,6 +94,7 @@ Outcome run_once(const std::string& slamvp, const std::string& scenario,
   o.sample.deltas_per_s =
       host.contains("delta_cycles") ? host["delta_cycles"].get<double>() / o.sample.wall_s : 0.0;
   o.sample.rss_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;
+  o.sample.process_s = process_s;
   o.ok = true;
   return o;
 }
@@ -138,8 +145,8 @@ int main(int argc, char** argv) {
   fs::create_directories(scratch);
 
   std::printf(
-      "| scenario | mode | simulated s | wall s | real-time factor | host MIPS | "
-      "Mdeltas/s | peak RSS MB |\n|---|---|---:|---:|---:|---:|---:|---:|\n");
+      "| scenario | mode | simulated s | wall s | real-time factor | process s | host MIPS | "
+      "Mdeltas/s | peak RSS MB |\n|---|---|---:|---:|---:|---:|---:|---:|---:|\n");
   int status = 0;
   for (const auto& name : scenarios) {
     const std::string file = name.find('/') != std::string::npos
@@ -165,7 +172,7 @@ int main(int argc, char** argv) {
           error = o.error;
       }
       if (!error.empty()) {
-        std::printf("| %s | %s | failed: %s |||||| \n", name.c_str(), m.label, error.c_str());
+        std::printf("| %s | %s | failed: %s ||||||| \n", name.c_str(), m.label, error.c_str());
         status = 1;
         continue;
       }
@@ -175,10 +182,10 @@ int main(int argc, char** argv) {
         return median(v);
       };
       const double mips = pick(&Sample::mips);
-      std::printf("| %s | %s | %.3f | %.2f | %.3f | %s | %.2f | %.0f |\n", name.c_str(), m.label,
-                  pick(&Sample::sim_s), pick(&Sample::wall_s), pick(&Sample::rtf),
-                  mips >= 0 ? mips_text(mips).c_str() : "-", pick(&Sample::deltas_per_s) * 1e-6,
-                  pick(&Sample::rss_mb));
+      std::printf("| %s | %s | %.3f | %.2f | %.3f | %.2f | %s | %.2f | %.0f |\n", name.c_str(),
+                  m.label, pick(&Sample::sim_s), pick(&Sample::wall_s), pick(&Sample::rtf),
+                  pick(&Sample::process_s), mips >= 0 ? mips_text(mips).c_str() : "-",
+                  pick(&Sample::deltas_per_s) * 1e-6, pick(&Sample::rss_mb));
       std::fflush(stdout);
     }
   }

@@ -26,6 +26,7 @@ PACKAGES="
   libstdc++-arm-none-eabi-newlib
   libeigen3-dev
   zlib1g-dev
+  libpng-dev
   python3
   python3-matplotlib
   parallel

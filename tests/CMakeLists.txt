@@ -81,7 +81,7 @@ target_include_directories(slamvp_vision_host PUBLIC ${PROJECT_SOURCE_DIR}/sw/vi
                            ${PROJECT_SOURCE_DIR}/sw/drivers ${PROJECT_SOURCE_DIR}/ip)
 target_compile_options(slamvp_vision_host PRIVATE -Wall -Wextra -O2)
 target_link_libraries(slamvp_model_tests PRIVATE slamvp_core hoofr_extract_core hoofr_match_core GTest::gtest
-                                                 slamvp_vision_host slamvp_warnings)
+                                                 slamvp_vision_host ${OpenCV_LIBS} slamvp_warnings)
 
 #The command line, run as a user runs it : exit codes, messages, run directories.
 slamvp_test_binary(slamvp_cli_tests cli
@@ -115,7 +115,8 @@ slamvp_test_binary(slamvp_contention_tests contention
   integration/test_slam_ekf.cpp
   integration/test_metrics.cpp
 )
-target_link_libraries(slamvp_contention_tests PRIVATE slamvp_core slamvp_slam_host GTest::gtest slamvp_warnings)
+target_link_libraries(slamvp_contention_tests PRIVATE slamvp_core slamvp_slam_host GTest::gtest ${OpenCV_LIBS}
+                                                      slamvp_warnings)
 
 #Golden outputs : every scenario for a few frames, every output file(but
 #metrics.json's host) equal to tests/golden/<scenario>/ (tests/golden/README.md).

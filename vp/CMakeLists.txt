@@ -58,6 +58,8 @@ add_library(slamvp_core STATIC
   camera/geometry.cpp
   camera/synthetic_scene.cpp
   camera/image_source.cpp
+  camera/image_codecs.cpp
+  camera/png_writer.cpp
   camera/ground_truth.cpp
   camera/prefetch.cpp
   eval/trajectory.cpp
@@ -83,8 +85,22 @@ add_library(slamvp_core STATIC
   top/sweep.cpp
 )
 pkg_check_modules(Unicorn REQUIRED IMPORTED_TARGET unicorn)
-target_link_libraries(slamvp_core PUBLIC slamvp_scenario slamvp_systemc nlohmann_json::nlohmann_json PkgConfig::Unicorn ${OpenCV_LIBS} Eigen3::Eigen ZLIB::ZLIB
-                                  PRIVATE slamvp_warnings)
+find_package(PNG REQUIRED)
+target_link_libraries(slamvp_core PUBLIC slamvp_scenario slamvp_systemc nlohmann_json::nlohmann_json PkgConfig::Unicorn opencv_core opencv_imgproc Eigen3::Eigen ZLIB::ZLIB
+                                  PNG::PNG ${CMAKE_DL_LIBS} PRIVATE slamvp_warnings)
+target_include_directories(slamvp_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+
+# Image files: OpenCV's imgcodecs in a module loaded at the first image read
+# or written (vp/camera/image_codecs.h), not linked into every executable.
+add_library(slamvp_image_codecs MODULE camera/image_codecs_module.cpp)
+target_link_libraries(slamvp_image_codecs PRIVATE opencv_core opencv_imgcodecs slamvp_warnings)
+target_include_directories(slamvp_image_codecs SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+set_target_properties(slamvp_image_codecs PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+install(TARGETS slamvp_image_codecs LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/slamvp)
+add_dependencies(slamvp_core slamvp_image_codecs)
+target_compile_definitions(slamvp_core PRIVATE
+  SLAMVP_IMAGE_CODECS_BUILD_PATH="$<TARGET_FILE:slamvp_image_codecs>"
+  SLAMVP_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
 
 add_executable(slamvp cli/main.cpp)
 target_link_libraries(slamvp PRIVATE slamvp_core CLI11::CLI11 slamvp_warnings)

@@ -1,9 +1,9 @@
 #include "ground_truth.h"
 
 #include <cstdio>
-#include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 
+#include "png_writer.h"
 #include "vp/kernel/files.h"
 
 namespace vp {
@@ -39,12 +39,7 @@ void GroundTruthRecorder::record(uint64_t frame, const SourceFrame& f) {
 }
 
 void GroundTruthRecorder::write_depth_image(DepthImage& d) {
-  bool written = false;
-  try {
-    written = cv::imwrite(d.path, d.depth);
-  } catch (const cv::Exception&) {
-    written = false;  // reported as one that returned false
-  }
+  const bool written = write_png(d.path, d.depth);
   std::lock_guard<std::mutex> lock(error_mutex_);
   if (!written && depth_error_.empty()) depth_error_ = d.path + ": cannot write";
 }

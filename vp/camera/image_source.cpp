@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "image_codecs.h"
 #include "synthetic_scene.h"
 #include "vp/kernel/random.h"
 
@@ -73,6 +74,7 @@ bool is_image_file(const fs::path& p) {
 // line we report (OpenCV offers no hook for it): the decoders run with
 // stderr on /dev/null, and the failure is ours to name.
 cv::Mat imread_quietly(const std::string& path, int flags) {
+  load_image_codecs();  // a module that cannot load is named, not taken for a bad image
   std::fflush(stderr);
   const int saved = ::dup(STDERR_FILENO);
   const int null_fd = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
@@ -80,7 +82,7 @@ cv::Mat imread_quietly(const std::string& path, int flags) {
   if (null_fd >= 0) ::close(null_fd);
   cv::Mat image;
   try {
-    image = cv::imread(path, flags);
+    image = read_image(path, flags);
   } catch (...) {
     image.release();
   }

@@ -50,7 +50,9 @@ function(slamvp_app name)
   # Startup first, so the vectors lead the image; the BSP's syscalls resolve newlib.
   target_link_options(${name} PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/bsp/link.ld -Wl,--whole-archive
                       $<TARGET_FILE:bsp> -Wl,--no-whole-archive)
-  set_target_properties(${name} PROPERTIES SUFFIX ".elf" RUNTIME_OUTPUT_DIRECTORY ${SLAMVP_FIRMWARE_DIR})
+  # LINK_DEPENDS: a changed memory layout relinks every image.
+  set_target_properties(${name} PROPERTIES SUFFIX ".elf" RUNTIME_OUTPUT_DIRECTORY ${SLAMVP_FIRMWARE_DIR}
+                                           LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bsp/link.ld)
 endfunction()
 
 # Each app is apps/NAME/main.c.

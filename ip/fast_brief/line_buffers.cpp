@@ -10,7 +10,8 @@ namespace fast_brief {
 LineBuffers::LineBuffers(int width, int height)
     : width_(width),
       height_(height),
-      lines_(static_cast<size_t>(kLines) * static_cast<size_t>(width), 0) {}
+      // Padded: describe_run's 16-pixel blocks may read past a line's end.
+      lines_(static_cast<size_t>(kLines) * static_cast<size_t>(width) + kRunPadding, 0) {}
 
 void LineBuffers::store(int y, int first, const uint8_t* pixels, int count) {
   std::memcpy(&lines_[static_cast<size_t>(y % kLines) * static_cast<size_t>(width_) +
@@ -52,26 +53,38 @@ Descriptor LineBuffers::describe(int x, int y) const {
 void LineBuffers::describe_run(int x0, int count, int y, Descriptor* out) const {
   // A block of pixels, pair by pair: each comparison is a row of one-byte
   // lanes the compiler turns into vector compares; a descriptor byte of
-  // every pixel of the block collects eight of them.
-  constexpr int kBlock = 32;
+  // every pixel of the block collects eight of them. Always 16 lanes (one
+  // SSE2 register, no scalar tail): the lanes beyond the run read pixels of
+  // the next line or the padding and are not stored.
+  constexpr int kBlock = 16;
+  static_assert(kRunPadding >= static_cast<size_t>(kBlock) + 4,
+                "a block's last lane reads 4 pixels on");
   const uint8_t* rows[9];
   for (int dy = -4; dy <= 4; ++dy) rows[dy + 4] = line(y + dy);
   const int interior_begin = std::max(x0, 4);
   const int interior_end = std::min(x0 + count, width_ - 4);
   int x = x0;
   for (; x < std::min(interior_begin, x0 + count); ++x) out[x - x0] = describe(x, y);
-  for (; x + kBlock <= interior_end; x += kBlock) {
+  using Lanes = uint8_t __attribute__((vector_size(kBlock)));  // GCC/Clang vector extension
+  auto load = [](const uint8_t* p) {
+    Lanes v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  };
+  while (x < interior_end) {
+    const int n = std::min(kBlock, interior_end - x);  // windows are often narrower than a block
     for (int byte = 0; byte < BRIEF_PAIRS / 8; ++byte) {
-      uint8_t bits[kBlock] = {};
+      Lanes bits = {};
       for (int b = 0; b < 8; ++b) {
         const signed char* p = brief_pattern[byte * 8 + b];
-        const uint8_t* first = rows[p[1] + 4] + x + p[0];
-        const uint8_t* second = rows[p[3] + 4] + x + p[2];
-        const auto bit = static_cast<uint8_t>(1u << b);
-        for (int i = 0; i < kBlock; ++i) bits[i] |= first[i] < second[i] ? bit : 0;
+        const Lanes first = load(rows[p[1] + 4] + x + p[0]);
+        const Lanes second = load(rows[p[3] + 4] + x + p[2]);
+        // A lane-wise compare gives all ones where true.
+        bits |= reinterpret_cast<Lanes>(first < second) & static_cast<uint8_t>(1u << b);
       }
-      for (int i = 0; i < kBlock; ++i) out[x - x0 + i][static_cast<size_t>(byte)] = bits[i];
+      for (int i = 0; i < n; ++i) out[x - x0 + i][static_cast<size_t>(byte)] = bits[i];
     }
+    x += n;
   }
   for (; x < x0 + count; ++x) out[x - x0] = describe(x, y);
 }

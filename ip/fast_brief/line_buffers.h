@@ -15,6 +15,7 @@ namespace fast_brief {
 class LineBuffers {
  public:
   static constexpr int kLines = 9;
+  static constexpr size_t kRunPadding = 32;  // bytes after the last line
 
   LineBuffers(int width, int height);
 

@@ -79,8 +79,8 @@ void LineBuffers::describe_run(int x0, int count, int y, Descriptor* out) const 
         const signed char* p = brief_pattern[byte * 8 + b];
         const Lanes first = load(rows[p[1] + 4] + x + p[0]);
         const Lanes second = load(rows[p[3] + 4] + x + p[2]);
-        // A lane-wise compare gives all ones where true.
-        bits |= reinterpret_cast<Lanes>(first < second) & static_cast<uint8_t>(1u << b);
+        // A lane-wise compare gives all ones where true: its top bit, moved to bit b.
+        bits |= (reinterpret_cast<Lanes>(first < second) >> 7) << b;
       }
       for (int i = 0; i < n; ++i) out[x - x0 + i][static_cast<size_t>(byte)] = bits[i];
     }

@@ -27,6 +27,7 @@ PACKAGES="
   libeigen3-dev
   zlib1g-dev
   libpng-dev
+  gdb-multiarch
   python3
   python3-matplotlib
   parallel

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <sstream>
 
 #include "instruction_count.h"
@@ -56,6 +57,7 @@ CortexA9::CortexA9(sc_core::sc_module_name name, const CpuConfig& config, ElfIma
     stats.value("cpu.cache.misses", [this] { return cache_->misses(); });
     stats.value("cpu.cache.writebacks", [this] { return cache_->writebacks(); });
   }
+  stop_wake_ = std::make_unique<StopWake>();
   SC_HAS_PROCESS(CortexA9);
   SC_THREAD(run);
 }
@@ -144,19 +146,36 @@ void CortexA9::on_block(uc_engine* uc, uint64_t address, uint32_t size, void* us
   // Stopping here keeps this block from running (it runs on resume, and is
   // counted then): decide before counting it. The IRQ line only moves while
   // SystemC runs (irq_level_ is refreshed each time the ISS yields), and
-  // CPSR is read only when it is high.
-  if (self->irq_level_) {
+  // CPSR is read only when it is high. The rest of a block a debugger
+  // stopped in was checked when the block began.
+  const bool resumed = address == self->resume_pc_;
+  self->resume_pc_ = kNoPc;
+
+  if (self->irq_level_ && !resumed) {
     uint32_t cpsr = 0;
     uc_reg_read(uc, UC_ARM_REG_CPSR, &cpsr);
     if (!(cpsr & (1u << 7))) {  // an IRQ is deliverable and not masked
       self->irq_entry_ = true;
       self->hook_stopped_ = true;
+      self->stopped_before_ = static_cast<uint32_t>(address);
       uc_emu_stop(uc);
       return;
     }
   }
-  if (self->halted_ || self->quantum_instructions_ >= self->config_.quantum_instructions) {
+  if (self->halted_ ||
+      (!resumed && self->quantum_instructions_ >= self->config_.quantum_instructions)) {
     self->hook_stopped_ = true;
+    self->stopped_before_ = static_cast<uint32_t>(address);
+    uc_emu_stop(uc);
+    return;
+  }
+  // A debugger's stop request: after the checks above, so resuming here repeats none of them.
+  if (self->requested_stop_.load(std::memory_order_relaxed) >= 0) {
+    const int reason = self->requested_stop_.exchange(-1);
+    self->debug_reason_ = reason >= 0 ? static_cast<DebugStop>(reason) : DebugStop::Interrupt;
+    self->debug_stopped_ = true;
+    self->hook_stopped_ = true;
+    self->stopped_before_ = static_cast<uint32_t>(address);
     uc_emu_stop(uc);
     return;
   }
@@ -251,6 +270,7 @@ void CortexA9::sync() {
 void CortexA9::transport(tlm::tlm_generic_payload& gp) {
   const sc_core::sc_time stamp = sc_core::sc_time_stamp();
   sc_core::sc_time delay = local_time();
+
   socket->b_transport(gp, delay);
   irq_level_ = irq.read();  // a target that waited let SystemC run
   base_time_ = delay;
@@ -394,37 +414,126 @@ void CortexA9::request_step() {
   update_debug_hook();
 }
 
+void CortexA9::request_stop(DebugStop reason) {
+  requested_stop_.store(static_cast<int>(reason));
+  stop_wake_->event.notify(sc_core::SC_ZERO_TIME);
+}
+
+void CortexA9::request_stop_from_host() {
+  requested_stop_.store(static_cast<int>(DebugStop::Interrupt));
+  stop_wake_->async_request_update();  // the thread-safe way into the kernel
+}
+
+void CortexA9::set_watching(bool on) {
+  watching_ = on;
+  if (!on) watch_stop_pending_ = false;
+  update_debug_hook();
+}
+
+namespace {
+constexpr int kCoreRegisters[] = {
+    UC_ARM_REG_R0,  UC_ARM_REG_R1, UC_ARM_REG_R2, UC_ARM_REG_R3, UC_ARM_REG_R4,  UC_ARM_REG_R5,
+    UC_ARM_REG_R6,  UC_ARM_REG_R7, UC_ARM_REG_R8, UC_ARM_REG_R9, UC_ARM_REG_R10, UC_ARM_REG_R11,
+    UC_ARM_REG_R12, UC_ARM_REG_SP, UC_ARM_REG_LR, UC_ARM_REG_PC, UC_ARM_REG_CPSR};
+}  // namespace
+
 uint32_t CortexA9::read_register(unsigned index) const {
-  static const int kRegisters[] = {
-      UC_ARM_REG_R0,  UC_ARM_REG_R1, UC_ARM_REG_R2, UC_ARM_REG_R3, UC_ARM_REG_R4,  UC_ARM_REG_R5,
-      UC_ARM_REG_R6,  UC_ARM_REG_R7, UC_ARM_REG_R8, UC_ARM_REG_R9, UC_ARM_REG_R10, UC_ARM_REG_R11,
-      UC_ARM_REG_R12, UC_ARM_REG_SP, UC_ARM_REG_LR, UC_ARM_REG_PC, UC_ARM_REG_CPSR};
   uint32_t value = 0;
-  if (index < sizeof kRegisters / sizeof kRegisters[0]) uc_reg_read(uc_, kRegisters[index], &value);
+  if (index < std::size(kCoreRegisters)) uc_reg_read(uc_, kCoreRegisters[index], &value);
   return value;
+}
+
+void CortexA9::write_register(unsigned index, uint32_t value) {
+  if (index >= std::size(kCoreRegisters)) return;
+  if (index == 15) value &= ~1u;  // the state is CPSR.T's, not the PC's bit 0
+  uc_reg_write(uc_, kCoreRegisters[index], &value);
+}
+
+uint64_t CortexA9::read_vfp(unsigned d) const {
+  uint64_t value = 0;
+  if (d < 32) uc_reg_read(uc_, UC_ARM_REG_D0 + static_cast<int>(d), &value);
+  return value;
+}
+
+void CortexA9::write_vfp(unsigned d, uint64_t value) {
+  if (d < 32) uc_reg_write(uc_, UC_ARM_REG_D0 + static_cast<int>(d), &value);
+}
+
+uint32_t CortexA9::read_fpscr() const {
+  uint32_t value = 0;
+  uc_reg_read(uc_, UC_ARM_REG_FPSCR, &value);
+  return value;
+}
+
+void CortexA9::write_fpscr(uint32_t value) {
+  uc_reg_write(uc_, UC_ARM_REG_FPSCR, &value);
 }
 
 bool CortexA9::read_memory(uint32_t address, void* out, uint32_t size) const {
   return uc_mem_read(uc_, address, out, size) == UC_ERR_OK;
 }
 
-void CortexA9::update_debug_hook() {
-  const bool needed = !breakpoints_.empty() || stepping_;
-  if (needed == code_hook_on_) return;
-  if (needed) {
-    check(uc_hook_add(uc_, &code_hook_, UC_HOOK_CODE, reinterpret_cast<void*>(&CortexA9::on_code),
-                      this, 1, 0),
-          "add the debugger's instruction hook");
-  } else {
-    uc_hook_del(uc_, code_hook_);
-  }
-  code_hook_on_ = needed;
-  // Translated blocks keep the hooks they were translated with: retranslate
-  // the firmware's code (a whole-cache flush costs tens of milliseconds).
+unsigned CortexA9::debug_access(bool write, uint64_t address, uint8_t* data, unsigned length) {
+  tlm::tlm_generic_payload gp;
+  gp.set_command(write ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND);
+  gp.set_address(address);
+  gp.set_data_ptr(data);
+  gp.set_data_length(length);
+  gp.set_streaming_width(length);
+  const unsigned moved = socket->transport_dbg(gp);
+  if (write && moved) retranslate(address, address + moved);
+  return moved;
+}
+
+void CortexA9::retranslate(uint64_t begin, uint64_t end) {
+  // Code written behind unicorn's back (the DMI storage) keeps its old
+  // translation until the blocks over it are dropped.
   if (!started_) return;
   for (const ElfSegment& seg : image_.segments) {
-    if (seg.executable) uc_ctl_remove_cache(uc_, seg.address, seg.address + seg.memory_size);
+    if (!seg.executable) continue;
+    const uint64_t lo = std::max<uint64_t>(begin, seg.address);
+    const uint64_t hi = std::min<uint64_t>(end, seg.address + seg.memory_size);
+    if (lo < hi) uc_ctl_remove_cache(uc_, lo, hi);
   }
+}
+
+void CortexA9::update_debug_hook() {
+  const bool code_needed = !breakpoints_.empty() || stepping_ || watching_;
+  const bool watch_needed = watching_;
+  if (code_needed == code_hook_on_ && watch_needed == watch_hook_on_) return;
+  if (code_needed != code_hook_on_) {
+    if (code_needed) {
+      check(uc_hook_add(uc_, &code_hook_, UC_HOOK_CODE, reinterpret_cast<void*>(&CortexA9::on_code),
+                        this, 1, 0),
+            "add the debugger's instruction hook");
+    } else {
+      uc_hook_del(uc_, code_hook_);
+    }
+    code_hook_on_ = code_needed;
+  }
+  if (watch_needed != watch_hook_on_) {
+    if (watch_needed) {
+      check(uc_hook_add(uc_, &watch_hook_, UC_HOOK_MEM_READ | UC_HOOK_MEM_WRITE,
+                        reinterpret_cast<void*>(&CortexA9::on_watch), this, ram_base_,
+                        ram_base_ + ram_size_ - 1),
+            "add the debugger's watch hook");
+    } else {
+      uc_hook_del(uc_, watch_hook_);
+    }
+    watch_hook_on_ = watch_needed;
+  }
+  // Translated blocks keep the hooks they were translated with: retranslate
+  // the firmware's code (a whole-cache flush costs tens of milliseconds).
+  for (const ElfSegment& seg : image_.segments)
+    if (seg.executable) retranslate(seg.address, seg.address + seg.memory_size);
+}
+
+void CortexA9::on_watch(uc_engine*, uc_mem_type type, uint64_t address, int size, int64_t,
+                        void* user) {
+  auto* self = static_cast<CortexA9*>(user);
+  if (self->replaying_ || !self->watch_filter) return;
+  if (self->watch_filter(address, static_cast<unsigned>(size), type == UC_MEM_WRITE))
+    self->watch_stop_pending_ = true;
 }
 
 void CortexA9::on_code(uc_engine*, uint64_t address, uint32_t, void* user) {
@@ -433,6 +542,37 @@ void CortexA9::on_code(uc_engine*, uint64_t address, uint32_t, void* user) {
   const auto pc = static_cast<uint32_t>(address);
   const bool resumed_here = pc == self->skip_breakpoint_at_;
   self->skip_breakpoint_at_ = kNoPc;
+  // Measured on unicorn 2.0.1: inside a Thumb IT block the hook is not
+  // called for an instruction whose condition fails, and a stop requested
+  // for one whose condition holds takes effect an instruction later. So no
+  // stop is taken inside: an IT instruction and the 1-4 instructions it
+  // makes conditional run as one step.
+  const bool in_it_block = pc > self->it_start_ && pc < self->it_end_;
+  if (self->block_thumb_) {
+    const uint8_t* code = self->ram_ + (pc - self->ram_base_);
+    uint16_t halfword = 0;
+    std::memcpy(&halfword, code, sizeof halfword);
+    if ((halfword & 0xFF00u) == 0xBF00u && (halfword & 0xFu) != 0) {  // IT{x{y{z}}}
+      const unsigned n = 4 - static_cast<unsigned>(__builtin_ctz(halfword & 0xFu));
+      uint32_t end = 2;
+      for (unsigned i = 0; i < n; ++i) {
+        uint16_t h = 0;
+        std::memcpy(&h, code + end, sizeof h);
+        end += (h >> 11) >= 0x1D ? 4 : 2;  // 32-bit Thumb-2 or 16-bit
+      }
+      self->it_start_ = pc;
+      self->it_end_ = pc + end;
+    }
+  }
+  if (in_it_block) {
+    if (self->stepping_) self->step_started_ = true;
+    return;
+  }
+  if (self->watch_stop_pending_) {  // the previous instruction's access matched
+    self->watch_stop_pending_ = false;
+    self->debug_stop(DebugStop::Watch, pc);
+    return;
+  }
   if (self->stepping_) {
     if (self->step_started_) {
       self->debug_stop(DebugStop::Step, pc);
@@ -460,18 +600,50 @@ void CortexA9::debug_stop(DebugStop reason, uint32_t pc) {
   uc_emu_stop(uc_);
 }
 
+uint32_t CortexA9::current_pc() const {
+  uint32_t pc = 0, cpsr = 0;
+  uc_reg_read(uc_, UC_ARM_REG_PC, &pc);
+  uc_reg_read(uc_, UC_ARM_REG_CPSR, &cpsr);
+  if (cpsr & (1u << 5)) pc |= 1u;  // unicorn takes the Thumb state from bit 0
+  return pc;
+}
+
+void CortexA9::serve_debug_stop(DebugStop reason, uint32_t& pc, bool in_checked_block) {
+  stepping_ = false;  // any stop ends a step
+  if (on_debug_stop) on_debug_stop(reason, pc);
+  const uint32_t stopped_at = pc;
+  pc = current_pc();  // the debugger may have moved it
+  // Resuming inside a block whose checks ran: the block from here is not a
+  // new one. A moved PC is a new start.
+  resume_pc_ = in_checked_block && pc == stopped_at ? pc & ~1u : kNoPc;
+  skip_breakpoint_at_ = pc & ~1u;
+  update_debug_hook();
+}
+
 void CortexA9::run() {
   map_memory();
   started_ = true;
   uint32_t pc = image_.entry;
+  if (stop_at_start_) {
+    const uint32_t entry = pc & ~1u;
+    uc_reg_write(uc_, UC_ARM_REG_PC, &entry);
+    serve_debug_stop(DebugStop::Start, pc, false);
+  }
   while (!halted_) {
     hook_stopped_ = false;
     irq_level_ = irq.read();
+    stopped_before_ = kNoPc;
     const uc_err err = uc_emu_start(uc_, pc, 0xFFFFFFFFull, 0, 0);
-    uint32_t cpsr = 0;
-    uc_reg_read(uc_, UC_ARM_REG_PC, &pc);
-    uc_reg_read(uc_, UC_ARM_REG_CPSR, &cpsr);
-    if (cpsr & (1u << 5)) pc |= 1u;  // unicorn takes the Thumb state from bit 0
+    pc = current_pc();
+    if (stopped_before_ != kNoPc && (pc & ~1u) != stopped_before_) {
+      // Measured on unicorn 2.0.1: stopped by the block hook right after a
+      // one-instruction block translated with the instruction hook (a
+      // debugger's step), the PC reads as that block's start, not the
+      // stopping block's. The block hook knows where it stopped.
+      pc = stopped_before_ | (pc & 1u);
+      const uint32_t at = stopped_before_;
+      uc_reg_write(uc_, UC_ARM_REG_PC, &at);
+    }
     if (faulted_) {
       locate_fault(pc);
       fault(fault_, fault_address_);
@@ -479,12 +651,9 @@ void CortexA9::run() {
     if (err == UC_ERR_INSN_INVALID) fault("undefined instruction", pc & ~1u);
     if (err != UC_ERR_OK) fault(std::string("ISS error: ") + uc_strerror(err), pc & ~1u);
     if (debug_stopped_) {
+      // No sync(): the quantum runs on as if nothing had stopped it.
       debug_stopped_ = false;
-      if (debug_reason_ == DebugStop::Step) stepping_ = false;
-      sync();
-      if (on_debug_stop) on_debug_stop(debug_reason_, pc);
-      skip_breakpoint_at_ = pc & ~1u;
-      update_debug_hook();
+      serve_debug_stop(debug_reason_, pc, true);
       continue;
     }
     if (irq_entry_) {
@@ -496,10 +665,20 @@ void CortexA9::run() {
       continue;
     }
     if (!halted_ && !hook_stopped_ && stopped_at_wfi(pc)) {
-      // WFI: no instructions until the IRQ line rises.
+      if (watch_stop_pending_) {  // the access before the WFI matched
+        watch_stop_pending_ = false;
+        serve_debug_stop(DebugStop::Watch, pc, false);
+      }
+      // WFI: no instructions until the IRQ line rises (or a debugger stops the CPU here).
       sync();
       const sc_core::sc_time start = sc_core::sc_time_stamp();
-      if (!irq.read()) wait(irq.posedge_event());
+      sleeping_ = true;
+      while (!irq.read()) {
+        wait(irq.posedge_event() | stop_wake_->event);
+        const int reason = requested_stop_.exchange(-1);
+        if (reason >= 0) serve_debug_stop(static_cast<DebugStop>(reason), pc, false);
+      }
+      sleeping_ = false;
       idle_ += sc_core::sc_time_stamp() - start;
       continue;
     }

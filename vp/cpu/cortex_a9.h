@@ -24,6 +24,7 @@
 #include <unicorn/unicorn.h>
 
 #include <array>
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <set>
@@ -62,18 +63,47 @@ class CortexA9 : public sc_core::sc_module {
   uint32_t pc() const;
 
   // --- Debugger control: what a gdb remote stub needs, all of it here. ---
-  enum class DebugStop { Breakpoint, Step };
+  // Start: before the first instruction (stop_at_start); Breakpoint and Step
+  // before the instruction at pc; Interrupt: a request_stop (a debugger's
+  // Ctrl-C, a bus watchpoint) taken at the next instruction boundary or in
+  // WFI; Watch: after an instruction whose access watch_filter accepted.
+  enum class DebugStop { Start, Breakpoint, Step, Interrupt, Watch };
   // Called in the CPU's thread when execution stops for the debugger, with
-  // the PC of the next instruction; SystemC time has caught up with the ISS.
-  // It may read registers and memory, change breakpoints, request a step, and
-  // wait (in SystemC) for the debugger to resume.
+  // the PC of the next instruction (bit 0 set in Thumb state). It may read
+  // and write registers and memory, change breakpoints and watching, request
+  // a step, and block the host thread for as long as it likes: nothing else
+  // in the simulation runs meanwhile. Stops do not synchronise with SystemC
+  // (the ISS stays ahead of it by its local time, debug_time() is the CPU's
+  // time) and do not move the quantum's ends: a debugged run executes and
+  // times exactly what an undebugged one does.
   std::function<void(DebugStop, uint32_t pc)> on_debug_stop;
+  void stop_at_start() { stop_at_start_ = true; }
   void add_breakpoint(uint32_t address);
   void remove_breakpoint(uint32_t address);
   void request_step();  // after resuming, stop again after one instruction
+  // Stop at the next instruction boundary (or now, in WFI) with `reason`.
+  // request_stop: from a SystemC process; request_stop_from_host: from any host thread.
+  void request_stop(DebugStop reason);
+  void request_stop_from_host();  // DebugStop::Interrupt
+  // The CPU's own loads and stores to RAM (not its instruction fetches) go
+  // through `watch_filter` while watching is on; true stops after the instruction.
+  std::function<bool(uint64_t address, unsigned size, bool write)> watch_filter;
+  void set_watching(bool on);
   // r0-r15 as 0-15, CPSR as 16 (gdb's ARM register order).
   uint32_t read_register(unsigned index) const;
-  bool read_memory(uint32_t address, void* out, uint32_t size) const;
+  void write_register(unsigned index, uint32_t value);
+  uint64_t read_vfp(unsigned d) const;  // d0-d31
+  void write_vfp(unsigned d, uint64_t value);
+  uint32_t read_fpscr() const;
+  void write_fpscr(uint32_t value);
+  bool read_memory(uint32_t address, void* out, uint32_t size) const;  // the ISS's RAM view
+  // A debug access (transport_dbg) through the CPU's socket: the CPU's
+  // address map, DDR and every device register, without side effects.
+  // Returns the bytes moved. A write over the firmware's code retranslates it.
+  unsigned debug_access(bool write, uint64_t address, uint8_t* data, unsigned length);
+  // The CPU's simulated time: SystemC's plus the ISS's lead in this quantum.
+  sc_core::sc_time debug_time() const { return sc_core::sc_time_stamp() + local_time(); }
+  bool sleeping() const { return sleeping_; }  // in WFI, waiting for an interrupt
 
  private:
   void run();
@@ -100,8 +130,16 @@ class CortexA9 : public sc_core::sc_module {
   static void on_memory(uc_engine* uc, uc_mem_type type, uint64_t address, int size, int64_t value,
                         void* self);
   static void on_code(uc_engine* uc, uint64_t address, uint32_t size, void* self);
+  static void on_watch(uc_engine* uc, uc_mem_type type, uint64_t address, int size, int64_t value,
+                       void* self);
   void update_debug_hook();  // the per-instruction hook runs only while a debugger needs it
   void debug_stop(DebugStop reason, uint32_t pc);
+  // Hands a stop to on_debug_stop and takes back the PC it resumes at.
+  // `in_checked_block`: the stop is inside (or at the start of) a block the
+  // block hook has already checked for IRQs and the quantum's end.
+  void serve_debug_stop(DebugStop reason, uint32_t& pc, bool in_checked_block);
+  uint32_t current_pc() const;  // PC with bit 0 from CPSR.T
+  void retranslate(uint64_t begin, uint64_t end);
 
   CpuConfig config_;
   ElfImage image_;
@@ -144,7 +182,27 @@ class CortexA9 : public sc_core::sc_module {
   bool stepping_ = false, step_started_ = false;
   uc_hook code_hook_ = 0;
   bool code_hook_on_ = false;
-  bool started_ = false;  // the ISS has run (there are translated blocks)
+  uc_hook watch_hook_ = 0;
+  bool watching_ = false, watch_hook_on_ = false;
+  bool watch_stop_pending_ = false;  // an access matched: stop before the next instruction
+  bool stop_at_start_ = false;
+  bool sleeping_ = false;
+  // A requested stop (a DebugStop's value), or -1; written from any thread.
+  std::atomic<int> requested_stop_{-1};
+  // Wakes the CPU from WFI for a requested stop; the host thread's way in.
+  struct StopWake : sc_core::sc_prim_channel {
+    sc_core::sc_event event;
+    StopWake() : sc_core::sc_prim_channel("debug_wake") {}
+    void update() override { event.notify(sc_core::SC_ZERO_TIME); }
+  };
+  std::unique_ptr<StopWake> stop_wake_;
+  // The PC a debugger resumed at: the block translated from there is the
+  // rest of a block already checked for IRQs and the quantum's end, so it
+  // is not checked again (a stop must not add a synchronisation point).
+  uint32_t resume_pc_ = kNoPc;
+  uint32_t it_start_ = 0, it_end_ = 0;  // the last Thumb IT block seen: [IT, end)
+  uint32_t stopped_before_ = kNoPc;     // the block the block hook stopped before
+  bool started_ = false;                // the ISS has run (there are translated blocks)
   bool debug_stopped_ = false;
   DebugStop debug_reason_ = DebugStop::Breakpoint;
   uint32_t skip_breakpoint_at_ = kNoPc;          // resuming from a breakpoint does not hit it again

@@ -46,6 +46,7 @@ slamvp_test_binary(slamvp_model_tests model
   unit/test_elf_image.cpp
   unit/test_cache_model.cpp
   unit/test_cpu_debug.cpp
+  unit/test_gdb_stub.cpp
   unit/test_synthetic_scene.cpp
   unit/test_image_sources.cpp
   unit/test_prefetch.cpp
@@ -92,7 +93,14 @@ slamvp_test_binary(slamvp_cli_tests cli
   integration/test_sweep.cpp
   integration/test_cpu.cpp
   integration/test_cpu_eigen.cpp
+  integration/test_gdb.cpp
 )
+# The debugger the gdb tests drive (scripts/setup.sh installs it).
+find_program(SLAMVP_GDB_MULTIARCH gdb-multiarch)
+if(NOT SLAMVP_GDB_MULTIARCH)
+  set(SLAMVP_GDB_MULTIARCH /usr/bin/gdb-multiarch)
+endif()
+target_compile_definitions(slamvp_cli_tests PRIVATE SLAMVP_GDB="${SLAMVP_GDB_MULTIARCH}")
 target_link_libraries(slamvp_cli_tests PRIVATE slamvp_scenario GTest::gtest_main nlohmann_json::nlohmann_json ZLIB::ZLIB slamvp_warnings
                                                Eigen3::Eigen)
 

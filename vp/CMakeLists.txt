@@ -78,6 +78,10 @@ add_library(slamvp_core STATIC
   kernel/frame_table.cpp
   kernel/files.cpp
   top/firmware_reports.cpp
+  top/gdb_server.cpp
+  debug/rsp.cpp
+  debug/gdb_stub.cpp
+  debug/tcp_connection.cpp
   top/platform.cpp
   top/run_directory.cpp
   top/run.cpp

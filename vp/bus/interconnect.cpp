@@ -492,6 +492,7 @@ void Interconnect::response_thread(int index) {
 
 void Interconnect::transaction_done(Transaction* t) {
   Port& port = *ports_[static_cast<size_t>(t->port)];
+  if (on_response) on_response(t->port, *t->gp);
   TransactionTiming::add_wait(*t->gp, t->waited);
   unsigned& out = t->write ? port.writes : port.reads;
   --out;

@@ -28,6 +28,7 @@
 #include <tlm_utils/simple_initiator_socket.h>
 
 #include <deque>
+#include <functional>
 #include <map>
 #include <memory>
 #include <set>
@@ -76,7 +77,11 @@ class Interconnect : public sc_core::sc_module, public tlm::tlm_mm_interface {
   unsigned port_bytes(int port) const;
 
   void finish(const sc_core::sc_time& end);
-  void free(tlm::tlm_generic_payload* gp) override;  // tlm_mm_interface for burst pieces
+  void free(tlm::tlm_generic_payload* gp) override;
+  // Called as each master's transaction completes (its response is on its
+  // way back, the data moved), with the master's port: a debugger's watchpoints.
+  std::function<void(int port, const tlm::tlm_generic_payload& gp)>
+      on_response;  // tlm_mm_interface for burst pieces
 
  private:
   struct Transaction;

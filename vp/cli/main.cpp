@@ -50,6 +50,10 @@ int sc_main(int argc, char* argv[]) {
   run->add_flag("-q,--quiet", quiet, "no progress line and no warnings on stderr");
   bool console = false;
   run->add_flag("--console", console, "also print the firmware's UART output on stdout as it runs");
+  std::string gdb_port;
+  run->add_option("--gdb", gdb_port,
+                  "start halted and wait for gdb on 127.0.0.1:PORT (platform.cpu.gdb_port)")
+      ->type_name("PORT");
 
   auto* check =
       app.add_subcommand("check", "validate a scenario and print it resolved, defaults filled in");
@@ -155,6 +159,8 @@ int sc_main(int argc, char* argv[]) {
     return vp::kExitBadInput;
   }
 
+  // --gdb is the scenario key, checked (a number, a port, a CPU) where every key is.
+  if (!gdb_port.empty()) overrides.push_back("platform.cpu.gdb_port=" + gdb_port);
   vp::Scenario scenario;
   if (int code = load(scenario_file, overrides, &scenario); code != vp::kExitOk) return code;
   if (*check) {

@@ -20,6 +20,10 @@ void bind(Binder& b, CpuConfig& c) {
                  "dmi: the CPU reads and writes DDR directly (no bus traffic, fastest); cache: "
                  "a cache model whose line fills and write-backs go over the bus"));
   bind_section(b, "cache", "the cache model (memory_model: cache)", c.cache);
+  b.value(field("gdb_port", c.gdb_port,
+                "0: no debugger; otherwise the run starts halted and waits for gdb "
+                "(target remote :PORT) on 127.0.0.1:PORT")
+              .range(0, 65535));
 }
 
 }  // namespace vp::config

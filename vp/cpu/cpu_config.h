@@ -26,6 +26,8 @@ struct CpuConfig {
   uint64_t quantum_instructions = 10000;
   std::string memory_model = "dmi";
   CacheConfig cache;
+  // Not 0: the run starts halted and waits for gdb on 127.0.0.1:gdb_port (vp/debug).
+  uint64_t gdb_port = 0;
 };
 
 namespace config {

@@ -167,6 +167,10 @@ std::vector<std::string> Scenario::validate() const {
     p.add("camera.source.intrinsics", "fx and fy must both be given and positive (fx " +
                                           format_real(k.fx) + ", fy " + format_real(k.fy) + ")");
 
+  if (s.platform.cpu.gdb_port != 0 && s.software.firmware.empty())
+    p.add("platform.cpu.gdb_port",
+          "a debugger needs a CPU, and there is none without software.firmware");
+
   bool firmware_file = false;
   if (!s.software.firmware.empty()) {
     const std::string path = config::firmware_path(s);

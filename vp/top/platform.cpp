@@ -135,6 +135,7 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
       scenario_(s),
       services_{stats, tracer, frames},
       output_dir_(output_dir) {
+  for (const BusPortConfig& port : s.platform.bus.ports) masters_on_port_.push_back(port.name);
   const DdrConfig& d = s.platform.ddr;
   const bool check = s.run.protocol_checks;
   const unsigned max_beats = static_cast<unsigned>(s.platform.bus.max_burst_beats);
@@ -190,6 +191,15 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
   }
 
   if (!s.software.firmware.empty()) build_cpu(s, console);
+  if (cpu && s.platform.cpu.gdb_port != 0) {
+    try {
+      gdb = std::make_unique<GdbServer>(static_cast<uint16_t>(s.platform.cpu.gdb_port), *cpu, bus,
+                                        devices(), masters_on_port_);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(s.source.where("platform.cpu.gdb_port") +
+                               ": platform.cpu.gdb_port: " + e.what());
+    }
+  }
 
   if (!cpu) {
     for (auto& [component, device] : components_) {
@@ -252,6 +262,7 @@ void Platform::subscribe_to_camera(VideoSink& sink) {
 
 void Platform::attach_master(tlm::tlm_initiator_socket<>& socket, const std::string& port,
                              const std::string& master) {
+  masters_on_port_.at(static_cast<size_t>(bus.port_index(port))) = master;
   // With protocol checks, through a checker of the master's side (the
   // interconnect splits long transactions into legal bursts).
   if (!scenario_.run.protocol_checks) {
@@ -268,6 +279,17 @@ void Platform::attach_master(tlm::tlm_initiator_socket<>& socket, const std::str
 
 unsigned Platform::port_bytes(const std::string& port) const {
   return bus.port_bytes(bus.port_index(port));
+}
+
+GdbServer::DeviceList Platform::devices() const {
+  GdbServer::DeviceList list;
+  if (cpu) {
+    for (Device* d : std::initializer_list<Device*>{uart.get(), simctrl.get(), tracemark.get(),
+                                                    gic.get(), timer.get()})
+      list.emplace_back(d->basename(), d);
+  }
+  for (const auto& [component, device] : components_) list.emplace_back(component, device.get());
+  return list;
 }
 
 Device* Platform::device(const std::string& name) const {
@@ -361,6 +383,7 @@ void Platform::build_cpu(const Scenario& s, bool console) {
     } else {
       bus.attach(cpu_bus->initiator_socket, "cpu");
     }
+    masters_on_port_.at(static_cast<size_t>(bus.port_index("cpu"))) = "cpu";
     cpu_bus->map_bound(d.base, d.size.bytes, "ddr");
     // Every device of the memory map: its window, and its interrupts into the
     // GIC; a device the scenario leaves out answers with a decode error.
@@ -411,6 +434,7 @@ HostMemory& Platform::ddr_storage() {
 }
 
 void Platform::finish(const sc_core::sc_time& end) {
+  if (gdb) gdb->run_ended("the run ended " + time_text(end) + " before the firmware's exit");
   camera.finish();
   if (reports_) reports_->finish_trajectory();
   if (tracemark) tracemark->finish(end);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "firmware_reports.h"
+#include "gdb_server.h"
 #include "ip/correlator/model.h"
 #include "ip/fast_brief/model.h"
 #include "vp/bus/interconnect.h"
@@ -77,6 +78,12 @@ class Platform : public sc_core::sc_module, private PlatformContext {
   std::unique_ptr<TraceMarker> tracemark;
   std::unique_ptr<GicLite> gic;
   std::unique_ptr<GlobalTimer> timer;
+  std::unique_ptr<GdbServer> gdb;  // with platform.cpu.gdb_port
+  // Every device on the CPU's bus (the peripherals with a CPU, then the
+  // enabled components), named as the memory map names them.
+  GdbServer::DeviceList devices() const;
+  // The master on each interconnect port (the port's name where there is none).
+  const std::vector<std::string>& masters_on_ports() const { return masters_on_port_; }
   // The registered component `name` if the scenario enables it, else nullptr.
   template <class T>
   T* component(const std::string& name) const {
@@ -122,7 +129,9 @@ class Platform : public sc_core::sc_module, private PlatformContext {
   std::vector<SymbolDump> dumps_;
   uint64_t ddr_base_ = 0, ddr_size_ = 0;
   std::filesystem::path output_dir_;
-  FrameStoreLayout store_;  // frames 0 without camera.delivery: memory
+  FrameStoreLayout store_;
+  std::vector<std::string> masters_on_port_;  // by interconnect port: the master on it  // frames 0
+                                              // without camera.delivery: memory
   std::unique_ptr<Mm2sVideo> mm2s_video_;
 };
 

@@ -166,6 +166,7 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
     frames = std::make_unique<FrameTable>(tracer);
     platform = std::make_unique<Platform>("top", scenario, stats, tracer, *frames, options.console,
                                           dir->file("."));
+    if (platform->gdb) platform->gdb->cancelled = [] { return g_signal.load() != 0; };
 
     const uint64_t frame_limit = scenario.run.frames;
     frames->on_done = [&](uint64_t, const sc_core::sc_time&) {

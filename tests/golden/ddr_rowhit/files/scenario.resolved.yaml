@@ -9,6 +9,7 @@ platform:  # processor, bus and memory
       size: 512 KiB  # capacity (a power of two)
       ways: 8  # associativity (a power of two)
       line: 32 B  # line size (a power of two; one burst on the CPU's port)
+    gdb_port: 0  # 0: no debugger; otherwise the run starts halted and waits for gdb (target remote :PORT) on 127.0.0.1:PORT
   bus:  # the AXI interconnect in front of the DDR
     clock: 355.555555 MHz  # switch clock: at most one burst forwarded per clock and DDR port channel
     arbitration: "round_robin"  # per DDR port and channel: round_robin; fixed_priority (ports.N.priority); qos (higher AxQOS first, round robin within a level)

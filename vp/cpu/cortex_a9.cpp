@@ -609,7 +609,8 @@ uint32_t CortexA9::current_pc() const {
 }
 
 void CortexA9::serve_debug_stop(DebugStop reason, uint32_t& pc, bool in_checked_block) {
-  stepping_ = false;  // any stop ends a step
+  stepping_ = false;          // any stop ends a step
+  requested_stop_.store(-1);  // and answers a stop request made meanwhile
   if (on_debug_stop) on_debug_stop(reason, pc);
   const uint32_t stopped_at = pc;
   pc = current_pc();  // the debugger may have moved it

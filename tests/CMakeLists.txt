@@ -94,6 +94,7 @@ slamvp_test_binary(slamvp_cli_tests cli
   integration/test_cpu.cpp
   integration/test_cpu_eigen.cpp
   integration/test_gdb.cpp
+  integration/test_waves.cpp
 )
 # The debugger the gdb tests drive (scripts/setup.sh installs it).
 find_program(SLAMVP_GDB_MULTIARCH gdb-multiarch)

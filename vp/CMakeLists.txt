@@ -38,6 +38,7 @@ add_library(slamvp_core STATIC
   kernel/stats.cpp
   kernel/trace.cpp
   kernel/windowed.cpp
+  kernel/waves.cpp
   kernel/report.cpp
   bus/router.cpp
   bus/register_bank.cpp

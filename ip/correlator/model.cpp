@@ -150,6 +150,8 @@ void CorrelatorIp::start_frame(const VideoBeat& beat) {
   in_frame_ = true;
   busy_ = true;
   done_ = false;
+  if (busy_wave_) busy_wave_->set(1);
+  if (done_wave_) done_wave_->set(0);
   frame_id_ = static_cast<uint32_t>(beat.frame);
   frames_counter_.add();
   active_per_frame_.add(active_);
@@ -169,6 +171,8 @@ void CorrelatorIp::on_video(const VideoBeat& beat) {
 void CorrelatorIp::done() {
   busy_ = false;
   done_ = true;
+  if (busy_wave_) busy_wave_->set(0);
+  if (done_wave_) done_wave_->set(1);
   irq_status_ |= CORR_IRQ_DONE;
   result_time_.add(to_ps(last_ready_ - frame_start_));
   tracer_.complete(TraceCategory::Ip, track_, "frame " + std::to_string(frame_id_), frame_start_,

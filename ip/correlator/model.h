@@ -67,6 +67,8 @@ class CorrelatorIp : public Device, public VideoSink {
   Counter& frames_counter_;
   Histogram &active_per_frame_, &window_pixels_, &result_time_;
   TraceTrack track_;
+  WaveSignal* busy_wave_ = wave("busy");  // waves.vcd: STATUS.BUSY
+  WaveSignal* done_wave_ = wave("done");  // and STATUS.DONE
 };
 
 }  // namespace vp

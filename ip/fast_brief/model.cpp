@@ -86,6 +86,7 @@ void FastBriefIp::start_frame(const VideoBeat& beat) {
   frame_edge_ = beat.first_edge;
   extractor_.start_frame(static_cast<int>(threshold_), (control_ & FAST_BRIEF_CONTROL_NMS) != 0);
   ++frames_busy_;
+  if (busy_wave_) busy_wave_->set(1);
 }
 
 sc_core::sc_time FastBriefIp::decision_time(uint64_t x, uint64_t y) const {
@@ -181,6 +182,7 @@ void FastBriefIp::enter(const Pending& p) {
         (f.dropped ? FAST_BRIEF_STATUS_OVERFLOW : 0u) | (f.lost ? FAST_BRIEF_STATUS_LOST : 0u);
     ++frames_done_;
     --frames_busy_;
+    if (busy_wave_) busy_wave_->set(frames_busy_ > 0);
     frames_counter_.add();
     features_per_frame_.add(f.sent);
     raise(FAST_BRIEF_IRQ_FRAME);

@@ -101,6 +101,7 @@ class FastBriefIp : public Device, public VideoSink {
   Histogram &features_per_frame_, &list_latency_;
   uint64_t stream_bytes_ = 0, max_fifo_bytes_ = 0;
   TraceTrack track_;
+  WaveSignal* busy_wave_ = wave("busy");  // waves.vcd: a frame in progress
 };
 
 }  // namespace vp

@@ -146,6 +146,7 @@ void HoofrExtractIp::start_frame(const VideoBeat& beat) {
   next_cell_row_ = 0;
   integral_.rows_filled = 0;
   ++frames_busy_;
+  if (busy_wave_) busy_wave_->set(1);
 }
 
 sc_core::sc_time HoofrExtractIp::decision_time(uint64_t x, uint64_t y) const {
@@ -265,6 +266,7 @@ void HoofrExtractIp::enter(const Pending& p) {
                   (f.full_cells ? HOOFR_EXTRACT_STATUS_CELL_FULL : 0u);
   ++frames_done_;
   --frames_busy_;
+  if (busy_wave_) busy_wave_->set(frames_busy_ > 0);
   frames_counter_.add();
   keypoints_per_frame_.add(f.sent);
   corners_per_frame_.add(f.corners);

@@ -119,6 +119,7 @@ class HoofrExtractIp : public Device, public VideoSink {
   Histogram &keypoints_per_frame_, &corners_per_frame_, &list_latency_;
   uint64_t stream_bytes_ = 0, max_buffer_bytes_ = 0;
   TraceTrack track_;
+  WaveSignal* busy_wave_ = wave("busy");  // waves.vcd: a frame in progress
 };
 
 }  // namespace vp

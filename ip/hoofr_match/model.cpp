@@ -50,6 +50,8 @@ HoofrMatchIp::HoofrMatchIp(sc_core::sc_module_name name, const Services& service
   regs_.on_write(HOOFR_MATCH_CONTROL, [this](const RegisterEvent& e) {
     if (!(e.data & HOOFR_MATCH_CONTROL_START) || busy_) return;
     busy_ = true;
+    if (busy_wave_) busy_wave_->set(e.time, 1);
+    if (done_wave_) done_wave_->set(e.time, 0);
     const sc_core::sc_time now = sc_core::sc_time_stamp();
     start_event_.notify(e.time > now ? e.time - now : sc_core::SC_ZERO_TIME);
   });
@@ -287,6 +289,8 @@ void HoofrMatchIp::finish(Command& c) {
   busy_ = false;
   failed_ = c.error != HOOFR_MATCH_ERROR_NONE;
   done_ = !failed_;
+  if (busy_wave_) busy_wave_->set(0);
+  if (done_wave_) done_wave_->set(done_);
   error_ = c.error;
   if (!failed_) error_address_reg_ = 0;
   comparisons_reg_ = static_cast<uint32_t>(c.comparisons);

@@ -87,6 +87,8 @@ class HoofrMatchIp : public Device {
   Histogram &command_time_, &read_time_, &compare_time_, &write_time_, &passes_;
   uint64_t total_cycles_ = 0, total_compare_cycles_ = 0, total_comparisons_ = 0;
   TraceTrack commands_track_, phases_track_;
+  WaveSignal* busy_wave_ = wave("busy");  // waves.vcd: STATUS.BUSY
+  WaveSignal* done_wave_ = wave("done");  // and STATUS.DONE
 };
 
 }  // namespace vp

@@ -9,7 +9,8 @@ Device::Device(sc_core::sc_module_name name, const Services& services, const Reg
       regs_(this->name(), table, entries),
       stats_(services.stats),
       tracer_(services.tracer),
-      frames_(services.frames) {
+      frames_(services.frames),
+      waves_(services.waves) {
   socket.register_b_transport(this, &Device::b_transport);
   socket.register_transport_dbg(this, &Device::transport_dbg);
 }

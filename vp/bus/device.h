@@ -17,6 +17,7 @@
 #include "vp/kernel/frame_table.h"
 #include "vp/kernel/stats.h"
 #include "vp/kernel/trace.h"
+#include "vp/kernel/waves.h"
 
 namespace vp {
 
@@ -25,6 +26,7 @@ struct Services {
   StatsRegistry& stats;
   Tracer& tracer;
   FrameTable& frames;
+  Waves* waves = nullptr;  // run.vcd's signals; nullptr: none
 };
 
 // An interrupt output: a rising edge per interrupt into whatever it is
@@ -62,6 +64,10 @@ class Device : public sc_core::sc_module {
   std::string stat(const std::string& leaf) const { return std::string(basename()) + "." + leaf; }
   // A track of the device's own process in trace.json.
   TraceTrack track(const std::string& thread) { return tracer_.track(basename(), thread); }
+  // "<instance>.<leaf>" in waves.vcd, or nullptr when run.vcd does not select it.
+  WaveSignal* wave(const std::string& leaf, unsigned width = 1, uint64_t initial = 0) {
+    return waves_ ? waves_->signal(std::string(basename()) + "." + leaf, width, initial) : nullptr;
+  }
 
   // A further interrupt output (after irq), in the memory map's order.
   void add_interrupt_output(InterruptLine& line) { interrupts_.push_back(&line); }
@@ -70,6 +76,7 @@ class Device : public sc_core::sc_module {
   StatsRegistry& stats_;
   Tracer& tracer_;
   FrameTable& frames_;
+  Waves* waves_;
 
  private:
   std::vector<InterruptLine*> interrupts_{&irq};

@@ -17,7 +17,9 @@ struct Interconnect::Port {
   uint64_t ar_free = 0;  // first port-clock cycle each channel is free
   uint64_t w_free = 0;
   uint64_t r_free = 0;
-  unsigned reads = 0, writes = 0;                          // outstanding
+  unsigned reads = 0, writes = 0;    // outstanding
+  WaveSignal* reads_wave = nullptr;  // waves.vcd: the counts above
+  WaveSignal* writes_wave = nullptr;
   std::deque<Transaction*> waiting_reads, waiting_writes;  // beyond the outstanding limit
   std::unique_ptr<PayloadEventQueue<tlm::tlm_generic_payload>> responses;
   InFlightMap<tlm::tlm_generic_payload, Transaction> finished;
@@ -236,6 +238,7 @@ void Interconnect::request(Transaction* t) {
     return;
   }
   ++out;
+  if (WaveSignal* w = t->write ? port.writes_wave : port.reads_wave) w->set(out);
   accept(t);
 }
 
@@ -502,6 +505,14 @@ void Interconnect::transaction_done(Transaction* t) {
     waiting.pop_front();
     ++out;
     accept(next);
+  }
+  if (WaveSignal* w = t->write ? port.writes_wave : port.reads_wave) w->set(out);
+}
+
+void Interconnect::attach_waves(Waves& waves) {
+  for (const auto& p : ports_) {
+    p->reads_wave = waves.signal("bus." + p->config.name + ".reads_outstanding", 8);
+    p->writes_wave = waves.signal("bus." + p->config.name + ".writes_outstanding", 8);
   }
 }
 

@@ -44,6 +44,7 @@
 #include "vp/kernel/pool.h"
 #include "vp/kernel/stats.h"
 #include "vp/kernel/trace.h"
+#include "vp/kernel/waves.h"
 #include "vp/kernel/windowed.h"
 #include "vp/mem/ddr_config.h"
 
@@ -78,6 +79,8 @@ class Interconnect : public sc_core::sc_module, public tlm::tlm_mm_interface {
 
   void finish(const sc_core::sc_time& end);
   void free(tlm::tlm_generic_payload* gp) override;
+  // waves.vcd: bus.PORT.reads_outstanding and bus.PORT.writes_outstanding.
+  void attach_waves(Waves& waves);
   // Called as each master's transaction completes (its response is on its
   // way back, the data moved), with the master's port: a debugger's watchpoints.
   std::function<void(int port, const tlm::tlm_generic_payload& gp)>

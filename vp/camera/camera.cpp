@@ -111,6 +111,7 @@ void Camera::run() {
     }
     truth_.record(n, f);
     frames_.start(n, start);
+    if (frame_valid_wave_) frame_valid_wave_->set(start, 1);
     frame_started.notify(sc_core::SC_ZERO_TIME);
 
     for (uint32_t y = 0; y < timing_.height; ++y) {
@@ -124,6 +125,10 @@ void Camera::run() {
         deliver(n, y, 0, width);
       }
       lines_.add();
+      if (line_valid_wave_) {
+        line_valid_wave_->set(pixel_time(n, y, 0), 1);
+        line_valid_wave_->set(pixel_time(n, y, width), 0);
+      }
       if (tracer_.on(TraceCategory::Camera)) {
         tracer_.complete(TraceCategory::Camera, line_track_, "line " + std::to_string(y),
                          pixel_time(n, y, 0), pixel_time(n, y, width),
@@ -134,6 +139,7 @@ void Camera::run() {
     const sc_core::sc_time end = pixel_clock_.edge(timing_.readout_end_edge(n));
     wait(end - sc_core::sc_time_stamp());
     ++frames_read_out_;
+    if (frame_valid_wave_) frame_valid_wave_->set(end, 0);
     tracer_.complete(TraceCategory::Camera, track_, "frame " + std::to_string(n), start, end,
                      {{"frame", n}, {"lines", timing_.height}});
     frame_read_out.notify(sc_core::SC_ZERO_TIME);

@@ -23,6 +23,7 @@
 #include "vp/kernel/frame_table.h"
 #include "vp/kernel/stats.h"
 #include "vp/kernel/trace.h"
+#include "vp/kernel/waves.h"
 
 namespace vp {
 
@@ -36,6 +37,12 @@ class Camera : public sc_core::sc_module {
          StatsRegistry& stats, Tracer& tracer);
 
   void subscribe(VideoSink& sink) { sinks_.push_back(&sink); }
+  // waves.vcd: camera.frame_valid (first pixel to read-out end) and
+  // camera.line_valid (each line's first pixel to the end of its last).
+  void attach_waves(Waves& waves) {
+    frame_valid_wave_ = waves.signal("camera.frame_valid", 1);
+    line_valid_wave_ = waves.signal("camera.line_valid", 1);
+  }
   // The depth stream (16-bit pixels) into `sink`, beat for beat with the
   // grey one: the source's depth image, or zeros (no measurement) for a
   // frame without one.
@@ -91,6 +98,8 @@ class Camera : public sc_core::sc_module {
   Tracer& tracer_;
   TraceTrack track_;
   TraceTrack line_track_;
+  WaveSignal* frame_valid_wave_ = nullptr;
+  WaveSignal* line_valid_wave_ = nullptr;
 };
 
 }  // namespace vp

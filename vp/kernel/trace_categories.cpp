@@ -11,6 +11,7 @@ const std::vector<TraceCategoryName>& trace_category_names() {
       {TraceCategory::Firmware, "fw", "firmware phases from trace markers, on the CPU track"},
       {TraceCategory::Ip, "ip",
        "vision IPs: a slice per frame from its first pixel to its results in memory"},
+      {TraceCategory::Irq, "irq", "an instant on the GIC's track per interrupt input raised"},
   };
   return names;
 }

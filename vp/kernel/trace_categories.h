@@ -16,6 +16,7 @@ enum class TraceCategory : uint32_t {
   Frames = 1u << 3,    // per-frame pipeline slices (start to done)
   Firmware = 1u << 4,  // firmware phases from trace markers, on the CPU track
   Ip = 1u << 5,        // vision IPs: a slice per frame they process
+  Irq = 1u << 6,       // interrupts: an instant per input raised at the GIC
 };
 
 struct TraceCategoryName {

@@ -48,6 +48,10 @@ void bind(Binder& b, RunConfig& c) {
                 "write depth/NNNNNN.png, the camera source's depth images (16-bit, 5000 per "
                 "metre) when it has them; false for long runs (about 180 kB a VGA frame)"));
   bind_section(b, "trace", "what trace.json records", c.trace);
+  b.value(name_list("vcd", c.vcd,
+                    "write waves.vcd (GTKWave) with the signals whose names match these globs: "
+                    "[\"*\"] for all, [\"gic.*\", \"camera.*\", \"*.busy\"]; the names are "
+                    "in vp/kernel/README.md"));
 }
 
 void bind(Binder& b, PlatformConfig& c) {

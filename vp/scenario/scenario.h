@@ -39,6 +39,7 @@ struct RunConfig {
   bool dump_matches = false;    // matches.csv: the HOOFR matches the firmware reports
   bool dump_depth = true;       // depth/NNNNNN.png: the source's depth images
   TraceConfig trace;
+  std::vector<std::string> vcd;  // waves.vcd: the signals matching these globs (empty: none)
 };
 
 struct PlatformConfig {

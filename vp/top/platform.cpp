@@ -126,14 +126,14 @@ std::unique_ptr<ImageSource> image_source(const Scenario& s) {
 
 Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistry& stats,
                    Tracer& tracer, FrameTable& frames, bool console,
-                   const std::filesystem::path& output_dir)
+                   const std::filesystem::path& output_dir, Waves* waves)
     : sc_module(name),
       bus("bus", s.platform.bus, s.platform.ddr, stats, tracer, s.run.trace.counter_window),
       truth(output_dir, s.run.dump_depth),
       camera("camera", s.camera, image_source(s), truth, frames, stats, tracer),
       debug_socket("debug_socket"),
       scenario_(s),
-      services_{stats, tracer, frames},
+      services_{stats, tracer, frames, waves},
       output_dir_(output_dir) {
   for (const BusPortConfig& port : s.platform.bus.ports) masters_on_port_.push_back(port.name);
   const DdrConfig& d = s.platform.ddr;
@@ -191,6 +191,25 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
   }
 
   if (!s.software.firmware.empty()) build_cpu(s, console);
+  if (waves && waves->enabled()) {
+    camera.attach_waves(*waves);
+    bus.attach_waves(*waves);
+    for (const std::string& pattern : waves->unmatched_patterns()) {
+      const auto& all = s.run.vcd;
+      const size_t i =
+          static_cast<size_t>(std::find(all.begin(), all.end(), pattern) - all.begin());
+      const std::string key = "run.vcd." + std::to_string(i);
+      std::string names;
+      for (const std::string& n : waves->declared()) {
+        if (n.find(".irq") != std::string::npos && n.find("irq0.") == std::string::npos &&
+            n.find("irq1.") == std::string::npos)
+          continue;  // the GIC's 32 inputs: two of them stand for the rest
+        names += (names.empty() ? "" : ", ") + n;
+      }
+      throw std::runtime_error(s.source.where(key) + ": " + key + ": '" + pattern +
+                               "' matches no signal of this platform (" + names + ", ...)");
+    }
+  }
   if (cpu && s.platform.cpu.gdb_port != 0) {
     try {
       gdb = std::make_unique<GdbServer>(static_cast<uint16_t>(s.platform.cpu.gdb_port), *cpu, bus,

@@ -46,7 +46,7 @@ class Platform : public sc_core::sc_module, private PlatformContext {
   // where the camera's ground truth goes (empty: nowhere).
   Platform(sc_core::sc_module_name name, const Scenario& scenario, StatsRegistry& stats,
            Tracer& tracer, FrameTable& frames, bool console = false,
-           const std::filesystem::path& output_dir = {});
+           const std::filesystem::path& output_dir = {}, Waves* waves = nullptr);
 
   // End-of-run bookkeeping (refresh, counter tracks) at simulated time `end`.
   void finish(const sc_core::sc_time& end);

@@ -116,6 +116,7 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   };
 
   Tracer tracer;
+  Waves waves;
   StatsRegistry stats;
   std::unique_ptr<FrameTable> frames;
   std::unique_ptr<Platform> platform;
@@ -127,6 +128,7 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
     const sc_core::sc_time now = sc_core::sc_time_stamp();
     if (platform) platform->finish(now);
     tracer.close();
+    waves.close();
     // Without a platform (its construction failed) the figures registered so
     // far belong to components already destroyed: report none.
     nlohmann::json m = platform ? stats.to_json() : nlohmann::json::object();
@@ -164,8 +166,9 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
                 trace_category_mask(scenario.run.trace.categories),
                 gzip_trace ? Tracer::Format::JsonGz : Tracer::Format::Json);
     frames = std::make_unique<FrameTable>(tracer);
+    if (!scenario.run.vcd.empty()) waves.open(dir->file("waves.vcd").string(), scenario.run.vcd);
     platform = std::make_unique<Platform>("top", scenario, stats, tracer, *frames, options.console,
-                                          dir->file("."));
+                                          dir->file("."), &waves);
     if (platform->gdb) platform->gdb->cancelled = [] { return g_signal.load() != 0; };
 
     const uint64_t frame_limit = scenario.run.frames;

@@ -50,6 +50,7 @@ AxiDma::AxiDma(sc_core::sc_module_name name, const Services& services, const Dma
       s2mm_track_(track("s2mm")) {
   add_interrupt_output(irq_s2mm);
   for (Channel* c : {&mm2s_, &s2mm_}) {
+    c->busy_wave = wave(std::string(c->s2mm ? "s2mm" : "mm2s") + ".busy");
     const std::string p = stat(c->s2mm ? "s2mm" : "mm2s");
     stats_.value(p + ".bytes", [c] { return c->bytes; });
     stats_.value(p + ".transfers", [c] { return c->transfers; });
@@ -320,8 +321,10 @@ bool AxiDma::s2mm_buffer(Channel& c, uint32_t addr, uint32_t length, uint32_t* r
 void AxiDma::channel_thread(Channel& c) {
   sc_core::sc_time started;
   while (true) {
+    if (c.busy_wave) c.busy_wave->set(0);
     while (!(c.busy || c.tail_pending) || c.error_halt) wait(c.kick);
     started = sc_core::sc_time_stamp();
+    if (c.busy_wave) c.busy_wave->set(1);  // moving data (or descriptors) from now
     if (!config_.scatter_gather) {
       // Simple mode: one buffer, one packet.
       uint32_t received = 0;

@@ -53,6 +53,7 @@ class AxiDma : public Device {
     uint32_t completions = 0;  // SG: since the last IOC/delay interrupt
     sc_core::sc_event kick, delay_restart;
     uint64_t bytes = 0, transfers = 0;
+    WaveSignal* busy_wave = nullptr;  // waves.vcd: the channel's thread at work
   };
   struct Descriptor {
     uint32_t address, next, buffer, control, status;

@@ -19,7 +19,9 @@ class GicLite : public Device {
 
  private:
   int most_urgent_deliverable() const;
-  void update();
+  // After a change of state at `at` (a peripheral's raise: now; a register
+  // access: the CPU's local time).
+  void update(const sc_core::sc_time& at);
   void drive_irq();
 
   bool irq_level_ = false;
@@ -28,6 +30,13 @@ class GicLite : public Device {
   uint32_t& enable_;
   uint32_t& pending_;
   uint32_t& active_;
+
+  TraceTrack track_;
+  // waves.vcd: each input's pending and active bit, and the CPU's IRQ line.
+  std::vector<WaveSignal*> pending_waves_, active_waves_;
+  WaveSignal* irq_wave_ = nullptr;
+  uint32_t waved_pending_ = 0, waved_active_ = 0;
+  sc_core::sc_time wave_at_;
 };
 
 }  // namespace vp

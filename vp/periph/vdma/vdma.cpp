@@ -259,6 +259,7 @@ void Vdma::writer() {
     FrameProgress& p = progress_[b.frame];
     if (!p.issued) p.first_issue = b.ready;
     p.issued = true;
+    if (s2mm_busy_wave_) s2mm_busy_wave_->set(1);  // a frame's bursts on the bus
     const uint64_t frame = b.frame;
     const auto bytes = static_cast<unsigned>(b.data.size());
     master.write(b.address, b.data.data(), bytes,
@@ -296,6 +297,9 @@ void Vdma::completions() {
       finishing_.erase(finishing_.begin());
       const FrameProgress p = progress_[frame];
       progress_.erase(frame);
+      if (s2mm_busy_wave_ && std::none_of(progress_.begin(), progress_.end(),
+                                          [](const auto& f) { return f.second.issued; }))
+        s2mm_busy_wave_->set(at, 0);
       ++frames_written_;
       frames_counter_.add();
       frames_.set_time(frame, vdma_column_, at);

@@ -170,6 +170,8 @@ class Vdma : public Device, public VideoSink {
   uint64_t mm2s_min_lead_ps_ =
       UINT64_MAX;  // least time a line (after the first) was whole before its first pixel
   TraceTrack mm2s_track_;
+  // waves.vcd: the write channel with a frame's bursts issued and not all complete.
+  WaveSignal* s2mm_busy_wave_ = wave("s2mm.busy");
 };
 
 }  // namespace vp

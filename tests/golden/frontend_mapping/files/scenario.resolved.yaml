@@ -262,3 +262,4 @@ run:  # how long to run, the seed and the trace
     categories: [camera, frames, fw, ip]  # trace categories written to trace.json; [] traces nothing, [all] everything
     format: "json"  # json: trace.json as it is; json.gz: trace.json.gz, gzip-compressed on a host thread of its own (about 9x smaller, for long runs; Perfetto UI and slamvp-trace open it as it is)
     counter_window: 10 us  # window over which counter tracks (bandwidth, utilisation) are averaged
+  vcd: []  # write waves.vcd (GTKWave) with the signals whose names match these globs: ["*"] for all, ["gic.*", "camera.*", "*.busy"]; the names are in vp/kernel/README.md

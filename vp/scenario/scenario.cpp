@@ -60,6 +60,7 @@ void bind(Binder& b, PlatformConfig& c) {
                c.cpu);
   bind_section(b, "bus", "the AXI interconnect in front of the DDR", c.bus);
   bind_section(b, "ddr", "external DDR memory", c.ddr);
+  bind_section(b, "fpga", "the programmable logic the IPs must fit (vp/fpga/fpga.h)", c.fpga);
 }
 
 void bind(Binder& b, SoftwareConfig& c) {

@@ -16,6 +16,7 @@
 #include "vp/config/document.h"
 #include "vp/config/loader.h"
 #include "vp/cpu/cpu_config.h"
+#include "vp/fpga/fpga.h"
 #include "vp/mem/ddr_config.h"
 #include "vp/traffic/traffic_config.h"
 
@@ -46,6 +47,7 @@ struct PlatformConfig {
   CpuConfig cpu;
   BusConfig bus;
   DdrConfig ddr;
+  FpgaConfig fpga;
 };
 
 struct SoftwareConfig {

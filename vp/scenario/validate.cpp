@@ -167,6 +167,21 @@ std::vector<std::string> Scenario::validate() const {
     p.add("camera.source.intrinsics", "fx and fy must both be given and positive (fx " +
                                           format_real(k.fx) + ", fy " + format_real(k.fy) + ")");
 
+  // The enabled IPs in the device's programmable logic, each at a clock its fmax allows.
+  const std::vector<IpEstimate> ips = estimate_ips(s);
+  if (const FpgaDevice* device = fpga_device(s.platform.fpga.device);
+      device && !s.platform.fpga.allow_overfit) {
+    const std::string problem = fpga_overfit(ips, *device);
+    if (!problem.empty()) p.add("platform.fpga.device", problem);
+  }
+  for (const IpEstimate& e : ips) {
+    if (e.own_fmax_check || e.clock_hz <= e.fmax_hz) continue;
+    p.add(e.clock_key, format_frequency(Frequency{static_cast<uint64_t>(e.clock_hz)}) +
+                           " is above " + e.ip + "'s fmax " +
+                           format_frequency(Frequency{static_cast<uint64_t>(e.fmax_hz)}) + " (" +
+                           e.fmax_basis + ")");
+  }
+
   if (s.platform.cpu.gdb_port != 0 && s.software.firmware.empty())
     p.add("platform.cpu.gdb_port",
           "a debugger needs a CPU, and there is none without software.firmware");

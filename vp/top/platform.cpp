@@ -190,6 +190,7 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
     }
   }
 
+  report_fpga(s);
   if (!s.software.firmware.empty()) build_cpu(s, console);
   if (waves && waves->enabled()) {
     camera.attach_waves(*waves);
@@ -298,6 +299,39 @@ void Platform::attach_master(tlm::tlm_initiator_socket<>& socket, const std::str
 
 unsigned Platform::port_bytes(const std::string& port) const {
   return bus.port_bytes(bus.port_index(port));
+}
+
+void Platform::report_fpga(const Scenario& s) {
+  // metrics.json: each IP's estimate and the device's use (vp/fpga/fpga.h).
+  StatsRegistry& stats = services_.stats;
+  const std::vector<IpEstimate> ips = estimate_ips(s);
+  const FpgaDevice& device = *fpga_device(s.platform.fpga.device);
+  FpgaResources used;
+  for (const IpEstimate& e : ips) {
+    used += e.total;
+    const std::string p = "ips." + e.ip + ".resources.";
+    const FpgaResources t = e.total;
+    stats.value(p + "lut", [t] { return whole(t.lut); });
+    stats.value(p + "ff", [t] { return whole(t.ff); });
+    stats.value(p + "bram18", [t] { return whole(t.bram18); });
+    stats.value(p + "dsp", [t] { return whole(t.dsp); });
+    stats.value("ips." + e.ip + ".fmax_MHz", [f = e.fmax_hz] { return f / 1e6; });
+  }
+  stats.value("fpga.device",
+              [name = std::string(device.name)]() -> nlohmann::json { return name; });
+  const std::pair<const char*, std::pair<double, uint64_t>> kinds[] = {
+      {"lut", {used.lut, device.lut}},
+      {"ff", {used.ff, device.ff}},
+      {"bram18", {used.bram18, device.bram18}},
+      {"dsp", {used.dsp, device.dsp}}};
+  for (const auto& [kind, figures] : kinds) {
+    const uint64_t n = whole(figures.first), available = figures.second;
+    stats.value(std::string("fpga.") + kind + ".used", [n] { return n; });
+    stats.value(std::string("fpga.") + kind + ".available", [available] { return available; });
+  }
+  const std::string overfit = fpga_overfit(ips, device);
+  if (!overfit.empty())  // allowed by platform.fpga.allow_overfit (else the scenario was refused)
+    report_warning("slamvp/fpga", overfit.substr(0, overfit.rfind("; platform.fpga")));
 }
 
 GdbServer::DeviceList Platform::devices() const {

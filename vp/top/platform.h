@@ -112,6 +112,7 @@ class Platform : public sc_core::sc_module, private PlatformContext {
   Device* device(const std::string& name) const override;
 
   void build_cpu(const Scenario& s, bool console);
+  void report_fpga(const Scenario& s);
   // A device onto the CPU's bus at its memory-map window, its interrupts into the GIC.
   void attach_device(Device& device);
 

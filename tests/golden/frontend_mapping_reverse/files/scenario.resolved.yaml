@@ -113,6 +113,9 @@ platform:  # processor, bus and memory
     qos_first: true  # ddr3: requests with a higher AxQOS are scheduled first (the policy orders each level)
     queue_depth: 16  # ddr3: request queue entries (a request holds one until its last column command)
     preload: []  # files copied into DDR before the run starts
+  fpga:  # the programmable logic the IPs must fit (vp/fpga/fpga.h)
+    device: "xc7z020"  # the Zynq-7000 device whose programmable logic holds the IPs (DS190's LUTs, FFs, BRAMs, DSPs): the enabled IPs' estimates must fit it
+    allow_overfit: false  # IPs that do not fit the device are a warning instead of an error
   vdma:  # the AXI VDMA write channel: camera frames into DDR
     enabled: true  # put the VDMA in the platform, fed by the camera
     port: "hp0"  # the bus port (platform.bus.ports.N.name) its AXI master drives

@@ -95,6 +95,16 @@ bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
+std::string vp_hex(const std::string& text) {
+  std::string out;
+  char b[3];
+  for (unsigned char c : text) {
+    std::snprintf(b, sizeof b, "%02x", c);
+    out += b;
+  }
+  return out;
+}
+
 }  // namespace
 
 TEST(Gdb, ABatchSessionBreaksStepsReadsWatchesADmaWriteAndChangesNoOutput) {
@@ -186,4 +196,87 @@ TEST(Gdb, APortInUseOutOfRangeOrWithoutACpuIsRefusedBeforeTheRun) {
                                          "--out", dir + "/nocpu", "--gdb", "3333"});
   EXPECT_EQ(no_cpu.exit_code, 2);
   EXPECT_TRUE(contains(no_cpu.err, "platform.cpu.gdb_port: a debugger needs a CPU")) << no_cpu.err;
+}
+
+namespace {
+
+// A bare RSP client: what gdb sends, byte for byte, without gdb.
+class RspClient {
+ public:
+  explicit RspClient(int port) {
+    for (int attempt = 0; attempt < 600 && fd_ < 0; ++attempt) {  // slamvp starts up
+      const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+      sockaddr_in a{};
+      a.sin_family = AF_INET;
+      a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+      a.sin_port = htons(static_cast<uint16_t>(port));
+      if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0) {
+        fd_ = fd;
+      } else {
+        ::close(fd);
+        ::usleep(50000);
+      }
+    }
+  }
+  ~RspClient() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  bool connected() const { return fd_ >= 0; }
+  void send_raw(const std::string& bytes) { (void)!::write(fd_, bytes.data(), bytes.size()); }
+  void packet(const std::string& payload) {
+    unsigned sum = 0;
+    for (char c : payload) sum += static_cast<unsigned char>(c);
+    char cs[3];
+    std::snprintf(cs, sizeof cs, "%02x", sum & 0xFF);
+    send_raw("$" + payload + "#" + cs);
+  }
+  // The next packet's payload (acks skipped).
+  std::string reply() {
+    std::string payload;
+    char c = 0;
+    while (::read(fd_, &c, 1) == 1 && c != '$') {
+    }
+    while (::read(fd_, &c, 1) == 1 && c != '#') payload.push_back(c);
+    char cs[2];
+    (void)!::read(fd_, cs, 2);
+    return payload;
+  }
+
+ private:
+  int fd_ = -1;
+};
+
+}  // namespace
+
+// gdb's Ctrl-C is a bare 0x03 while the target runs: the CPU stops (SIGINT
+// in the stop reply) wherever it is, and the session goes on from there.
+TEST(Gdb, AnInterruptByteStopsARunningCpuAndKillEndsTheRun) {
+  const std::string dir = test::fresh_directory("gdb-interrupt");
+  const int port = free_port();
+  test::ProcessResult slamvp;
+  std::thread platform([&] {
+    slamvp = test::run_process({SLAMVP_BINARY, "run", kScenarios + "cpu_compute.yaml", "--out",
+                                dir + "/run", "-q", "--gdb", std::to_string(port), "--set",
+                                "software.compute.rounds=1000000000"});
+  });
+  {
+    RspClient gdb(port);
+    ASSERT_TRUE(gdb.connected());
+    gdb.packet("QStartNoAckMode");
+    EXPECT_EQ(gdb.reply(), "OK");
+    gdb.packet("?");
+    EXPECT_EQ(gdb.reply(), "T05thread:1;");  // halted at the first instruction
+    gdb.packet("c");
+    ::usleep(300000);  // running: ~10^8 instructions a second
+    gdb.send_raw("\x03");
+    EXPECT_EQ(gdb.reply(), "T02thread:1;");
+    gdb.packet("qRcmd," + vp_hex("time"));
+    const std::string out = gdb.reply();  // an O packet: CPU time ..., N instructions
+    EXPECT_EQ(out[0], 'O');
+    EXPECT_EQ(gdb.reply(), "OK");
+    gdb.packet("k");
+  }
+  platform.join();
+  EXPECT_EQ(slamvp.exit_code, 1);
+  EXPECT_TRUE(contains(slamvp.err, "the debugger killed the run")) << slamvp.err;
 }

@@ -172,6 +172,9 @@ class Vdma : public Device, public VideoSink {
   TraceTrack mm2s_track_;
   // waves.vcd: the write channel with a frame's bursts issued and not all complete.
   WaveSignal* s2mm_busy_wave_ = wave("s2mm.busy");
+  // waves.vcd: the read channel with bursts issued and not all answered.
+  uint64_t mm2s_reads_in_flight_ = 0;
+  WaveSignal* mm2s_busy_wave_ = wave("mm2s.busy");
 };
 
 }  // namespace vp

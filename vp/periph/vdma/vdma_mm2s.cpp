@@ -107,6 +107,7 @@ void Vdma::mm2s_reader() {
         const uint32_t length = std::min<uint32_t>(master.burst_bytes(), hsize - x);
         while (mm2s_buffered_ + length > config_.line_buffer.bytes) wait(mm2s_room_);
         mm2s_buffered_ += length;
+        if (mm2s_reads_in_flight_++ == 0 && mm2s_busy_wave_) mm2s_busy_wave_->set(1);
         const uint64_t address = uint64_t{f->address} + uint64_t{y} * stride + x;
         master.read(address, f->pixels.data() + uint64_t{y} * hsize + x, length,
                     [this, f, y, length, hsize](const tlm::tlm_generic_payload& gp,
@@ -121,6 +122,8 @@ void Vdma::mm2s_reader() {
                                                   format_hex(gp.get_address()) + " failed (" +
                                                   gp.get_response_string() + ")");
                       }
+                      if (--mm2s_reads_in_flight_ == 0 && mm2s_busy_wave_)
+                        mm2s_busy_wave_->set(at, 0);
                       f->arrived[y] += length;
                       if (f->arrived[y] == hsize) {
                         f->ready[y] = at;

@@ -21,7 +21,7 @@ inline vp::IpEstimate estimate(const vp::FastBriefConfig& c, uint64_t width, dou
   vp::IpEstimate e;
   e.ip = "fast_brief";
   e.parts.push_back({"window", {0, 9 * 9 * 8, 8 * line_buffer_bram18(width), 0}});
-  e.parts.push_back({"fast", {32 * kLutsPerByteCompare + 32 * 2, 32, 0, 0}});
+  e.parts.push_back({"fast", kFastSegmentTest});
   e.parts.push_back({"score",
                      {32 * 8 * (kLutsPerByteCompare + kLutsPerByteMux) +
                           31 * (kLutsPerByteCompare + kLutsPerByteMux),

@@ -20,7 +20,7 @@ inline vp::IpEstimate estimate(const vp::HoofrExtractConfig& c, uint64_t width, 
   vp::IpEstimate e;
   e.ip = "hoofr_extract";
   e.parts.push_back({"window", {0, 7 * 7 * 8, 6 * line_buffer_bram18(width), 0}});
-  e.parts.push_back({"fast", {32 * kLutsPerByteCompare + 32 * 2, 32, 0, 0}});
+  e.parts.push_back({"fast", kFastSegmentTest});
   e.parts.push_back({"hessian", {3 * 48 * 16 * kLutsPerAdderBit, 3 * 48 * 16, 0, 2}});
   e.parts.push_back({"integral", {32 * kLutsPerAdderBit, 32, 61 * buffer_bram18(width * 4), 0}});
   e.parts.push_back({"retina", {49 * 3 * 32 * kLutsPerAdderBit, 49 * 16, 0, 49}});

@@ -101,17 +101,22 @@ void expect_same_run(const Reference& ref, vp::Platform& platform, vp::StatsRegi
   EXPECT_EQ(test::read_file(dump_dir + "/selftest_results.bin"), ref.results);
 }
 
+// The self-test's platform, built in this process.
+struct SelftestPlatform {
+  vp::Scenario s =
+      vp::config::load_scenario(std::string(SLAMVP_SOURCE_DIR) + "/scenarios/cpu_selftest.yaml");
+  vp::StatsRegistry stats;
+  vp::Tracer tracer;
+  vp::FrameTable frames{tracer};
+  vp::Platform platform{"top", s, stats, tracer, frames};
+};
+
 }  // namespace
 
 TEST(CpuDebug, SteppingEveryInstructionOfTheSelftestChangesNothing) {
   const Reference ref = selftest_reference("cpu-debug-step-reference");
-  const vp::Scenario s =
-      vp::config::load_scenario(std::string(SLAMVP_SOURCE_DIR) + "/scenarios/cpu_selftest.yaml");
-  vp::StatsRegistry stats;
-  vp::Tracer tracer;
-  vp::FrameTable frames(tracer);
-  vp::Platform platform("top", s, stats, tracer, frames);
-  vp::CortexA9& cpu = *platform.cpu;
+  SelftestPlatform p;
+  vp::CortexA9& cpu = *p.platform.cpu;
   uint64_t steps = 0, it_steps = 0, miscounted = 0, time_went_back = 0;
   uint64_t last_count = 0;
   uint32_t last_pc = 0;
@@ -140,20 +145,15 @@ TEST(CpuDebug, SteppingEveryInstructionOfTheSelftestChangesNothing) {
   EXPECT_GT(it_steps, 0u);  // the self-test's Thumb code has IT blocks
   EXPECT_EQ(miscounted, 0u);
   EXPECT_EQ(time_went_back, 0u);
-  expect_same_run(ref, platform, stats, test::fresh_directory("cpu-debug-step-dump"));
+  expect_same_run(ref, p.platform, p.stats, test::fresh_directory("cpu-debug-step-dump"));
 }
 
 // A host thread's stop request (gdb's Ctrl-C) reaches a CPU asleep in WFI
 // through the kernel's async update; the run then goes on as before.
 TEST(CpuDebug, AStopRequestedFromAnotherThreadIsTakenInWfiAndChangesNothing) {
   const Reference ref = selftest_reference("cpu-debug-interrupt-reference");
-  const vp::Scenario s =
-      vp::config::load_scenario(std::string(SLAMVP_SOURCE_DIR) + "/scenarios/cpu_selftest.yaml");
-  vp::StatsRegistry stats;
-  vp::Tracer tracer;
-  vp::FrameTable frames(tracer);
-  vp::Platform platform("top", s, stats, tracer, frames);
-  vp::CortexA9& cpu = *platform.cpu;
+  SelftestPlatform p;
+  vp::CortexA9& cpu = *p.platform.cpu;
   std::vector<Stop> stops;
   sc_core::sc_time stopped_at;
   cpu.on_debug_stop = [&](Stop why, uint32_t) {
@@ -171,22 +171,17 @@ TEST(CpuDebug, AStopRequestedFromAnotherThreadIsTakenInWfiAndChangesNothing) {
   ASSERT_EQ(stops.size(), 1u);
   EXPECT_EQ(stops[0], Stop::Interrupt);
   EXPECT_EQ(stopped_at, asked);  // at once: the kernel's next delta, no time later
-  expect_same_run(ref, platform, stats, test::fresh_directory("cpu-debug-interrupt-dump"));
+  expect_same_run(ref, p.platform, p.stats, test::fresh_directory("cpu-debug-interrupt-dump"));
 }
 
 // A watched store stops the CPU after the instruction, with the value in memory.
 TEST(CpuDebug, AWatchedStoreStopsAfterItsInstructionAndChangesNothing) {
   const Reference ref = selftest_reference("cpu-debug-watch-reference");
-  const vp::Scenario s =
-      vp::config::load_scenario(std::string(SLAMVP_SOURCE_DIR) + "/scenarios/cpu_selftest.yaml");
-  vp::StatsRegistry stats;
-  vp::Tracer tracer;
-  vp::FrameTable frames(tracer);
-  vp::Platform platform("top", s, stats, tracer, frames);
-  vp::CortexA9& cpu = *platform.cpu;
-  const vp::ElfSymbol results =
-      vp::load_elf(vp::config::firmware_path(s), s.platform.ddr.base, s.platform.ddr.size.bytes)
-          .symbols.at("selftest_results");
+  SelftestPlatform p;
+  vp::CortexA9& cpu = *p.platform.cpu;
+  const vp::ElfSymbol results = vp::load_elf(vp::config::firmware_path(p.s), p.s.platform.ddr.base,
+                                             p.s.platform.ddr.size.bytes)
+                                    .symbols.at("selftest_results");
   uint64_t hits = 0, pending = 0, stops = 0, wrong = 0, outside = 0;
   cpu.watch_filter = [&](uint64_t address, unsigned size, bool write) {
     if (address + size <= results.address || address >= results.address + results.size)
@@ -210,5 +205,5 @@ TEST(CpuDebug, AWatchedStoreStopsAfterItsInstructionAndChangesNothing) {
   EXPECT_EQ(pending, 0u);  // every matched store was followed by a stop
   EXPECT_EQ(wrong, 0u);
   EXPECT_EQ(outside, 0u);
-  expect_same_run(ref, platform, stats, test::fresh_directory("cpu-debug-watch-dump"));
+  expect_same_run(ref, p.platform, p.stats, test::fresh_directory("cpu-debug-watch-dump"));
 }

@@ -27,6 +27,10 @@ inline constexpr double kLutsPerByteCompare = 4;
 inline constexpr double kLutsPerByteMux = 4;
 // Ours: an n-bit adder, a LUT a bit on the carry chain.
 inline constexpr double kLutsPerAdderBit = 1;
+// Ours: FAST-9/16's segment test on a 7 x 7 window: 16 circle pixels x 2
+// comparisons (above v + t, below v - t) and 2 x 16 arc detectors (9
+// contiguous of 16: a 9-input AND, 2 LUTs each), its 32 results registered.
+inline constexpr FpgaResources kFastSegmentTest{32 * kLutsPerByteCompare + 32 * 2, 32, 0, 0};
 // Ours: the AXI4-Lite register slave Vivado's IP packager generates for a
 // few dozen registers, with its read multiplexer.
 inline constexpr FpgaResources kAxiLiteSlave{150, 200, 0, 0};

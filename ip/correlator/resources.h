@@ -30,12 +30,10 @@ inline vp::IpEstimate estimate(const vp::CorrelatorConfig& c, uint64_t width, do
   using namespace vp::fpga;
   vp::IpEstimate e;
   e.ip = "correlator";
-  e.parts.push_back({"cores", core_resources(c.popcount) * static_cast<double>(c.n)});
-  e.parts.push_back(
-      {"descriptor",
-       {128 * kLutsPerByteCompare, 9 * 9 * 8 + 128, 8 * line_buffer_bram18(width), 0}});
-  e.parts.push_back({"registers", kAxiLiteSlave});
-  for (const auto& [name, r] : e.parts) e.total += r;
+  e.add("cores", core_resources(c.popcount) * static_cast<double>(c.n));
+  e.add("descriptor",
+        {128 * kLutsPerByteCompare, 9 * 9 * 8 + 128, 8 * line_buffer_bram18(width), 0});
+  e.add("registers", kAxiLiteSlave);
   const PopcountVariant* v = popcount_variant(c.popcount);
   e.fmax_hz = v ? v->fmax_hz : 0;
   e.fmax_basis = std::string("the ") + c.popcount + " popcount's synthesis";

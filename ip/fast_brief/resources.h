@@ -20,18 +20,15 @@ inline vp::IpEstimate estimate(const vp::FastBriefConfig& c, uint64_t width, dou
   using namespace vp::fpga;
   vp::IpEstimate e;
   e.ip = "fast_brief";
-  e.parts.push_back({"window", {0, 9 * 9 * 8, 8 * line_buffer_bram18(width), 0}});
-  e.parts.push_back({"fast", kFastSegmentTest});
-  e.parts.push_back({"score",
-                     {32 * 8 * (kLutsPerByteCompare + kLutsPerByteMux) +
-                          31 * (kLutsPerByteCompare + kLutsPerByteMux),
-                      32 * 8 * 4, 0, 0}});
-  e.parts.push_back(
-      {"nms", {8 * kLutsPerByteCompare, 3 * 3 * 8, 2 * line_buffer_bram18(width), 0}});
-  e.parts.push_back({"brief", {128 * kLutsPerByteCompare, 128, 0, 0}});
-  e.parts.push_back({"fifo", {0, 0, buffer_bram18(c.fifo.bytes), 0}});
-  e.parts.push_back({"registers", kAxiLiteSlave});
-  for (const auto& [name, r] : e.parts) e.total += r;
+  e.add("window", {0, 9 * 9 * 8, 8 * line_buffer_bram18(width), 0});
+  e.add("fast", kFastSegmentTest);
+  e.add("score", {32 * 8 * (kLutsPerByteCompare + kLutsPerByteMux) +
+                      31 * (kLutsPerByteCompare + kLutsPerByteMux),
+                  32 * 8 * 4, 0, 0});
+  e.add("nms", {8 * kLutsPerByteCompare, 3 * 3 * 8, 2 * line_buffer_bram18(width), 0});
+  e.add("brief", {128 * kLutsPerByteCompare, 128, 0, 0});
+  e.add("fifo", {0, 0, buffer_bram18(c.fifo.bytes), 0});
+  e.add("registers", kAxiLiteSlave);
   e.fmax_hz = 150.921e6;
   e.fmax_basis = "ours: the correlator's adder tree, carry-chain comparisons one a stage";
   e.clock_hz = pclk_hz;

@@ -17,12 +17,10 @@ inline vp::IpEstimate estimate(const vp::HoofrMatchConfig& c) {
   using namespace vp::fpga;
   vp::IpEstimate e;
   e.ip = "hoofr_match";
-  e.parts.push_back(
-      {"lanes", correlator::core_resources("lut6") * (2.0 * static_cast<double>(c.lanes))});
-  e.parts.push_back({"staging", {0, 0, buffer_bram18(c.staging.bytes), 0}});
-  e.parts.push_back({"master", kAxiMaster});
-  e.parts.push_back({"registers", kAxiLiteSlave});
-  for (const auto& [name, r] : e.parts) e.total += r;
+  e.add("lanes", correlator::core_resources("lut6") * (2.0 * static_cast<double>(c.lanes)));
+  e.add("staging", {0, 0, buffer_bram18(c.staging.bytes), 0});
+  e.add("master", kAxiMaster);
+  e.add("registers", kAxiLiteSlave);
   e.fmax_hz = 160.436e6;
   e.fmax_basis = "ours: the LUT-6 popcount's synthesis";
   e.clock_hz = static_cast<double>(c.clock.hz);

@@ -57,8 +57,12 @@ std::vector<std::string> fpga_device_names();
 // clock its slowest path allows and the clock it runs at (with its key).
 struct IpEstimate {
   std::string ip;
-  FpgaResources total;
+  FpgaResources total;  // the parts' sum
   std::vector<std::pair<std::string, FpgaResources>> parts;
+  void add(std::string part, const FpgaResources& r) {
+    parts.emplace_back(std::move(part), r);
+    total += r;
+  }
   double fmax_hz = 0;
   double clock_hz = 0;
   std::string clock_key;

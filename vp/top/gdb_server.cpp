@@ -71,12 +71,6 @@ uint64_t get_le(const uint8_t* in, unsigned bytes) {
   return v;
 }
 
-std::string hex32(uint32_t v) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "0x%08x", v);
-  return buf;
-}
-
 const char* kMonitorHelp =
     "slamvp monitor commands:\n"
     "  reg DEVICE.REGISTER[INDEX]  a device register, read without side effects\n"
@@ -310,7 +304,7 @@ bool GdbServer::register_by_name(const std::string& device, const std::string& r
     // A write-only register: the bus refuses reads; a debugger sees what was written last.
     const bool readable = bank.peek(offset, value);
     if (!readable) value = bank.get(offset);
-    out = device + "." + bank.name_at(offset) + " = " + hex32(value) +
+    out = device + "." + bank.name_at(offset) + " = " + format_hex(value) +
           (readable ? "\n" : " (write-only: the value last written)\n");
     return true;
   }

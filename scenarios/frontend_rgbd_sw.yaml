@@ -45,5 +45,6 @@ software:
 run:
   frames: 60
   sim_time: 4 s
+  dump_depth: true  # depth/: the depth images the front end was given
   trace:
     categories: [camera, frames, fw, ip]

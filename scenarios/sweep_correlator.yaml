@@ -42,7 +42,6 @@ software:
     drop_late_frames: true
 run:
   frames: 10
-  dump_depth: false
   trace:
     categories: []
 sweep:

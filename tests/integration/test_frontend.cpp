@@ -214,7 +214,8 @@ TEST(FrontendAt720p, BothIpsTrackTheTruth) {
 TEST(FrontendCoverification, TheHostComputesTheIssPosesToTheLastBit) {
   const RunResult r =
       run_scenario(scenario_file("frontend_rgbd_hw"), "frontend_coverification",
-                   {"run.frames=20", "run.dump_features=true", "run.dump_matches=true"});
+                   {"run.frames=20", "run.dump_features=true", "run.dump_matches=true",
+                    "run.dump_depth=true"});
   ASSERT_EQ(r.result.exit_code, 0) << r.result.err;
   const vp::PinholeIntrinsics k = vp::PinholeIntrinsics::from_fov(640, 480, 60);
   // The scenario's software.frontend and ips.hoofr_extract (frontend_rgbd_hw

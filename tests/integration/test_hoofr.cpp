@@ -140,7 +140,7 @@ TEST(Hoofr, AcceptedMatchesReprojectWithinTwoPixels) {
   // the renderer's depth and pose, reprojected into the current frame with
   // its pose; the current keypoint it was matched to lies within 2 px of
   // that for at least 90 % of the accepted matches.
-  const std::string dir = run("hoofr_vga_hw.yaml", "hoofr-truth");
+  const std::string dir = run("hoofr_vga_hw.yaml", "hoofr-truth", {"run.dump_depth=true"});
   const std::vector<Pose> truth = poses(dir);
   const std::string intrinsics = test::read_file(dir + "/intrinsics.yaml");
   const double fx = yaml_number(intrinsics, "fx"), fy = yaml_number(intrinsics, "fy");

@@ -96,7 +96,7 @@ TEST(Tracking, TracksFollowTheSyntheticGroundTruth) {
   // Each track's point: back-projected from its first frame with the
   // renderer's depth and pose; reprojected into every later frame it was
   // matched in. The mean distance to the tracked position is under 1 px.
-  const std::string dir = run("track_hw_corr.yaml", "track-truth");
+  const std::string dir = run("track_hw_corr.yaml", "track-truth", {"run.dump_depth=true"});
   std::map<int, Pose> poses;
   {
     std::istringstream in(test::read_file(dir + "/groundtruth.tum"));

@@ -46,7 +46,7 @@ void bind(Binder& b, RunConfig& c) {
                 "HOOFR matches the firmware reports"));
   b.value(field("dump_depth", c.dump_depth,
                 "write depth/NNNNNN.png, the camera source's depth images (16-bit, 5000 per "
-                "metre) when it has them; false for long runs (about 180 kB a VGA frame)"));
+                "metre) when it has them (about 180 kB and 2.5 ms of zlib a VGA frame)"));
   bind_section(b, "trace", "what trace.json records", c.trace);
   b.value(name_list("vcd", c.vcd,
                     "write waves.vcd (GTKWave) with the signals whose names match these globs: "

@@ -38,7 +38,7 @@ struct RunConfig {
   bool dump_features = false;   // features/frame_NNNNNN.csv: the lists the firmware reports
   bool dump_tracks = false;     // tracks.csv: the tracks the firmware reports
   bool dump_matches = false;    // matches.csv: the HOOFR matches the firmware reports
-  bool dump_depth = true;       // depth/NNNNNN.png: the source's depth images
+  bool dump_depth = false;      // depth/NNNNNN.png: the source's depth images
   TraceConfig trace;
   std::vector<std::string> vcd;  // waves.vcd: the signals matching these globs (empty: none)
 };

@@ -275,7 +275,7 @@ run:  # how long to run, the seed and the trace
   dump_features: false  # write features/frame_NNNNNN.csv: each feature list the firmware reports
   dump_tracks: false  # write tracks.csv (frame,track,x,y,distance): the tracks the firmware reports
   dump_matches: false  # write matches.csv (frame,query,best,best_distance,second_distance,accepted): the HOOFR matches the firmware reports
-  dump_depth: false  # write depth/NNNNNN.png, the camera source's depth images (16-bit, 5000 per metre) when it has them; false for long runs (about 180 kB a VGA frame)
+  dump_depth: false  # write depth/NNNNNN.png, the camera source's depth images (16-bit, 5000 per metre) when it has them (about 180 kB and 2.5 ms of zlib a VGA frame)
   trace:  # what trace.json records
     categories: []  # trace categories written to trace.json; [] traces nothing, [all] everything
     format: "json"  # json: trace.json as it is; json.gz: trace.json.gz, gzip-compressed on a host thread of its own (about 9x smaller, for long runs; Perfetto UI and slamvp-trace open it as it is)

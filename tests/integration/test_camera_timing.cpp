@@ -71,9 +71,8 @@ test::ProcessResult run_default(const std::string& out, const std::vector<std::s
 
 TEST(CameraSources, TheSyntheticSourceWritesItsGroundTruthNextToTheRun) {
   const std::string dir = test::fresh_directory("camera-truth");
-  const auto r =
-      run_default(dir + "/run", {"traffic=[]", "run.frames=2", "run.trace.categories=[]",
-                                 "run.dump_depth=true"});
+  const auto r = run_default(dir + "/run", {"traffic=[]", "run.frames=2", "run.trace.categories=[]",
+                                            "run.dump_depth=true"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::istringstream poses(test::read_file(dir + "/run/groundtruth.tum"));
   std::string line;
@@ -218,7 +217,8 @@ TEST(CameraSources, DepthImagesAreWrittenOnlyWhenAskedFor) {
   // issue 20: their zlib took the host core the renderer needs. The
   // scenario leaves run.dump_depth at its default.
   const std::string dir = test::fresh_directory("camera-no-depth");
-  const auto r = run_default(dir + "/run", {"traffic=[]", "run.frames=2", "run.trace.categories=[]"});
+  const auto r =
+      run_default(dir + "/run", {"traffic=[]", "run.frames=2", "run.trace.categories=[]"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/run/depth"));
   EXPECT_FALSE(test::read_file(dir + "/run/groundtruth.tum").empty());

@@ -212,10 +212,9 @@ TEST(FrontendAt720p, BothIpsTrackTheTruth) {
 // digits. Everything the pose code computes is +, -, *, / and sqrt, which
 // are IEEE-exact on both.
 TEST(FrontendCoverification, TheHostComputesTheIssPosesToTheLastBit) {
-  const RunResult r =
-      run_scenario(scenario_file("frontend_rgbd_hw"), "frontend_coverification",
-                   {"run.frames=20", "run.dump_features=true", "run.dump_matches=true",
-                    "run.dump_depth=true"});
+  const RunResult r = run_scenario(
+      scenario_file("frontend_rgbd_hw"), "frontend_coverification",
+      {"run.frames=20", "run.dump_features=true", "run.dump_matches=true", "run.dump_depth=true"});
   ASSERT_EQ(r.result.exit_code, 0) << r.result.err;
   const vp::PinholeIntrinsics k = vp::PinholeIntrinsics::from_fov(640, 480, 60);
   // The scenario's software.frontend and ips.hoofr_extract (frontend_rgbd_hw

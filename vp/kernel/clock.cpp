@@ -11,10 +11,19 @@ ClockDomain::ClockDomain(std::string name, Frequency frequency, sc_core::sc_time
     : name_(std::move(name)), hz_(frequency.hz), origin_ps_(to_ps(origin)) {
   if (hz_ == 0)
     SC_REPORT_FATAL("slamvp/clock", ("clock domain '" + name_ + "' has frequency 0").c_str());
+  period_whole_ = kPsPerSecond / hz_;
+  period_rem_ = kPsPerSecond % hz_;
+  cycles_per_ps_ = static_cast<double>(hz_) / static_cast<double>(kPsPerSecond);
 }
 
 uint64_t ClockDomain::edge_ps(uint64_t n) const {
-  // round(n * 1e12 / hz) without overflow or floating point.
+  // round(n * 1e12 / hz) without floating point: n * 1e12 is
+  // n * whole * hz + n * rem, so the quotient is n * whole plus the rounded
+  // quotient of n * rem, in 64 bits when that fits (a 128-bit division is
+  // a library call, and this runs several times per bus transaction).
+  uint64_t part;
+  if (!__builtin_mul_overflow(n, period_rem_, &part) && part <= UINT64_MAX - hz_ / 2)
+    return n * period_whole_ + (part + hz_ / 2) / hz_;
   const u128 num = static_cast<u128>(n) * kPsPerSecond;
   return static_cast<uint64_t>((num + hz_ / 2) / hz_);
 }
@@ -31,8 +40,8 @@ uint64_t ClockDomain::edge_at_or_after(const sc_core::sc_time& t) const {
   const uint64_t ps = to_ps(t);
   if (ps <= origin_ps_) return 0;
   const uint64_t rel = ps - origin_ps_;
-  // Estimate, then correct for the rounding in edge_ps().
-  uint64_t n = static_cast<uint64_t>((static_cast<u128>(rel) * hz_) / kPsPerSecond);
+  // Estimate (within a cycle or two), then correct exactly with edge_ps().
+  uint64_t n = static_cast<uint64_t>(static_cast<double>(rel) * cycles_per_ps_);
   while (n > 0 && edge_ps(n - 1) >= rel) --n;
   while (edge_ps(n) < rel) ++n;
   return n;

@@ -35,6 +35,11 @@ class ClockDomain {
   std::string name_;
   uint64_t hz_;
   uint64_t origin_ps_;
+  // 10^12 = period_whole_ * hz_ + period_rem_: edge_ps() in 64-bit
+  // arithmetic while n * period_rem_ fits (every run shorter than hours).
+  uint64_t period_whole_;
+  uint64_t period_rem_;
+  double cycles_per_ps_;  // edge_at_or_after()'s first guess, corrected exactly
 };
 
 // sc_time from whole picoseconds. The platform runs at SystemC's default

@@ -12,20 +12,19 @@
 namespace vp {
 
 namespace {
-// Row segments of an access: pieces that stay within one DRAM row.
+// Row segments of an access: pieces that stay within one DRAM row, in order.
 struct Segment {
   uint64_t offset;
   uint64_t bytes;
 };
-std::vector<Segment> row_segments(const Ddr3Params& p, uint64_t offset, uint64_t bytes) {
-  std::vector<Segment> out;
+template <class Visit>
+void for_each_row_segment(const Ddr3Params& p, uint64_t offset, uint64_t bytes, Visit&& visit) {
   const uint64_t row = p.row_bytes();
   for (uint64_t at = offset, end = offset + bytes; at < end;) {
     const uint64_t next = std::min(end, (at / row + 1) * row);
-    out.push_back(Segment{at, next - at});
+    visit(Segment{at, next - at});
     at = next;
   }
-  return out;
 }
 }  // namespace
 
@@ -299,7 +298,7 @@ void Ddr3Controller::execute(const Request& r, uint64_t now, uint64_t* first_com
 
   const Ddr3Params& p = device_.params();
   bool first = true;
-  for (const Segment& s : row_segments(p, offset, length)) {
+  for_each_row_segment(p, offset, length, [&](const Segment& s) {
     const uint64_t bursts =
         (s.offset + s.bytes - 1) / p.burst_bytes() - s.offset / p.burst_bytes() + 1;
     const Ddr3Schedule d = device_.access(now, ddr3_map(p, s.offset), bursts, gp.is_write());
@@ -322,7 +321,7 @@ void Ddr3Controller::execute(const Request& r, uint64_t now, uint64_t* first_com
     *last_cas = d.last_cas;
     *data_end = d.data_end;
     activity_.add(to_ps(clock_.edge(d.data_start)), to_ps(clock_.edge(d.data_end)), s.bytes);
-  }
+  });
 }
 
 void Ddr3Controller::scheduler_thread() {

@@ -18,9 +18,9 @@ Ddr3Device::Ddr3Device(const Ddr3Params& params)
 
 uint64_t Ddr3Device::command_at(uint64_t earliest) {
   uint64_t c = earliest;
-  for (auto it = booked_commands_.lower_bound(c); it != booked_commands_.end() && *it == c; ++it)
-    ++c;
-  booked_commands_.insert(c);
+  auto it = std::lower_bound(booked_commands_.begin(), booked_commands_.end(), c);
+  for (; it != booked_commands_.end() && *it == c; ++it) ++c;
+  booked_commands_.insert(it, c);
   return c;
 }
 
@@ -84,7 +84,8 @@ Ddr3Schedule Ddr3Device::access(uint64_t now, const Ddr3Location& where, uint64_
                                 bool write) {
   refresh_until(now);
   // Nothing can be placed before `now` any more: forget those cycles.
-  booked_commands_.erase(booked_commands_.begin(), booked_commands_.lower_bound(now));
+  booked_commands_.erase(booked_commands_.begin(),
+                         std::lower_bound(booked_commands_.begin(), booked_commands_.end(), now));
   Bank& bank = banks_.at(where.bank);
   Ddr3Schedule s;
   uint64_t cas_earliest = now;

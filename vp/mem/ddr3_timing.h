@@ -24,7 +24,6 @@
 #include <array>
 #include <cstdint>
 #include <deque>
-#include <set>
 #include <vector>
 
 namespace vp {
@@ -114,10 +113,12 @@ class Ddr3Device {
 
   Ddr3Params p_;
   std::vector<Bank> banks_;
-  std::set<uint64_t> booked_commands_;  // command-bus cycles in use, from the oldest `now` on
-  uint64_t next_read_cas_ = 0;          // earliest RD given earlier CAS commands
-  uint64_t next_write_cas_ = 0;         // earliest WR given earlier CAS commands
-  std::deque<uint64_t> recent_acts_;    // for tFAW
+  // Command-bus cycles in use, from the oldest `now` on, in ascending order:
+  // a handful at a time, so a sorted vector (no node per command).
+  std::vector<uint64_t> booked_commands_;
+  uint64_t next_read_cas_ = 0;        // earliest RD given earlier CAS commands
+  uint64_t next_write_cas_ = 0;       // earliest WR given earlier CAS commands
+  std::deque<uint64_t> recent_acts_;  // for tFAW
   uint64_t last_act_ = 0;
   bool any_act_ = false;
   uint64_t next_refresh_;

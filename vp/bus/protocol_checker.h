@@ -35,7 +35,7 @@
 // in `record` mode it is kept for inspection (tests of broken initiators).
 #pragma once
 
-#include <map>
+#include <utility>
 #include <string>
 #include <systemc>
 #include <tlm>
@@ -104,7 +104,12 @@ class ProtocolChecker : public sc_core::sc_module,
   unsigned max_burst_beats_;
   Mode mode_;
   bool burst_rules_;
-  std::map<const tlm::tlm_generic_payload*, State> states_;
+  // The transactions in flight through this hop (a handful: the outstanding
+  // limits), found by payload; never iterated, so their order is no output.
+  std::vector<std::pair<const tlm::tlm_generic_payload*, State>> states_;
+  State* find_state(const tlm::tlm_generic_payload& gp);
+  State& state(const tlm::tlm_generic_payload& gp);  // found or added
+  void erase_state(const tlm::tlm_generic_payload& gp);
   const tlm::tlm_generic_payload* request_in_progress_ = nullptr;
   const tlm::tlm_generic_payload* response_in_progress_ = nullptr;
   std::vector<Violation> violations_;

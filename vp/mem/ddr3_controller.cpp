@@ -97,6 +97,8 @@ Ddr3Controller::Ddr3Controller(sc_core::sc_module_name name, const DdrConfig& co
   });
   stats.value("ddr.refreshes", [this] { return device_.refreshes(); });
 
+  arbiter_sleep_ |= arbiter_wake_;
+  arbiter_sleep_ |= space_freed_;
   SC_HAS_PROCESS(Ddr3Controller);
   SC_THREAD(arrival_thread);
   SC_THREAD(arbiter_thread);
@@ -192,7 +194,7 @@ void Ddr3Controller::arbiter_thread() {
   while (true) {
     const int p = queue_.size() + in_banks_ < config_.queue_depth ? pick_port() : -1;
     if (p < 0) {
-      wait(arbiter_wake_ | space_freed_);
+      wait(arbiter_sleep_);
       continue;
     }
     // One transfer per DDR clock, on a clock edge.

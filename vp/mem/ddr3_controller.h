@@ -117,6 +117,9 @@ class Ddr3Controller : public sc_core::sc_module {
   sc_core::sc_event arbiter_wake_;
   sc_core::sc_event scheduler_wake_;
   sc_core::sc_event space_freed_;
+  // What the port arbiter sleeps on (either event): built once, not an
+  // event list allocated by operator| at every sleep.
+  sc_core::sc_event_or_list arbiter_sleep_;
 
   Counter& bytes_;
   Counter& reads_;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iomanip>
 #include <opencv2/imgproc.hpp>
 
 #include "vp/camera/geometry.h"
@@ -177,4 +178,22 @@ TEST(Geometry, QuaternionsAndRotationsRoundTrip) {
   EXPECT_LT(cv::norm(R * cv::Vec3d(0, 0, 1) - cv::Vec3d(1, 0, 0)), 1e-12);
   EXPECT_LT(cv::norm(R * cv::Vec3d(0, 1, 0) - cv::Vec3d(0, 0, -1)),
             1e-12);  // image down = world down
+}
+
+TEST(SyntheticScene, DepthUnitsRoundLikeStdRoundAndClampAt65535) {
+  // Halves (which a depth hits only rarely in a frame), their neighbours one
+  // ulp away, whole numbers, the clamp and what lies beyond it.
+  std::vector<double> units = {0.0,     0.25,    0.5,     1.0,     65534.5,
+                               65535.0, 65535.4, 65535.5, 70000.0, 1e300};
+  for (int n = 0; n < 65600; n += 7) {
+    const double half = n + 0.5;
+    units.push_back(half);
+    units.push_back(std::nextafter(half, 0.0));
+    units.push_back(std::nextafter(half, 1e9));
+    units.push_back(static_cast<double>(n));
+  }
+  for (const double u : units) {
+    const auto expected = static_cast<uint16_t>(std::min(65535.0, std::round(u)));
+    ASSERT_EQ(vp::SyntheticScene::depth_units(u), expected) << std::setprecision(17) << u;
+  }
 }

@@ -176,15 +176,6 @@ struct RowFace {
   bool box;  // a box face: nearer than any room face it overlaps
 };
 
-// A depth in 1/kDepthScale m units: std::round (half away from zero) of
-// min(z, 65535) without a libm call, exact for z >= 0 (z - trunc(z) is exact).
-inline uint16_t depth_units(double z) {
-  if (!(z >= 0.0)) return static_cast<uint16_t>(std::min(65535.0, std::round(z)));
-  const double clamped = std::min(z, 65535.0);
-  const auto whole = static_cast<uint32_t>(clamped);
-  return static_cast<uint16_t>(whole + (clamped - whole >= 0.5 ? 1u : 0u));
-}
-
 // floor() of a value well inside int64's range, without a libm call.
 inline int64_t floor_int(double x) {
   const auto i = static_cast<int64_t>(x);

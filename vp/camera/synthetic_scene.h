@@ -12,6 +12,8 @@
 // them: identical on 18 M pixels of 48 frames at three sizes).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <opencv2/core.hpp>
 #include <string>
@@ -64,6 +66,15 @@ class SyntheticScene {
 
   static constexpr double kDepthScale = 5000.0;  // depth PNG units per metre
   static constexpr int kSamplesPerAxis = 4;
+  // A depth image's value for `units` (metres * kDepthScale):
+  // min(65535, std::round(units)), rounding half away from zero, without a
+  // libm call (exact for units >= 0: units - trunc(units) is exact).
+  static uint16_t depth_units(double units) {
+    if (!(units >= 0.0)) return static_cast<uint16_t>(std::min(65535.0, std::round(units)));
+    const double clamped = std::min(units, 65535.0);
+    const auto whole = static_cast<uint32_t>(clamped);
+    return static_cast<uint16_t>(whole + (clamped - whole >= 0.5 ? 1u : 0u));
+  }
 
  private:
   std::vector<Face> faces_;

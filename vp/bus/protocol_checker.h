@@ -35,10 +35,10 @@
 // in `record` mode it is kept for inspection (tests of broken initiators).
 #pragma once
 
-#include <utility>
 #include <string>
 #include <systemc>
 #include <tlm>
+#include <utility>
 #include <vector>
 
 namespace vp {

@@ -45,10 +45,11 @@ u128 edge_by_definition(uint64_t n, uint64_t hz) {
 
 TEST(ClockDomain, EveryEdgeIsTheDefinitionsFromTheFirstCycleToDaysOfSimulatedTime) {
   // Odd frequencies (the switch's 3200/9 MHz, the DDR's 533.3 MHz, the
-  // camera's 25.175 MHz, 1 Hz, a prime near 1 GHz) and edge indices where n * (10^12 mod f)
-  // no longer fits 64 bits (the arithmetic changes there).
-  const uint64_t frequencies[] = {355'555'555, 533'333'333, 25'175'000, 1,
-                                  999'999'937, 666'666'667, 150'000'000};
+  // camera's 25.175 MHz, 1 Hz, a prime near 1 GHz, 5 GHz) and edge indices
+  // where n * (10^12 mod f) no longer fits 64 bits (the arithmetic changes
+  // there, and again above 2^32 Hz).
+  const uint64_t frequencies[] = {355'555'555, 533'333'333, 25'175'000,  1,
+                                  999'999'937, 666'666'667, 150'000'000, 5'000'000'003};
   for (const uint64_t hz : frequencies) {
     const ClockDomain clock("c", Frequency{hz});
     const uint64_t rem = 1'000'000'000'000ull % hz;

@@ -17,13 +17,20 @@ ClockDomain::ClockDomain(std::string name, Frequency frequency, sc_core::sc_time
 }
 
 uint64_t ClockDomain::edge_ps(uint64_t n) const {
-  // round(n * 1e12 / hz) without floating point: n * 1e12 is
-  // n * whole * hz + n * rem, so the quotient is n * whole plus the rounded
-  // quotient of n * rem, in 64 bits when that fits (a 128-bit division is
-  // a library call, and this runs several times per bus transaction).
+  // round(n * 1e12 / hz) in integers, in 64 bits where it can be (a 128-bit
+  // division is a library call, and this runs several times per bus
+  // transaction). With 1e12 = whole * hz + rem, n * 1e12 is n * whole * hz
+  // plus n * rem: the quotient is n * whole plus the rounded quotient of
+  // n * rem, while n * rem fits (the switch clock's first 290 s).
   uint64_t part;
   if (!__builtin_mul_overflow(n, period_rem_, &part) && part <= UINT64_MAX - hz_ / 2)
     return n * period_whole_ + (part + hz_ / 2) / hz_;
+  // Later, with n = q * hz + r: q * 1e12 + r * whole + round(r * rem / hz),
+  // where r * rem + hz / 2 < hz^2 fits for any clock up to 4.29 GHz.
+  if (hz_ <= UINT32_MAX) {
+    const uint64_t q = n / hz_, r = n % hz_;
+    return q * kPsPerSecond + r * period_whole_ + (r * period_rem_ + hz_ / 2) / hz_;
+  }
   const u128 num = static_cast<u128>(n) * kPsPerSecond;
   return static_cast<uint64_t>((num + hz_ / 2) / hz_);
 }

@@ -36,7 +36,7 @@ class ClockDomain {
   uint64_t hz_;
   uint64_t origin_ps_;
   // 10^12 = period_whole_ * hz_ + period_rem_: edge_ps() in 64-bit
-  // arithmetic while n * period_rem_ fits (every run shorter than hours).
+  // arithmetic.
   uint64_t period_whole_;
   uint64_t period_rem_;
   double cycles_per_ps_;  // edge_at_or_after()'s first guess, corrected exactly

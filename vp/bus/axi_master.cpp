@@ -1,5 +1,6 @@
 #include "axi_master.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include "vp/bus/axi.h"
@@ -102,8 +103,8 @@ void AxiMasterPort::issue(bool is_write, uint64_t address, uint8_t* data, unsign
   unsigned slot = 0;
   while (slot_busy_[slot]) ++slot;
   slot_busy_[slot] = true;
-  in_flight_[gp] =
-      InFlight{sc_core::sc_time_stamp(), is_write ? nullptr : data, std::move(done), slot};
+  in_flight_.emplace_back(
+      gp, InFlight{sc_core::sc_time_stamp(), is_write ? nullptr : data, std::move(done), slot});
 
   tlm::tlm_phase phase = tlm::BEGIN_REQ;
   sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
@@ -148,11 +149,13 @@ void AxiMasterPort::end_of_request(tlm::tlm_generic_payload& gp, const sc_core::
 }
 
 void AxiMasterPort::complete(tlm::tlm_generic_payload& gp, const sc_core::sc_time& at) {
-  auto it = in_flight_.find(&gp);
+  auto it = std::find_if(in_flight_.begin(), in_flight_.end(),
+                         [&gp](const auto& e) { return e.first == &gp; });
   if (it == in_flight_.end())
     report_error(kMsgMaster, std::string(name()) + ": response to a transaction it has not issued");
   InFlight f = std::move(it->second);
-  in_flight_.erase(it);
+  *it = std::move(in_flight_.back());
+  in_flight_.pop_back();
   slot_busy_[f.slot] = false;
   const bool ok = !gp.is_response_error();
   if (ok && f.read_into) std::memcpy(f.read_into, gp.get_data_ptr(), gp.get_data_length());

@@ -321,7 +321,13 @@ void SyntheticScene::render(const Pose& pose, const PinholeIntrinsics& k, cv::Ma
   // convex planar patches) and takes its grey level; the others average
   // 4 x 4 samples.
   const size_t stride = static_cast<size_t>(k.width) + 1;
-  std::vector<uint64_t> corner_cells(stride * (static_cast<size_t>(k.height) + 1));
+  // Every entry is written before it is read: the buffer is the calling
+  // thread's, reused frame after frame (a fresh 2.5 MB vector at VGA was
+  // zeroed, and its pages faulted in, at every frame).
+  // (A reference: the rows' workers name the caller's buffer, not their own.)
+  thread_local std::vector<uint64_t> corner_buffer;
+  std::vector<uint64_t>& corner_cells = corner_buffer;
+  corner_cells.resize(stride * (static_cast<size_t>(k.height) + 1));
   cv::parallel_for_(cv::Range(0, k.height + 1), [&](const cv::Range& rows) {
     Row row;
     for (int y = rows.start; y < rows.end; ++y) {

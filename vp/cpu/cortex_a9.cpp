@@ -148,8 +148,11 @@ void CortexA9::on_block(uc_engine* uc, uint64_t address, uint32_t size, void* us
   // SystemC runs (irq_level_ is refreshed each time the ISS yields), and
   // CPSR is read only when it is high. The rest of a block a debugger
   // stopped in was checked when the block began.
-  const bool resumed = address == self->resume_pc_;
-  self->resume_pc_ = kNoPc;
+  bool resumed = false;
+  if (self->resume_pc_ != kNoPc) {  // only after a debugger's stop: no store per block
+    resumed = address == self->resume_pc_;
+    self->resume_pc_ = kNoPc;
+  }
 
   if (self->irq_level_ && !resumed) {
     uint32_t cpsr = 0;

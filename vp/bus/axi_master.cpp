@@ -1,6 +1,5 @@
 #include "axi_master.h"
 
-#include <algorithm>
 #include <cstring>
 
 #include "vp/bus/axi.h"
@@ -103,7 +102,7 @@ void AxiMasterPort::issue(bool is_write, uint64_t address, uint8_t* data, unsign
   unsigned slot = 0;
   while (slot_busy_[slot]) ++slot;
   slot_busy_[slot] = true;
-  in_flight_.emplace_back(
+  in_flight_.add(
       gp, InFlight{sc_core::sc_time_stamp(), is_write ? nullptr : data, std::move(done), slot});
 
   tlm::tlm_phase phase = tlm::BEGIN_REQ;
@@ -149,13 +148,9 @@ void AxiMasterPort::end_of_request(tlm::tlm_generic_payload& gp, const sc_core::
 }
 
 void AxiMasterPort::complete(tlm::tlm_generic_payload& gp, const sc_core::sc_time& at) {
-  auto it = std::find_if(in_flight_.begin(), in_flight_.end(),
-                         [&gp](const auto& e) { return e.first == &gp; });
-  if (it == in_flight_.end())
+  InFlight f;
+  if (!in_flight_.remove(&gp, &f))
     report_error(kMsgMaster, std::string(name()) + ": response to a transaction it has not issued");
-  InFlight f = std::move(it->second);
-  *it = std::move(in_flight_.back());
-  in_flight_.pop_back();
   slot_busy_[f.slot] = false;
   const bool ok = !gp.is_response_error();
   if (ok && f.read_into) std::memcpy(f.read_into, gp.get_data_ptr(), gp.get_data_length());

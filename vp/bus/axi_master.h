@@ -13,11 +13,11 @@
 #include <string>
 #include <systemc>
 #include <tlm>
-#include <utility>
 #include <vector>
 
 #include "vp/bus/device.h"
 #include "vp/bus/master_stats.h"
+#include "vp/kernel/pool.h"
 #include "vp/kernel/stats.h"
 #include "vp/kernel/trace.h"
 
@@ -73,9 +73,9 @@ class AxiMasterPort : public sc_core::sc_module, public tlm::tlm_mm_interface {
  private:
   struct InFlight {
     sc_core::sc_time issued;
-    uint8_t* read_into;
+    uint8_t* read_into = nullptr;
     Done done;
-    unsigned slot;
+    unsigned slot = 0;
   };
   struct Buffer {
     std::unique_ptr<uint8_t[]> bytes;
@@ -92,9 +92,9 @@ class AxiMasterPort : public sc_core::sc_module, public tlm::tlm_mm_interface {
   unsigned burst_bytes_ = 0;
   std::vector<std::unique_ptr<tlm::tlm_generic_payload>> pool_;
   std::vector<tlm::tlm_generic_payload*> free_list_;
-  // At most `outstanding` entries, found by payload (never iterated): a flat
-  // vector, no tree node per transaction.
-  std::vector<std::pair<tlm::tlm_generic_payload*, InFlight>> in_flight_;
+  // At most `outstanding` entries, found by payload (never iterated): no
+  // tree node per transaction.
+  InFlightRecords<tlm::tlm_generic_payload, InFlight> in_flight_;
   tlm::tlm_generic_payload* pending_request_ = nullptr;
   sc_core::sc_time request_free_at_;
   sc_core::sc_event end_req_, response_;

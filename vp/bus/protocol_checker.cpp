@@ -149,28 +149,7 @@ void ProtocolChecker::finished(const tlm::tlm_generic_payload& gp, const char* w
   }
   if (request_in_progress_ == &gp) request_in_progress_ = nullptr;
   if (response_in_progress_ == &gp) response_in_progress_ = nullptr;
-  erase_state(gp);
-}
-
-ProtocolChecker::State* ProtocolChecker::find_state(const tlm::tlm_generic_payload& gp) {
-  for (auto& e : states_)
-    if (e.first == &gp) return &e.second;
-  return nullptr;
-}
-
-ProtocolChecker::State& ProtocolChecker::state(const tlm::tlm_generic_payload& gp) {
-  if (State* s = find_state(gp)) return *s;
-  states_.emplace_back(&gp, State());
-  return states_.back().second;
-}
-
-void ProtocolChecker::erase_state(const tlm::tlm_generic_payload& gp) {
-  for (auto& e : states_)
-    if (e.first == &gp) {
-      e = std::move(states_.back());
-      states_.pop_back();
-      return;
-    }
+  states_.remove(&gp);
 }
 
 tlm::tlm_sync_enum ProtocolChecker::nb_transport_fw(tlm::tlm_generic_payload& gp,
@@ -178,7 +157,7 @@ tlm::tlm_sync_enum ProtocolChecker::nb_transport_fw(tlm::tlm_generic_payload& gp
                                                     sc_core::sc_time& delay) {
   if (!gp.has_mm())
     fail(gp, "bp.memory_manager", "14.5 i)", "nb_transport_fw with no memory manager");
-  State& s = state(gp);
+  State& s = states_.find_or_add(&gp);
   const tlm::tlm_phase sent = phase;
   if (phase == tlm::BEGIN_REQ) {
     if (s.phase == tlm::BEGIN_REQ || s.phase == tlm::END_REQ || s.phase == tlm::BEGIN_RESP) {
@@ -209,7 +188,7 @@ tlm::tlm_sync_enum ProtocolChecker::nb_transport_fw(tlm::tlm_generic_payload& gp
 
   const tlm::tlm_sync_enum status = initiator_socket->nb_transport_fw(gp, phase, delay);
 
-  State* const after = find_state(gp);
+  State* const after = states_.find(&gp);
   if (!after) return status;
   if (status == tlm::TLM_UPDATED) {
     backward_phase(gp, phase, delay, "the return from nb_transport_fw");
@@ -224,7 +203,7 @@ tlm::tlm_sync_enum ProtocolChecker::nb_transport_fw(tlm::tlm_generic_payload& gp
 
 void ProtocolChecker::backward_phase(tlm::tlm_generic_payload& gp, const tlm::tlm_phase& phase,
                                      const sc_core::sc_time& delay, const char* where) {
-  State& s = state(gp);
+  State& s = states_.find_or_add(&gp);
   if (phase == tlm::END_REQ) {
     if (s.phase != tlm::BEGIN_REQ)
       fail(gp, "bp.phase_sequence", "15.2.4", std::string("END_REQ out of sequence in ") + where);
@@ -266,7 +245,7 @@ tlm::tlm_sync_enum ProtocolChecker::nb_transport_bw(tlm::tlm_generic_payload& gp
     fail(gp, "bp.memory_manager", "14.5 i)", "nb_transport_bw with no memory manager");
   backward_phase(gp, phase, delay, "nb_transport_bw");
   const tlm::tlm_sync_enum status = target_socket->nb_transport_bw(gp, phase, delay);
-  if (!find_state(gp)) return status;
+  if (!states_.find(&gp)) return status;
   if (status == tlm::TLM_COMPLETED || (status == tlm::TLM_UPDATED && phase == tlm::END_RESP)) {
     finished(gp, "the initiator's end of response", false);
   } else if (status == tlm::TLM_UPDATED && phase == tlm::BEGIN_REQ) {
@@ -276,7 +255,7 @@ tlm::tlm_sync_enum ProtocolChecker::nb_transport_bw(tlm::tlm_generic_payload& gp
 }
 
 void ProtocolChecker::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) {
-  State& s = state(gp);
+  State& s = states_.find_or_add(&gp);
   if (s.phase == tlm::BEGIN_REQ || s.phase == tlm::END_REQ || s.phase == tlm::BEGIN_RESP) {
     fail(gp, "bp.blocking_in_nb", "15.2.10 c)", "b_transport during an nb_transport sequence");
   }
@@ -300,7 +279,7 @@ void ProtocolChecker::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time
       break;
     }
   }
-  check_unmodified(gp, state(gp), "b_transport");
+  check_unmodified(gp, states_.find_or_add(&gp), "b_transport");
   finished(gp, "the return from b_transport");
 }
 

@@ -41,6 +41,8 @@
 #include <utility>
 #include <vector>
 
+#include "vp/kernel/pool.h"
+
 namespace vp {
 
 class ProtocolChecker : public sc_core::sc_module,
@@ -106,10 +108,7 @@ class ProtocolChecker : public sc_core::sc_module,
   bool burst_rules_;
   // The transactions in flight through this hop (a handful: the outstanding
   // limits), found by payload; never iterated, so their order is no output.
-  std::vector<std::pair<const tlm::tlm_generic_payload*, State>> states_;
-  State* find_state(const tlm::tlm_generic_payload& gp);
-  State& state(const tlm::tlm_generic_payload& gp);  // found or added
-  void erase_state(const tlm::tlm_generic_payload& gp);
+  InFlightRecords<tlm::tlm_generic_payload, State> states_;
   const tlm::tlm_generic_payload* request_in_progress_ = nullptr;
   const tlm::tlm_generic_payload* response_in_progress_ = nullptr;
   std::vector<Violation> violations_;

@@ -73,4 +73,37 @@ class InFlightMap {
   std::vector<std::pair<const Key*, Value*>> entries_;
 };
 
+// The same map holding the records themselves (a checker's or a master's
+// per-transaction state) rather than pointers to them.
+template <class Key, class Value>
+class InFlightRecords {
+ public:
+  Value* find(const Key* key) {
+    for (auto& entry : entries_)
+      if (entry.first == key) return &entry.second;
+    return nullptr;
+  }
+  Value& find_or_add(const Key* key) {
+    if (Value* found = find(key)) return *found;
+    entries_.emplace_back(key, Value());
+    return entries_.back().second;
+  }
+  void add(const Key* key, Value value) { entries_.emplace_back(key, std::move(value)); }
+  // Removes `key`'s record into `*out` (when given); false if it has none.
+  bool remove(const Key* key, Value* out = nullptr) {
+    for (size_t i = 0; i < entries_.size(); ++i) {
+      if (entries_[i].first != key) continue;
+      if (out) *out = std::move(entries_[i].second);
+      if (i + 1 != entries_.size()) entries_[i] = std::move(entries_.back());
+      entries_.pop_back();
+      return true;
+    }
+    return false;
+  }
+  size_t size() const { return entries_.size(); }
+
+ private:
+  std::vector<std::pair<const Key*, Value>> entries_;
+};
+
 }  // namespace vp

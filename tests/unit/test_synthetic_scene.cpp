@@ -154,6 +154,53 @@ TEST(SyntheticScene, RowRendererDrawsWhatCastingEveryRayDraws) {
   EXPECT_LE(worst_depth, 1.0);
 }
 
+TEST(SyntheticScene, RunsTheRendererSkipsAreWhatEverySampleSees) {
+  // render() evaluates a row's samples only near its cells' edges and fills
+  // the runs between; without its guess of where a cell ends it skips as far
+  // as it may and halves until the skip is proved (the proof on its own);
+  // kEverySample evaluates every one. Bit for bit equal, from the
+  // trajectories and from poses that stress the proof:
+  // a plane seen at grazing angles, a camera 1 cm from a wall, the box seen
+  // from close by, a rolled camera, and odd sizes.
+  std::vector<vp::Pose> poses;
+  for (const char* kind : {"circle", "line", "shake", "rotation"}) {
+    const vp::Trajectory trajectory(kind, 0.5, 5);
+    for (double t : {0.0, 1.3, 4.4}) poses.push_back(trajectory.at(t));
+  }
+  auto pose_at = [](cv::Vec3d at, double yaw_deg, double pitch_deg, double roll_deg) {
+    vp::Pose p;
+    p.t = at;
+    p.R = vp::look_rotation(yaw_deg * CV_PI / 180, pitch_deg * CV_PI / 180, roll_deg * CV_PI / 180);
+    return p;
+  };
+  poses.push_back(pose_at({2.99, 0.0, 1.5}, 90, 0, 0));      // along the wall, 1 cm from it
+  poses.push_back(pose_at({0.0, 0.0, 0.05}, 0, -2, 0));      // 5 cm above the floor, grazing
+  poses.push_back(pose_at({0.0, 0.0, 2.9}, 45, 1, 0));       // under the ceiling, grazing
+  poses.push_back(pose_at({0.3, 0.3, 1.0}, 45, -30, 0));     // the box's edge from close by
+  poses.push_back(pose_at({-2.5, -2.5, 1.5}, 45, -10, 33));  // rolled, towards the room's corner
+  poses.push_back(pose_at({0.0, 0.0, 1.5}, 0, -89, 0));      // nearly straight down
+  using Sampling = vp::SyntheticScene::Sampling;
+  const vp::SyntheticScene scene("room_box", 5);
+  size_t pixels = 0;
+  for (const auto& [w, h] : {std::pair{640, 480}, std::pair{1241, 376}, std::pair{97, 61}}) {
+    const vp::PinholeIntrinsics k = vp::PinholeIntrinsics::from_fov(w, h, 60);
+    for (size_t i = 0; i < poses.size(); ++i) {
+      cv::Mat grey, depth, every_grey, every_depth;
+      scene.render_with(Sampling::kEverySample, poses[i], k, every_grey, every_depth);
+      for (const Sampling sampling : {Sampling::kRuns, Sampling::kRunsUnguided}) {
+        scene.render_with(sampling, poses[i], k, grey, depth);
+        const char* name = sampling == Sampling::kRuns ? "runs" : "unguided runs";
+        EXPECT_EQ(cv::countNonZero(grey != every_grey), 0)
+            << name << " " << w << "x" << h << " pose " << i;
+        EXPECT_EQ(cv::countNonZero(depth != every_depth), 0)
+            << name << " " << w << "x" << h << " pose " << i;
+      }
+      pixels += grey.total();
+    }
+  }
+  std::printf("%zu pixels identical\n", pixels);
+}
+
 TEST(SyntheticScene, TheSeedPicksTheTextureAndTheSameSeedRepeatsIt) {
   const vp::PinholeIntrinsics k = vp::PinholeIntrinsics::from_fov(160, 120, 60);
   const vp::Pose pose = vp::Trajectory("circle", 0.5, 1).at(0.4);

@@ -1,6 +1,7 @@
 #include "synthetic_scene.h"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <opencv2/core/utility.hpp>
 #include <stdexcept>
@@ -169,11 +170,9 @@ namespace {
 struct RowFace {
   int face;
   double lo, hi;  // the interval of u
-  int a, ua, va;
-  double c;  // p - o_a
+  double c;       // p - o_a
   double Aa, Ba, Au, Bu, Av, Bv, ou, ov;
-  double umin, vmin, inv_cell;
-  bool box;  // a box face: nearer than any room face it overlaps
+  double umin, vmin, cell, inv_cell;
 };
 
 // floor() of a value well inside int64's range, without a libm call.
@@ -182,8 +181,11 @@ inline int64_t floor_int(double x) {
   return i - (x < static_cast<double>(i));
 }
 
+// A row's faces, the box's first: a sample takes the first whose interval
+// holds its u (the box is nearer than any room face it overlaps).
 struct Row {
-  std::vector<RowFace> faces;  // the box's first
+  double v = 0;
+  std::vector<RowFace> faces;
 };
 
 // The u where alpha + beta u >= 0 holds, intersected into [lo, hi].
@@ -197,10 +199,80 @@ void keep(double alpha, double beta, double& lo, double& hi) {
   }
 }
 
+// One sample: the face and cell it sees (cell_key's form), the distance t,
+// and for a sample found from a face's interval (rf >= 0: its index in
+// Row::faces) the cell coordinates before flooring and the ray's component
+// along the face's normal, which say how far it is from its cell's edges.
+struct Sample {
+  uint64_t key = ~uint64_t{0};
+  double t = -1.0;
+  int face = -1;
+  int64_t i = 0, j = 0;
+  int rf = -1;
+  double gi = 0, gj = 0, den = 0, den_scale = 0;
+};
+
+// A run of samples of a row that see one cell through one face: samples
+// start .. (the next run's start - 1). `t` is the distance of a sample cast
+// by ray (rf < 0: a run of one).
+struct Run {
+  int start;
+  int rf;
+  int face;
+  uint64_t key;
+  uint8_t grey;
+  double t;
+};
+
+// A row's runs with consecutive runs of one cell taken together (a sample
+// cast by ray opens a run of its own).
+struct KeyRuns {
+  KeyRuns(const std::vector<Run>& runs, int count) : runs_(runs), count_(count) {
+    if (!done()) load();
+  }
+  bool done() const { return at_ >= runs_.size(); }
+  void advance() {
+    at_ = next_;
+    if (!done()) load();
+  }
+  int start = 0, end = 0;  // samples start .. end - 1
+  uint64_t key = 0;
+  uint8_t grey = 0;
+
+ private:
+  void load() {
+    start = runs_[at_].start;
+    key = runs_[at_].key;
+    grey = runs_[at_].grey;
+    next_ = at_ + 1;
+    while (next_ < runs_.size() && runs_[next_].key == key) ++next_;
+    end = next_ < runs_.size() ? runs_[next_].start : count_;
+  }
+  const std::vector<Run>& runs_;
+  int count_;
+  size_t at_ = 0, next_ = 0;
+};
+
+// Cell-coordinate margin that proves a run: if a face's cell coordinates at
+// two samples both lie at least this far inside one cell, every sample
+// between them lies in that cell, because along a row a coordinate is a
+// Moebius function of u (monotone where the plane is not parallel to the ray)
+// and the rounding error of its evaluation is below 1e-9 cells once the
+// ray's normal component keeps kGrazing of its terms' size (checked too).
+constexpr double kCellMargin = 1e-6;
+constexpr double kGrazing = 1e-3;
+
 }  // namespace
 
 void SyntheticScene::render(const Pose& pose, const PinholeIntrinsics& k, cv::Mat& grey,
                             cv::Mat& depth) const {
+  render_with(Sampling::kRuns, pose, k, grey, depth);
+}
+
+void SyntheticScene::render_with(Sampling sampling, const Pose& pose, const PinholeIntrinsics& k,
+                                 cv::Mat& grey, cv::Mat& depth) const {
+  const bool every_sample = sampling == Sampling::kEverySample;
+  const bool guided = sampling == Sampling::kRuns;
   grey.create(k.height, k.width, CV_8UC1);
   depth.create(k.height, k.width, CV_16UC1);
   constexpr int n = kSamplesPerAxis;
@@ -209,111 +281,198 @@ void SyntheticScene::render(const Pose& pose, const PinholeIntrinsics& k, cv::Ma
   const double u_first = -0.5, u_last = k.width - 0.5;
   const size_t box_from = faces_.size() > 6 ? 6 : faces_.size();
 
-  // The faces row v sees, each with its interval of u (slightly widened: a
-  // sample between two intervals by rounding finds its face by ray casting).
+  // The faces row v sees, each with its interval of u.
   auto setup = [&](double v, Row& row) {
+    row.v = v;
     row.faces.clear();
     const cv::Vec3d A = pose.R * cv::Vec3d(-k.cx / k.fx, (v - k.cy) / k.fy, 1.0);
-    for (size_t i = 0; i < faces_.size(); ++i) {
-      const Face& f = faces_[i];
-      RowFace r;
-      r.face = static_cast<int>(i);
-      r.a = f.axis, r.ua = f.u_axis, r.va = f.v_axis;
-      r.c = f.position - o[f.axis];
-      if (r.c * f.facing >= 0) continue;  // the camera is behind the face's plane
-      r.Aa = A[r.a], r.Ba = B[r.a], r.Au = A[r.ua], r.Bu = B[r.ua], r.Av = A[r.va], r.Bv = B[r.va];
-      r.ou = o[r.ua], r.ov = o[r.va];
-      r.umin = f.u_min, r.vmin = f.v_min, r.inv_cell = 1.0 / f.cell;
-      r.box = i >= box_from;
-      // Rays towards the face's visible side: s d_a > 0 with s = -facing.
-      const double s = -f.facing;
-      double lo = u_first - 1.0, hi = u_last + 1.0;
-      keep(s * r.Aa, s * r.Ba, lo, hi);
-      // In-plane bounds: s (c N - q D) >= 0 for coordinate >= its minimum,
-      // s (q D - c N) >= 0 for <= its maximum (q: the bound minus o).
-      const double qu0 = f.u_min - r.ou, qu1 = f.u_max - r.ou;
-      const double qv0 = f.v_min - r.ov, qv1 = f.v_max - r.ov;
-      keep(s * (r.c * r.Au - qu0 * r.Aa), s * (r.c * r.Bu - qu0 * r.Ba), lo, hi);
-      keep(s * (qu1 * r.Aa - r.c * r.Au), s * (qu1 * r.Ba - r.c * r.Bu), lo, hi);
-      keep(s * (r.c * r.Av - qv0 * r.Aa), s * (r.c * r.Bv - qv0 * r.Ba), lo, hi);
-      keep(s * (qv1 * r.Aa - r.c * r.Av), s * (qv1 * r.Ba - r.c * r.Bv), lo, hi);
-      if (!(lo <= hi)) continue;
-      r.lo = lo, r.hi = hi;
-      row.faces.push_back(r);
+    // The box's faces first, then the room's.
+    for (size_t pass = 0; pass < 2; ++pass) {
+      const size_t from = pass == 0 ? box_from : 0, to = pass == 0 ? faces_.size() : box_from;
+      for (size_t i = from; i < to; ++i) {
+        const Face& f = faces_[i];
+        RowFace r;
+        r.face = static_cast<int>(i);
+        const int a = f.axis, ua = f.u_axis, va = f.v_axis;
+        r.c = f.position - o[a];
+        if (r.c * f.facing >= 0) continue;  // the camera is behind the face's plane
+        r.Aa = A[a], r.Ba = B[a], r.Au = A[ua], r.Bu = B[ua], r.Av = A[va], r.Bv = B[va];
+        r.ou = o[ua], r.ov = o[va];
+        r.umin = f.u_min, r.vmin = f.v_min, r.cell = f.cell, r.inv_cell = 1.0 / f.cell;
+        // Rays towards the face's visible side: s d_a > 0 with s = -facing.
+        const double s = -f.facing;
+        double lo = u_first - 1.0, hi = u_last + 1.0;
+        keep(s * r.Aa, s * r.Ba, lo, hi);
+        // In-plane bounds: s (c N - q D) >= 0 for coordinate >= its minimum,
+        // s (q D - c N) >= 0 for <= its maximum (q: the bound minus o).
+        const double qu0 = f.u_min - r.ou, qu1 = f.u_max - r.ou;
+        const double qv0 = f.v_min - r.ov, qv1 = f.v_max - r.ov;
+        keep(s * (r.c * r.Au - qu0 * r.Aa), s * (r.c * r.Bu - qu0 * r.Ba), lo, hi);
+        keep(s * (qu1 * r.Aa - r.c * r.Au), s * (qu1 * r.Ba - r.c * r.Bu), lo, hi);
+        keep(s * (r.c * r.Av - qv0 * r.Aa), s * (r.c * r.Bv - qv0 * r.Ba), lo, hi);
+        keep(s * (qv1 * r.Aa - r.c * r.Av), s * (qv1 * r.Ba - r.c * r.Bv), lo, hi);
+        if (!(lo <= hi)) continue;
+        r.lo = lo, r.hi = hi;
+        row.faces.push_back(r);
+      }
     }
-    std::stable_sort(row.faces.begin(), row.faces.end(),
-                     [](const RowFace& x, const RowFace& y) { return x.box > y.box; });
   };
 
-  // One sample: the face and cell it sees (cell_key's form) and the distance
-  // t. `hint` is the index in row.faces found last.
-  struct Sample {
-    uint64_t key;
-    double t;
-    int face;
-    int64_t i, j;
-  };
-  // The grey level of a sample's cell; consecutive samples mostly share a
-  // cell, so the last one is remembered (the level's hash is not free).
-  struct LevelCache {
-    uint64_t key = ~uint64_t{0};
-    uint8_t grey = 0;
-  };
-  auto grey_of = [&](const Sample& smp, LevelCache& cache) -> uint8_t {
-    if (smp.face < 0) return 0;
-    if (smp.key != cache.key) {
-      cache.key = smp.key;
-      cache.grey = level(smp.face, smp.i, smp.j);
+  // One sample of a row: the first face whose interval holds u, intersected
+  // with its plane; a sample between two intervals by rounding casts its ray.
+  auto sample = [&](const Row& row, double u) {
+    Sample out;
+    for (size_t r = 0; r < row.faces.size(); ++r) {
+      const RowFace& rf = row.faces[r];
+      if (u < rf.lo || u > rf.hi) continue;
+      out.den = rf.Aa + u * rf.Ba;
+      out.t = rf.c / out.den;
+      const double pu = rf.ou + out.t * (rf.Au + u * rf.Bu);
+      const double pv = rf.ov + out.t * (rf.Av + u * rf.Bv);
+      out.gi = (pu - rf.umin) * rf.inv_cell;
+      out.gj = (pv - rf.vmin) * rf.inv_cell;
+      out.i = floor_int(out.gi);
+      out.j = floor_int(out.gj);
+      out.key = (static_cast<uint64_t>(rf.face) << 48) ^
+                (static_cast<uint64_t>(out.i & 0xFFFFFF) << 24) ^
+                static_cast<uint64_t>(out.j & 0xFFFFFF);
+      out.face = rf.face;
+      out.rf = static_cast<int>(r);
+      out.den_scale = std::abs(rf.Aa) + std::abs(u * rf.Ba);
+      return out;
     }
-    return cache.grey;
-  };
-  auto sample = [&](const Row& row, double u, double v, size_t& hint) {
-    const RowFace* rf = nullptr;
-    if (hint < row.faces.size() && !row.faces[hint].box && u >= row.faces[hint].lo &&
-        u <= row.faces[hint].hi) {
-      // A room face seen last: still it unless a box face covers u.
-      rf = &row.faces[hint];
-      for (const RowFace& b : row.faces) {
-        if (!b.box) break;
-        if (u >= b.lo && u <= b.hi) {
-          rf = &b;
-          break;
-        }
-      }
-    } else {
-      for (size_t i = 0; i < row.faces.size(); ++i) {
-        if (u >= row.faces[i].lo && u <= row.faces[i].hi) {
-          rf = &row.faces[i];
-          hint = i;
-          break;
-        }
-      }
-    }
-    Sample out{~uint64_t{0}, -1.0, -1, 0, 0};
-    if (rf == nullptr) {
-      // Between two faces' intervals by rounding: cast the ray.
-      const cv::Vec3d d = pose.R * k.ray(u, v);
-      int face = -1;
-      const double t = intersect(o, d, &face);
-      if (face < 0) return out;
-      const cv::Vec3d p = o + t * d;
-      const Face& f = faces_[static_cast<size_t>(face)];
-      return Sample{cell_key(face, p), t, face,
-                    static_cast<int64_t>(std::floor((p[f.u_axis] - f.u_min) / f.cell)),
-                    static_cast<int64_t>(std::floor((p[f.v_axis] - f.v_min) / f.cell))};
-    }
-    const double t = rf->c / (rf->Aa + u * rf->Ba);
-    const double pu = rf->ou + t * (rf->Au + u * rf->Bu);
-    const double pv = rf->ov + t * (rf->Av + u * rf->Bv);
-    const int64_t i = floor_int((pu - rf->umin) * rf->inv_cell);
-    const int64_t j = floor_int((pv - rf->vmin) * rf->inv_cell);
-    out.key = (static_cast<uint64_t>(rf->face) << 48) ^
-              (static_cast<uint64_t>(i & 0xFFFFFF) << 24) ^ static_cast<uint64_t>(j & 0xFFFFFF);
+    const cv::Vec3d d = pose.R * k.ray(u, row.v);
+    int face = -1;
+    const double t = intersect(o, d, &face);
+    if (face < 0) return out;
+    const cv::Vec3d p = o + t * d;
+    const Face& f = faces_[static_cast<size_t>(face)];
+    out.key = cell_key(face, p);
     out.t = t;
-    out.face = rf->face;
-    out.i = i;
-    out.j = j;
+    out.face = face;
+    out.i = static_cast<int64_t>(std::floor((p[f.u_axis] - f.u_min) / f.cell));
+    out.j = static_cast<int64_t>(std::floor((p[f.v_axis] - f.v_min) / f.cell));
     return out;
+  };
+
+  // Whether every sample strictly between a (at ua) and b (at ub) sees what
+  // they see, without evaluating it: one face's interval holds both and no
+  // face before it in the row's order reaches between them (so each takes
+  // that face), the ray's normal component keeps its sign (t has no pole)
+  // and both lie kCellMargin inside the same cell.
+  auto one_run = [&](const Row& row, const Sample& a, double ua, const Sample& b, double ub) {
+    if (a.rf < 0 || a.rf != b.rf || a.key != b.key) return false;
+    if (!(a.den * b.den > 0)) return false;
+    if (std::abs(a.den) < kGrazing * a.den_scale || std::abs(b.den) < kGrazing * b.den_scale)
+      return false;
+    auto inside = [](double g, int64_t m) {
+      const double frac = g - static_cast<double>(m);
+      return frac >= kCellMargin && frac <= 1.0 - kCellMargin;
+    };
+    if (!inside(a.gi, a.i) || !inside(b.gi, b.i) || !inside(a.gj, a.j) || !inside(b.gj, b.j))
+      return false;
+    for (int r = 0; r < a.rf; ++r) {
+      const RowFace& other = row.faces[static_cast<size_t>(r)];
+      if (other.lo <= ub && other.hi >= ua) return false;
+    }
+    return true;
+  };
+
+  // Where the ray from u leaves the cell sample `a` sees: the first u beyond
+  // `ua` where an in-plane coordinate reaches one of the cell's edges
+  // (o_U + c (A_U + u B_U) / (A_a + u B_a) = P is linear in u), the face's
+  // interval ends or an earlier face's begins. Only a guess where to look
+  // next: one_run() proves what is skipped.
+  auto exit_of = [&](const Row& row, const Sample& a, double ua) {
+    const RowFace& rf = row.faces[static_cast<size_t>(a.rf)];
+    double best = rf.hi;
+    auto crossing = [&](double q, double Ax, double Bx) {
+      const double u = (q * rf.Aa - rf.c * Ax) / (rf.c * Bx - q * rf.Ba);
+      if (u > ua && u < best) best = u;
+    };
+    const double u0 = rf.umin + static_cast<double>(a.i) * rf.cell - rf.ou;
+    const double v0 = rf.vmin + static_cast<double>(a.j) * rf.cell - rf.ov;
+    crossing(u0, rf.Au, rf.Bu);
+    crossing(u0 + rf.cell, rf.Au, rf.Bu);
+    crossing(v0, rf.Av, rf.Bv);
+    crossing(v0 + rf.cell, rf.Av, rf.Bv);
+    for (int r = 0; r < a.rf; ++r) {
+      const double lo = row.faces[static_cast<size_t>(r)].lo;
+      if (lo > ua && lo < best) best = lo;
+    }
+    return best;
+  };
+
+  // The face every sample in [u0, u1] takes, if one does: its interval holds
+  // both ends and no face before it reaches between them (else -1).
+  auto one_face = [&](const Row& row, double u0, double u1) {
+    for (size_t r = 0; r < row.faces.size(); ++r) {
+      const RowFace& rf = row.faces[r];
+      if (rf.lo <= u1 && rf.hi >= u0) return rf.lo <= u0 && rf.hi >= u1 ? static_cast<int>(r) : -1;
+    }
+    return -1;
+  };
+
+  // The runs of the row's samples 0 .. count - 1 at u = index * step + offset
+  // (exact: every u is a multiple of 1/8, step 1 or 1/n). It skips to the
+  // last sample before where the cell is expected to end, proves the skip
+  // with one_run() (halving it when that fails) and evaluates the sample
+  // after it with it (the two are independent: their latencies overlap), so
+  // a cell edge costs about two samples. Unguided, it tries the longest skip
+  // `reach` allows; every_sample evaluates all.
+  auto find_runs = [&](const Row& row, int count, double step, double offset,
+                       std::vector<Run>& runs) {
+    runs.clear();
+    const double inv_step = 1.0 / step;  // exact: step is a power of two
+    auto u_of = [&](int index) { return index * step + offset; };
+    auto open = [&](int start, const Sample& s) {
+      const uint8_t level_seen = s.face < 0 ? 0 : level(s.face, s.i, s.j);
+      runs.push_back({start, s.rf, s.face, s.key, level_seen, s.t});
+    };
+    Sample a = sample(row, u_of(0));
+    int at = 0;
+    open(0, a);
+    int reach = count;  // the longest skip worth trying next
+    // Sample `b` at index `at + 1`: it continues a's run or opens one.
+    auto step_to = [&](const Sample& b) {
+      ++at;
+      if (b.rf < 0 || b.rf != a.rf || b.key != a.key) {
+        open(at, b);
+        reach = count;  // a new cell: its own exit says how far to look
+      }
+      a = b;
+    };
+    while (at < count - 1) {
+      int to = at + 1;
+      if (!every_sample && !guided) {
+        to = std::min(at + reach, count - 1);
+      } else if (guided && a.rf >= 0) {
+        // The last sample before the expected exit, as an index in (at, at + reach].
+        const double exit_index = (exit_of(row, a, u_of(at)) - offset) * inv_step;
+        const int limit = std::min(at + reach, count - 1);
+        if (exit_index > at + 2) {  // false for NaN
+          const double clamped = std::min(exit_index, static_cast<double>(limit) + 1.0);
+          const auto whole = static_cast<int>(clamped);
+          to = whole - (static_cast<double>(whole) >= clamped);  // ceil(clamped) - 1
+        }
+      }
+      while (to > at + 1) {
+        const Sample b = sample(row, u_of(to));
+        const bool has_next = to + 1 < count;
+        const Sample after = has_next ? sample(row, u_of(to + 1)) : Sample{};
+        if (one_run(row, a, u_of(at), b, u_of(to))) {
+          reach = std::max(reach, 2 * (to - at));
+          at = to - 1;
+          step_to(b);
+          if (has_next) step_to(after);
+          to = 0;  // done
+          break;
+        }
+        reach = (to - at) / 2;
+        to = at + reach;
+      }
+      if (to == at + 1) step_to(sample(row, u_of(to)));
+    }
   };
 
   // The cell seen at every pixel corner: a pixel whose four corners and
@@ -326,55 +485,145 @@ void SyntheticScene::render(const Pose& pose, const PinholeIntrinsics& k, cv::Ma
   // zeroed, and its pages faulted in, at every frame).
   // (A reference: the rows' workers name the caller's buffer, not their own.)
   thread_local std::vector<uint64_t> corner_buffer;
+  thread_local std::vector<uint8_t> corner_grey_buffer;
   std::vector<uint64_t>& corner_cells = corner_buffer;
+  std::vector<uint8_t>& corner_greys = corner_grey_buffer;  // their levels
+  thread_local std::vector<std::vector<Run>> corner_run_buffer;
+  std::vector<std::vector<Run>>& corner_runs = corner_run_buffer;  // each corner row's
   corner_cells.resize(stride * (static_cast<size_t>(k.height) + 1));
+  corner_greys.resize(corner_cells.size());
+  corner_runs.resize(static_cast<size_t>(k.height) + 1);
   cv::parallel_for_(cv::Range(0, k.height + 1), [&](const cv::Range& rows) {
     Row row;
     for (int y = rows.start; y < rows.end; ++y) {
-      const double v = y - 0.5;
-      setup(v, row);
-      size_t hint = 0;
-      for (int x = 0; x <= k.width; ++x)
-        corner_cells[static_cast<size_t>(y) * stride + x] = sample(row, x - 0.5, v, hint).key;
+      setup(y - 0.5, row);
+      std::vector<Run>& runs = corner_runs[static_cast<size_t>(y)];
+      find_runs(row, k.width + 1, 1.0, -0.5, runs);
+      const size_t first = static_cast<size_t>(y) * stride;
+      for (size_t r = 0; r < runs.size(); ++r) {
+        const int end = r + 1 < runs.size() ? runs[r + 1].start : k.width + 1;
+        std::fill(&corner_cells[first + runs[r].start], &corner_cells[first] + end, runs[r].key);
+        std::fill(&corner_greys[first + runs[r].start], &corner_greys[first] + end, runs[r].grey);
+      }
     }
   });
   // Rows are independent: parallel, and the result does not depend on the split.
   cv::parallel_for_(cv::Range(0, k.height), [&](const cv::Range& rows) {
     Row centre_row;
     Row sub_rows[n];
+    std::vector<Run> centre_runs;
+    std::vector<uint64_t> centre_keys(static_cast<size_t>(k.width));
+    std::vector<uint8_t> centre_greys(static_cast<size_t>(k.width));
     for (int y = rows.start; y < rows.end; ++y) {
       auto* g = grey.ptr<uint8_t>(y);
       auto* z = depth.ptr<uint16_t>(y);
       const uint64_t* above = &corner_cells[static_cast<size_t>(y) * stride];
       const uint64_t* below = above + stride;
       setup(y, centre_row);
-      bool subs_ready = false;
-      size_t hint = 0, sub_hint[n] = {};
-      LevelCache centre_cache, sub_cache[n];
-      for (int x = 0; x < k.width; ++x) {
-        const Sample c = sample(centre_row, x, y, hint);
-        const bool uniform = above[x] == above[x + 1] && above[x] == below[x] &&
-                             above[x] == below[x + 1] && c.key == above[x];
-        if (uniform) {
-          g[x] = grey_of(c, centre_cache);
+      find_runs(centre_row, k.width, 1.0, 0.0, centre_runs);
+      for (size_t r = 0; r < centre_runs.size(); ++r) {
+        const Run& run = centre_runs[r];
+        const int end = r + 1 < centre_runs.size() ? centre_runs[r + 1].start : k.width;
+        std::fill(&centre_keys[static_cast<size_t>(run.start)], centre_keys.data() + end, run.key);
+        std::fill(&centre_greys[static_cast<size_t>(run.start)], centre_greys.data() + end,
+                  run.grey);
+        if (run.face < 0) {
+          std::fill(z + run.start, z + end, uint16_t{0});
+        } else if (run.rf < 0) {
+          z[run.start] = depth_units(run.t * kDepthScale);
         } else {
-          if (!subs_ready) {
-            for (int sy = 0; sy < n; ++sy) setup(y - 0.5 + (sy + 0.5) / n, sub_rows[sy]);
-            subs_ready = true;
+          // The centre ray is R (u, v, 1): its camera-frame z is t itself.
+          // depth_units() without its branch for negatives (it vectorises),
+          // redone with it if the run has one.
+          const RowFace& rf = centre_row.faces[static_cast<size_t>(run.rf)];
+          const double c = rf.c, Aa = rf.Aa, Ba = rf.Ba;
+          bool all_nonnegative = true;
+          for (int x = run.start; x < end; ++x) {
+            const double units = c / (Aa + x * Ba) * kDepthScale;
+            all_nonnegative &= units >= 0.0;
+            z[x] = depth_units_of_nonnegative(units);
           }
-          int sum = 0;
-          for (int sy = 0; sy < n; ++sy) {
-            const double sv = y - 0.5 + (sy + 0.5) / n;
-            for (int sx = 0; sx < n; ++sx) {
-              // Sample centres spread evenly over the pixel's square.
-              const Sample sub = sample(sub_rows[sy], x - 0.5 + (sx + 0.5) / n, sv, sub_hint[sy]);
-              sum += grey_of(sub, sub_cache[sy]);
-            }
-          }
-          g[x] = static_cast<uint8_t>((sum + n * n / 2) / (n * n));
+          if (!all_nonnegative)
+            for (int x = run.start; x < end; ++x)
+              z[x] = depth_units(c / (Aa + x * Ba) * kDepthScale);
         }
-        z[x] = c.face < 0 ? 0 : depth_units(c.t * kDepthScale);
       }
+      bool subs_ready = false;
+      const uint8_t* above_grey = &corner_greys[static_cast<size_t>(y) * stride];
+      const uint8_t* below_grey = above_grey + stride;
+      // A pixel off its cell's interior: 4 x 4 samples.
+      auto edge_pixel = [&](int x) {
+        const uint64_t key = centre_keys[static_cast<size_t>(x)];
+        if (!subs_ready) {
+          for (int sy = 0; sy < n; ++sy) setup(y - 0.5 + (sy + 0.5) / n, sub_rows[sy]);
+          subs_ready = true;
+        }
+        // The grey level a sample sees: nearly always the level of a cell
+        // one of the pixel's corners or its centre sees (the level's hash is
+        // not free).
+        const uint64_t seen_keys[5] = {key, above[x], above[x + 1], below[x], below[x + 1]};
+        const uint8_t seen_greys[5] = {centre_greys[static_cast<size_t>(x)], above_grey[x],
+                                       above_grey[x + 1], below_grey[x], below_grey[x + 1]};
+        auto grey_seen = [&](uint64_t cell, int face, int64_t i, int64_t j) -> int {
+          for (int c = 0; c < 5; ++c)
+            if (cell == seen_keys[c]) return seen_greys[c];
+          return face < 0 ? 0 : level(face, i, j);
+        };
+        // Sample centres spread evenly over the pixel's square.
+        int sum = 0;
+        for (int sy = 0; sy < n; ++sy) {
+          const Row& row = sub_rows[sy];
+          double u[n];
+          for (int sx = 0; sx < n; ++sx) u[sx] = x - 0.5 + (sx + 0.5) / n;
+          const int r = every_sample ? -1 : one_face(row, u[0], u[n - 1]);
+          if (r < 0) {
+            for (int sx = 0; sx < n; ++sx) {
+              const Sample smp = sample(row, u[sx]);
+              sum += grey_seen(smp.key, smp.face, smp.i, smp.j);
+            }
+            continue;
+          }
+          // One face takes the sub-row's n samples: its plane intersections
+          // side by side (they vectorise), as sample() computes each.
+          const RowFace& rf = row.faces[static_cast<size_t>(r)];
+          double gi[n], gj[n];
+          for (int sx = 0; sx < n; ++sx) {
+            const double t = rf.c / (rf.Aa + u[sx] * rf.Ba);
+            gi[sx] = (rf.ou + t * (rf.Au + u[sx] * rf.Bu) - rf.umin) * rf.inv_cell;
+            gj[sx] = (rf.ov + t * (rf.Av + u[sx] * rf.Bv) - rf.vmin) * rf.inv_cell;
+          }
+          for (int sx = 0; sx < n; ++sx) {
+            const int64_t i = floor_int(gi[sx]), j = floor_int(gj[sx]);
+            const uint64_t cell = (static_cast<uint64_t>(rf.face) << 48) ^
+                                  (static_cast<uint64_t>(i & 0xFFFFFF) << 24) ^
+                                  static_cast<uint64_t>(j & 0xFFFFFF);
+            sum += grey_seen(cell, rf.face, i, j);
+          }
+        }
+        g[x] = static_cast<uint8_t>((sum + n * n / 2) / (n * n));
+      };
+      // The pixels whose four corners and centre see one cell: where a run
+      // of equal cells of the corner row above (pixels start .. end - 2: both
+      // corners in it), one of the corner row below and one of the centre row
+      // overlap with the same cell. The rest are edge pixels.
+      KeyRuns up(corner_runs[static_cast<size_t>(y)], k.width + 1);
+      KeyRuns down(corner_runs[static_cast<size_t>(y) + 1], k.width + 1);
+      KeyRuns centre(centre_runs, k.width);
+      int x = 0;  // the first pixel not drawn
+      while (!up.done() && !down.done() && !centre.done()) {
+        const int up_end = up.end - 1, down_end = down.end - 1, centre_end = centre.end;
+        const int lo = std::max({up.start, down.start, centre.start});
+        const int hi = std::min({up_end, down_end, centre_end});
+        if (lo < hi && up.key == down.key && up.key == centre.key) {
+          for (; x < lo; ++x) edge_pixel(x);
+          std::memset(g + lo, centre.grey, static_cast<size_t>(hi - lo));
+          x = hi;
+        }
+        if (up_end == hi) up.advance();
+        if (down_end == hi) down.advance();
+        if (centre_end == hi) centre.advance();
+      }
+      for (; x < k.width; ++x) edge_pixel(x);
     }
   });
 }

@@ -7,9 +7,11 @@
 // texture cell takes its grey level, a pixel on a cell or face edge averages
 // 4 x 4 samples (box filter); depth is the camera-frame z where the pixel
 // centre's ray hits. render() finds each sample's face from the intervals of
-// its row that each face covers and intersects only that face's plane;
-// render_reference() casts every ray against every face (the test compares
-// them: identical on 18 M pixels of 48 frames at three sizes).
+// its row that each face covers and intersects only that face's plane, and
+// evaluates a row's samples only around its cells' edges (the runs between
+// are proved, not guessed); render_with() can evaluate every sample and
+// render_reference() casts every ray against every face (the tests compare
+// all three).
 #pragma once
 
 #include <algorithm>
@@ -40,7 +42,16 @@ class SyntheticScene {
   // Row by row: each face a row of samples sees covers one interval of it,
   // found from the face's bounds as linear inequalities in the column, so a
   // sample costs one face's plane intersection instead of a ray cast.
+  // Along a row a cell is a run of samples: render() evaluates about two
+  // samples at each cell edge and proves the rest of the run from them.
   void render(const Pose& pose, const PinholeIntrinsics& k, cv::Mat& grey, cv::Mat& depth) const;
+  // How render_with() finds a row's runs: as render() does; skipping as far
+  // as it may and halving until a skip is proved, without the guess of where
+  // a cell ends (the proof on its own); or evaluating every sample. All
+  // three draw the same image, bit for bit (what the tests check).
+  enum class Sampling { kRuns, kRunsUnguided, kEverySample };
+  void render_with(Sampling sampling, const Pose& pose, const PinholeIntrinsics& k, cv::Mat& grey,
+                   cv::Mat& depth) const;
   // The same image by casting every sample's ray against every face: the
   // reference render() is tested against (and the renderer before it).
   void render_reference(const Pose& pose, const PinholeIntrinsics& k, cv::Mat& grey,
@@ -71,9 +82,13 @@ class SyntheticScene {
   // libm call (exact for units >= 0: units - trunc(units) is exact).
   static uint16_t depth_units(double units) {
     if (!(units >= 0.0)) return static_cast<uint16_t>(std::min(65535.0, std::round(units)));
+    return depth_units_of_nonnegative(units);
+  }
+  // depth_units() for units >= 0 (branch-free: a loop of them vectorises).
+  static uint16_t depth_units_of_nonnegative(double units) {
     const double clamped = std::min(units, 65535.0);
-    const auto whole = static_cast<uint32_t>(clamped);
-    return static_cast<uint16_t>(whole + (clamped - whole >= 0.5 ? 1u : 0u));
+    const auto whole = static_cast<int32_t>(clamped);
+    return static_cast<uint16_t>(whole + (clamped - whole >= 0.5 ? 1 : 0));
   }
 
  private:

@@ -479,54 +479,44 @@ void SyntheticScene::render_with(Sampling sampling, const Pose& pose, const Pinh
   // centre see the same cell of the same face lies inside it (cells are
   // convex planar patches) and takes its grey level; the others average
   // 4 x 4 samples.
-  const size_t stride = static_cast<size_t>(k.width) + 1;
-  // Every entry is written before it is read: the buffer is the calling
-  // thread's, reused frame after frame (a fresh 2.5 MB vector at VGA was
-  // zeroed, and its pages faulted in, at every frame).
-  // (A reference: the rows' workers name the caller's buffer, not their own.)
-  thread_local std::vector<uint64_t> corner_buffer;
-  thread_local std::vector<uint8_t> corner_grey_buffer;
-  std::vector<uint64_t>& corner_cells = corner_buffer;
-  std::vector<uint8_t>& corner_greys = corner_grey_buffer;  // their levels
+  // Each corner row's runs, in a buffer the calling thread reuses frame after
+  // frame (a reference: the rows' workers name the caller's, not their own).
   thread_local std::vector<std::vector<Run>> corner_run_buffer;
-  std::vector<std::vector<Run>>& corner_runs = corner_run_buffer;  // each corner row's
-  corner_cells.resize(stride * (static_cast<size_t>(k.height) + 1));
-  corner_greys.resize(corner_cells.size());
+  std::vector<std::vector<Run>>& corner_runs = corner_run_buffer;
   corner_runs.resize(static_cast<size_t>(k.height) + 1);
   cv::parallel_for_(cv::Range(0, k.height + 1), [&](const cv::Range& rows) {
     Row row;
     for (int y = rows.start; y < rows.end; ++y) {
       setup(y - 0.5, row);
-      std::vector<Run>& runs = corner_runs[static_cast<size_t>(y)];
-      find_runs(row, k.width + 1, 1.0, -0.5, runs);
-      const size_t first = static_cast<size_t>(y) * stride;
-      for (size_t r = 0; r < runs.size(); ++r) {
-        const int end = r + 1 < runs.size() ? runs[r + 1].start : k.width + 1;
-        std::fill(&corner_cells[first + runs[r].start], &corner_cells[first] + end, runs[r].key);
-        std::fill(&corner_greys[first + runs[r].start], &corner_greys[first] + end, runs[r].grey);
-      }
+      find_runs(row, k.width + 1, 1.0, -0.5, corner_runs[static_cast<size_t>(y)]);
     }
   });
+  // A row's cells and levels, sample by sample, from its runs.
+  auto expand = [](const std::vector<Run>& runs, int count, uint64_t* keys, uint8_t* greys) {
+    for (size_t r = 0; r < runs.size(); ++r) {
+      const int end = r + 1 < runs.size() ? runs[r + 1].start : count;
+      std::fill(keys + runs[r].start, keys + end, runs[r].key);
+      std::fill(greys + runs[r].start, greys + end, runs[r].grey);
+    }
+  };
   // Rows are independent: parallel, and the result does not depend on the split.
   cv::parallel_for_(cv::Range(0, k.height), [&](const cv::Range& rows) {
     Row centre_row;
     Row sub_rows[n];
     std::vector<Run> centre_runs;
-    std::vector<uint64_t> centre_keys(static_cast<size_t>(k.width));
-    std::vector<uint8_t> centre_greys(static_cast<size_t>(k.width));
+    const size_t width = static_cast<size_t>(k.width);
+    std::vector<uint64_t> centre_keys(width), above(width + 1), below(width + 1);
+    std::vector<uint8_t> centre_greys(width), above_grey(width + 1), below_grey(width + 1);
     for (int y = rows.start; y < rows.end; ++y) {
       auto* g = grey.ptr<uint8_t>(y);
       auto* z = depth.ptr<uint16_t>(y);
-      const uint64_t* above = &corner_cells[static_cast<size_t>(y) * stride];
-      const uint64_t* below = above + stride;
       setup(y, centre_row);
       find_runs(centre_row, k.width, 1.0, 0.0, centre_runs);
+      expand(centre_runs, k.width, centre_keys.data(), centre_greys.data());
+      bool corners_ready = false;  // above and below: the corner rows', for edge pixels
       for (size_t r = 0; r < centre_runs.size(); ++r) {
         const Run& run = centre_runs[r];
         const int end = r + 1 < centre_runs.size() ? centre_runs[r + 1].start : k.width;
-        std::fill(&centre_keys[static_cast<size_t>(run.start)], centre_keys.data() + end, run.key);
-        std::fill(&centre_greys[static_cast<size_t>(run.start)], centre_greys.data() + end,
-                  run.grey);
         if (run.face < 0) {
           std::fill(z + run.start, z + end, uint16_t{0});
         } else if (run.rf < 0) {
@@ -549,11 +539,15 @@ void SyntheticScene::render_with(Sampling sampling, const Pose& pose, const Pinh
         }
       }
       bool subs_ready = false;
-      const uint8_t* above_grey = &corner_greys[static_cast<size_t>(y) * stride];
-      const uint8_t* below_grey = above_grey + stride;
       // A pixel off its cell's interior: 4 x 4 samples.
       auto edge_pixel = [&](int x) {
         const uint64_t key = centre_keys[static_cast<size_t>(x)];
+        if (!corners_ready) {
+          expand(corner_runs[static_cast<size_t>(y)], k.width + 1, above.data(), above_grey.data());
+          expand(corner_runs[static_cast<size_t>(y) + 1], k.width + 1, below.data(),
+                 below_grey.data());
+          corners_ready = true;
+        }
         if (!subs_ready) {
           for (int sy = 0; sy < n; ++sy) setup(y - 0.5 + (sy + 0.5) / n, sub_rows[sy]);
           subs_ready = true;
@@ -561,9 +555,10 @@ void SyntheticScene::render_with(Sampling sampling, const Pose& pose, const Pinh
         // The grey level a sample sees: nearly always the level of a cell
         // one of the pixel's corners or its centre sees (the level's hash is
         // not free).
-        const uint64_t seen_keys[5] = {key, above[x], above[x + 1], below[x], below[x + 1]};
-        const uint8_t seen_greys[5] = {centre_greys[static_cast<size_t>(x)], above_grey[x],
-                                       above_grey[x + 1], below_grey[x], below_grey[x + 1]};
+        const size_t at = static_cast<size_t>(x);
+        const uint64_t seen_keys[5] = {key, above[at], above[at + 1], below[at], below[at + 1]};
+        const uint8_t seen_greys[5] = {centre_greys[at], above_grey[at], above_grey[at + 1],
+                                       below_grey[at], below_grey[at + 1]};
         auto grey_seen = [&](uint64_t cell, int face, int64_t i, int64_t j) -> int {
           for (int c = 0; c < 5; ++c)
             if (cell == seen_keys[c]) return seen_greys[c];

@@ -56,6 +56,28 @@ TEST(Cpu, HelloPrintsOnTheUartAndItsExitEndsTheRun) {
               1e-9);
 }
 
+TEST(Cpu, TheExitWriteStopsTheIssAtOnceWhateverTheQuantum) {
+  // compute's instruction count depends on nothing timed: the same for any
+  // quantum, as long as the ISS stops at the exit write rather than running
+  // on to the quantum's end (the firmware spins after it).
+  uint64_t counts[3] = {};
+  const char* quanta[3] = {"100", "10000", "1000000"};
+  for (int i = 0; i < 3; ++i) {
+    const std::string dir = test::fresh_directory(std::string("cpu-exit-") + quanta[i]);
+    const auto r = test::run_process({SLAMVP_BINARY, "run", kScenarios + "cpu_compute.yaml",
+                                      "--set", "software.compute.rounds=2000", "--set",
+                                      std::string("platform.cpu.quantum_instructions=") + quanta[i],
+                                      "--out", dir + "/run", "-q"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const json m = json::parse(test::read_file(dir + "/run/metrics.json"));
+    ASSERT_EQ(m["end_reason"], "firmware_exit");
+    counts[i] = m["cpu"]["instructions"].get<uint64_t>();
+  }
+  EXPECT_GT(counts[0], 2000u * 5);
+  EXPECT_EQ(counts[1], counts[0]);
+  EXPECT_EQ(counts[2], counts[0]);
+}
+
 TEST(Cpu, AnUnmappedReadFailsTheRunNamingPcAddressAndInstruction) {
   const std::string dir = test::fresh_directory("cpu-fault");
   const auto r = test::run_process(

@@ -69,6 +69,12 @@ CortexA9::~CortexA9() {
 void CortexA9::halt(int exit_code) {
   halted_ = true;
   exit_code_ = exit_code;
+  refresh_block_checks();
+}
+
+void CortexA9::refresh_block_checks() {
+  block_checks_at_ =
+      irq_level_ || halted_ || resume_pc_ != kNoPc ? 0 : config_.quantum_instructions;
 }
 
 void CortexA9::map_memory() {
@@ -143,48 +149,63 @@ void CortexA9::fault(const std::string& what, uint64_t address) {
 
 void CortexA9::on_block(uc_engine* uc, uint64_t address, uint32_t size, void* user) {
   auto* self = static_cast<CortexA9*>(user);
+  if (__builtin_expect(self->quantum_instructions() >= self->block_checks_at_ ||
+                           self->requested_stop_.load(std::memory_order_relaxed) >= 0,
+                       0)) {
+    self->on_block_checks(uc, address, size);
+    return;
+  }
+  self->count_block(uc, address, size);
+}
+
+__attribute__((noinline)) void CortexA9::on_block_checks(uc_engine* uc, uint64_t address,
+                                                         uint32_t size) {
   // Stopping here keeps this block from running (it runs on resume, and is
   // counted then): decide before counting it. The IRQ line only moves while
   // SystemC runs (irq_level_ is refreshed each time the ISS yields), and
   // CPSR is read only when it is high. The rest of a block a debugger
   // stopped in was checked when the block began.
   bool resumed = false;
-  if (self->resume_pc_ != kNoPc) {  // only after a debugger's stop: no store per block
-    resumed = address == self->resume_pc_;
-    self->resume_pc_ = kNoPc;
+  if (resume_pc_ != kNoPc) {  // only after a debugger's stop: no store per block
+    resumed = address == resume_pc_;
+    resume_pc_ = kNoPc;
+    refresh_block_checks();
   }
 
-  if (self->irq_level_ && !resumed) {
+  if (irq_level_ && !resumed) {
     uint32_t cpsr = 0;
     uc_reg_read(uc, UC_ARM_REG_CPSR, &cpsr);
     if (!(cpsr & (1u << 7))) {  // an IRQ is deliverable and not masked
-      self->irq_entry_ = true;
-      self->hook_stopped_ = true;
-      self->stopped_before_ = static_cast<uint32_t>(address);
+      irq_entry_ = true;
+      hook_stopped_ = true;
+      stopped_before_ = static_cast<uint32_t>(address);
       uc_emu_stop(uc);
       return;
     }
   }
-  if (self->halted_ ||
-      (!resumed && self->quantum_instructions_ >= self->config_.quantum_instructions)) {
-    self->hook_stopped_ = true;
-    self->stopped_before_ = static_cast<uint32_t>(address);
+  if (halted_ || (!resumed && quantum_instructions() >= config_.quantum_instructions)) {
+    hook_stopped_ = true;
+    stopped_before_ = static_cast<uint32_t>(address);
     uc_emu_stop(uc);
     return;
   }
   // A debugger's stop request: after the checks above, so resuming here repeats none of them.
-  if (self->requested_stop_.load(std::memory_order_relaxed) >= 0) {
-    const int reason = self->requested_stop_.exchange(-1);
-    self->debug_reason_ = reason >= 0 ? static_cast<DebugStop>(reason) : DebugStop::Interrupt;
-    self->debug_stopped_ = true;
-    self->hook_stopped_ = true;
-    self->stopped_before_ = static_cast<uint32_t>(address);
+  if (requested_stop_.load(std::memory_order_relaxed) >= 0) {
+    const int reason = requested_stop_.exchange(-1);
+    debug_reason_ = reason >= 0 ? static_cast<DebugStop>(reason) : DebugStop::Interrupt;
+    debug_stopped_ = true;
+    hook_stopped_ = true;
+    stopped_before_ = static_cast<uint32_t>(address);
     uc_emu_stop(uc);
     return;
   }
+  count_block(uc, address, size);
+}
+
+void CortexA9::count_block(uc_engine* uc, uint64_t address, uint32_t size) {
   bool thumb = false;
-  const uint64_t count = self->block_states_.count(
-      self->ram_ + (address - self->ram_base_), address, size,
+  const uint64_t count = block_states_.count(
+      ram_ + (address - ram_base_), address, size,
       [uc] {
         uint32_t cpsr = 0;
         uc_reg_read(uc, UC_ARM_REG_CPSR, &cpsr);
@@ -192,14 +213,12 @@ void CortexA9::on_block(uc_engine* uc, uint64_t address, uint32_t size, void* us
       },
       &thumb);
   // Time is derived from the count when it is needed (MMIO, sync), not per block.
-  self->instructions_ += count;
-  self->quantum_instructions_ += count;
-  self->span_instructions_ += count;
-  self->block_address_ = static_cast<uint32_t>(address);
-  self->block_size_ = size;
-  self->block_thumb_ = thumb;
+  instructions_ += count;
+  block_address_ = static_cast<uint32_t>(address);
+  block_size_ = size;
+  block_thumb_ = thumb;
   // The block's instructions are fetched through the cache: one lookup per line.
-  if (self->cache_ && !self->replaying_) self->cache_access(address, size, false);
+  if (cache_ && !replaying_) cache_access(address, size, false);
 }
 
 void CortexA9::on_memory(uc_engine*, uc_mem_type type, uint64_t address, int size, int64_t,
@@ -258,15 +277,14 @@ bool CortexA9::line_transfer(bool write, uint64_t line) {
 
 sc_core::sc_time CortexA9::local_time() const {
   const auto cycles =
-      static_cast<uint64_t>(static_cast<double>(span_instructions_) * config_.cpi + 0.5);
+      static_cast<uint64_t>(static_cast<double>(span_instructions()) * config_.cpi + 0.5);
   return base_time_ + clock_.cycles(cycles);
 }
 
 void CortexA9::sync() {
   quantum_.set(local_time());
   quantum_.sync();
-  quantum_instructions_ = 0;
-  span_instructions_ = 0;
+  quantum_start_ = span_start_ = instructions_;
   base_time_ = sc_core::SC_ZERO_TIME;
 }
 
@@ -276,10 +294,11 @@ void CortexA9::transport(tlm::tlm_generic_payload& gp) {
 
   socket->b_transport(gp, delay);
   irq_level_ = irq.read();  // a target that waited let SystemC run
+  refresh_block_checks();
   base_time_ = delay;
-  span_instructions_ = 0;
+  span_start_ = instructions_;
   // A target that waited has brought SystemC time up to the ISS: a new quantum starts.
-  if (sc_core::sc_time_stamp() != stamp) quantum_instructions_ = 0;
+  if (sc_core::sc_time_stamp() != stamp) quantum_start_ = instructions_;
 }
 
 bool CortexA9::on_unmapped(uc_engine*, uc_mem_type type, uint64_t address, int, int64_t,
@@ -313,6 +332,7 @@ uint64_t CortexA9::mmio(bool write, uint64_t address, unsigned size, uint64_t va
   // end of interrupt) settle before the next instruction looks at it.
   wait(sc_core::SC_ZERO_TIME);
   irq_level_ = irq.read();
+  refresh_block_checks();
   if (gp.is_response_error()) {
     faulted_ = true;
     fault_ = std::string("bus error (") + gp.get_response_string() + ") on " +
@@ -357,16 +377,16 @@ void CortexA9::locate_fault(uint32_t block_start) {
   // Translated blocks do not carry hooks added later: drop the cached ones.
   uc_ctl_remove_cache(uc_, block_start & ~0xFFFull, (block_start & ~0xFFFull) + 0x2000);
   faulted_ = false;
-  const uint64_t saved_quantum = quantum_instructions_, saved_total = instructions_,
-                 saved_span = span_instructions_;
-  quantum_instructions_ = 0;  // no quantum stop during the re-run
+  const uint64_t saved_total = instructions_, saved_quantum_start = quantum_start_,
+                 saved_span_start = span_start_;
+  quantum_start_ = instructions_;  // no quantum stop during the re-run
   replaying_ = true;
   uc_emu_start(uc_, block_start, 0xFFFFFFFFull, 0, 0);
   replaying_ = false;
   uc_hook_del(uc_, code);
-  quantum_instructions_ = saved_quantum;  // the re-run is not the firmware's time
+  quantum_start_ = saved_quantum_start;  // the re-run is not the firmware's time
   instructions_ = saved_total;
-  span_instructions_ = saved_span;
+  span_start_ = saved_span_start;
   fault_pc_ = last;
   faulted_ = true;
 }
@@ -594,8 +614,6 @@ void CortexA9::debug_stop(DebugStop reason, uint32_t pc) {
   if (pc >= block_address_ && pc < end) {
     const uint64_t not_run = block_instructions(ram_ + (pc - ram_base_), end - pc, block_thumb_);
     instructions_ -= not_run;
-    quantum_instructions_ -= not_run;
-    span_instructions_ -= not_run;
   }
   debug_stopped_ = true;
   debug_reason_ = reason;
@@ -620,6 +638,7 @@ void CortexA9::serve_debug_stop(DebugStop reason, uint32_t& pc, bool in_checked_
   // Resuming inside a block whose checks ran: the block from here is not a
   // new one. A moved PC is a new start.
   resume_pc_ = in_checked_block && pc == stopped_at ? pc & ~1u : kNoPc;
+  refresh_block_checks();
   skip_breakpoint_at_ = pc & ~1u;
   update_debug_hook();
 }
@@ -636,6 +655,7 @@ void CortexA9::run() {
   while (!halted_) {
     hook_stopped_ = false;
     irq_level_ = irq.read();
+    refresh_block_checks();
     stopped_before_ = kNoPc;
     const uc_err err = uc_emu_start(uc_, pc, 0xFFFFFFFFull, 0, 0);
     pc = current_pc();
@@ -686,7 +706,7 @@ void CortexA9::run() {
       idle_ += sc_core::sc_time_stamp() - start;
       continue;
     }
-    if (quantum_instructions_ >= config_.quantum_instructions) sync();
+    if (quantum_instructions() >= config_.quantum_instructions) sync();
   }
   sync();
   sc_core::sc_stop();

@@ -122,6 +122,11 @@ class CortexA9 : public sc_core::sc_module {
   uint64_t mmio(bool write, uint64_t address, unsigned size, uint64_t value);
 
   static void on_block(uc_engine* uc, uint64_t address, uint32_t size, void* self);
+  // on_block()'s rare cases (an IRQ line up, a debugger's resume or stop, the
+  // end of a quantum, a halt), out of line: the per-block path saves fewer
+  // registers.
+  void on_block_checks(uc_engine* uc, uint64_t address, uint32_t size);
+  void count_block(uc_engine* uc, uint64_t address, uint32_t size);
   static bool on_unmapped(uc_engine* uc, uc_mem_type type, uint64_t address, int size,
                           int64_t value, void* self);
   static uint64_t on_mmio_read(uc_engine* uc, uint64_t offset, unsigned size, void* self);
@@ -150,11 +155,21 @@ class CortexA9 : public sc_core::sc_module {
   uint64_t ram_base_ = 0, ram_size_ = 0;
 
   uint64_t instructions_ = 0;
-  uint64_t quantum_instructions_ = 0;  // since the last synchronisation with SystemC
-  // Local time = base_time_ + the cycles of span_instructions_; a transport
+  // One running count per block; the quantum's and the span's counts are
+  // differences from where they began (modulo 2^64, as counters would be).
+  uint64_t quantum_start_ = 0;  // instructions_ at the last synchronisation with SystemC
+  uint64_t span_start_ = 0;     // instructions_ when the local time's span began
+  uint64_t quantum_instructions() const { return instructions_ - quantum_start_; }
+  uint64_t span_instructions() const { return instructions_ - span_start_; }
+  // on_block() takes its checks once quantum_instructions() reaches this: the
+  // quantum's length, or 0 while the IRQ line is up, a halt is pending or a
+  // debugger's resume is to be recognised (refresh_block_checks() keeps it),
+  // so the per-block path compares once instead of four times.
+  uint64_t block_checks_at_ = 0;
+  void refresh_block_checks();
+  // Local time = base_time_ + the cycles of span_instructions(); a transport
   // resets the base to the delay it returns (the access's latency included).
   sc_core::sc_time base_time_;
-  uint64_t span_instructions_ = 0;
   bool halted_ = false;
   bool hook_stopped_ = false;  // the block hook ended this uc_emu_start (quantum, IRQ, halt)
   bool irq_entry_ = false;     // the block hook saw a deliverable IRQ and stopped the ISS
@@ -210,6 +225,7 @@ class CortexA9 : public sc_core::sc_module {
   bool block_thumb_ = false;
   BlockStates block_states_;  // each block's ARM/Thumb state, read from CPSR once
   bool irq_level_ = false;    // irq as SystemC left it when the ISS last yielded
+                              // (each change followed by refresh_block_checks())
 
   Tracer& tracer_;
   TraceTrack track_;

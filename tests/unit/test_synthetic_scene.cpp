@@ -185,10 +185,13 @@ TEST(SyntheticScene, RunsTheRendererSkipsAreWhatEverySampleSees) {
   for (const auto& [w, h] : {std::pair{640, 480}, std::pair{1241, 376}, std::pair{97, 61}}) {
     const vp::PinholeIntrinsics k = vp::PinholeIntrinsics::from_fov(w, h, 60);
     for (size_t i = 0; i < poses.size(); ++i) {
-      cv::Mat grey, depth, every_grey, every_depth;
-      scene.render_with(Sampling::kEverySample, poses[i], k, every_grey, every_depth);
+      cv::Mat grey, depth, every_grey, every_depth, grey_alone;
+      scene.render_with(Sampling::kEverySample, poses[i], k, every_grey, &every_depth);
+      scene.render_grey(poses[i], k, grey_alone);
+      EXPECT_EQ(cv::countNonZero(grey_alone != every_grey), 0)
+          << "grey alone " << w << "x" << h << " pose " << i;
       for (const Sampling sampling : {Sampling::kRuns, Sampling::kRunsUnguided}) {
-        scene.render_with(sampling, poses[i], k, grey, depth);
+        scene.render_with(sampling, poses[i], k, grey, &depth);
         const char* name = sampling == Sampling::kRuns ? "runs" : "unguided runs";
         EXPECT_EQ(cv::countNonZero(grey != every_grey), 0)
             << name << " " << w << "x" << h << " pose " << i;

@@ -120,7 +120,10 @@ class SyntheticSource : public ImageSource {
     SourceFrame f;
     f.stamp = start_s;
     f.pose = trajectory_.at(start_s);
-    scene_.render(*f.pose, intrinsics_, f.grey, f.depth);
+    if (provide_depth_)
+      scene_.render(*f.pose, intrinsics_, f.grey, f.depth);
+    else
+      scene_.render_grey(*f.pose, intrinsics_, f.grey);
     if (config_.source.blur_sigma > 0)
       cv::GaussianBlur(f.grey, f.grey, cv::Size(), config_.source.blur_sigma);
     if (config_.source.noise_sigma > 0) add_noise(f.grey, n);
@@ -299,7 +302,7 @@ class DatasetSource : public ImageSource {
     f.stamp = d.stamp;
     f.stamp_text = d.stamp_text;
     f.pose = d.pose;
-    if (!d.depth_file.empty()) {
+    if (provide_depth_ && !d.depth_file.empty()) {
       f.depth = imread_quietly(d.depth_file, cv::IMREAD_ANYDEPTH);
       if (f.depth.empty() || f.depth.type() != CV_16UC1)
         throw std::runtime_error(d.depth_file + ": not a 16-bit depth image");

@@ -35,6 +35,13 @@ class ImageSource {
   virtual std::optional<uint64_t> count() const = 0;
   // The camera model, when the source knows it.
   virtual std::optional<PinholeIntrinsics> intrinsics() const { return std::nullopt; }
+  // Whether frames carry depth where the source has it (the default). A run
+  // that reads none (no depth VDMA, no run.dump_depth) sets false before the
+  // first frame: no depth is rendered or decoded, and frames' depth is empty.
+  void provide_depth(bool provide) { provide_depth_ = provide; }
+
+ protected:
+  bool provide_depth_ = true;
 };
 
 // The source a scenario's camera.source names. `scenario_dir` resolves a

@@ -266,15 +266,20 @@ constexpr double kGrazing = 1e-3;
 
 void SyntheticScene::render(const Pose& pose, const PinholeIntrinsics& k, cv::Mat& grey,
                             cv::Mat& depth) const {
-  render_with(Sampling::kRuns, pose, k, grey, depth);
+  render_with(Sampling::kRuns, pose, k, grey, &depth);
+}
+
+void SyntheticScene::render_grey(const Pose& pose, const PinholeIntrinsics& k,
+                                 cv::Mat& grey) const {
+  render_with(Sampling::kRuns, pose, k, grey, nullptr);
 }
 
 void SyntheticScene::render_with(Sampling sampling, const Pose& pose, const PinholeIntrinsics& k,
-                                 cv::Mat& grey, cv::Mat& depth) const {
+                                 cv::Mat& grey, cv::Mat* depth) const {
   const bool every_sample = sampling == Sampling::kEverySample;
   const bool guided = sampling == Sampling::kRuns;
   grey.create(k.height, k.width, CV_8UC1);
-  depth.create(k.height, k.width, CV_16UC1);
+  if (depth) depth->create(k.height, k.width, CV_16UC1);
   constexpr int n = kSamplesPerAxis;
   const cv::Vec3d o = pose.t;
   const cv::Vec3d B = pose.R * cv::Vec3d(1.0 / k.fx, 0, 0);
@@ -509,12 +514,12 @@ void SyntheticScene::render_with(Sampling sampling, const Pose& pose, const Pinh
     std::vector<uint8_t> centre_greys(width), above_grey(width + 1), below_grey(width + 1);
     for (int y = rows.start; y < rows.end; ++y) {
       auto* g = grey.ptr<uint8_t>(y);
-      auto* z = depth.ptr<uint16_t>(y);
+      uint16_t* z = depth ? depth->ptr<uint16_t>(y) : nullptr;
       setup(y, centre_row);
       find_runs(centre_row, k.width, 1.0, 0.0, centre_runs);
       expand(centre_runs, k.width, centre_keys.data(), centre_greys.data());
       bool corners_ready = false;  // above and below: the corner rows', for edge pixels
-      for (size_t r = 0; r < centre_runs.size(); ++r) {
+      for (size_t r = 0; z != nullptr && r < centre_runs.size(); ++r) {
         const Run& run = centre_runs[r];
         const int end = r + 1 < centre_runs.size() ? centre_runs[r + 1].start : k.width;
         if (run.face < 0) {

@@ -45,13 +45,16 @@ class SyntheticScene {
   // Along a row a cell is a run of samples: render() evaluates about two
   // samples at each cell edge and proves the rest of the run from them.
   void render(const Pose& pose, const PinholeIntrinsics& k, cv::Mat& grey, cv::Mat& depth) const;
+  // The grey image alone (no depth computed: its division a pixel is a
+  // sixth of the rendering), bit for bit render()'s.
+  void render_grey(const Pose& pose, const PinholeIntrinsics& k, cv::Mat& grey) const;
   // How render_with() finds a row's runs: as render() does; skipping as far
   // as it may and halving until a skip is proved, without the guess of where
   // a cell ends (the proof on its own); or evaluating every sample. All
   // three draw the same image, bit for bit (what the tests check).
   enum class Sampling { kRuns, kRunsUnguided, kEverySample };
   void render_with(Sampling sampling, const Pose& pose, const PinholeIntrinsics& k, cv::Mat& grey,
-                   cv::Mat& depth) const;
+                   cv::Mat* depth) const;
   // The same image by casting every sample's ray against every face: the
   // reference render() is tested against (and the renderer before it).
   void render_reference(const Pose& pose, const PinholeIntrinsics& k, cv::Mat& grey,

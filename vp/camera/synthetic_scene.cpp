@@ -98,8 +98,7 @@ uint64_t SyntheticScene::cell_key(int face, const cv::Vec3d& p) const {
   const Face& f = faces_[static_cast<size_t>(face)];
   const auto i = static_cast<int64_t>(std::floor((p[f.u_axis] - f.u_min) / f.cell));
   const auto j = static_cast<int64_t>(std::floor((p[f.v_axis] - f.v_min) / f.cell));
-  return (static_cast<uint64_t>(face) << 48) ^ (static_cast<uint64_t>(i & 0xFFFFFF) << 24) ^
-         static_cast<uint64_t>(j & 0xFFFFFF);
+  return pack_cell(face, i, j);
 }
 
 void SyntheticScene::render_reference(const Pose& pose, const PinholeIntrinsics& k, cv::Mat& grey,
@@ -338,9 +337,7 @@ void SyntheticScene::render_with(Sampling sampling, const Pose& pose, const Pinh
       out.gj = (pv - rf.vmin) * rf.inv_cell;
       out.i = floor_int(out.gi);
       out.j = floor_int(out.gj);
-      out.key = (static_cast<uint64_t>(rf.face) << 48) ^
-                (static_cast<uint64_t>(out.i & 0xFFFFFF) << 24) ^
-                static_cast<uint64_t>(out.j & 0xFFFFFF);
+      out.key = pack_cell(rf.face, out.i, out.j);
       out.face = rf.face;
       out.rf = static_cast<int>(r);
       out.den_scale = std::abs(rf.Aa) + std::abs(u * rf.Ba);
@@ -352,11 +349,11 @@ void SyntheticScene::render_with(Sampling sampling, const Pose& pose, const Pinh
     if (face < 0) return out;
     const cv::Vec3d p = o + t * d;
     const Face& f = faces_[static_cast<size_t>(face)];
-    out.key = cell_key(face, p);
     out.t = t;
     out.face = face;
     out.i = static_cast<int64_t>(std::floor((p[f.u_axis] - f.u_min) / f.cell));
     out.j = static_cast<int64_t>(std::floor((p[f.v_axis] - f.v_min) / f.cell));
+    out.key = pack_cell(face, out.i, out.j);  // cell_key(face, p)
     return out;
   };
 
@@ -517,8 +514,8 @@ void SyntheticScene::render_with(Sampling sampling, const Pose& pose, const Pinh
       uint16_t* z = depth ? depth->ptr<uint16_t>(y) : nullptr;
       setup(y, centre_row);
       find_runs(centre_row, k.width, 1.0, 0.0, centre_runs);
-      expand(centre_runs, k.width, centre_keys.data(), centre_greys.data());
-      bool corners_ready = false;  // above and below: the corner rows', for edge pixels
+      // The three rows sample by sample, for edge pixels only.
+      bool expanded = false;
       for (size_t r = 0; z != nullptr && r < centre_runs.size(); ++r) {
         const Run& run = centre_runs[r];
         const int end = r + 1 < centre_runs.size() ? centre_runs[r + 1].start : k.width;
@@ -546,13 +543,14 @@ void SyntheticScene::render_with(Sampling sampling, const Pose& pose, const Pinh
       bool subs_ready = false;
       // A pixel off its cell's interior: 4 x 4 samples.
       auto edge_pixel = [&](int x) {
-        const uint64_t key = centre_keys[static_cast<size_t>(x)];
-        if (!corners_ready) {
+        if (!expanded) {
+          expand(centre_runs, k.width, centre_keys.data(), centre_greys.data());
           expand(corner_runs[static_cast<size_t>(y)], k.width + 1, above.data(), above_grey.data());
           expand(corner_runs[static_cast<size_t>(y) + 1], k.width + 1, below.data(),
                  below_grey.data());
-          corners_ready = true;
+          expanded = true;
         }
+        const uint64_t key = centre_keys[static_cast<size_t>(x)];
         if (!subs_ready) {
           for (int sy = 0; sy < n; ++sy) setup(y - 0.5 + (sy + 0.5) / n, sub_rows[sy]);
           subs_ready = true;
@@ -594,10 +592,7 @@ void SyntheticScene::render_with(Sampling sampling, const Pose& pose, const Pinh
           }
           for (int sx = 0; sx < n; ++sx) {
             const int64_t i = floor_int(gi[sx]), j = floor_int(gj[sx]);
-            const uint64_t cell = (static_cast<uint64_t>(rf.face) << 48) ^
-                                  (static_cast<uint64_t>(i & 0xFFFFFF) << 24) ^
-                                  static_cast<uint64_t>(j & 0xFFFFFF);
-            sum += grey_seen(cell, rf.face, i, j);
+            sum += grey_seen(pack_cell(rf.face, i, j), rf.face, i, j);
           }
         }
         g[x] = static_cast<uint8_t>((sum + n * n / 2) / (n * n));

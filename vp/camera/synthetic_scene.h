@@ -68,6 +68,11 @@ class SyntheticScene {
   uint8_t level(int face, int64_t i, int64_t j) const;
   // Which texture cell of which face a point is in (all ones: nothing hit).
   uint64_t cell_key(int face, const cv::Vec3d& world_point) const;
+  // cell_key()'s form of cell (i, j) of a face.
+  static uint64_t pack_cell(int face, int64_t i, int64_t j) {
+    return (static_cast<uint64_t>(face) << 48) ^ (static_cast<uint64_t>(i & 0xFFFFFF) << 24) ^
+           static_cast<uint64_t>(j & 0xFFFFFF);
+  }
 
   // Interior texture corners (four cells meeting, at least one cell from the
   // face's edges), with the face they lie on.

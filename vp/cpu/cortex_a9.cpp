@@ -77,6 +77,11 @@ void CortexA9::refresh_block_checks() {
       irq_level_ || halted_ || resume_pc_ != kNoPc ? 0 : config_.quantum_instructions;
 }
 
+void CortexA9::read_irq_line() {
+  irq_level_ = irq.read();
+  refresh_block_checks();
+}
+
 void CortexA9::map_memory() {
   // RAM through DMI: the DDR's storage, at its global address.
   tlm::tlm_generic_payload gp;
@@ -293,8 +298,7 @@ void CortexA9::transport(tlm::tlm_generic_payload& gp) {
   sc_core::sc_time delay = local_time();
 
   socket->b_transport(gp, delay);
-  irq_level_ = irq.read();  // a target that waited let SystemC run
-  refresh_block_checks();
+  read_irq_line();  // a target that waited let SystemC run
   base_time_ = delay;
   span_start_ = instructions_;
   // A target that waited has brought SystemC time up to the ISS: a new quantum starts.
@@ -331,8 +335,7 @@ uint64_t CortexA9::mmio(bool write, uint64_t address, unsigned size, uint64_t va
   // Let what the access changed (the GIC's IRQ line after an acknowledge or an
   // end of interrupt) settle before the next instruction looks at it.
   wait(sc_core::SC_ZERO_TIME);
-  irq_level_ = irq.read();
-  refresh_block_checks();
+  read_irq_line();
   if (gp.is_response_error()) {
     faulted_ = true;
     fault_ = std::string("bus error (") + gp.get_response_string() + ") on " +
@@ -654,8 +657,7 @@ void CortexA9::run() {
   }
   while (!halted_) {
     hook_stopped_ = false;
-    irq_level_ = irq.read();
-    refresh_block_checks();
+    read_irq_line();
     stopped_before_ = kNoPc;
     const uc_err err = uc_emu_start(uc_, pc, 0xFFFFFFFFull, 0, 0);
     pc = current_pc();

@@ -167,6 +167,7 @@ class CortexA9 : public sc_core::sc_module {
   // so the per-block path compares once instead of four times.
   uint64_t block_checks_at_ = 0;
   void refresh_block_checks();
+  void read_irq_line();  // irq_level_ from the line, and the checks' limit with it
   // Local time = base_time_ + the cycles of span_instructions(); a transport
   // resets the base to the delay it returns (the access's latency included).
   sc_core::sc_time base_time_;
@@ -225,7 +226,7 @@ class CortexA9 : public sc_core::sc_module {
   bool block_thumb_ = false;
   BlockStates block_states_;  // each block's ARM/Thumb state, read from CPSR once
   bool irq_level_ = false;    // irq as SystemC left it when the ISS last yielded
-                              // (each change followed by refresh_block_checks())
+                              // (set by read_irq_line() only)
 
   Tracer& tracer_;
   TraceTrack track_;

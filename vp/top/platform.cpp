@@ -117,8 +117,7 @@ std::unique_ptr<ImageSource> image_source(const Scenario& s) {
     auto source = make_image_source(s.camera, std::filesystem::path(s.file).parent_path().string(),
                                     s.run.seed);
     // Depth only where something reads it: the depth VDMA's stream or depth/.
-    const config::ComponentConfig* depth_vdma = s.devices.find("depth_vdma");
-    source->provide_depth(s.run.dump_depth || (depth_vdma && depth_vdma->enabled()));
+    source->provide_depth(s.run.dump_depth || s.devices.enabled("depth_vdma"));
     return source;
   } catch (const std::exception& e) {
     const std::string key =

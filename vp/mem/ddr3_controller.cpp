@@ -216,6 +216,12 @@ void Ddr3Controller::arbiter_thread() {
   }
 }
 
+bool Ddr3Controller::any_port_queued() const {
+  for (const auto& port : ports_)
+    if (!port->queue.empty()) return true;
+  return false;
+}
+
 // --- scheduling ----------------------------------------------------------------------------
 
 unsigned Ddr3Controller::qos_of(const Request& r) {
@@ -384,7 +390,8 @@ void Ddr3Controller::release_thread() {
     while (releases_.get_next_transaction()) {
       --in_banks_;
       set_queue_level();
-      space_freed_.notify(sc_core::SC_ZERO_TIME);
+      // Only a port arbiter with requests to move has a use for the space.
+      if (any_port_queued()) space_freed_.notify(sc_core::SC_ZERO_TIME);
     }
   }
 }

@@ -27,9 +27,16 @@ unsigned data_beats(uint64_t address, unsigned bytes, unsigned bus_bytes) {
 
 std::vector<BurstPiece> split_incr_burst(uint64_t address, unsigned bytes, unsigned beat_bytes,
                                          unsigned max_beats) {
+  std::vector<BurstPiece> pieces;
+  split_incr_burst(address, bytes, beat_bytes, max_beats, pieces);
+  return pieces;
+}
+
+void split_incr_burst(uint64_t address, unsigned bytes, unsigned beat_bytes, unsigned max_beats,
+                      std::vector<BurstPiece>& pieces) {
   // Counted in bytes left, not up to an end address, so that a burst at the
   // top of the 64-bit space cannot wrap into an endless loop.
-  std::vector<BurstPiece> pieces;
+  pieces.clear();
   uint64_t at = address;
   uint64_t left = bytes;
   while (left > 0) {
@@ -41,7 +48,6 @@ std::vector<BurstPiece> split_incr_burst(uint64_t address, unsigned bytes, unsig
     at += piece;
     left -= piece;
   }
-  return pieces;
 }
 
 }  // namespace vp

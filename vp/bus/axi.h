@@ -50,6 +50,10 @@ struct BurstPiece {
 // address order and cover the access exactly.
 std::vector<BurstPiece> split_incr_burst(uint64_t address, unsigned bytes, unsigned beat_bytes,
                                          unsigned max_beats);
+// The same into `pieces` (cleared first): a caller's reused vector, no
+// allocation per transaction.
+void split_incr_burst(uint64_t address, unsigned bytes, unsigned beat_bytes, unsigned max_beats,
+                      std::vector<BurstPiece>& pieces);
 
 // Data beats an access of `bytes` at `address` needs on a bus of
 // `bus_bytes`: an unaligned start costs a partial first beat.

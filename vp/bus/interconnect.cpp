@@ -285,8 +285,9 @@ void Interconnect::accept(Transaction* t) {
   }
 
   const AxiExtension axi = axi_attributes(gp, port.bytes);
-  const auto pieces = split_incr_burst(gp.get_address(), length, port.bytes,
-                                       static_cast<unsigned>(bus_.max_burst_beats));
+  std::vector<BurstPiece>& pieces = split_scratch_;
+  split_incr_burst(gp.get_address(), length, port.bytes,
+                   static_cast<unsigned>(bus_.max_burst_beats), pieces);
   t->pieces_left = static_cast<unsigned>(pieces.size());
   uint64_t beat = accepted;
   for (const BurstPiece& bp : pieces) {

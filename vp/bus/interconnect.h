@@ -143,6 +143,7 @@ class Interconnect : public sc_core::sc_module, public tlm::tlm_mm_interface {
   std::vector<std::unique_ptr<Channel>> channels_;  // 2 * DDR port + (0 read, 1 write)
   std::vector<int> port_of_binding_;
   uint64_t next_sequence_ = 0;
+  std::vector<BurstPiece> split_scratch_;  // accept()'s pieces, reused
 
   // In flight: records reused from pools, found by payload without a tree.
   InFlightMap<tlm::tlm_generic_payload, Transaction> arriving_;

@@ -47,10 +47,15 @@ uint64_t ClockDomain::edge_at_or_after(const sc_core::sc_time& t) const {
   const uint64_t ps = to_ps(t);
   if (ps <= origin_ps_) return 0;
   const uint64_t rel = ps - origin_ps_;
-  // Estimate (within a cycle or two), then correct exactly with edge_ps().
+  // Estimate (within a cycle or two), then correct exactly. Edge n is at or
+  // after rel when edge_ps(n) = floor((n 10^12 + floor(hz / 2)) / hz) >= rel,
+  // that is n 10^12 + floor(hz / 2) >= rel hz: two products, no division.
+  const u128 target = static_cast<u128>(rel) * hz_;
+  const uint64_t half = hz_ / 2;
+  auto reached = [&](uint64_t e) { return static_cast<u128>(e) * kPsPerSecond + half >= target; };
   uint64_t n = static_cast<uint64_t>(static_cast<double>(rel) * cycles_per_ps_);
-  while (n > 0 && edge_ps(n - 1) >= rel) --n;
-  while (edge_ps(n) < rel) ++n;
+  while (n > 0 && reached(n - 1)) --n;
+  while (!reached(n)) ++n;
   return n;
 }
 

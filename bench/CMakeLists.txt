@@ -4,6 +4,11 @@ target_link_libraries(slamvp_bench PRIVATE slamvp_core benchmark::benchmark slam
 target_compile_definitions(slamvp_bench PRIVATE SLAMVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(slamvp_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
+# The floor under any model of SystemC processes: one activation's cost.
+add_executable(slamvp_bench_kernel bench_kernel.cpp bench_main.cpp)
+target_link_libraries(slamvp_bench_kernel PRIVATE slamvp_core benchmark::benchmark slamvp_warnings)
+set_target_properties(slamvp_bench_kernel PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
 add_executable(slamvp_bench_iss bench_iss.cpp bench_main.cpp)
 target_link_libraries(slamvp_bench_iss PRIVATE slamvp_core benchmark::benchmark slamvp_warnings)
 target_compile_definitions(slamvp_bench_iss PRIVATE SLAMVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -9,7 +9,9 @@
 
 namespace {
 
-template <bool kReference>
+enum class Render { kGreyAndDepth, kGrey, kReference };
+
+template <Render kRender>
 void render_frames(benchmark::State& state, const char* trajectory) {
   const vp::SyntheticScene scene("room_box", 1);
   const vp::Trajectory path(trajectory, 0.3, 1);
@@ -18,8 +20,10 @@ void render_frames(benchmark::State& state, const char* trajectory) {
   int frame = 0;
   for (auto _ : state) {
     const vp::Pose pose = path.at(frame++ / 30.0);
-    if constexpr (kReference)
+    if constexpr (kRender == Render::kReference)
       scene.render_reference(pose, k, grey, depth);
+    else if constexpr (kRender == Render::kGrey)
+      scene.render_grey(pose, k, grey);
     else
       scene.render(pose, k, grey, depth);
     benchmark::DoNotOptimize(grey.data);
@@ -28,16 +32,21 @@ void render_frames(benchmark::State& state, const char* trajectory) {
 }
 
 void BM_Render(benchmark::State& state) {
-  render_frames<false>(state, "rotation");
+  render_frames<Render::kGreyAndDepth>(state, "rotation");
 }
 void BM_RenderCircle(benchmark::State& state) {
-  render_frames<false>(state, "circle");
+  render_frames<Render::kGreyAndDepth>(state, "circle");
+}
+// Grey alone, as a camera renders when nothing reads depth.
+void BM_RenderGrey(benchmark::State& state) {
+  render_frames<Render::kGrey>(state, "rotation");
 }
 void BM_RenderReference(benchmark::State& state) {
-  render_frames<true>(state, "rotation");
+  render_frames<Render::kReference>(state, "rotation");
 }
 BENCHMARK(BM_Render)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderCircle)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderGrey)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderReference)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -252,6 +252,20 @@ struct KeyRuns {
   size_t at_ = 0, next_ = 0;
 };
 
+// The run of a row's runs that holds sample x, for x that never decrease.
+class RunCursor {
+ public:
+  explicit RunCursor(const std::vector<Run>& runs) : runs_(runs) {}
+  const Run& at(int x) {
+    while (at_ + 1 < runs_.size() && runs_[at_ + 1].start <= x) ++at_;
+    return runs_[at_];
+  }
+
+ private:
+  const std::vector<Run>& runs_;
+  size_t at_ = 0;
+};
+
 // Cell-coordinate margin that proves a run: if a face's cell coordinates at
 // two samples both lie at least this far inside one cell, every sample
 // between them lies in that cell, because along a row a coordinate is a
@@ -493,29 +507,17 @@ void SyntheticScene::render_with(Sampling sampling, const Pose& pose, const Pinh
       find_runs(row, k.width + 1, 1.0, -0.5, corner_runs[static_cast<size_t>(y)]);
     }
   });
-  // A row's cells and levels, sample by sample, from its runs.
-  auto expand = [](const std::vector<Run>& runs, int count, uint64_t* keys, uint8_t* greys) {
-    for (size_t r = 0; r < runs.size(); ++r) {
-      const int end = r + 1 < runs.size() ? runs[r + 1].start : count;
-      std::fill(keys + runs[r].start, keys + end, runs[r].key);
-      std::fill(greys + runs[r].start, greys + end, runs[r].grey);
-    }
-  };
   // Rows are independent: parallel, and the result does not depend on the split.
   cv::parallel_for_(cv::Range(0, k.height), [&](const cv::Range& rows) {
     Row centre_row;
     Row sub_rows[n];
     std::vector<Run> centre_runs;
-    const size_t width = static_cast<size_t>(k.width);
-    std::vector<uint64_t> centre_keys(width), above(width + 1), below(width + 1);
-    std::vector<uint8_t> centre_greys(width), above_grey(width + 1), below_grey(width + 1);
     for (int y = rows.start; y < rows.end; ++y) {
       auto* g = grey.ptr<uint8_t>(y);
       uint16_t* z = depth ? depth->ptr<uint16_t>(y) : nullptr;
       setup(y, centre_row);
       find_runs(centre_row, k.width, 1.0, 0.0, centre_runs);
       // The three rows sample by sample, for edge pixels only.
-      bool expanded = false;
       for (size_t r = 0; z != nullptr && r < centre_runs.size(); ++r) {
         const Run& run = centre_runs[r];
         const int end = r + 1 < centre_runs.size() ? centre_runs[r + 1].start : k.width;
@@ -541,16 +543,18 @@ void SyntheticScene::render_with(Sampling sampling, const Pose& pose, const Pinh
         }
       }
       bool subs_ready = false;
+      // The run holding each sample an edge pixel needs: edge pixels come in
+      // increasing x, so each row's cursor only moves forward.
+      RunCursor centre_at(centre_runs), above_at(corner_runs[static_cast<size_t>(y)]),
+          below_at(corner_runs[static_cast<size_t>(y) + 1]);
       // A pixel off its cell's interior: 4 x 4 samples.
       auto edge_pixel = [&](int x) {
-        if (!expanded) {
-          expand(centre_runs, k.width, centre_keys.data(), centre_greys.data());
-          expand(corner_runs[static_cast<size_t>(y)], k.width + 1, above.data(), above_grey.data());
-          expand(corner_runs[static_cast<size_t>(y) + 1], k.width + 1, below.data(),
-                 below_grey.data());
-          expanded = true;
-        }
-        const uint64_t key = centre_keys[static_cast<size_t>(x)];
+        const Run& centre_run = centre_at.at(x);
+        const Run& above_left = above_at.at(x);
+        const Run& above_right = above_at.at(x + 1);
+        const Run& below_left = below_at.at(x);
+        const Run& below_right = below_at.at(x + 1);
+        const uint64_t key = centre_run.key;
         if (!subs_ready) {
           for (int sy = 0; sy < n; ++sy) setup(y - 0.5 + (sy + 0.5) / n, sub_rows[sy]);
           subs_ready = true;
@@ -558,10 +562,10 @@ void SyntheticScene::render_with(Sampling sampling, const Pose& pose, const Pinh
         // The grey level a sample sees: nearly always the level of a cell
         // one of the pixel's corners or its centre sees (the level's hash is
         // not free).
-        const size_t at = static_cast<size_t>(x);
-        const uint64_t seen_keys[5] = {key, above[at], above[at + 1], below[at], below[at + 1]};
-        const uint8_t seen_greys[5] = {centre_greys[at], above_grey[at], above_grey[at + 1],
-                                       below_grey[at], below_grey[at + 1]};
+        const uint64_t seen_keys[5] = {key, above_left.key, above_right.key, below_left.key,
+                                       below_right.key};
+        const uint8_t seen_greys[5] = {centre_run.grey, above_left.grey, above_right.grey,
+                                       below_left.grey, below_right.grey};
         auto grey_seen = [&](uint64_t cell, int face, int64_t i, int64_t j) -> int {
           for (int c = 0; c < 5; ++c)
             if (cell == seen_keys[c]) return seen_greys[c];

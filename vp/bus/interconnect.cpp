@@ -414,20 +414,20 @@ void Interconnect::channel_thread(size_t index) {
 tlm::tlm_sync_enum Interconnect::nb_transport_bw(int socket, tlm::tlm_generic_payload& gp,
                                                  tlm::tlm_phase& phase, sc_core::sc_time& delay) {
   Channel& c = *channels_[static_cast<size_t>(socket)];
-  // The arbiter is woken for the next burst only: with none waiting, the
-  // next arrival wakes it.
-  if (phase == tlm::END_REQ) {
+  // The DDR port takes the next burst: the arbiter is woken only if one
+  // waits (with none, the next arrival wakes it).
+  auto request_ended = [&c, &delay] {
     c.busy = false;
     c.in_request = nullptr;
     if (!c.pending.empty()) c.wake.notify(delay);
+  };
+  if (phase == tlm::END_REQ) {
+    request_ended();
     return tlm::TLM_ACCEPTED;
   }
   if (phase == tlm::BEGIN_RESP) {
-    if (c.busy && c.in_request == &gp) {  // BEGIN_RESP implies END_REQ, for this request only
-      c.busy = false;
-      c.in_request = nullptr;
-      if (!c.pending.empty()) c.wake.notify(delay);
-    }
+    // BEGIN_RESP implies END_REQ, for this request only.
+    if (c.busy && c.in_request == &gp) request_ended();
     piece_done(pieces_.at(&gp), sc_core::sc_time_stamp() + delay);
     return tlm::TLM_COMPLETED;
   }

@@ -517,7 +517,7 @@ void SyntheticScene::render_with(Sampling sampling, const Pose& pose, const Pinh
       uint16_t* z = depth ? depth->ptr<uint16_t>(y) : nullptr;
       setup(y, centre_row);
       find_runs(centre_row, k.width, 1.0, 0.0, centre_runs);
-      // The three rows sample by sample, for edge pixels only.
+      // Depth, run by run of the centre row.
       for (size_t r = 0; z != nullptr && r < centre_runs.size(); ++r) {
         const Run& run = centre_runs[r];
         const int end = r + 1 < centre_runs.size() ? centre_runs[r + 1].start : k.width;

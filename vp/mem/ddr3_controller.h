@@ -85,8 +85,8 @@ class Ddr3Controller : public sc_core::sc_module {
   void admit(Request r);           // into its port queue, or waiting
   void enqueue(const Request& r);  // into its port queue, with END_REQ
   int pick_port();                 // port arbitration
-  bool any_port_queued() const;
-  size_t pick_request();  // in-order policies: index into queue_
+  bool any_port_queued() const;    // a request in some port queue
+  size_t pick_request();           // in-order policies: index into queue_
   // fr_fcfs: the request to take a command at `cycle` (index into queue_),
   // or -1 and in `*next` the earliest cycle one could.
   long pick_ready(uint64_t cycle, uint64_t* next) const;

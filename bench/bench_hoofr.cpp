@@ -2,7 +2,7 @@
 // extractor on one VGA frame and one 720p frame, and the matcher on two
 // consecutive frames' keypoints (queries of the first against the second);
 // then each SystemC model doing the same work (goal: each at most 2x its
-// core, issue 16).
+// core).
 #include <benchmark/benchmark.h>
 #include <tlm_utils/simple_initiator_socket.h>
 

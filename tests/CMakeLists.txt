@@ -62,6 +62,7 @@ slamvp_test_binary(slamvp_model_tests model
   unit/test_hoofr_sw.cpp
   unit/test_trajectory_error.cpp
   unit/test_fast_brief_model.cpp
+  unit/test_record_stream.cpp
   unit/test_correlator_core.cpp
   unit/test_correlator_model.cpp
   unit/test_axi_dma.cpp

@@ -8,9 +8,7 @@
 // last cell row. Timing: README.md.
 #pragma once
 
-#include <deque>
 #include <functional>
-#include <memory>
 #include <systemc>
 #include <vector>
 
@@ -21,6 +19,7 @@
 #include "vp/bus/stream_fifo.h"
 #include "vp/camera/camera_config.h"
 #include "vp/camera/video_stream.h"
+#include "vp/periph/record_stream.h"
 
 namespace vp {
 
@@ -29,14 +28,13 @@ class HoofrExtractIp : public Device, public VideoSink {
  public:
   StreamFifo output;  // the records, to the DMA's S2MM channel
 
-  // Each record once the DMA has it in memory: when it entered the buffer
-  // and when its last byte's write was answered (for tests and tools).
-  struct RecordTiming {
-    uint64_t frame;
-    hoofr_record record;
-    sc_core::sc_time entered, in_memory;
+  // What the record stream keeps of a frame beside its counts.
+  struct FrameData {
+    hoofr::Config algorithm;
+    uint32_t corners = 0, full_cells = 0;
   };
-  std::function<void(const RecordTiming&)> on_record_in_memory;
+  using Records = RecordStream<hoofr_record, FrameData>;
+  using RecordTiming = Records::Timing;
 
   HoofrExtractIp(sc_core::sc_module_name name, const Services& services,
                  const HoofrExtractConfig& config, const CameraConfig& camera);
@@ -44,8 +42,12 @@ class HoofrExtractIp : public Device, public VideoSink {
   void on_video(const VideoBeat& beat) override;
 
   // frames.csv columns: the last keypoint of a frame in memory, and its keypoint count.
-  int time_column() const { return time_column_; }
-  int count_column() const { return count_column_; }
+  int time_column() const { return records_.time_column(); }
+  int count_column() const { return records_.count_column(); }
+  // Each record once the DMA has it in memory (for tests and tools).
+  std::function<void(const RecordTiming&)>& on_record_in_memory() {
+    return records_.on_record_in_memory;
+  }
 
   // The raster position (x, y) at which cell row cy's last keypoint is
   // decided (its descriptor's last pixel): (width - border - 1 + reach,
@@ -60,36 +62,12 @@ class HoofrExtractIp : public Device, public VideoSink {
   uint64_t line_buffer_bram18() const;
 
  private:
-  struct Frame {  // a frame being processed, from its start to its list in memory
-    uint64_t number = 0;
-    sc_core::sc_time start;
-    hoofr::Config algorithm;
-    unsigned max_keypoints = 0;
-    uint32_t sent = 0, dropped = 0, lost = 0, corners = 0, full_cells = 0;
-    sc_core::sc_time last_keypoint_in_memory;
-  };
-  struct Pending {  // a record waiting for its time to enter the buffer
-    sc_core::sc_time at;
-    hoofr_record record;
-    std::shared_ptr<Frame> frame;
-  };
-  struct InFlight {  // a record in the buffer or on its way to memory
-    uint64_t stream_end;
-    hoofr_record record;
-    sc_core::sc_time entered;
-    std::shared_ptr<Frame> frame;
-  };
-
   void start_frame(const VideoBeat& beat);
   void finish_cell_row(int cy);
-  sc_core::sc_time decision_time(uint64_t x, uint64_t y) const;
-  void emitter();
-  void enter(const Pending& p);
-  void delivered(uint64_t position, const sc_core::sc_time& at);
-  void raise(uint32_t irq_bits);
+  void raise(RecordEvent event);
+  Records::Hooks hooks();
 
   HoofrExtractConfig config_;
-  uint64_t h_total_;
   int width_, height_;
   hoofr::Grid grid_;
   std::vector<uint8_t> image_;  // the frame as it arrives (the line buffers' contents, whole)
@@ -103,23 +81,10 @@ class HoofrExtractIp : public Device, public VideoSink {
   uint32_t &last_keypoints_, &last_corners_, &last_full_cells_, &last_dropped_, &last_lost_,
       &last_frame_, &frames_done_;
   uint32_t status_flags_ = 0;  // STATUS's OVERFLOW, LOST and CELL_FULL
-  unsigned frames_busy_ = 0;   // frames started whose end record has not entered the buffer
-  bool skipped_ = false;       // the last start of frame was skipped
 
-  std::shared_ptr<Frame> in_frame_;
-  const ClockDomain* pixel_clock_ = nullptr;
-  uint64_t frame_edge_ = 0;  // pixel-clock edge of its pixel (0, 0)
-
-  std::deque<Pending> pending_;
-  sc_core::sc_event pending_event_;
-  std::deque<InFlight> in_flight_;
-
-  int time_column_, count_column_;
-  Counter &frames_counter_, &keypoints_, &dropped_, &lost_, &skipped_frames_;
-  Histogram &keypoints_per_frame_, &corners_per_frame_, &list_latency_;
-  uint64_t stream_bytes_ = 0, max_buffer_bytes_ = 0;
+  Histogram& corners_per_frame_;
   TraceTrack track_;
-  WaveSignal* busy_wave_ = wave("busy");  // waves.vcd: a frame in progress
+  Records records_;
 };
 
 }  // namespace vp

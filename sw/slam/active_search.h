@@ -1,4 +1,4 @@
-// Active search (issue 18): a landmark's search window is the bounding box
+// Active search: a landmark's search window is the bounding box
 // of its n-sigma innovation ellipse {d : d^T S^-1 d <= n^2} around the
 // predicted pixel, which is exactly +-n sqrt(S_xx) by +-n sqrt(S_yy); capped
 // at `max_half` pixels each way (a landmark so uncertain is not worth a

@@ -1,4 +1,4 @@
-// Monocular EKF-SLAM (seed 001, issue 18), the filter: MonoSLAM's
+// Monocular EKF-SLAM (seed 001), the filter: MonoSLAM's
 // constant-velocity camera (position r, orientation quaternion q = (w, x,
 // y, z), linear and angular velocity v, w: 13 states) and landmarks in
 // inverse depth (6 states each): the anchor p0 (the camera's position when

@@ -1,6 +1,6 @@
-// Monocular EKF-SLAM with active search (seed 001, issue 18), one frame at
-// a time, with the filter in ekf.h and the windows in active_search.h. The
-// app (sw/apps/slam) does the I/O: it asks for the windows, has them
+// Monocular EKF-SLAM with active search (seed 001), one frame at a time,
+// with the filter in ekf.h and the windows in active_search.h. The app
+// (sw/apps/slam_ekf) does the I/O: it asks for the windows, has them
 // searched (the correlator IP or the CPU, the same results), and hands back
 // the results with the frame's FAST corners. The same code runs on the host
 // (tests replay an ISS run's corners and correlations through it).

@@ -2,8 +2,8 @@
 # Writes the ELF fuzz target's seed corpus (corpus/elf/): a minimal ARM
 # executable with every part the loader reads (a loadable text and data
 # segment, .bss, a symbol table, a .slamvp.needs section), the same without
-# its section headers' symbols (stripped), and the issue-15 crash (the symbol
-# table's sh_link naming the NOBITS .bss). Small on purpose: libFuzzer
+# its section headers' symbols (stripped), and a known loader crash (the
+# symbol table's sh_link naming the NOBITS .bss). Small on purpose: libFuzzer
 # mutates small inputs faster. Needs arm-none-eabi-gcc (scripts/setup.sh).
 set -eu
 out="$(cd "$(dirname "$0")" && pwd)/corpus/elf"

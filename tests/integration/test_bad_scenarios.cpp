@@ -176,8 +176,8 @@ const BadCase kCases[] = {
      "10:11",
      "traffic.0.base",
      "region [0x0ffff000, 0x10001000) is not inside DDR [0x10000000, 0x20000000)"},
-    // Issue 15: ranges that wrap past 2^64 passed validation and then hung
-    // the run (the DDR) or failed it after simulating (traffic, preload).
+    // A range that wraps past 2^64 is an error at load, not a hung run (the
+    // DDR) or a failure after simulating (traffic, preload).
     {"ddr_base_wraps",
      "run:\n  frames: 1\nplatform:\n  ddr:\n    base: 0xFFFFFFFFFFFFF000\n    size: 4 KiB\n",
      {},
@@ -225,8 +225,8 @@ const BadCase kCases[] = {
      "platform.ddr.preload.0.file",
      "file 'no-such.bin' not found"},
     {"duplicate_key", "run:\n  frames: 1\n  frames: 2\n", {}, "3:3", "run.frames", "duplicate key"},
-    // Issue 14: a source folder that does not exist once passed check and
-    // failed the run with exit 1 and a .failed directory.
+    // A source folder that does not exist fails check, not the run (exit 1
+    // and a .failed directory).
     {"source_path_not_found",
      "run:\n  frames: 1\ncamera:\n  source:\n    kind: folder\n    path: no-such-folder\n",
      {},
@@ -245,7 +245,7 @@ const BadCase kCases[] = {
      "5:11",
      "camera.height",
      "480 is not the 720 of camera.timing 720p"},
-    // Issue 20: a scenario without a camera must not wait for its frames.
+    // A scenario without a camera must not wait for its frames.
     {"no_camera_but_frames",
      "run:\n  frames: 3\ncamera:\n  enabled: false\n",
      {},
@@ -277,8 +277,9 @@ const BadCase kCases[] = {
      "4:13",
      "software.firmware",
      "firmware 'no_such_app' not found"},
-    // Issue 15: ELF problems and a missing symbol to dump were found after
-    // set-up (exit 1, a .failed run); a directory was "not found".
+    // ELF problems and a missing symbol to dump are scenario errors, not
+    // failures after set-up (exit 1, a .failed run); a directory is not
+    // "not found".
     {"firmware_not_an_elf",
      "run:\n  frames: 1\nsoftware:\n  firmware: ./scenario.yaml\n",
      {},
@@ -309,15 +310,15 @@ const BadCase kCases[] = {
      "5:17",
      "software.dump_symbols.0",
      "no symbol 'no_such_symbol' in "},
-    // Issue 15: what yaml-cpp alone reports vaguely or not at all.
+    // What yaml-cpp alone reports vaguely or not at all.
     {"second_yaml_document",
      "run:\n  frames: 1\n---\ncamera:\n  fps: 5\n",
      {},
      "4:1",
      "",
      "(top level): a second YAML document: a scenario is one document"},
-    // Issue 15, found by the scenario fuzz target: yaml-cpp 0.7's LoadAll
-    // looped forever, allocating gigabytes, on a stray ',' (one byte is enough).
+    // yaml-cpp 0.7's LoadAll loops forever, allocating gigabytes, on a stray
+    // ',' (one byte is enough; the scenario fuzz target found it).
     {"stray_comma_at_the_top_level",
      ",\nrun:\n  frames: 1\n",
      {},
@@ -413,8 +414,9 @@ const BadCase kCases[] = {
      "--set camera.pclk_hz=155 MHz",
      "camera.pclk_hz",
      "155 MHz is above the correlator's fmax 150.921 MHz (ips.correlator.popcount: adder_tree)"},
-    // Issue 15: the firmware's needs (sw/bsp/needs.h) against the platform:
-    // the run died with a bare bus error at the missing device's address.
+    // The firmware's needs (sw/bsp/needs.h) against the platform, checked at
+    // load: otherwise the run dies with a bare bus error at the missing
+    // device's address.
     {"correlate_hw_without_the_correlator",
      "run:\n  frames: 1\nplatform:\n  vdma:\n    enabled: true\n  dma:\n    enabled: true\n"
      "ips:\n  fast_brief:\n    enabled: true\nsoftware:\n  firmware: track\n  mapping:\n"
@@ -451,7 +453,7 @@ const BadCase kCases[] = {
      "9:13",
      "software.firmware",
      "track needs the fast_brief device, but ips.fast_brief.enabled is false"},
-    // Issue 18: frames from memory (camera.delivery: memory).
+    // Frames from memory (camera.delivery: memory).
     {"frames_from_memory_without_the_vdma",
      "run:\n  frames: 1\ncamera:\n  delivery: memory\nsoftware:\n  firmware: slam_ekf\n",
      {},
@@ -617,7 +619,8 @@ TEST(BadScenarioFile, CheckReportsTheSameProblems) {
 }  // namespace
 
 TEST(BadScenarioFile, NestingDeeperThanTheParserTakesIsOneLine) {
-  // Issue 15: 100,000 nested lists said only "malformed YAML: bad file".
+  // 100,000 nested lists: one line naming the parser's limit, not only
+  // "malformed YAML: bad file".
   const std::string dir = test::fresh_directory("bad-deep-nesting");
   const std::string file = dir + "/scenario.yaml";
   test::write_file(file,

@@ -145,8 +145,8 @@ TEST(CameraSources, AnUnreadableImageFailsTheRunNamingTheFrameAndTheFile) {
 }
 
 TEST(CameraSources, AnImageMissingFromADataSetsListIsOneLineWithoutOpenCvsOwn) {
-  // Issue 14: OpenCV's "[ WARN:0@0.03] ... findDecoder imread_(...): can't
-  // open/read file" reached stderr beside our error, even with -q.
+  // OpenCV's "[ WARN:0@0.03] ... findDecoder imread_(...): can't open/read
+  // file" must not reach stderr beside our error (with -q or without).
   const std::string dir = test::fresh_directory("camera-missing-image");
   std::filesystem::create_directories(dir + "/tum");
   test::write_file(dir + "/tum/rgb.txt", "1.0 rgb/missing.png\n");
@@ -213,8 +213,8 @@ TEST(CameraSources, AnEurocRunWritesTheStreamedIntrinsicsAndTheDataSetsStamps) {
 }
 
 TEST(CameraSources, DepthImagesAreWrittenOnlyWhenAskedFor) {
-  // Issue 15: depth PNGs were always written (903 MB for 5,000 frames);
-  // issue 20: their zlib took the host core the renderer needs. The
+  // Depth PNGs cost disk (903 MB for 5,000 frames) and their zlib takes the
+  // host core the renderer needs, so none are written unless asked for. The
   // scenario leaves run.dump_depth at its default.
   const std::string dir = test::fresh_directory("camera-no-depth");
   const auto r =
@@ -226,7 +226,8 @@ TEST(CameraSources, DepthImagesAreWrittenOnlyWhenAskedFor) {
 }
 
 TEST(CameraSources, ATruncatedPngIsOneLineWithoutLibpngsOwn) {
-  // Issue 15: "libpng error: Read Error" reached stderr beside our line.
+  // libpng's own "libpng error: Read Error" must not reach stderr beside our
+  // line.
   const std::string dir = test::fresh_directory("camera-truncated-png");
   std::filesystem::create_directories(dir + "/images");
   cv::Mat image(48, 64, CV_8UC1);

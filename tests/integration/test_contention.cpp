@@ -1,4 +1,4 @@
-// Issue 3's acceptance: the interconnect and DDR3 figures of the named
+// The interconnect's and DDR3's acceptance: their figures in the named
 // scenarios against values derived in the test from the scenarios' own
 // parameters (loaded with the same loader the simulator uses), following the
 // path documented in vp/bus/interconnect.h and vp/mem/ddr3_controller.h.

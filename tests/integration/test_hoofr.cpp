@@ -2,7 +2,7 @@
 // the ISS): the IPs and the CPU give byte-identical keypoints and matches
 // frame for frame; the accepted matches are right by the synthetic ground
 // truth; matching time grows with the offered DDR load and its compare
-// phase does not; the figures the issue asks for are in metrics.json.
+// phase does not; the figures an architect compares are in metrics.json.
 #include <gtest/gtest.h>
 
 #include <cmath>

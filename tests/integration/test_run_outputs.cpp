@@ -270,8 +270,8 @@ pid_t start_long_run(const std::string& out) {
 }  // namespace
 
 TEST(RunOutputs, InterruptedRunLeavesOnlyAFailedDirectory) {
-  // INT and TERM, and (issue 15) HUP, QUIT and PIPE, which left DIR.partial
-  // without error.txt or killed the run without a word.
+  // INT and TERM, and also HUP, QUIT and PIPE, which would otherwise leave
+  // DIR.partial without error.txt or kill the run without a word.
   for (const int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE}) {
     SCOPED_TRACE(strsignal(sig));
     const std::string dir = test::fresh_directory("run-interrupt-" + std::to_string(sig));
@@ -298,7 +298,7 @@ TEST(RunOutputs, InterruptedRunLeavesOnlyAFailedDirectory) {
 }
 
 TEST(RunOutputs, ASecondRunIntoTheSameDirectoryRefusesBeforeTouchingIt) {
-  // Issue 15: two runs given the same --out mixed their files.
+  // Two runs given the same --out would mix their files: the second refuses.
   const std::string dir = test::fresh_directory("run-concurrent");
   const std::string out = dir + "/run";
   const pid_t first = start_long_run(out);
@@ -320,8 +320,8 @@ TEST(RunOutputs, ASecondRunIntoTheSameDirectoryRefusesBeforeTouchingIt) {
 }
 
 TEST(RunOutputs, TheOutPathIsTheDirectoryItNames) {
-  // Issue 15: "--out DIR/" ended as a hidden DIR/.failed; "--out ''" wrote
-  // under ./runs/ without a word.
+  // "--out DIR/" is DIR, not a hidden DIR/.failed; "--out ''" is an error,
+  // not a run written under ./runs/ without a word.
   const std::string dir = test::fresh_directory("run-out-path");
   auto r = test::run_process({SLAMVP_BINARY, "run", kDefault, "--out", dir + "/run/", "-q", "--set",
                               "run.frames=1", "--set", "run.trace.categories=[]"});
@@ -335,7 +335,7 @@ TEST(RunOutputs, TheOutPathIsTheDirectoryItNames) {
 }
 
 TEST(RunOutputs, WhatAnEarlierRunLeftIsRemovedSayingSo) {
-  // Issue 15: an existing X.partial or X.failed was deleted without a word.
+  // An existing X.partial or X.failed is never deleted without a word.
   const std::string dir = test::fresh_directory("run-leftovers");
   const std::string out = dir + "/run";
   fs::create_directories(out + ".partial");

@@ -362,10 +362,10 @@ TEST(Tracking, AFolderSourceAtItsOwnSizeEndsTheRunWithOrWithoutSkippedFrames) {
 }
 
 TEST(Tracking, FramesWithoutCornersGiveNoTracksAndTheRunEndsCleanly) {
-  // Issue 14: 1241 x 376 frames of a data-set folder that have no corners
-  // (no tracks, correlator DONE with no slot, around the VDMA's completion)
-  // once aborted the kernel with two drivers of the GIC's IRQ line. Every
-  // h_total of the report's range: each run ends with the source, no tracks.
+  // 1241 x 376 frames of a data-set folder that have no corners (no tracks,
+  // correlator DONE with no slot, around the VDMA's completion) must not
+  // abort the kernel with two drivers of the GIC's IRQ line. With h_total
+  // 1245, 1300 or 1400 the run ends with the source, no tracks.
   const std::string frames = test::fresh_directory("track-flat-frames") + "/frames";
   std::filesystem::create_directories(frames);
   for (int n = 0; n < 4; ++n) {
@@ -387,10 +387,10 @@ TEST(Tracking, FramesWithoutCornersGiveNoTracksAndTheRunEndsCleanly) {
 }
 
 TEST(Tracking, ASearchOverrunByTheCameraDropsThatFrameAndTheRunGoesOn) {
-  // Issue 15: with drop_late_frames, a CPU search still running when the
-  // VDMA ring came round to its frame ended the run ("was overwritten
-  // before its search ended"), so long track_sw_corr runs always failed.
-  // Now the frame is dropped as late and tracking goes on from the newest.
+  // With drop_late_frames, a CPU search still running when the VDMA ring
+  // comes round to its frame drops that frame as late and tracking goes on
+  // from the newest; ending the run there would make every long
+  // track_sw_corr run fail.
   // With windows of half-size 20 (growing with misses up to 48) some
   // searches outlast the ring within 12 frames.
   const std::string dir =

@@ -273,7 +273,7 @@ TEST(SlamEkf, ARunOnAKnownWorldFollowsTheCameraAndStaysPositiveDefinite) {
     worst = std::max(worst, (f.position() - pose.t).norm());
   }
   // 3 s, 0.9 m travelled: the camera followed within 2 cm (2 % of the
-  // path, the accuracy issue 18 asks of the whole SLAM loop).
+  // path, the accuracy the whole SLAM loop is held to on the ISS).
   EXPECT_LT(worst, 0.02);
 }
 

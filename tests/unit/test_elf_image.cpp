@@ -111,8 +111,9 @@ struct Sections {
 }  // namespace
 
 TEST(ElfImage, ASymbolTableWhoseNamesAreNotAStringTableIsRefused) {
-  // Issue 15: .symtab's sh_link pointing at .bss (SHT_NOBITS, no bytes in
-  // the file) crashed the loader in strnlen, or read past the buffer.
+  // .symtab's sh_link pointing at .bss (SHT_NOBITS, no bytes in the file)
+  // must be refused: read as names, it crashes in strnlen or reads past the
+  // buffer.
   const std::string whole = file_bytes(kHello);
   Sections s(whole);
   const int symtab = s.index_of_type(SHT_SYMTAB), bss = s.index_of_type(SHT_NOBITS);

@@ -97,7 +97,7 @@ struct Chain : sc_core::sc_module {
     dma_regs.socket.bind(dma.socket);
     dma.irq_s2mm.connect([this] { list_done.notify(sc_core::SC_ZERO_TIME); });
     ip.irq.connect([this] { ++ip_interrupts; });
-    ip.on_record_in_memory = [this](const vp::FastBriefIp::RecordTiming& t) {
+    ip.on_record_in_memory() = [this](const vp::FastBriefIp::RecordTiming& t) {
       timings.push_back(t);
     };
     ++drivers_running;
@@ -349,6 +349,34 @@ TEST(FastBriefModel, AFullFifoLosesFeaturesButKeepsRoomForTheEndRecord) {
   EXPECT_EQ(chain.lists[0][1].u.end.lost, 2u);
   EXPECT_EQ(chain.ip_reg(FAST_BRIEF_LOST), 2u);
   EXPECT_EQ(chain.ip_reg(FAST_BRIEF_STATUS), FAST_BRIEF_STATUS_LOST);
+}
+
+TEST(FastBriefModel, OverflowIsRaisedOnceAFrameWhetherLostOrDroppedComesFirst) {
+  // A FIFO of two records, at most two features, the DMA armed mid-frame.
+  // Features decide at 1 us + ((y + 4) x 80 + x + 4 + 12) x 40 ns: (10, 5) at
+  // 30.84 us is sent, (20, 10) at 47.24 us is lost (it would leave no room
+  // for the end record), the DMA armed at 55 us drains the first, (30, 15) at
+  // 63.64 us is sent, (40, 20) at 80.04 us is dropped (the limit). One
+  // OVERFLOW interrupt for the frame, at the loss.
+  const cv::Mat image = dots({{10, 5}, {20, 10}, {30, 15}, {40, 20}});
+  Chain chain("chain", camera_for(image), {image}, {{20, true}}, ip_config(2, 48));
+  chain.arm = false;
+  sc_core::sc_start(sc_core::sc_time(48, sc_core::SC_US));
+  EXPECT_EQ(chain.ip_interrupts, 1);  // at the loss
+  sc_core::sc_start(sc_core::sc_time(7, sc_core::SC_US));
+  chain.reg(chain.dma_regs, true, DMA_S2MM + DMA_ADDR, 0);
+  chain.reg(chain.dma_regs, true, DMA_S2MM + DMA_LENGTH, 1024);
+  sc_core::sc_start(sc_core::sc_time(65, sc_core::SC_US));  // to 120 us, before frame 1
+  chain.read_list();
+  ASSERT_EQ(chain.lists[0].size(), 3u);
+  EXPECT_EQ(chain.lists[0][0].x, 10);
+  EXPECT_EQ(chain.lists[0][1].x, 30);
+  EXPECT_EQ(chain.lists[0][2].flags, FAST_BRIEF_END_OVERFLOW | FAST_BRIEF_END_LOST);
+  EXPECT_EQ(chain.lists[0][2].u.end.features, 2u);
+  EXPECT_EQ(chain.lists[0][2].u.end.lost, 1u);
+  EXPECT_EQ(chain.lists[0][2].u.end.dropped, 1u);
+  EXPECT_EQ(chain.ip_reg(FAST_BRIEF_STATUS), FAST_BRIEF_STATUS_OVERFLOW | FAST_BRIEF_STATUS_LOST);
+  EXPECT_EQ(chain.ip_interrupts, 1);  // not again at the drop
 }
 
 TEST(FastBriefModel, PixelModeGivesTheSameRecordsAtTheSameTimes) {

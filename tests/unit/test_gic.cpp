@@ -84,9 +84,9 @@ TEST(Gic, AnInputOfTheRunningPriorityWaitsForTheEndOfTheInterrupt) {
 }
 
 TEST(Gic, TwoPeripheralsRaisingInTheSameDeltaBothInterrupt) {
-  // Issue 14: the correlator's DONE and the VDMA's frame completion on the
-  // same picosecond, from two processes, crashed the kernel ("sc_signal<T>
-  // cannot have more than one driver") while each wrote the IRQ line itself.
+  // The correlator's DONE and the VDMA's frame completion on the same
+  // picosecond, from two processes: if each wrote the IRQ line itself, the
+  // kernel would stop ("sc_signal<T> cannot have more than one driver").
   Bench b;
   b.cpu.write(GIC_ENABLE_SET, (1u << 1) | (1u << 2));
   b.cpu.write(GIC_CTRL, 1);

@@ -88,7 +88,7 @@ struct Chain : sc_core::sc_module {
     dma_regs.socket.bind(dma.socket);
     dma.irq_s2mm.connect([this] { list_done.notify(sc_core::SC_ZERO_TIME); });
     ip.irq.connect([this] { ++ip_interrupts; });
-    ip.on_record_in_memory = [this](const vp::HoofrExtractIp::RecordTiming& t) {
+    ip.on_record_in_memory() = [this](const vp::HoofrExtractIp::RecordTiming& t) {
       timings.push_back(t);
     };
     ++drivers_running;
@@ -355,6 +355,36 @@ TEST(HoofrExtractModel, AFullBufferLosesKeypointsButKeepsRoomForTheEndRecord) {
   EXPECT_EQ(chain.lists[0][1].u.end.lost, 2u);
   EXPECT_EQ(chain.ip_reg(HOOFR_EXTRACT_LOST), 2u);
   EXPECT_EQ(chain.ip_reg(HOOFR_EXTRACT_STATUS), HOOFR_EXTRACT_STATUS_LOST);
+}
+
+TEST(HoofrExtractModel, OverflowIsRaisedOnceAFrameWhetherLostOrDroppedComesFirst) {
+  // A buffer of two records, at most two keypoints, the DMA armed mid-frame.
+  // Dots in cell rows 0, 3, 6 and 9 (rows 31..35, 44..47, 56..59, 69..72),
+  // decided at 1 us + ((last row + 30) x 176 + 158 + 17) x 40 ns: (40, 33)
+  // at 465.6 us is sent, (60, 45) at 550.08 us is lost (it would leave no
+  // room for the end record), the DMA armed at 600 us drains the first,
+  // (80, 57) at 634.56 us is sent, (100, 69) at 726.08 us is dropped (the
+  // limit). One OVERFLOW interrupt for the frame, at the loss.
+  const cv::Mat image = dots({{40, 33}, {60, 45}, {80, 57}, {100, 69}});
+  Chain chain("chain", camera_for(image), {image}, {{7, 10}}, ip_config(2, 96));
+  chain.arm = false;
+  sc_core::sc_start(sc_core::sc_time(551, sc_core::SC_US));
+  EXPECT_EQ(chain.ip_interrupts, 1);  // at the loss
+  sc_core::sc_start(sc_core::sc_time(49, sc_core::SC_US));
+  chain.reg(chain.dma_regs, true, DMA_S2MM + DMA_ADDR, 0);
+  chain.reg(chain.dma_regs, true, DMA_S2MM + DMA_LENGTH, 1024);
+  sc_core::sc_start(sc_core::sc_time(280, sc_core::SC_US));  // to 880 us, before frame 1
+  chain.read_list();
+  ASSERT_EQ(chain.lists[0].size(), 3u);
+  EXPECT_EQ(chain.lists[0][0].y, 33);
+  EXPECT_EQ(chain.lists[0][1].y, 57);
+  EXPECT_EQ(chain.lists[0][2].flags, HOOFR_END_OVERFLOW | HOOFR_END_LOST);
+  EXPECT_EQ(chain.lists[0][2].u.end.keypoints, 2u);
+  EXPECT_EQ(chain.lists[0][2].u.end.lost, 1u);
+  EXPECT_EQ(chain.lists[0][2].u.end.dropped, 1u);
+  EXPECT_EQ(chain.ip_reg(HOOFR_EXTRACT_STATUS),
+            HOOFR_EXTRACT_STATUS_OVERFLOW | HOOFR_EXTRACT_STATUS_LOST);
+  EXPECT_EQ(chain.ip_interrupts, 1);  // not again at the drop
 }
 
 TEST(HoofrExtractModel, PixelModeGivesTheSameRecordsAtTheSameTimes) {

@@ -193,8 +193,8 @@ TEST(ImageSources, KittiReadsTimesPosesAndCalibration) {
 }
 
 TEST(ImageSources, KittiTakesAPathEndingInASlashAndUpperCaseNames) {
-  // Issue 14: "sequences/05/" found no ../../poses/05.txt (the folder's name
-  // was empty), and 000000.PNG was refused although the folder source takes it.
+  // "sequences/05/" must find ../../poses/05.txt (a trailing slash leaves the
+  // folder's name empty), and 000000.PNG is taken as the folder source takes it.
   const fs::path root = fresh("kitti-slash");
   const fs::path seq = kitti_sequence(root, ".PNG");
   write(root / "poses" / "05.txt", "1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 0.5 0 1 0 -0.1 0 0 1 2.25\n");

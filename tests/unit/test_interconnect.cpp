@@ -255,9 +255,9 @@ TEST(Ddr3Controller, AYoungerReadNeverPassesAnOlderWriteToTheSameBytes) {
 }
 
 TEST(Interconnect, ABurstAtTheTopOfTheAddressSpaceSplitsWithoutWrapping) {
-  // Issue 15: the split ran up to base + bytes, which wrapped to 0 at the top
-  // of the 64-bit space, and looped for ever. 200 bytes from 2^64 - 192: the
-  // last page's 192 bytes (two bursts of 16 x 8 and 64), then 8 at address 0.
+  // A split that ran up to base + bytes would wrap to 0 at the top of the
+  // 64-bit space and loop for ever. 200 bytes from 2^64 - 192: the last
+  // page's 192 bytes (two bursts of 16 x 8 and 64), then 8 at address 0.
   const uint64_t top = ~uint64_t{0} - 191;
   const auto pieces = vp::split_incr_burst(top, 200, 8, 16);
   ASSERT_EQ(pieces.size(), 3u);

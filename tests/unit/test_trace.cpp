@@ -159,9 +159,9 @@ struct ActivityDuringARun : sc_core::sc_module {
 }  // namespace
 
 TEST(WindowedActivity, WindowsAreWrittenDuringTheRunInTimeOrderAndAreFinal) {
-  // Issue 15: every window was kept until the end of the run, so memory
-  // grew with simulated time while tracing. Now a window is written once
-  // the run is two windows past it; the counters are the same.
+  // Keeping every window until the end of the run would make memory grow
+  // with simulated time while tracing, so a window is written once the run
+  // is two windows past it; the counters are the same.
   const std::string path = temp_file("windows-streamed");
   Tracer t;
   t.open(path, static_cast<uint32_t>(TraceCategory::Memory));

@@ -1,6 +1,6 @@
 // Address ranges [base, base + size) with arithmetic that never wraps: every
 // validator and splitter computes an end through here, so a base near 2^64
-// is an error, not an end of 0 (issue 15).
+// is an error, not an end of 0 that would pass checks and then hang a run.
 #pragma once
 
 #include <cstdint>

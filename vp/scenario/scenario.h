@@ -84,7 +84,7 @@ struct SoftwareConfig {
     bool drop_late_frames = true;
     uint64_t frame_buffers = 8;
   } frontend;
-  // Monocular EKF-SLAM with active search (sw/apps/slam, sw/slam/mono_slam.h).
+  // Monocular EKF-SLAM with active search (sw/apps/slam_ekf, sw/slam/mono_slam.h).
   struct Slam {
     uint64_t max_landmarks = 20;   // the short-term map
     uint64_t max_updates = 6;      // observations per EKF update

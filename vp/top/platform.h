@@ -130,9 +130,9 @@ class Platform : public sc_core::sc_module, private PlatformContext {
   std::vector<SymbolDump> dumps_;
   uint64_t ddr_base_ = 0, ddr_size_ = 0;
   std::filesystem::path output_dir_;
+  // The frame store at the top of the DDR (no frames without camera.delivery: memory).
   FrameStoreLayout store_;
-  std::vector<std::string> masters_on_port_;  // by interconnect port: the master on it  // frames 0
-                                              // without camera.delivery: memory
+  std::vector<std::string> masters_on_port_;  // by interconnect port: the master on it
   std::unique_ptr<Mm2sVideo> mm2s_video_;
 };
 

@@ -16,6 +16,7 @@ add_library(slamvp_scenario STATIC
   scenario/scenario.cpp
   scenario/components.cpp
   scenario/validate.cpp
+  scenario/summary.cpp
   kernel/trace_categories.cpp
   bus/bus_config.cpp
   mem/ddr_config.cpp
@@ -24,6 +25,7 @@ add_library(slamvp_scenario STATIC
   camera/standard_timing.cpp
   camera/frame_store.cpp
   cpu/elf_image.cpp
+  bus/register_info.cpp
   traffic/traffic_config.cpp
   periph/vdma/vdma_config.cpp
   periph/axi_dma/dma_config.cpp
@@ -68,6 +70,7 @@ add_library(slamvp_core STATIC
   cpu/cache_model.cpp
   cpu/cortex_a9.cpp
   periph/platform_map.cpp
+  periph/component.cpp
   periph/uart/uart.cpp
   periph/simctrl/simctrl.cpp
   periph/tracemark/tracemark.cpp

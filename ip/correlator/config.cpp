@@ -1,8 +1,12 @@
 #include "config.h"
 
 #include "ip/correlator/popcount.h"
+#include "ip/correlator/regs.h"
+#include "ip/correlator/resources.h"
+#include "vp/periph/simctrl/regs.h"
 #include "vp/scenario/components.h"
 #include "vp/scenario/scenario.h"
+#include "vp/scenario/summary.h"
 
 namespace vp::config {
 
@@ -39,16 +43,38 @@ void validate(const Scenario& s, config::Problems& p) {
                                 " (ips.correlator.popcount: " + v->name +
                                 "); ips.correlator.allow_overclock makes it a warning");
 }
+
+constexpr RegisterInfo kRegisters[] = {CORR_REGISTERS(SLAMVP_REGISTER)};
+
+std::string summary_line(const nlohmann::json& f) {
+  using namespace summary;
+  if (!has_number(f, {"active_per_frame", "mean"})) return {};
+  std::string text = printf_text("%.2f windows a frame", number(f, {"active_per_frame", "mean"}));
+  if (has_number(f, {"result_time_ms", "mean"}))
+    text += printf_text(", results %.3f ms after the frame's start",
+                        number(f, {"result_time_ms", "mean"}));
+  return text;
+}
 }  // namespace
 
 const ComponentSection& correlator_section() {
-  static const ComponentSection section{"correlator",
-                                        "ips",
-                                        "the N-core BRIEF correlator IP (seed 001)",
-                                        default_config<CorrelatorConfig>,
-                                        nullptr,
-                                        validate,
-                                        true};
+  static const ComponentSection section = [] {
+    ComponentSection s{"correlator", "ips", "the N-core BRIEF correlator IP (seed 001)",
+                       default_config<CorrelatorConfig>};
+    s.validate = validate;
+    s.takes_camera_stream = true;
+    s.estimate = [](const Scenario& sc, const config::ComponentConfig& c) {
+      return correlator::estimate(config_of<CorrelatorConfig>(c), sc.camera.width,
+                                  static_cast<double>(sc.camera.pclk_hz.hz));
+    };
+    s.stages = {{"correlate",
+                 "descriptor search in windows: hw (the correlator IP) or sw (the CPU, over the "
+                 "frame the VDMA wrote)",
+                 SIMCTRL_MAPPING_CORRELATE_SW}};
+    s.summary = summary_line;
+    s.set_registers(kRegisters, "ip/correlator/README.md");
+    return s;
+  }();
   return section;
 }
 

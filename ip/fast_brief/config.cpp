@@ -1,7 +1,11 @@
 #include "config.h"
 
+#include "ip/fast_brief/regs.h"
+#include "ip/fast_brief/resources.h"
+#include "vp/periph/simctrl/regs.h"
 #include "vp/scenario/components.h"
 #include "vp/scenario/scenario.h"
+#include "vp/scenario/summary.h"
 
 namespace vp::config {
 
@@ -39,16 +43,39 @@ void validate(const Scenario& s, config::Problems& p) {
   if (cam.v_total <= cam.height)
     p.add("camera.v_total", "the FAST + BRIEF IP needs a blanking line after each frame");
 }
+
+constexpr RegisterInfo kRegisters[] = {FAST_BRIEF_REGISTERS(SLAMVP_REGISTER)};
+
+std::string summary_line(const nlohmann::json& f) {
+  using namespace summary;
+  if (!has_number(f, {"features_per_frame", "mean"})) return {};
+  std::string text =
+      printf_text("%.2f features a frame", number(f, {"features_per_frame", "mean"}));
+  if (has_number(f, {"features_in_memory_ms", "mean"}))
+    text += printf_text(", in DDR %.3f ms after the frame's start",
+                        number(f, {"features_in_memory_ms", "mean"}));
+  return text + printf_text(", %.0f dropped", number(f, {"dropped"}));
+}
 }  // namespace
 
 const ComponentSection& fast_brief_section() {
-  static const ComponentSection section{"fast_brief",
-                                        "ips",
-                                        "the FAST + BRIEF extractor IP (seed 001)",
-                                        default_config<FastBriefConfig>,
-                                        nullptr,
-                                        validate,
-                                        true};
+  static const ComponentSection section = [] {
+    ComponentSection s{"fast_brief", "ips", "the FAST + BRIEF extractor IP (seed 001)",
+                       default_config<FastBriefConfig>};
+    s.validate = validate;
+    s.takes_camera_stream = true;
+    s.estimate = [](const Scenario& sc, const config::ComponentConfig& c) {
+      return fast_brief::estimate(config_of<FastBriefConfig>(c), sc.camera.width,
+                                  static_cast<double>(sc.camera.pclk_hz.hz));
+    };
+    s.stages = {{"extract",
+                 "feature extraction: hw (the FAST + BRIEF IP) or sw (the same algorithm on the "
+                 "CPU, over the frame the VDMA wrote)",
+                 SIMCTRL_MAPPING_EXTRACT_SW}};
+    s.summary = summary_line;
+    s.set_registers(kRegisters, "ip/fast_brief/README.md");
+    return s;
+  }();
   return section;
 }
 

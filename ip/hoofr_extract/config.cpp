@@ -2,8 +2,11 @@
 
 #include "ip/hoofr_extract/core.h"
 #include "ip/hoofr_extract/regs.h"
+#include "ip/hoofr_extract/resources.h"
+#include "vp/periph/simctrl/regs.h"
 #include "vp/scenario/components.h"
 #include "vp/scenario/scenario.h"
+#include "vp/scenario/summary.h"
 
 namespace vp::config {
 
@@ -63,16 +66,39 @@ void validate(const Scenario& s, config::Problems& p) {
                                                   static_cast<int>(s.camera.height), grid);
   if (!problem.empty()) p.add("camera.width", "the HOOFR extractor's cells: " + problem);
 }
+
+constexpr RegisterInfo kRegisters[] = {HOOFR_EXTRACT_REGISTERS(SLAMVP_REGISTER)};
+
+std::string summary_line(const nlohmann::json& f) {
+  using namespace summary;
+  if (!has_number(f, {"keypoints_per_frame", "mean"})) return {};
+  std::string text =
+      printf_text("%.2f keypoints a frame", number(f, {"keypoints_per_frame", "mean"}));
+  if (has_number(f, {"keypoints_in_memory_ms", "mean"}))
+    text += printf_text(", in DDR %.3f ms after the frame's start",
+                        number(f, {"keypoints_in_memory_ms", "mean"}));
+  return text;
+}
 }  // namespace
 
 const ComponentSection& hoofr_extract_section() {
-  static const ComponentSection section{"hoofr_extract",
-                                        "ips",
-                                        "the HOOFR extractor IP (seed 000)",
-                                        default_config<HoofrExtractConfig>,
-                                        nullptr,
-                                        validate,
-                                        true};
+  static const ComponentSection section = [] {
+    ComponentSection s{"hoofr_extract", "ips", "the HOOFR extractor IP (seed 000)",
+                       default_config<HoofrExtractConfig>};
+    s.validate = validate;
+    s.takes_camera_stream = true;
+    s.estimate = [](const Scenario& sc, const config::ComponentConfig& c) {
+      return hoofr_extract::estimate(config_of<HoofrExtractConfig>(c), sc.camera.width,
+                                     static_cast<double>(sc.camera.pclk_hz.hz));
+    };
+    s.stages = {{"hoofr_extract",
+                 "HOOFR keypoints: hw (the HOOFR extractor IP) or sw (the same algorithm on the "
+                 "CPU, over the frame the VDMA wrote)",
+                 SIMCTRL_MAPPING_HOOFR_EXTRACT_SW}};
+    s.summary = summary_line;
+    s.set_registers(kRegisters, "ip/hoofr_extract/README.md");
+    return s;
+  }();
   return section;
 }
 

@@ -2,8 +2,12 @@
 
 #include "ip/hoofr_extract/config.h"
 #include "ip/hoofr_extract/regs.h"
+#include "ip/hoofr_match/regs.h"
+#include "ip/hoofr_match/resources.h"
+#include "vp/periph/simctrl/regs.h"
 #include "vp/scenario/components.h"
 #include "vp/scenario/scenario.h"
+#include "vp/scenario/summary.h"
 
 namespace vp::config {
 
@@ -54,15 +58,38 @@ void validate(const Scenario& s, config::Problems& p) {
               std::to_string(e.per_cell) + " keypoints x 32 bytes = " + std::to_string(needed) +
               " bytes)");
 }
+
+constexpr RegisterInfo kRegisters[] = {HOOFR_MATCH_REGISTERS(SLAMVP_REGISTER)};
+
+std::string summary_line(const nlohmann::json& f) {
+  using namespace summary;
+  if (!has_number(f, {"match_time_ms", "mean"})) return {};
+  std::string text = printf_text("%.3f ms a command", number(f, {"match_time_ms", "mean"}));
+  if (has_number(f, {"cycles_per_match"}))
+    text += printf_text(", %.3f cycles a match", number(f, {"cycles_per_match"}));
+  return text;
+}
 }  // namespace
 
 const ComponentSection& hoofr_match_section() {
-  static const ComponentSection section{"hoofr_match",
-                                        "ips",
-                                        "the HOOFR matcher IP (seed 000)",
-                                        default_config<HoofrMatchConfig>,
-                                        bus_port_of<HoofrMatchConfig>,
-                                        validate};
+  static const ComponentSection section = [] {
+    ComponentSection s{"hoofr_match",
+                       "ips",
+                       "the HOOFR matcher IP (seed 000)",
+                       default_config<HoofrMatchConfig>,
+                       bus_port_of<HoofrMatchConfig>,
+                       validate};
+    s.estimate = [](const Scenario&, const config::ComponentConfig& c) {
+      return hoofr_match::estimate(config_of<HoofrMatchConfig>(c));
+    };
+    s.stages = {{"hoofr_match",
+                 "HOOFR matching against the previous frame: hw (the HOOFR matcher IP) or sw "
+                 "(the same on the CPU)",
+                 SIMCTRL_MAPPING_HOOFR_MATCH_SW}};
+    s.summary = summary_line;
+    s.set_registers(kRegisters, "ip/hoofr_match/README.md");
+    return s;
+  }();
   return section;
 }
 

@@ -6,78 +6,47 @@
 
 #include <cstdlib>
 #include <fstream>
-#include <functional>
-#include <memory>
+#include <iterator>
 #include <sstream>
+#include <string>
+#include <vector>
 
-#include "ip/correlator/model.h"
-#include "ip/fast_brief/model.h"
-#include "ip/hoofr_extract/model.h"
-#include "ip/hoofr_match/model.h"
-#include "tests/support/services.h"
-#include "vp/periph/axi_dma/axi_dma.h"
-#include "vp/periph/gic/gic.h"
-#include "vp/periph/simctrl/simctrl.h"
-#include "vp/periph/timer/global_timer.h"
-#include "vp/periph/tracemark/tracemark.h"
-#include "vp/periph/uart/uart.h"
-#include "vp/periph/vdma/vdma.h"
+#include "vp/bus/register_bank.h"
+#include "vp/periph/gic/regs.h"
+#include "vp/periph/simctrl/regs.h"
+#include "vp/periph/timer/regs.h"
+#include "vp/periph/tracemark/regs.h"
+#include "vp/periph/uart/regs.h"
+#include "vp/scenario/components.h"
 
 namespace {
 
 struct Documented {
-  const char* device;
-  const char* readme;  // relative to the source tree
-  std::function<std::unique_ptr<vp::Device>(const vp::Services&)> make;
+  std::string device;
+  std::string readme;  // relative to the source tree
+  const vp::RegisterInfo* table;
+  size_t entries;
 };
 
-const Documented kDevices[] = {
-    {"uart", "vp/periph/README.md",
-     [](const vp::Services& s) { return std::make_unique<vp::Uart>("uart", s, false); }},
-    {"simctrl", "vp/periph/README.md",
-     [](const vp::Services& s) {
-       return std::make_unique<vp::SimControl>("simctrl", s, 0,
-                                               std::array<uint32_t, SIMCTRL_PARAMS>{},
-                                               std::array<uint32_t, SIMCTRL_PLATFORMS>{});
-     }},
-    {"tracemark", "vp/periph/README.md",
-     [](const vp::Services& s) {
-       return std::make_unique<vp::TraceMarker>("tracemark", s, "cpu");
-     }},
-    {"global_timer", "vp/periph/README.md",
-     [](const vp::Services& s) {
-       return std::make_unique<vp::GlobalTimer>("global_timer", s, vp::Frequency{333333333});
-     }},
-    {"gic", "vp/periph/README.md",
-     [](const vp::Services& s) { return std::make_unique<vp::GicLite>("gic", s); }},
-    {"vdma", "vp/periph/vdma/README.md",
-     [](const vp::Services& s) {
-       return std::make_unique<vp::Vdma>("vdma", s, vp::VdmaConfig{}, 8);
-     }},
-    {"dma", "vp/periph/axi_dma/README.md",
-     [](const vp::Services& s) {
-       return std::make_unique<vp::AxiDma>("dma", s, vp::DmaConfig{}, 8);
-     }},
-    {"fast_brief", "ip/fast_brief/README.md",
-     [](const vp::Services& s) {
-       return std::make_unique<vp::FastBriefIp>("fast_brief", s, vp::FastBriefConfig{},
-                                                vp::CameraConfig{});
-     }},
-    {"correlator", "ip/correlator/README.md",
-     [](const vp::Services& s) {
-       return std::make_unique<vp::CorrelatorIp>("correlator", s, vp::CorrelatorConfig{},
-                                                 vp::CameraConfig{});
-     }},
-    {"hoofr_extract", "ip/hoofr_extract/README.md",
-     [](const vp::Services& s) {
-       return std::make_unique<vp::HoofrExtractIp>("hoofr_extract", s, vp::HoofrExtractConfig{},
-                                                   vp::CameraConfig{});
-     }},
-    {"hoofr_match", "ip/hoofr_match/README.md",
-     [](const vp::Services& s) {
-       return std::make_unique<vp::HoofrMatchIp>("hoofr_match", s, vp::HoofrMatchConfig{}, 8);
-     }},
-};
+// The platform's own devices, then every registered component with a
+// register table (its descriptor names the table and the README).
+std::vector<Documented> documented() {
+  static constexpr vp::RegisterInfo kUart[] = {UART_REGISTERS(SLAMVP_REGISTER)};
+  static constexpr vp::RegisterInfo kSimctrl[] = {SIMCTRL_REGISTERS(SLAMVP_REGISTER)};
+  static constexpr vp::RegisterInfo kTracemark[] = {TRACEMARK_REGISTERS(SLAMVP_REGISTER)};
+  static constexpr vp::RegisterInfo kTimer[] = {GTIMER_REGISTERS(SLAMVP_REGISTER)};
+  static constexpr vp::RegisterInfo kGic[] = {GIC_REGISTERS(SLAMVP_REGISTER)};
+  std::vector<Documented> d = {
+      {"uart", "vp/periph/README.md", kUart, std::size(kUart)},
+      {"simctrl", "vp/periph/README.md", kSimctrl, std::size(kSimctrl)},
+      {"tracemark", "vp/periph/README.md", kTracemark, std::size(kTracemark)},
+      {"global_timer", "vp/periph/README.md", kTimer, std::size(kTimer)},
+      {"gic", "vp/periph/README.md", kGic, std::size(kGic)},
+  };
+  for (const vp::ComponentSection& c : vp::component_sections())
+    if (c.registers) d.push_back({c.name, c.readme, c.registers, c.register_count});
+  return d;
+}
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path);
@@ -92,10 +61,7 @@ class RegisterTables : public ::testing::TestWithParam<Documented> {};
 
 TEST_P(RegisterTables, TheReadmeShowsTheTableOfRegsH) {
   const Documented& d = GetParam();
-  test::ServiceSet shared;
-  const std::unique_ptr<vp::Device> device = d.make(shared.services);
-  const vp::RegisterBank& bank = device->registers();
-  const std::string table = vp::markdown_table(bank.table(), bank.entries());
+  const std::string table = vp::markdown_table(d.table, d.entries);
   const std::string path = std::string(SLAMVP_SOURCE_DIR) + "/" + d.readme;
   std::string text = read_text(path);
   const std::string begin = std::string("<!-- registers: ") + d.device + " -->\n";
@@ -115,7 +81,7 @@ TEST_P(RegisterTables, TheReadmeShowsTheTableOfRegsH) {
          "RegisterTables rewrites it";
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryDevice, RegisterTables, ::testing::ValuesIn(kDevices),
+INSTANTIATE_TEST_SUITE_P(EveryDevice, RegisterTables, ::testing::ValuesIn(documented()),
                          [](const ::testing::TestParamInfo<Documented>& i) {
-                           return std::string(i.param.device);
+                           return i.param.device;
                          });

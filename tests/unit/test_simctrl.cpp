@@ -90,9 +90,12 @@ TEST(SimControl, FrameDoneGivesFramesCsvThePoseTimeAtTheFirmwaresWrite) {
   // with a vision IP is done then; a skipped one (FRAME_DONE 0) never is.
   Bench b;
   vp::FrameTable& frames = b.shared.frames;
+  // A device stands for the correlator: a vision IP (a software.mapping stage).
+  const auto platform = [&](const std::string& name) -> const vp::Device* {
+    return name == "correlator" ? &b.simctrl : nullptr;
+  };
   vp::FirmwareReports reports(frames, b.shared.stats, 0, 1 << 20,
-                              [](uint64_t, uint8_t*, unsigned) {}, nullptr, true, false, false, {},
-                              {});
+                              [](uint64_t, uint8_t*, unsigned) {}, platform, false, false, {}, {});
   b.simctrl.on_frame_done = [&](const vp::SimControl::FrameDone& f) {
     return reports.take_frame_done(f);
   };
@@ -124,11 +127,14 @@ TEST(SimControl, AStageTakesTheTimeBetweenItsBeginAndEndWrites) {
   Bench b;
   vp::FrameTable& frames = b.shared.frames;
   vp::FirmwareReports::Hoofr hoofr;
-  hoofr.enabled = true;
   hoofr.cpu_hz = 666666667;
+  // A device stands for the HOOFR matcher.
+  const auto platform = [&](const std::string& name) -> const vp::Device* {
+    return name == "hoofr_match" ? &b.simctrl : nullptr;
+  };
   vp::FirmwareReports reports(frames, b.shared.stats, 0, 1 << 20,
-                              [](uint64_t, uint8_t*, unsigned) {}, nullptr, true, false, false,
-                              hoofr, {});
+                              [](uint64_t, uint8_t*, unsigned) {}, platform, false, false, hoofr,
+                              {});
   b.simctrl.on_stage = [&](const vp::SimControl::Stage& st) { return reports.take_stage(st); };
   frames.start(0, sc_core::sc_time(1, sc_core::SC_US));
   b.cpu.write(SIMCTRL_STAGE_BEGIN, SIMCTRL_STAGE_MATCH, sc_core::sc_time(1500, sc_core::SC_NS));
@@ -163,8 +169,11 @@ std::string report_a_pose(bool declared, const simctrl_pose& pose) {
   h.poses = declared;
   vp::FirmwareReports reports(
       frames, b.shared.stats, 0, 1 << 20,
-      [&](uint64_t, uint8_t* data, unsigned length) { std::memcpy(data, &pose, length); }, nullptr,
-      true, false, false, h, {});
+      [&](uint64_t, uint8_t* data, unsigned length) { std::memcpy(data, &pose, length); },
+      [&](const std::string& name) -> const vp::Device* {
+        return name == "correlator" ? &b.simctrl : nullptr;  // a vision IP
+      },
+      false, false, h, {});
   b.simctrl.on_report = [&](const vp::SimControl::Report& r) { return reports.take_report(r); };
   frames.start(0, sc_core::sc_time(1, sc_core::SC_US));
   std::string reason = "accepted";

@@ -2,10 +2,7 @@
 
 #include <cmath>
 
-#include "ip/correlator/resources.h"
-#include "ip/fast_brief/resources.h"
-#include "ip/hoofr_extract/resources.h"
-#include "ip/hoofr_match/resources.h"
+#include "vp/scenario/components.h"
 #include "vp/scenario/scenario.h"
 
 namespace vp {
@@ -30,22 +27,10 @@ uint64_t whole(double v) {
 
 std::vector<IpEstimate> estimate_ips(const Scenario& s) {
   std::vector<IpEstimate> out;
-  const uint64_t width = s.camera.width;
-  const double pclk = static_cast<double>(s.camera.pclk_hz.hz);
-  auto enabled = [&](const char* name) {
-    const config::ComponentConfig* c = s.devices.find(name);
-    return c && c->enabled();
-  };
-  // In the component list's order (vp/scenario/component_list.h).
-  if (enabled("fast_brief"))
-    out.push_back(fast_brief::estimate(s.device<FastBriefConfig>("fast_brief"), width, pclk));
-  if (enabled("correlator"))
-    out.push_back(correlator::estimate(s.device<CorrelatorConfig>("correlator"), width, pclk));
-  if (enabled("hoofr_extract"))
-    out.push_back(
-        hoofr_extract::estimate(s.device<HoofrExtractConfig>("hoofr_extract"), width, pclk));
-  if (enabled("hoofr_match"))
-    out.push_back(hoofr_match::estimate(s.device<HoofrMatchConfig>("hoofr_match")));
+  for (const ComponentSection& c : component_sections()) {
+    const config::ComponentConfig* config = s.devices.find(c.name);
+    if (c.estimate && config && config->enabled()) out.push_back(c.estimate(s, *config));
+  }
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 #include <tlm>
+#include <vector>
 
 #include "vp/bus/device.h"
 #include "vp/camera/video_stream.h"
@@ -48,10 +49,21 @@ using ComponentFactory = std::unique_ptr<Device> (*)(PlatformContext& platform,
 SLAMVP_COMPONENTS(SLAMVP_DECLARE_FACTORY)
 #undef SLAMVP_DECLARE_FACTORY
 
-// A factory's config struct.
-template <class T>
-const T& config_of(const config::ComponentConfig& c) {
-  return static_cast<const config::ConfigOf<T>&>(c).value;
-}
+struct ComponentFactoryEntry {
+  std::string name;
+  ComponentFactory make;
+};
+// Every registered component's factory, in component_sections()'s order.
+const std::vector<ComponentFactoryEntry>& component_factories();
+// A component built outside the platform's libraries: its section and its
+// factory, after the listed ones. Returns true.
+bool register_component(const ComponentSection& section, ComponentFactory make);
+
+// Registers component NAME (NAME_section(), make_NAME) from a source file
+// of its own that is linked into the executable (a static library would
+// drop it): how a test or a plugin adds an IP without component_list.h.
+#define SLAMVP_REGISTER_COMPONENT(name)                         \
+  [[maybe_unused]] static const bool slamvp_registered_##name = \
+      ::vp::register_component(::vp::name##_section(), ::vp::make_##name)
 
 }  // namespace vp

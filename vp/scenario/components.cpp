@@ -2,11 +2,22 @@
 
 namespace vp {
 
-const std::vector<ComponentSection>& component_sections() {
+namespace {
+std::vector<ComponentSection>& registry() {
 #define SLAMVP_SECTION(name) name##_section(),
-  static const std::vector<ComponentSection> sections{SLAMVP_COMPONENTS(SLAMVP_SECTION)};
+  static std::vector<ComponentSection> sections{SLAMVP_COMPONENTS(SLAMVP_SECTION)};
 #undef SLAMVP_SECTION
   return sections;
+}
+}  // namespace
+
+const std::vector<ComponentSection>& component_sections() {
+  return registry();
+}
+
+bool register_section(const ComponentSection& section) {
+  registry().push_back(section);
+  return true;
 }
 
 }  // namespace vp

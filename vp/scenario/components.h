@@ -1,19 +1,35 @@
-// A registered component's scenario side (no SystemC): its section, where
-// the section sits, its defaults, the bus port its master drives, and the
-// rules it adds. Its model side is in vp/periph/component.h. Each component
-// defines NAME_section() in its folder; component_list.h lists them.
+// A registered component's scenario side (no SystemC): how it describes
+// itself once, in its own folder. Its section (where it sits, its defaults,
+// the rules it adds), the bus port its master drives, its FPGA resources,
+// the software.mapping stages it runs in hardware, its line in the run
+// summary and its register table. The platform, the FPGA fit check, the
+// validator, sim control's MAPPING, the run summary and the register-table
+// tests iterate over the registered components and name none. Its model
+// side (the factory) is in vp/periph/component.h. Each component defines
+// NAME_section() in its folder; component_list.h lists them.
 #pragma once
 
 #include <memory>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
 #include "component_list.h"
+#include "vp/bus/register_info.h"
 #include "vp/config/document.h"
+#include "vp/fpga/fpga.h"
 
 namespace vp {
 
 struct Scenario;
+
+// A stage of the vision pipeline that a component runs in hardware and the
+// firmware can run on the CPU instead: software.mapping.NAME, hw or sw.
+struct SoftwareStage {
+  const char* name;
+  const char* doc;  // the key's help text
+  uint32_t sw_bit;  // sim control's MAPPING bit when sw (vp/periph/simctrl/regs.h)
+};
 
 struct ComponentSection {
   const char* name;    // its section key, device instance and memory-map name
@@ -26,14 +42,38 @@ struct ComponentSection {
   void (*validate)(const Scenario& scenario, config::Problems& problems) = nullptr;
   // It takes the camera's video stream (camera.enabled: false refuses it).
   bool takes_camera_stream = false;
+  // Its resources and fmax in the programmable logic (vp/fpga/fpga.h), or
+  // nullptr: not an IP of the PL.
+  IpEstimate (*estimate)(const Scenario& scenario, const config::ComponentConfig& config) = nullptr;
+  // The software.mapping stages it runs (in this order in the scenario).
+  std::vector<SoftwareStage> stages{};
+  // Its run-summary line from its figures in metrics.json (`figures`: its
+  // object there); empty: no line.
+  std::string (*summary)(const nlohmann::json& figures) = nullptr;
+  // Its register table (regs.h) and the README that shows it (from the
+  // source tree's root), for the register-table tests.
+  const RegisterInfo* registers = nullptr;
+  size_t register_count = 0;
+  const char* readme = nullptr;
+  template <size_t N>
+  void set_registers(const RegisterInfo (&table)[N], const char* documented_in) {
+    registers = table;
+    register_count = N;
+    readme = documented_in;
+  }
 };
 
 #define SLAMVP_DECLARE_SECTION(name) const ComponentSection& name##_section();
 SLAMVP_COMPONENTS(SLAMVP_DECLARE_SECTION)
 #undef SLAMVP_DECLARE_SECTION
 
-// Every registered component, in component_list.h's order.
+// Every registered component: component_list.h's in its order, then those
+// registered by register_section, in the order they were.
 const std::vector<ComponentSection>& component_sections();
+// A component built outside the platform's libraries (a test's), after the
+// listed ones; at static initialisation (SLAMVP_REGISTER_COMPONENT,
+// vp/periph/component.h). Returns true.
+bool register_section(const ComponentSection& section);
 
 // For a section's make_config: a config struct T at its defaults.
 template <class T>
@@ -41,20 +81,16 @@ std::unique_ptr<config::ComponentConfig> default_config() {
   return std::make_unique<config::ConfigOf<T>>();
 }
 
+// A component's config struct T.
+template <class T>
+const T& config_of(const config::ComponentConfig& c) {
+  return static_cast<const config::ConfigOf<T>&>(c).value;
+}
+
 // For a section's bus_port: the `port` key of config struct T.
 template <class T>
 std::string bus_port_of(const config::ComponentConfig& c) {
   return static_cast<const config::ConfigOf<T>&>(c).value.port;
-}
-
-// The section of a component whose AXI master drives the bus port in its
-// config struct T's `port` (one section per T).
-template <class T>
-const ComponentSection& master_section(const char* name, const char* parent, const char* doc,
-                                       bool takes_camera_stream = false) {
-  static const ComponentSection section{
-      name, parent, doc, default_config<T>, bus_port_of<T>, nullptr, takes_camera_stream};
-  return section;
 }
 
 }  // namespace vp

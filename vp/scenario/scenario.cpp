@@ -1,5 +1,7 @@
 #include "scenario.h"
 
+#include <cmath>
+
 #include "components.h"
 #include "vp/kernel/trace_categories.h"
 
@@ -7,6 +9,20 @@ namespace vp {
 
 Scenario::Scenario() {
   for (const ComponentSection& c : component_sections()) devices.add(c.name, c.make_config());
+}
+
+SoftwareConfig::Mapping::Mapping() {
+  for (const ComponentSection& c : component_sections())
+    for (const SoftwareStage& stage : c.stages) stages.emplace(stage.name, "hw");
+}
+
+void validate_software(const Scenario& s, config::Problems& p) {
+  // The firmware takes the ratio in percent (sim control's PARAM).
+  const double percent = s.software.hoofr.ratio * 100;
+  if (std::fabs(percent - std::round(percent)) > 1e-9)
+    p.add("software.hoofr.ratio",
+          format_real(s.software.hoofr.ratio) +
+              " is not a multiple of 0.01 (the firmware takes it in percent)");
 }
 
 void Scenario::bind(config::Binder& b) {
@@ -196,18 +212,9 @@ void bind(Binder& b, SoftwareConfig::Track& c) {
 }
 
 void bind(Binder& b, SoftwareConfig::Mapping& c) {
-  b.value(choice("extract", c.extract, {"hw", "sw"},
-                 "feature extraction: hw (the FAST + BRIEF IP) or sw (the same algorithm on the "
-                 "CPU, over the frame the VDMA wrote)"));
-  b.value(choice("correlate", c.correlate, {"hw", "sw"},
-                 "descriptor search in windows: hw (the correlator IP) or sw (the CPU, over the "
-                 "frame the VDMA wrote)"));
-  b.value(choice("hoofr_extract", c.hoofr_extract, {"hw", "sw"},
-                 "HOOFR keypoints: hw (the HOOFR extractor IP) or sw (the same algorithm on the "
-                 "CPU, over the frame the VDMA wrote)"));
-  b.value(choice("hoofr_match", c.hoofr_match, {"hw", "sw"},
-                 "HOOFR matching against the previous frame: hw (the HOOFR matcher IP) or sw "
-                 "(the same on the CPU)"));
+  for (const ComponentSection& component : component_sections())
+    for (const SoftwareStage& stage : component.stages)
+      b.value(choice(stage.name, c.stages.at(stage.name), {"hw", "sw"}, stage.doc));
 }
 
 namespace {

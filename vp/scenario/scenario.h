@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -55,12 +56,13 @@ struct SoftwareConfig {
       firmware;  // an app name from sw/apps (build/firmware/NAME.elf) or an ELF path; empty: no CPU
   std::vector<std::string>
       dump_symbols;  // firmware data objects written to DIR/symbols/NAME.bin at the end
-  // Where each stage of the vision pipeline runs: hw (its IP) or sw (the CPU).
+  // Where each stage of the vision pipeline runs: hw (its IP) or sw (the
+  // CPU), by stage; the stages are the registered components'
+  // (ComponentSection::stages), each hw unless the scenario says sw.
   struct Mapping {
-    std::string extract = "hw";
-    std::string correlate = "hw";
-    std::string hoofr_extract = "hw";
-    std::string hoofr_match = "hw";
+    Mapping();
+    std::map<std::string, std::string> stages;
+    bool sw(const std::string& stage) const { return stages.at(stage) == "sw"; }
   } mapping;
   // The HOOFR front end (sw/apps/hoofr): which matches it accepts.
   struct Hoofr {
@@ -146,6 +148,10 @@ struct Scenario : config::Document {
   std::vector<std::string> derive() override;
   std::vector<std::string> validate() const override;
 };
+
+// The software section's own rules: values the firmware takes in another
+// form than the scenario gives them.
+void validate_software(const Scenario& s, config::Problems& p);
 
 namespace config {
 void bind(Binder& b, TraceConfig& c);

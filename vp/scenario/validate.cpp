@@ -34,11 +34,7 @@ bool is_identifier(const std::string& name) {
 // enabled, for the software.mapping it runs with.
 void check_firmware_needs(const Scenario& s, const ElfImage& image, const std::string& path,
                           Problems& p) {
-  const std::map<std::string, std::string> mapping{
-      {"extract", s.software.mapping.extract},
-      {"correlate", s.software.mapping.correlate},
-      {"hoofr_extract", s.software.mapping.hoofr_extract},
-      {"hoofr_match", s.software.mapping.hoofr_match}};
+  const std::map<std::string, std::string>& mapping = s.software.mapping.stages;
   for (const std::string& need : image.needs) {
     if (need == kReportsPoses || need == kSendsStoredFrames) continue;  // declarations
     const size_t space = need.find(' ');
@@ -155,12 +151,7 @@ std::vector<std::string> Scenario::validate() const {
   const Scenario& s = *this;
   Problems p(s.source);
 
-  // The firmware takes the ratio in percent (sim control's PARAM).
-  const double percent = s.software.hoofr.ratio * 100;
-  if (std::fabs(percent - std::round(percent)) > 1e-9)
-    p.add("software.hoofr.ratio",
-          format_real(s.software.hoofr.ratio) +
-              " is not a multiple of 0.01 (the firmware takes it in percent)");
+  validate_software(s, p);
 
   const CameraSourceConfig::Intrinsics& k = s.camera.source.intrinsics;
   if (k.given() && (k.fx <= 0 || k.fy <= 0))

@@ -18,6 +18,7 @@
 #include "vp/kernel/clock.h"
 #include "vp/kernel/files.h"
 #include "vp/kernel/stats.h"
+#include "vp/scenario/components.h"
 
 namespace vp {
 
@@ -26,18 +27,26 @@ constexpr const char* kStageNames[SIMCTRL_STAGES] = {"extract", "match", "pose"}
 }  // namespace
 
 FirmwareReports::FirmwareReports(FrameTable& frames, StatsRegistry& stats, uint64_t ddr_base,
-                                 uint64_t ddr_size, DebugRead read, const FastBriefIp* fast_brief,
-                                 bool has_vision_ip, bool dump_features, bool dump_tracks,
-                                 const Hoofr& hoofr, std::filesystem::path output_dir)
+                                 uint64_t ddr_size, DebugRead read, const DeviceLookup& device,
+                                 bool dump_features, bool dump_tracks, const Hoofr& hoofr,
+                                 std::filesystem::path output_dir)
     : frames_(frames),
       ddr_base_(ddr_base),
       ddr_size_(ddr_size),
       read_(std::move(read)),
-      fast_brief_(fast_brief),
+      fast_brief_(dynamic_cast<const FastBriefIp*>(device("fast_brief"))),
       dump_features_(dump_features),
       dump_tracks_(dump_tracks),
       output_dir_(std::move(output_dir)),
       hoofr_(hoofr) {
+  // The lists this module decodes are those IPs' record formats.
+  hoofr_.extractor = dynamic_cast<const HoofrExtractIp*>(device("hoofr_extract"));
+  hoofr_.enabled = hoofr_.extractor || device("hoofr_match");
+  hoofr_.frontend = hoofr_.enabled && device("depth_vdma");  // the HOOFR IPs with depth
+  // A vision IP: a component that runs a software.mapping stage.
+  bool has_vision_ip = false;
+  for (const ComponentSection& c : component_sections())
+    has_vision_ip |= !c.stages.empty() && device(c.name);
   if (dump_tracks_ && !output_dir_.empty()) {
     for (auto [dump, name, header] :
          {std::tuple{&tracks_, "tracks.csv", "frame,track,x,y,distance\n"},

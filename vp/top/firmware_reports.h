@@ -18,6 +18,7 @@
 
 namespace vp {
 
+class Device;
 class FastBriefIp;
 class GroundTruthRecorder;
 class HoofrExtractIp;
@@ -30,21 +31,24 @@ class FirmwareReports {
   // `read`: a debug read of the DDR at a physical address (throws on failure).
   using DebugRead = std::function<void(uint64_t address, uint8_t* data, unsigned length)>;
 
-  // With a vision IP (`fast_brief`, `has_vision_ip`), a frame is done when the
-  // firmware has processed it: frames.csv gains t_pose_ns, processed, matches.
-  // With the HOOFR IPs (`hoofr`), frames.csv gains the stages' durations
-  // (extract_ns, match_ns) and metrics the front end's figures (`stats`,
-  // `cpu_hz`: the CPU's clock, for cycles per match).
-  // With the RGB-D front end (`frontend`: the platform has a depth stream),
-  // frames.csv gains pose_ns. A firmware that reports poses (`poses`):
-  // frames.csv gains tracking_lost, keyframe and inliers, and the run
-  // trajectory.tum and ate.json (against `truth`), metrics "slam".
+  // The platform's enabled components by name (nullptr: not in it).
+  using DeviceLookup = std::function<const Device*(const std::string& name)>;
+
+  // With a vision IP (a component with a software.mapping stage), a frame is
+  // done when the firmware has processed it: frames.csv gains t_pose_ns,
+  // processed, matches. With the HOOFR IPs, frames.csv gains the stages'
+  // durations (extract_ns, match_ns) and metrics the front end's figures
+  // (`stats`, `cpu_hz`: the CPU's clock, for cycles per match).
+  // With the RGB-D front end (the HOOFR IPs and a depth stream), frames.csv
+  // gains pose_ns. A firmware that reports poses (`poses`): frames.csv
+  // gains tracking_lost, keyframe and inliers, and the run trajectory.tum
+  // and ate.json (against `truth`), metrics "slam".
   struct Hoofr {
-    bool enabled = false;
-    const HoofrExtractIp* extractor = nullptr;
+    bool enabled = false;                       // found from the devices
+    const HoofrExtractIp* extractor = nullptr;  // found from the devices
     bool dump_matches = false;
     uint64_t cpu_hz = 0;
-    bool frontend = false;  // the RGB-D front end: a depth stream, the three stages
+    bool frontend = false;  // found from the devices: a depth stream, the three stages
     // The firmware reports poses (SLAMVP_REPORTS_POSES in its ELF): frames.csv
     // gains tracking_lost, keyframe and inliers; the run trajectory.tum and
     // ate.json (against `truth`, Sim(3)-aligned for a scale-free estimate).
@@ -52,9 +56,8 @@ class FirmwareReports {
     const GroundTruthRecorder* truth = nullptr;
   };
   FirmwareReports(FrameTable& frames, StatsRegistry& stats, uint64_t ddr_base, uint64_t ddr_size,
-                  DebugRead read, const FastBriefIp* fast_brief, bool has_vision_ip,
-                  bool dump_features, bool dump_tracks, const Hoofr& hoofr,
-                  std::filesystem::path output_dir);
+                  DebugRead read, const DeviceLookup& device, bool dump_features, bool dump_tracks,
+                  const Hoofr& hoofr, std::filesystem::path output_dir);
 
   // Each returns why the report cannot be taken (empty: taken).
   std::string take_report(const SimControl::Report& r);

@@ -7,7 +7,6 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "ip/hoofr_extract/model.h"
 #include "vp/camera/synthetic_scene.h"
 #include "vp/camera/video_timing.h"
 #include "vp/kernel/files.h"
@@ -171,15 +170,10 @@ Platform::Platform(sc_core::sc_module_name name, const Scenario& s, StatsRegistr
   ddr_size_ = d.size.bytes;
   if (s.camera.delivery == "memory") fill_frame_store(s);
 
-  // The registered components the scenario enables, in their list's order.
-  for (const auto& [component, make] :
-       std::initializer_list<std::pair<const char*, ComponentFactory>>{
-#define SLAMVP_FACTORY(component) {#component, make_##component},
-           SLAMVP_COMPONENTS(SLAMVP_FACTORY)
-#undef SLAMVP_FACTORY
-       }) {
-    const config::ComponentConfig* c = s.devices.find(component);
-    if (c && c->enabled()) components_.emplace_back(component, make(*this, *c));
+  // The registered components the scenario enables, in their registration order.
+  for (const ComponentFactoryEntry& f : component_factories()) {
+    const config::ComponentConfig* c = s.devices.find(f.name);
+    if (c && c->enabled()) components_.emplace_back(f.name, f.make(*this, *c));
   }
 
   for (size_t i = 0; i < d.preload.size(); ++i) {
@@ -390,22 +384,17 @@ void Platform::build_cpu(const Scenario& s, bool console) {
                                      services_.tracer);
     cpu_bus = std::make_unique<Router>("cpu_bus");
     uart = std::make_unique<Uart>("uart", services_, console);
-    const uint32_t mapping =
-        (s.software.mapping.extract == "sw" ? SIMCTRL_MAPPING_EXTRACT_SW : 0u) |
-        (s.software.mapping.correlate == "sw" ? SIMCTRL_MAPPING_CORRELATE_SW : 0u) |
-        (s.software.mapping.hoofr_extract == "sw" ? SIMCTRL_MAPPING_HOOFR_EXTRACT_SW : 0u) |
-        (s.software.mapping.hoofr_match == "sw" ? SIMCTRL_MAPPING_HOOFR_MATCH_SW : 0u);
+    uint32_t mapping = 0;  // sim control's MAPPING: the stages the CPU runs
+    for (const ComponentSection& c : component_sections())
+      for (const SoftwareStage& stage : c.stages)
+        if (s.software.mapping.sw(stage.name)) mapping |= stage.sw_bit;
     simctrl = std::make_unique<SimControl>(
         "simctrl", services_, mapping, software_parameters(s),
         platform_information(s, device("depth_vdma") != nullptr, camera.intrinsics(), store_));
     // With a vision IP and a firmware, a frame is done when the firmware has processed it.
     FirmwareReports::Hoofr hoofr_reports;
-    hoofr_reports.enabled = device("hoofr_extract") || device("hoofr_match");
-    hoofr_reports.extractor = component<HoofrExtractIp>("hoofr_extract");
     hoofr_reports.dump_matches = s.run.dump_matches;
     hoofr_reports.cpu_hz = s.platform.cpu.clock.hz;
-    // The RGB-D front end: the HOOFR IPs with the camera's depth stream.
-    hoofr_reports.frontend = hoofr_reports.enabled && device("depth_vdma");
     hoofr_reports.poses = reports_poses;
     hoofr_reports.truth = &truth;
     truth.keep_frames(reports_poses);
@@ -414,9 +403,8 @@ void Platform::build_cpu(const Scenario& s, bool console) {
         [this](uint64_t address, uint8_t* data, unsigned length) {
           debug_read(address, data, length);
         },
-        component<FastBriefIp>("fast_brief"),
-        device("fast_brief") || device("correlator") || hoofr_reports.enabled, s.run.dump_features,
-        s.run.dump_tracks, hoofr_reports, output_dir_);
+        [this](const std::string& name) -> const Device* { return device(name); },
+        s.run.dump_features, s.run.dump_tracks, hoofr_reports, output_dir_);
     simctrl->on_report = [this](const SimControl::Report& r) { return reports_->take_report(r); };
     simctrl->on_frame_done = [this](const SimControl::FrameDone& f) {
       return reports_->take_frame_done(f);

@@ -15,8 +15,6 @@
 
 #include "firmware_reports.h"
 #include "gdb_server.h"
-#include "ip/correlator/model.h"
-#include "ip/fast_brief/model.h"
 #include "vp/bus/interconnect.h"
 #include "vp/bus/protocol_checker.h"
 #include "vp/bus/router.h"

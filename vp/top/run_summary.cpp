@@ -1,9 +1,9 @@
 #include "run_summary.h"
 
-#include <cstdarg>
-#include <cstdio>
-#include <initializer_list>
 #include <vector>
+
+#include "vp/scenario/components.h"
+#include "vp/scenario/summary.h"
 
 namespace vp {
 
@@ -11,35 +11,10 @@ namespace {
 
 using nlohmann::json;
 
-// The value at `path`, or nullptr when any step is missing or null.
-const json* at(const json& j, std::initializer_list<const char*> path) {
-  const json* node = &j;
-  for (const char* key : path) {
-    if (!node->is_object()) return nullptr;
-    const auto it = node->find(key);
-    if (it == node->end() || it->is_null()) return nullptr;
-    node = &*it;
-  }
-  return node;
-}
-
-bool has_number(const json& j, std::initializer_list<const char*> path) {
-  const json* v = at(j, path);
-  return v && v->is_number();
-}
-
-double number(const json& j, std::initializer_list<const char*> path) {
-  return at(j, path)->get<double>();
-}
-
-std::string printf_text(const char* format, ...) {
-  char buffer[512];
-  va_list args;
-  va_start(args, format);
-  std::vsnprintf(buffer, sizeof buffer, format, args);
-  va_end(args);
-  return buffer;
-}
+using summary::at;
+using summary::has_number;
+using summary::number;
+using summary::printf_text;
 
 constexpr int kLabel = 15;  // the label column
 
@@ -138,47 +113,12 @@ std::string format_run_summary(const json& m) {
       line(out, "busiest", text);
     }
   }
-  // The IPs and DMA engines, where the scenario has them.
-  if (has_number(m, {"fast_brief", "features_per_frame", "mean"})) {
-    std::string text = printf_text("%.2f features a frame",
-                                   number(m, {"fast_brief", "features_per_frame", "mean"}));
-    if (has_number(m, {"fast_brief", "features_in_memory_ms", "mean"}))
-      text += printf_text(", in DDR %.3f ms after the frame's start",
-                          number(m, {"fast_brief", "features_in_memory_ms", "mean"}));
-    text += printf_text(", %.0f dropped", number(m, {"fast_brief", "dropped"}));
-    line(out, "fast_brief", text);
-  }
-  if (has_number(m, {"correlator", "active_per_frame", "mean"})) {
-    std::string text =
-        printf_text("%.2f windows a frame", number(m, {"correlator", "active_per_frame", "mean"}));
-    if (has_number(m, {"correlator", "result_time_ms", "mean"}))
-      text += printf_text(", results %.3f ms after the frame's start",
-                          number(m, {"correlator", "result_time_ms", "mean"}));
-    line(out, "correlator", text);
-  }
-  if (has_number(m, {"hoofr_extract", "keypoints_per_frame", "mean"})) {
-    std::string text = printf_text("%.2f keypoints a frame",
-                                   number(m, {"hoofr_extract", "keypoints_per_frame", "mean"}));
-    if (has_number(m, {"hoofr_extract", "keypoints_in_memory_ms", "mean"}))
-      text += printf_text(", in DDR %.3f ms after the frame's start",
-                          number(m, {"hoofr_extract", "keypoints_in_memory_ms", "mean"}));
-    line(out, "hoofr_extract", text);
-  }
-  if (has_number(m, {"hoofr_match", "match_time_ms", "mean"})) {
-    std::string text =
-        printf_text("%.3f ms a command", number(m, {"hoofr_match", "match_time_ms", "mean"}));
-    if (has_number(m, {"hoofr_match", "cycles_per_match"}))
-      text += printf_text(", %.3f cycles a match", number(m, {"hoofr_match", "cycles_per_match"}));
-    line(out, "hoofr_match", text);
-  }
-  for (const char* vdma : {"vdma", "depth_vdma"}) {
-    if (!has_number(m, {vdma, "frames"})) continue;
-    std::string text = printf_text("%.0f frames written, %.0f lines dropped",
-                                   number(m, {vdma, "frames"}), number(m, {vdma, "dropped_lines"}));
-    if (has_number(m, {vdma, "mm2s_frames"}))
-      text += printf_text("; %.0f frames read out, least line margin %.3f ns",
-                          number(m, {vdma, "mm2s_frames"}), number(m, {vdma, "mm2s_min_lead_ns"}));
-    line(out, vdma, text);
+  // The components the scenario has (the DMA engines, the IPs), each by its own line.
+  for (const ComponentSection& c : component_sections()) {
+    const json* figures = at(m, {c.name});
+    if (!c.summary || !figures) continue;
+    const std::string text = c.summary(*figures);
+    if (!text.empty()) line(out, c.name, text);
   }
   return out;
 }

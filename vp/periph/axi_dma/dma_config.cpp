@@ -1,5 +1,6 @@
 #include "dma_config.h"
 
+#include "vp/periph/axi_dma/regs.h"
 #include "vp/scenario/components.h"
 
 namespace vp::config {
@@ -23,7 +24,16 @@ void bind(Binder& b, DmaConfig& c) {
 
 }  // namespace vp::config
 
+namespace {
+constexpr vp::RegisterInfo kRegisters[] = {DMA_REGISTERS(SLAMVP_REGISTER)};
+}  // namespace
+
 const vp::ComponentSection& vp::dma_section() {
-  return master_section<DmaConfig>("dma", "platform",
-                                   "the AXI DMA: memory to stream and stream to memory");
+  static const ComponentSection section = [] {
+    ComponentSection s{"dma", "platform", "the AXI DMA: memory to stream and stream to memory",
+                       default_config<DmaConfig>, bus_port_of<DmaConfig>};
+    s.set_registers(kRegisters, "vp/periph/axi_dma/README.md");
+    return s;
+  }();
+  return section;
 }

@@ -1,7 +1,9 @@
 #include "vdma_config.h"
 
+#include "vp/periph/vdma/regs.h"
 #include "vp/scenario/components.h"
 #include "vp/scenario/scenario.h"
+#include "vp/scenario/summary.h"
 
 namespace vp::config {
 
@@ -35,22 +37,50 @@ void validate_depth(const Scenario& s, config::Problems& p) {
     p.add("platform.depth_vdma.enabled",
           "the depth stream needs a camera source with depth (synthetic or tum), not " + kind);
 }
+
+constexpr RegisterInfo kRegisters[] = {VDMA_REGISTERS(SLAMVP_REGISTER)};
+
+std::string summary_line(const nlohmann::json& f) {
+  using namespace summary;
+  if (!has_number(f, {"frames"})) return {};
+  std::string text = printf_text("%.0f frames written, %.0f lines dropped", number(f, {"frames"}),
+                                 number(f, {"dropped_lines"}));
+  if (has_number(f, {"mm2s_frames"}))
+    text += printf_text("; %.0f frames read out, least line margin %.3f ns",
+                        number(f, {"mm2s_frames"}), number(f, {"mm2s_min_lead_ns"}));
+  return text;
+}
 }  // namespace
 }  // namespace vp
 
 const vp::ComponentSection& vp::depth_vdma_section() {
-  static const ComponentSection section{
-      "depth_vdma",
-      "platform",
-      "a second AXI VDMA write channel: the RGB-D camera's depth stream (16-bit) into DDR",
-      default_config<DepthVdmaConfig>,
-      bus_port_of<DepthVdmaConfig>,
-      validate_depth,
-      true};
+  static const ComponentSection section = [] {
+    ComponentSection s{
+        "depth_vdma",
+        "platform",
+        "a second AXI VDMA write channel: the RGB-D camera's depth stream (16-bit) into DDR",
+        default_config<DepthVdmaConfig>,
+        bus_port_of<DepthVdmaConfig>,
+        validate_depth,
+        true};
+    s.summary = summary_line;  // its registers are the VDMA's, shown in the VDMA's README
+    return s;
+  }();
   return section;
 }
 
 const vp::ComponentSection& vp::vdma_section() {
-  return master_section<VdmaConfig>("vdma", "platform",
-                                    "the AXI VDMA write channel: camera frames into DDR", true);
+  static const ComponentSection section = [] {
+    ComponentSection s{"vdma",
+                       "platform",
+                       "the AXI VDMA write channel: camera frames into DDR",
+                       default_config<VdmaConfig>,
+                       bus_port_of<VdmaConfig>,
+                       nullptr,
+                       true};
+    s.summary = summary_line;
+    s.set_registers(kRegisters, "vp/periph/vdma/README.md");
+    return s;
+  }();
+  return section;
 }

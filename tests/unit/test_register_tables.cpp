@@ -27,6 +27,9 @@ struct Documented {
   const vp::RegisterInfo* table;
   size_t entries;
 };
+void PrintTo(const Documented& d, std::ostream* os) {
+  *os << d.device;
+}
 
 // The platform's own devices, then every registered component with a
 // register table (its descriptor names the table and the README).

@@ -109,6 +109,8 @@ target_link_libraries(slamvp_cli_tests PRIVATE slamvp_scenario GTest::gtest_main
 
 #The named scenarios run through the CLI, expected figures derived from
 #their parameters(needs the kernel's clock domains).
+add_subdirectory(example_ip)
+
 slamvp_test_binary(slamvp_contention_tests contention
   support/sc_main.cpp
   support/process.cpp

@@ -46,7 +46,9 @@
     "FAST + BRIEF extractor (a custom AXI4-Lite IP)")                                             \
   D(CORRELATOR, "correlator", 0x43C10000u, 0x10000u, 8, SLAMVP_NO_IRQ, "BRIEF correlator")        \
   D(HOOFR_EXTRACT, "hoofr_extract", 0x43C20000u, 0x10000u, 9, SLAMVP_NO_IRQ, "HOOFR extractor")   \
-  D(HOOFR_MATCH, "hoofr_match", 0x43C30000u, 0x10000u, 10, SLAMVP_NO_IRQ, "HOOFR matcher")
+  D(HOOFR_MATCH, "hoofr_match", 0x43C30000u, 0x10000u, 10, SLAMVP_NO_IRQ, "HOOFR matcher")        \
+  D(LINE_STATS, "line_stats", 0x43C40000u, 0x10000u, 13, SLAMVP_NO_IRQ,                           \
+    "line statistics, the example IP (tests/example_ip)")
 
 /* The firmware's constants, from the table: SLAMVP_<ID>_BASE, SLAMVP_<ID>_SIZE,
  * SLAMVP_IRQ_<ID> (its first interrupt) and SLAMVP_IRQ_<ID>_2 (its second). */

@@ -6,6 +6,7 @@ add_executable(slamvp_config_tests
   unit/test_scenario.cpp
   unit/test_sweep_spec.cpp
   unit/test_fpga.cpp
+  unit/test_simctrl_parameters.cpp
 )
 target_link_libraries(slamvp_config_tests PRIVATE slamvp_scenario GTest::gtest_main slamvp_warnings)
 target_compile_definitions(slamvp_config_tests PRIVATE SLAMVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -29,6 +29,7 @@ add_library(slamvp_scenario STATIC
   traffic/traffic_config.cpp
   periph/vdma/vdma_config.cpp
   periph/axi_dma/dma_config.cpp
+  periph/simctrl/parameters.cpp
   fpga/fpga.cpp
 )
 target_link_libraries(slamvp_scenario PUBLIC slamvp_config PRIVATE slamvp_warnings)

@@ -126,7 +126,7 @@ TEST(SimControl, AStageTakesTheTimeBetweenItsBeginAndEndWrites) {
   // stage and a frame the camera has not started are refused.
   Bench b;
   vp::FrameTable& frames = b.shared.frames;
-  vp::FirmwareReports::Hoofr hoofr;
+  vp::FirmwareReports::Options hoofr;
   hoofr.cpu_hz = 666666667;
   // A device stands for the HOOFR matcher.
   const auto platform = [&](const std::string& name) -> const vp::Device* {
@@ -165,7 +165,7 @@ namespace {
 std::string report_a_pose(bool declared, const simctrl_pose& pose) {
   Bench b;
   vp::FrameTable& frames = b.shared.frames;
-  vp::FirmwareReports::Hoofr h;
+  vp::FirmwareReports::Options h;
   h.poses = declared;
   vp::FirmwareReports reports(
       frames, b.shared.stats, 0, 1 << 20,

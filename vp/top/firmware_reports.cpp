@@ -28,7 +28,7 @@ constexpr const char* kStageNames[SIMCTRL_STAGES] = {"extract", "match", "pose"}
 
 FirmwareReports::FirmwareReports(FrameTable& frames, StatsRegistry& stats, uint64_t ddr_base,
                                  uint64_t ddr_size, DebugRead read, const DeviceLookup& device,
-                                 bool dump_features, bool dump_tracks, const Hoofr& hoofr,
+                                 bool dump_features, bool dump_tracks, const Options& options,
                                  std::filesystem::path output_dir)
     : frames_(frames),
       ddr_base_(ddr_base),
@@ -38,7 +38,7 @@ FirmwareReports::FirmwareReports(FrameTable& frames, StatsRegistry& stats, uint6
       dump_features_(dump_features),
       dump_tracks_(dump_tracks),
       output_dir_(std::move(output_dir)),
-      hoofr_(hoofr) {
+      hoofr_(options) {
   // The lists this module decodes are those IPs' record formats.
   hoofr_.extractor = dynamic_cast<const HoofrExtractIp*>(device("hoofr_extract"));
   hoofr_.enabled = hoofr_.extractor || device("hoofr_match");

@@ -43,7 +43,7 @@ class FirmwareReports {
   // gains pose_ns. A firmware that reports poses (`poses`): frames.csv
   // gains tracking_lost, keyframe and inliers, and the run trajectory.tum
   // and ate.json (against `truth`), metrics "slam".
-  struct Hoofr {
+  struct Options {
     bool enabled = false;                       // found from the devices
     const HoofrExtractIp* extractor = nullptr;  // found from the devices
     bool dump_matches = false;
@@ -57,7 +57,7 @@ class FirmwareReports {
   };
   FirmwareReports(FrameTable& frames, StatsRegistry& stats, uint64_t ddr_base, uint64_t ddr_size,
                   DebugRead read, const DeviceLookup& device, bool dump_features, bool dump_tracks,
-                  const Hoofr& hoofr, std::filesystem::path output_dir);
+                  const Options& options, std::filesystem::path output_dir);
 
   // Each returns why the report cannot be taken (empty: taken).
   std::string take_report(const SimControl::Report& r);
@@ -95,7 +95,7 @@ class FirmwareReports {
   };
   Dump tracks_, correlations_;  // open with dump_tracks and an output directory
   Dump matches_;                // open with dump_matches and an output directory
-  Hoofr hoofr_;
+  Options hoofr_;               // the options, and what the HOOFR IPs give the reports
   int stage_columns_[SIMCTRL_STAGES] = {-1, -1, -1};
   int stage_done_columns_[SIMCTRL_STAGES] = {-1, -1, -1};  // t_NAME_ns: when it ended
   Histogram* stage_times_[SIMCTRL_STAGES] = {nullptr, nullptr, nullptr};

@@ -12,68 +12,12 @@
 #include "vp/kernel/files.h"
 #include "vp/kernel/report.h"
 #include "vp/periph/platform_map.h"
+#include "vp/periph/simctrl/parameters.h"
 #include "vp/periph/simctrl/regs.h"
 
 namespace vp {
 
 namespace {
-// A double in two registers, the low word first.
-template <size_t N>
-void put_double(std::array<uint32_t, N>& regs, unsigned low, double value) {
-  uint64_t bits;
-  std::memcpy(&bits, &value, sizeof bits);
-  regs.at(low) = static_cast<uint32_t>(bits);
-  regs.at(low + 1) = static_cast<uint32_t>(bits >> 32);
-}
-
-// Sim control's PARAM registers: the software's settings.
-std::array<uint32_t, SIMCTRL_PARAMS> software_parameters(const Scenario& s) {
-  const SoftwareConfig::Track& t = s.software.track;
-  const SoftwareConfig::Hoofr& hoofr = s.software.hoofr;
-  const SoftwareConfig::Frontend& f = s.software.frontend;
-  std::array<uint32_t, SIMCTRL_PARAMS> p{};
-  p[SIMCTRL_PARAM_MAX_TRACKS] = static_cast<uint32_t>(t.max_tracks);
-  p[SIMCTRL_PARAM_DROP_LATE_FRAMES] = t.drop_late_frames ? 1u : 0u;
-  p[SIMCTRL_PARAM_WINDOW] = static_cast<uint32_t>(t.window);
-  p[SIMCTRL_PARAM_MAX_DISTANCE] = static_cast<uint32_t>(t.max_distance);
-  p[SIMCTRL_PARAM_MAX_MISSES] = static_cast<uint32_t>(t.max_misses);
-  p[SIMCTRL_PARAM_MIN_SEPARATION] = static_cast<uint32_t>(t.min_separation);
-  p[SIMCTRL_PARAM_HOOFR_MAX_DISTANCE] = static_cast<uint32_t>(hoofr.max_distance);
-  p[SIMCTRL_PARAM_HOOFR_RATIO_PERCENT] = static_cast<uint32_t>(std::lround(hoofr.ratio * 100));
-  p[SIMCTRL_PARAM_FRONTEND_HYPOTHESES] = static_cast<uint32_t>(f.hypotheses);
-  p[SIMCTRL_PARAM_FRONTEND_MIN_INLIERS] = static_cast<uint32_t>(f.min_inliers);
-  put_double(p, SIMCTRL_PARAM_FRONTEND_INLIER_PIXELS_LO, f.inlier_pixels);
-  put_double(p, SIMCTRL_PARAM_FRONTEND_KEYFRAME_METRES_LO, f.keyframe_translation_m);
-  // The cosine, so the firmware needs no trigonometry (and no libm of its own).
-  put_double(p, SIMCTRL_PARAM_FRONTEND_KEYFRAME_COS_LO,
-             std::cos(f.keyframe_rotation_deg * M_PI / 180.0));
-  put_double(p, SIMCTRL_PARAM_FRONTEND_KEYFRAME_RATIO_LO, f.keyframe_inlier_ratio);
-  p[SIMCTRL_PARAM_FRONTEND_DROP_LATE_FRAMES] = f.drop_late_frames ? 1u : 0u;
-  p[SIMCTRL_PARAM_FRONTEND_FRAME_BUFFERS] = static_cast<uint32_t>(f.frame_buffers);
-  put_double(p, SIMCTRL_PARAM_FRONTEND_INLIER_RATIO_LO, f.min_inlier_ratio);
-  put_double(p, SIMCTRL_PARAM_FRONTEND_FLOW_CELLS_LO, f.keyframe_flow_cells);
-  put_double(p, SIMCTRL_PARAM_FRONTEND_CONFIDENCE_LO, f.ransac_confidence);
-  const SoftwareConfig::Slam& m = s.software.slam;
-  p[SIMCTRL_PARAM_SLAM_MAX_LANDMARKS] = static_cast<uint32_t>(m.max_landmarks);
-  p[SIMCTRL_PARAM_SLAM_MAX_UPDATES] = static_cast<uint32_t>(m.max_updates);
-  p[SIMCTRL_PARAM_SLAM_MAX_WINDOW] = static_cast<uint32_t>(m.max_window);
-  p[SIMCTRL_PARAM_SLAM_MAX_DISTANCE] = static_cast<uint32_t>(m.max_distance);
-  p[SIMCTRL_PARAM_SLAM_MAX_MISSES] = static_cast<uint32_t>(m.max_misses);
-  p[SIMCTRL_PARAM_SLAM_MIN_SEPARATION] = static_cast<uint32_t>(m.min_separation);
-  p[SIMCTRL_PARAM_SLAM_DROP_LATE_FRAMES] = m.drop_late_frames ? 1u : 0u;
-  p[SIMCTRL_PARAM_SLAM_FRAME_BUFFERS] = static_cast<uint32_t>(m.frame_buffers);
-  put_double(p, SIMCTRL_PARAM_SLAM_SEARCH_SIGMA_LO, m.search_sigma);
-  put_double(p, SIMCTRL_PARAM_SLAM_KNOWN_DEPTH_LO, m.known_depth_m);
-  put_double(p, SIMCTRL_PARAM_SLAM_KNOWN_DEPTH_SIGMA_LO, m.known_depth_sigma_m);
-  put_double(p, SIMCTRL_PARAM_SLAM_RHO_SIGMA_LO, m.inverse_depth_sigma);
-  put_double(p, SIMCTRL_PARAM_SLAM_LINEARITY_LO, m.linearity_threshold);
-  put_double(p, SIMCTRL_PARAM_SLAM_ACCELERATION_LO, m.acceleration_sigma);
-  put_double(p, SIMCTRL_PARAM_SLAM_ANGULAR_LO, m.angular_acceleration_sigma);
-  put_double(p, SIMCTRL_PARAM_SLAM_PIXEL_SIGMA_LO, m.pixel_sigma);
-  p[SIMCTRL_PARAM_COMPUTE_ROUNDS] = static_cast<uint32_t>(s.software.compute.rounds);
-  return p;
-}
-
 // Sim control's PLATFORM registers: the camera as the VDMA receives it (its
 // grey and depth streams, its intrinsics when known) and the DDR above the
 // firmware's own region, for its buffers.
@@ -389,14 +333,14 @@ void Platform::build_cpu(const Scenario& s, bool console) {
       for (const SoftwareStage& stage : c.stages)
         if (s.software.mapping.sw(stage.name)) mapping |= stage.sw_bit;
     simctrl = std::make_unique<SimControl>(
-        "simctrl", services_, mapping, software_parameters(s),
+        "simctrl", services_, mapping, simctrl_parameters(s),
         platform_information(s, device("depth_vdma") != nullptr, camera.intrinsics(), store_));
     // With a vision IP and a firmware, a frame is done when the firmware has processed it.
-    FirmwareReports::Hoofr hoofr_reports;
-    hoofr_reports.dump_matches = s.run.dump_matches;
-    hoofr_reports.cpu_hz = s.platform.cpu.clock.hz;
-    hoofr_reports.poses = reports_poses;
-    hoofr_reports.truth = &truth;
+    FirmwareReports::Options report_options;
+    report_options.dump_matches = s.run.dump_matches;
+    report_options.cpu_hz = s.platform.cpu.clock.hz;
+    report_options.poses = reports_poses;
+    report_options.truth = &truth;
     truth.keep_frames(reports_poses);
     reports_ = std::make_unique<FirmwareReports>(
         services_.frames, services_.stats, ddr_base_, ddr_size_,
@@ -404,7 +348,7 @@ void Platform::build_cpu(const Scenario& s, bool console) {
           debug_read(address, data, length);
         },
         [this](const std::string& name) -> const Device* { return device(name); },
-        s.run.dump_features, s.run.dump_tracks, hoofr_reports, output_dir_);
+        s.run.dump_features, s.run.dump_tracks, report_options, output_dir_);
     simctrl->on_report = [this](const SimControl::Report& r) { return reports_->take_report(r); };
     simctrl->on_frame_done = [this](const SimControl::FrameDone& f) {
       return reports_->take_frame_done(f);

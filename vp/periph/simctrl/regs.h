@@ -38,47 +38,58 @@
 #define SIMCTRL_STAGE_POSE 2u    /* "pose": the frame's pose from its matches */
 #define SIMCTRL_STAGES 3u
 
-/* Software parameters (read only): software.track, software.hoofr,
- * software.frontend and software.slam, by SIMCTRL_PARAM_* index. A real-valued parameter is an
- * IEEE double in two words, the low word first (SIMCTRL_PARAM_*_LO). */
+/* Software parameters (read only): the scenario's software settings in
+ * PARAM(n), one row each in PARAM order: its ID, its type (U32: a word, a
+ * bool as 0 or 1; F64: an IEEE double in two words, the low word first),
+ * the scenario key it comes from and how the platform converts the key's
+ * value (AS_IS; PERCENT: x 100, rounded; COS_DEGREES: the cosine of an
+ * angle in degrees, so the firmware needs no trigonometry). The platform
+ * packs them from this table by key (vp/periph/simctrl/parameters.h); the
+ * firmware reads SIMCTRL_PARAM_<ID> (U32) and SIMCTRL_PARAM_<ID>_LO (F64). */
 #define SIMCTRL_PARAM(n) (0x40u + 4u * (n))
-#define SIMCTRL_PARAM_MAX_TRACKS 0u
-#define SIMCTRL_PARAM_DROP_LATE_FRAMES 1u
-#define SIMCTRL_PARAM_WINDOW 2u
-#define SIMCTRL_PARAM_MAX_DISTANCE 3u
-#define SIMCTRL_PARAM_MAX_MISSES 4u
-#define SIMCTRL_PARAM_MIN_SEPARATION 5u
-#define SIMCTRL_PARAM_HOOFR_MAX_DISTANCE 6u           /* software.hoofr.max_distance */
-#define SIMCTRL_PARAM_HOOFR_RATIO_PERCENT 7u          /* software.hoofr.ratio, in percent */
-#define SIMCTRL_PARAM_FRONTEND_HYPOTHESES 8u          /* software.frontend.hypotheses */
-#define SIMCTRL_PARAM_FRONTEND_MIN_INLIERS 9u         /* software.frontend.min_inliers */
-#define SIMCTRL_PARAM_FRONTEND_INLIER_PIXELS_LO 10u   /* double: inlier_pixels */
-#define SIMCTRL_PARAM_FRONTEND_KEYFRAME_METRES_LO 12u /* double: keyframe_translation_m */
-#define SIMCTRL_PARAM_FRONTEND_KEYFRAME_COS_LO 14u    /* double: cos(keyframe_rotation_deg) */
-#define SIMCTRL_PARAM_FRONTEND_KEYFRAME_RATIO_LO 16u  /* double: keyframe_inlier_ratio */
-#define SIMCTRL_PARAM_FRONTEND_DROP_LATE_FRAMES 18u   /* software.frontend.drop_late_frames */
-#define SIMCTRL_PARAM_FRONTEND_FRAME_BUFFERS 19u      /* software.frontend.frame_buffers */
-#define SIMCTRL_PARAM_FRONTEND_INLIER_RATIO_LO 20u    /* double: min_inlier_ratio */
-#define SIMCTRL_PARAM_FRONTEND_FLOW_CELLS_LO 22u      /* double: keyframe_flow_cells */
-#define SIMCTRL_PARAM_FRONTEND_CONFIDENCE_LO 24u      /* double: ransac_confidence */
-#define SIMCTRL_PARAM_SLAM_MAX_LANDMARKS 26u          /* software.slam.max_landmarks */
-#define SIMCTRL_PARAM_SLAM_MAX_UPDATES 27u            /* software.slam.max_updates */
-#define SIMCTRL_PARAM_SLAM_MAX_WINDOW 28u             /* software.slam.max_window */
-#define SIMCTRL_PARAM_SLAM_MAX_DISTANCE 29u           /* software.slam.max_distance */
-#define SIMCTRL_PARAM_SLAM_MAX_MISSES 30u             /* software.slam.max_misses */
-#define SIMCTRL_PARAM_SLAM_MIN_SEPARATION 31u         /* software.slam.min_separation */
-#define SIMCTRL_PARAM_SLAM_DROP_LATE_FRAMES 32u       /* software.slam.drop_late_frames */
-#define SIMCTRL_PARAM_SLAM_FRAME_BUFFERS 33u          /* software.slam.frame_buffers */
-#define SIMCTRL_PARAM_SLAM_SEARCH_SIGMA_LO 34u        /* double: search_sigma */
-#define SIMCTRL_PARAM_SLAM_KNOWN_DEPTH_LO 36u         /* double: known_depth_m */
-#define SIMCTRL_PARAM_SLAM_KNOWN_DEPTH_SIGMA_LO 38u   /* double: known_depth_sigma_m */
-#define SIMCTRL_PARAM_SLAM_RHO_SIGMA_LO 40u           /* double: inverse_depth_sigma */
-#define SIMCTRL_PARAM_SLAM_LINEARITY_LO 42u           /* double: linearity_threshold */
-#define SIMCTRL_PARAM_SLAM_ACCELERATION_LO 44u        /* double: acceleration_sigma */
-#define SIMCTRL_PARAM_SLAM_ANGULAR_LO 46u             /* double: angular_acceleration_sigma */
-#define SIMCTRL_PARAM_SLAM_PIXEL_SIGMA_LO 48u         /* double: pixel_sigma */
-#define SIMCTRL_PARAM_COMPUTE_ROUNDS 50u             /* software.compute.rounds */
-#define SIMCTRL_PARAMS 51u
+#define SIMCTRL_PARAMETERS(P)                                                           \
+  P(MAX_TRACKS, U32, "software.track.max_tracks", AS_IS)                                \
+  P(DROP_LATE_FRAMES, U32, "software.track.drop_late_frames", AS_IS)                    \
+  P(WINDOW, U32, "software.track.window", AS_IS)                                        \
+  P(MAX_DISTANCE, U32, "software.track.max_distance", AS_IS)                            \
+  P(MAX_MISSES, U32, "software.track.max_misses", AS_IS)                                \
+  P(MIN_SEPARATION, U32, "software.track.min_separation", AS_IS)                        \
+  P(HOOFR_MAX_DISTANCE, U32, "software.hoofr.max_distance", AS_IS)                      \
+  P(HOOFR_RATIO_PERCENT, U32, "software.hoofr.ratio", PERCENT)                          \
+  P(FRONTEND_HYPOTHESES, U32, "software.frontend.hypotheses", AS_IS)                    \
+  P(FRONTEND_MIN_INLIERS, U32, "software.frontend.min_inliers", AS_IS)                  \
+  P(FRONTEND_INLIER_PIXELS, F64, "software.frontend.inlier_pixels", AS_IS)              \
+  P(FRONTEND_KEYFRAME_METRES, F64, "software.frontend.keyframe_translation_m", AS_IS)   \
+  P(FRONTEND_KEYFRAME_COS, F64, "software.frontend.keyframe_rotation_deg", COS_DEGREES) \
+  P(FRONTEND_KEYFRAME_RATIO, F64, "software.frontend.keyframe_inlier_ratio", AS_IS)     \
+  P(FRONTEND_DROP_LATE_FRAMES, U32, "software.frontend.drop_late_frames", AS_IS)        \
+  P(FRONTEND_FRAME_BUFFERS, U32, "software.frontend.frame_buffers", AS_IS)              \
+  P(FRONTEND_INLIER_RATIO, F64, "software.frontend.min_inlier_ratio", AS_IS)            \
+  P(FRONTEND_FLOW_CELLS, F64, "software.frontend.keyframe_flow_cells", AS_IS)           \
+  P(FRONTEND_CONFIDENCE, F64, "software.frontend.ransac_confidence", AS_IS)             \
+  P(SLAM_MAX_LANDMARKS, U32, "software.slam.max_landmarks", AS_IS)                      \
+  P(SLAM_MAX_UPDATES, U32, "software.slam.max_updates", AS_IS)                          \
+  P(SLAM_MAX_WINDOW, U32, "software.slam.max_window", AS_IS)                            \
+  P(SLAM_MAX_DISTANCE, U32, "software.slam.max_distance", AS_IS)                        \
+  P(SLAM_MAX_MISSES, U32, "software.slam.max_misses", AS_IS)                            \
+  P(SLAM_MIN_SEPARATION, U32, "software.slam.min_separation", AS_IS)                    \
+  P(SLAM_DROP_LATE_FRAMES, U32, "software.slam.drop_late_frames", AS_IS)                \
+  P(SLAM_FRAME_BUFFERS, U32, "software.slam.frame_buffers", AS_IS)                      \
+  P(SLAM_SEARCH_SIGMA, F64, "software.slam.search_sigma", AS_IS)                        \
+  P(SLAM_KNOWN_DEPTH, F64, "software.slam.known_depth_m", AS_IS)                        \
+  P(SLAM_KNOWN_DEPTH_SIGMA, F64, "software.slam.known_depth_sigma_m", AS_IS)            \
+  P(SLAM_RHO_SIGMA, F64, "software.slam.inverse_depth_sigma", AS_IS)                    \
+  P(SLAM_LINEARITY, F64, "software.slam.linearity_threshold", AS_IS)                    \
+  P(SLAM_ACCELERATION, F64, "software.slam.acceleration_sigma", AS_IS)                  \
+  P(SLAM_ANGULAR, F64, "software.slam.angular_acceleration_sigma", AS_IS)               \
+  P(SLAM_PIXEL_SIGMA, F64, "software.slam.pixel_sigma", AS_IS)                          \
+  P(COMPUTE_ROUNDS, U32, "software.compute.rounds", AS_IS)
+
+#define SIMCTRL_PARAM_INDEX_U32(id) SIMCTRL_PARAM_##id,
+#define SIMCTRL_PARAM_INDEX_F64(id) SIMCTRL_PARAM_##id##_LO, SIMCTRL_PARAM_##id##_HI,
+#define SIMCTRL_PARAM_INDEX(id, type, key, conversion) SIMCTRL_PARAM_INDEX_##type(id)
+enum { SIMCTRL_PARAMETERS(SIMCTRL_PARAM_INDEX) SIMCTRL_PARAMS };
+#undef SIMCTRL_PARAM_INDEX
 
 /* What the platform is (read only), by SIMCTRL_PLATFORM_* index: the
  * camera's geometry as the VDMA receives it (no firmware has an image size
@@ -140,7 +151,7 @@
   R(STAGE_FRAME, SIMCTRL_STAGE_FRAME, 1, 0, WO, 0, 0xFFFFFFFFu, "stage: the camera frame")     \
   R(STAGE_END, SIMCTRL_STAGE_END, 1, 0, WO, 0, 0, "write the id: it ends")                     \
   R(PARAM, SIMCTRL_PARAM(0), SIMCTRL_PARAMS, 4, RO, 0, 0,                                      \
-    "software.track, .hoofr, .frontend, .slam and .compute, SIMCTRL_PARAM_* order")                      \
+    "software.track, .hoofr, .frontend, .slam and .compute, SIMCTRL_PARAM_* order")            \
   R(PLATFORM, SIMCTRL_PLATFORM(0), SIMCTRL_PLATFORMS, 4, RO, 0, 0,                             \
     "camera geometry and model, buffer memory, frame store, SIMCTRL_PLATFORM_* order")
 

@@ -4,6 +4,9 @@ add_library(slamvp_config STATIC
   config/binder.cpp
   config/document.cpp
   config/loader.cpp
+  config/yaml_text.cpp
+  config/messages.cpp
+  config/writers.cpp
   config/sweep.cpp
 )
 target_include_directories(slamvp_config PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,7 +1,5 @@
 #include "loader.h"
 
-#include <yaml-cpp/depthguard.h>
-#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -12,7 +10,9 @@
 #include <sstream>
 
 #include "binder.h"
+#include "messages.h"
 #include "sweep.h"
+#include "yaml_text.h"
 
 namespace vp::config {
 
@@ -22,68 +22,12 @@ ScenarioError::ScenarioError(std::vector<std::string> lines)
 
 namespace {
 
-// Where each YAML document of a stream starts and where its first node is,
-// from yaml-cpp's event parser. The documents are counted with a loop of our
-// own: yaml-cpp 0.7's LoadAll loops forever, allocating, when a document
-// makes no progress (a stray ',' at the top level: jbeder/yaml-cpp#1040,
-// fixed upstream by PR #1319, not in Debian 12's 0.7).
-struct DocumentMarks : YAML::EventHandler {
-  struct Document {
-    YAML::Mark start, first_node;
-    bool has_node = false;
-  };
-  std::vector<Document> documents;
-
-  void OnDocumentStart(const YAML::Mark& mark) override { documents.push_back({mark, mark}); }
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
-  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
-  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
-                const std::string&) override {
-    node(mark);
-  }
-  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
-                       YAML::EmitterStyle::value) override {
-    node(mark);
-  }
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
-                  YAML::EmitterStyle::value) override {
-    node(mark);
-  }
-  void OnMapEnd() override {}
-
- private:
-  void node(const YAML::Mark& mark) {
-    if (!documents.empty() && !documents.back().has_node) {
-      documents.back().first_node = mark;
-      documents.back().has_node = true;
-    }
-  }
-};
-
 namespace fs = std::filesystem;
-
-size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diag = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
-std::string join(const std::vector<std::string>& items, const char* sep) {
-  std::string out;
-  for (size_t i = 0; i < items.size(); ++i) out += (i ? sep : "") + items[i];
-  return out;
-}
+using messages::describe_node;
+using messages::edit_distance;
+using messages::format_limit;
+using messages::join;
+using messages::with_article;
 
 // Shared state of one load: where things came from and what went wrong.
 struct LoadContext {
@@ -142,45 +86,6 @@ struct LoadContext {
         from_file ? mark.line : -1, from_file ? mark.column : -1);
   }
 };
-
-std::string with_article(const std::string& noun) {
-  return (std::string("aeiou").find(noun[0]) != std::string::npos ? "an " : "a ") + noun;
-}
-
-std::string describe_node(const YAML::Node& n) {
-  switch (n.Type()) {
-    case YAML::NodeType::Map:
-      return "a mapping";
-    case YAML::NodeType::Sequence:
-      return "a list";
-    case YAML::NodeType::Null:
-      return "nothing";
-    case YAML::NodeType::Scalar:
-      return "'" + n.Scalar() + "'";
-    default:
-      return "an undefined value";
-  }
-}
-
-std::string format_limit(Kind kind, long double v) {
-  switch (kind) {
-    case Kind::Duration:
-      return format_duration(Duration{static_cast<uint64_t>(v)});
-    case Kind::Frequency:
-      return format_frequency(Frequency{static_cast<uint64_t>(v)});
-    case Kind::ByteSize:
-      return format_byte_size(ByteSize{static_cast<uint64_t>(v)});
-    case Kind::Address:
-      return format_hex(static_cast<uint64_t>(v));
-    case Kind::Real:
-      return format_real(static_cast<double>(v));
-    default: {
-      std::ostringstream s;
-      s << static_cast<long long>(v);
-      return s.str();
-    }
-  }
-}
 
 class Loader : public Binder {
  public:
@@ -543,165 +448,6 @@ void apply_override(YAML::Node& root, const std::string& assignment, LoadContext
   ctx.overrides[path] = origin;
 }
 
-// For a YAML syntax error, the key path that encloses the error line, worked
-// out from the indentation of the lines above it.
-std::string enclosing_key_path(const std::string& text, int error_line) {
-  std::vector<std::string> lines;
-  std::stringstream ss(text);
-  for (std::string l; std::getline(ss, l);) lines.push_back(l);
-  std::vector<std::string> keys;
-  int limit = 1 << 30;
-  for (int i = std::min(error_line, static_cast<int>(lines.size()) - 1); i >= 0; --i) {
-    const std::string& l = lines[i];
-    size_t indent = l.find_first_not_of(' ');
-    if (indent == std::string::npos || l[indent] == '#') continue;
-    size_t key_start = indent;
-    if (l[indent] == '-') key_start = l.find_first_not_of(' ', indent + 1);
-    if (key_start == std::string::npos) continue;
-    if (static_cast<int>(indent) >= limit) continue;
-    size_t colon = l.find(':', key_start);
-    if (colon == std::string::npos) {
-      if (static_cast<int>(indent) < limit && l[indent] != '-') limit = static_cast<int>(indent);
-      continue;
-    }
-    std::string key = l.substr(key_start, colon - key_start);
-    if (key.find_first_of(" {[\"'") != std::string::npos) continue;
-    keys.push_back(key);
-    limit = static_cast<int>(indent);
-    if (indent == 0) break;
-  }
-  std::reverse(keys.begin(), keys.end());
-  return join(keys, ".");
-}
-
-class Emitter : public Binder {
- public:
-  explicit Emitter(YAML::Emitter& out) : out_(out) {}
-
-  void value(const FieldSpec& s) override {
-    out_ << YAML::Key << s.key << YAML::Value;
-    switch (s.kind) {
-      case Kind::Uint:
-        out_ << *static_cast<uint64_t*>(s.target);
-        break;
-      case Kind::Int:
-        out_ << *static_cast<int64_t*>(s.target);
-        break;
-      case Kind::Real:
-        out_ << format_real(*static_cast<double*>(s.target));
-        break;
-      case Kind::Bool:
-        out_ << (*static_cast<bool*>(s.target) ? "true" : "false");
-        break;
-      case Kind::String:
-      case Kind::Choice:
-      case Kind::File: {
-        const auto& v = *static_cast<std::string*>(s.target);
-        if (v.empty())
-          out_ << YAML::Null;
-        else
-          out_ << YAML::DoubleQuoted << v;
-        break;
-      }
-      case Kind::ChoiceList:
-      case Kind::NameList: {
-        out_ << YAML::Flow << YAML::BeginSeq;
-        for (const auto& v : *static_cast<std::vector<std::string>*>(s.target)) out_ << v;
-        out_ << YAML::EndSeq;
-        break;
-      }
-      case Kind::Duration:
-        out_ << format_duration(*static_cast<Duration*>(s.target));
-        break;
-      case Kind::Frequency:
-        out_ << format_frequency(*static_cast<Frequency*>(s.target));
-        break;
-      case Kind::ByteSize:
-        out_ << format_byte_size(*static_cast<ByteSize*>(s.target));
-        break;
-      case Kind::Address:
-        out_ << format_hex(*static_cast<uint64_t*>(s.target));
-        break;
-    }
-    if (*s.doc) out_ << YAML::Comment(s.doc);
-  }
-
-  void section(const char* key, const char* doc,
-               const std::function<void(Binder&)>& body) override {
-    out_ << YAML::Key << key;
-    if (*doc) out_ << YAML::Comment(doc);
-    out_ << YAML::Value << YAML::BeginMap;
-    body(*this);
-    out_ << YAML::EndMap;
-  }
-
-  void list(const char* key, const char* doc, const ListAccess& access) override {
-    out_ << YAML::Key << key;
-    if (access.size() == 0) {
-      out_ << YAML::Value << YAML::Flow << YAML::BeginSeq << YAML::EndSeq;
-      if (*doc) out_ << YAML::Comment(doc);
-      return;
-    }
-    if (*doc) out_ << YAML::Comment(doc);
-    out_ << YAML::Value;
-    out_ << YAML::BeginSeq;
-    for (size_t i = 0; i < access.size(); ++i) {
-      out_ << YAML::BeginMap;
-      access.bind_element(*this, i);
-      out_ << YAML::EndMap;
-    }
-    out_ << YAML::EndSeq;
-  }
-
- private:
-  YAML::Emitter& out_;
-};
-
-// Walks the bindings of a default scenario and lists every key.
-class Reference : public Binder {
- public:
-  explicit Reference(std::ostringstream& out, std::string prefix = {})
-      : out_(out), prefix_(std::move(prefix)) {}
-
-  void value(const FieldSpec& s) override {
-    YAML::Emitter e;
-    e << YAML::BeginMap;
-    FieldSpec quiet = s;
-    quiet.doc = "";
-    Emitter(e).value(quiet);
-    e << YAML::EndMap;
-    std::string shown = e.c_str();
-    shown = shown.substr(shown.find(':') + 1);
-    while (!shown.empty() && shown.front() == ' ') shown.erase(0, 1);
-    out_ << prefix_ << s.key << "  (" << kind_name(s.kind);
-    if (!s.choices.empty()) out_ << ": " << join(s.choices, "|");
-    if (s.has_min || s.has_max) {
-      out_ << ", " << (s.has_min ? format_limit(s.kind, s.min) : std::string("-")) << " .. "
-           << (s.has_max ? format_limit(s.kind, s.max) : std::string("-"));
-    }
-    out_ << ")  default: " << (s.required ? std::string("(required)") : shown) << "\n      "
-         << s.doc << "\n";
-  }
-
-  void section(const char* key, const char*, const std::function<void(Binder&)>& body) override {
-    Reference inner(out_, prefix_ + key + ".");
-    body(inner);
-  }
-
-  void list(const char* key, const char* doc, const ListAccess& access) override {
-    out_ << prefix_ << key << "  (list)  " << doc << "\n";
-    // Show the keys of one default element.
-    access.resize(1);
-    Reference inner(out_, prefix_ + key + ".N.");
-    access.bind_element(inner, 0);
-    access.resize(0);
-  }
-
- private:
-  std::ostringstream& out_;
-  std::string prefix_;
-};
-
 }  // namespace
 
 void load_document(Document& scenario, const std::string& file,
@@ -726,65 +472,7 @@ void load_document(Document& scenario, const std::string& file,
   if (!in.good() && !in.eof()) throw ScenarioError({file + ": cannot read the scenario file"});
   const std::string text = buffer.str();
 
-  // Tabs in indentation: yaml-cpp would say only "illegal map value".
-  {
-    std::istringstream lines(text);
-    std::string line;
-    for (int number = 0; std::getline(lines, line); ++number) {
-      const size_t indent = line.find_first_not_of(" \t");
-      const size_t tab = line.find('\t');
-      if (tab != std::string::npos && (indent == std::string::npos || tab < indent)) {
-        // The section the line is in (the line's own key would carry the tab).
-        const std::string path = number > 0 ? enclosing_key_path(text, number - 1) : "";
-        throw ScenarioError({file + ":" + std::to_string(number + 1) + ":" +
-                             std::to_string(tab + 1) + ": " +
-                             (path.empty() ? "(top level)" : path) +
-                             ": a tab in the indentation (YAML indents with spaces)"});
-      }
-    }
-  }
-  YAML::Node root;
-  try {
-    // At most two documents are parsed: the scenario and, if there is
-    // one, the second that would be silently ignored.
-    std::istringstream stream(text);
-    YAML::Parser parser(stream);
-    DocumentMarks marks;
-    while (marks.documents.size() < 2 && parser.HandleNextDocument(marks)) {
-    }
-    if (marks.documents.size() == 2) {
-      const auto& [first, second] = std::tie(marks.documents[0], marks.documents[1]);
-      const YAML::Mark m = second.start.pos == first.start.pos ? first.start : second.first_node;
-      const std::string at = file + ":" + std::to_string(m.line + 1) + ":" +
-                             std::to_string(m.column + 1) + ": (top level): ";
-      if (second.start.pos == first.start.pos) {
-        // yaml-cpp read nothing: a token that starts no node (it would load as null).
-        const char token = static_cast<size_t>(m.pos) < text.size() ? text[m.pos] : ' ';
-        throw ScenarioError(
-            {at + "malformed YAML: '" + std::string(1, token) + "' where a node should start"});
-      }
-      // "---" or "..." and more: the rest would be silently ignored.
-      throw ScenarioError(
-          {at + "a second YAML document: a scenario is one document (remove the '---' or "
-                "'...' before it)"});
-    }
-    if (!marks.documents.empty()) root = YAML::Load(text);
-  } catch (const YAML::DeepRecursion& e) {
-    throw ScenarioError({file + ":" + std::to_string(e.mark.line + 1) + ":" +
-                         std::to_string(e.mark.column + 1) + ": (top level): nested more than " +
-                         std::to_string(e.depth()) + " levels deep (yaml-cpp's limit)"});
-  } catch (const YAML::ParserException& e) {
-    std::string path = enclosing_key_path(text, e.mark.line);
-    throw ScenarioError({file + ":" + std::to_string(e.mark.line + 1) + ":" +
-                         std::to_string(e.mark.column + 1) + ": " +
-                         (path.empty() ? "(top level)" : path) + ": malformed YAML: " + e.msg});
-  }
-  if (root.IsDefined() && !root.IsNull() && !root.IsMap()) {
-    throw ScenarioError(
-        {file + ":" + std::to_string(root.Mark().line + 1) + ":" +
-         std::to_string(root.Mark().column + 1) +
-         ": (top level): a scenario is a mapping of sections (platform, camera, traffic, run)"});
-  }
+  YAML::Node root = parse_scenario_text(file, text);
   for (const auto& assignment : overrides) apply_override(root, assignment, ctx);
   // `sweep:` is read by `slamvp sweep` (sweep.h); a run checks its shape and
   // runs the scenario as written.
@@ -818,26 +506,6 @@ SweepSpec load_sweep(const std::string& file) {
   if (root.IsMap() && root["sweep"]) spec = parse_sweep(root["sweep"], file, problems);
   if (!problems.empty()) throw ScenarioError(problems);
   return spec;
-}
-
-std::string resolved_yaml(const Document& scenario) {
-  const std::unique_ptr<Document> copy = scenario.copy();  // binders take mutable references
-  YAML::Emitter out;
-  out.SetIndent(2);
-  out << YAML::Comment("scenario '" + scenario.name + "' as run: every key, defaults filled in");
-  out << YAML::BeginMap;
-  Emitter emitter(out);
-  copy->bind(emitter);
-  out << YAML::EndMap;
-  return std::string(out.c_str()) + "\n";
-}
-
-std::string key_reference(const Document& document) {
-  const std::unique_ptr<Document> defaults = document.fresh();
-  std::ostringstream out;
-  Reference ref(out);
-  defaults->bind(ref);
-  return out.str();
 }
 
 }  // namespace vp::config

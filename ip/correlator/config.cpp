@@ -58,23 +58,21 @@ std::string summary_line(const nlohmann::json& f) {
 }  // namespace
 
 const ComponentSection& correlator_section() {
-  static const ComponentSection section = [] {
-    ComponentSection s{"correlator", "ips", "the N-core BRIEF correlator IP (seed 001)",
-                       default_config<CorrelatorConfig>};
-    s.validate = validate;
-    s.takes_camera_stream = true;
-    s.estimate = [](const Scenario& sc, const config::ComponentConfig& c) {
-      return correlator::estimate(config_of<CorrelatorConfig>(c), sc.camera.width,
-                                  static_cast<double>(sc.camera.pclk_hz.hz));
-    };
-    s.stages = {{"correlate",
-                 "descriptor search in windows: hw (the correlator IP) or sw (the CPU, over the "
-                 "frame the VDMA wrote)",
-                 SIMCTRL_MAPPING_CORRELATE_SW}};
-    s.summary = summary_line;
-    s.set_registers(kRegisters, "ip/correlator/README.md");
-    return s;
-  }();
+  static const ComponentSection section{
+      "correlator",
+      "ips",
+      "the N-core BRIEF correlator IP (seed 001)",
+      default_config<CorrelatorConfig>,
+      nullptr,
+      validate,
+      true,
+      estimate_on_stream<CorrelatorConfig, correlator::estimate>,
+      {{"correlate",
+        "descriptor search in windows: hw (the correlator IP) or sw (the CPU, over the frame the "
+        "VDMA wrote)",
+        SIMCTRL_MAPPING_CORRELATE_SW}},
+      summary_line,
+      register_table(kRegisters, "ip/correlator/README.md")};
   return section;
 }
 

@@ -59,23 +59,21 @@ std::string summary_line(const nlohmann::json& f) {
 }  // namespace
 
 const ComponentSection& fast_brief_section() {
-  static const ComponentSection section = [] {
-    ComponentSection s{"fast_brief", "ips", "the FAST + BRIEF extractor IP (seed 001)",
-                       default_config<FastBriefConfig>};
-    s.validate = validate;
-    s.takes_camera_stream = true;
-    s.estimate = [](const Scenario& sc, const config::ComponentConfig& c) {
-      return fast_brief::estimate(config_of<FastBriefConfig>(c), sc.camera.width,
-                                  static_cast<double>(sc.camera.pclk_hz.hz));
-    };
-    s.stages = {{"extract",
-                 "feature extraction: hw (the FAST + BRIEF IP) or sw (the same algorithm on the "
-                 "CPU, over the frame the VDMA wrote)",
-                 SIMCTRL_MAPPING_EXTRACT_SW}};
-    s.summary = summary_line;
-    s.set_registers(kRegisters, "ip/fast_brief/README.md");
-    return s;
-  }();
+  static const ComponentSection section{
+      "fast_brief",
+      "ips",
+      "the FAST + BRIEF extractor IP (seed 001)",
+      default_config<FastBriefConfig>,
+      nullptr,
+      validate,
+      true,
+      estimate_on_stream<FastBriefConfig, fast_brief::estimate>,
+      {{"extract",
+        "feature extraction: hw (the FAST + BRIEF IP) or sw (the same algorithm on the CPU, over "
+        "the frame the VDMA wrote)",
+        SIMCTRL_MAPPING_EXTRACT_SW}},
+      summary_line,
+      register_table(kRegisters, "ip/fast_brief/README.md")};
   return section;
 }
 

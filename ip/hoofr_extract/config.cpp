@@ -82,23 +82,21 @@ std::string summary_line(const nlohmann::json& f) {
 }  // namespace
 
 const ComponentSection& hoofr_extract_section() {
-  static const ComponentSection section = [] {
-    ComponentSection s{"hoofr_extract", "ips", "the HOOFR extractor IP (seed 000)",
-                       default_config<HoofrExtractConfig>};
-    s.validate = validate;
-    s.takes_camera_stream = true;
-    s.estimate = [](const Scenario& sc, const config::ComponentConfig& c) {
-      return hoofr_extract::estimate(config_of<HoofrExtractConfig>(c), sc.camera.width,
-                                     static_cast<double>(sc.camera.pclk_hz.hz));
-    };
-    s.stages = {{"hoofr_extract",
-                 "HOOFR keypoints: hw (the HOOFR extractor IP) or sw (the same algorithm on the "
-                 "CPU, over the frame the VDMA wrote)",
-                 SIMCTRL_MAPPING_HOOFR_EXTRACT_SW}};
-    s.summary = summary_line;
-    s.set_registers(kRegisters, "ip/hoofr_extract/README.md");
-    return s;
-  }();
+  static const ComponentSection section{
+      "hoofr_extract",
+      "ips",
+      "the HOOFR extractor IP (seed 000)",
+      default_config<HoofrExtractConfig>,
+      nullptr,
+      validate,
+      true,
+      estimate_on_stream<HoofrExtractConfig, hoofr_extract::estimate>,
+      {{"hoofr_extract",
+        "HOOFR keypoints: hw (the HOOFR extractor IP) or sw (the same algorithm on the CPU, over "
+        "the frame the VDMA wrote)",
+        SIMCTRL_MAPPING_HOOFR_EXTRACT_SW}},
+      summary_line,
+      register_table(kRegisters, "ip/hoofr_extract/README.md")};
   return section;
 }
 

@@ -72,24 +72,23 @@ std::string summary_line(const nlohmann::json& f) {
 }  // namespace
 
 const ComponentSection& hoofr_match_section() {
-  static const ComponentSection section = [] {
-    ComponentSection s{"hoofr_match",
-                       "ips",
-                       "the HOOFR matcher IP (seed 000)",
-                       default_config<HoofrMatchConfig>,
-                       bus_port_of<HoofrMatchConfig>,
-                       validate};
-    s.estimate = [](const Scenario&, const config::ComponentConfig& c) {
-      return hoofr_match::estimate(config_of<HoofrMatchConfig>(c));
-    };
-    s.stages = {{"hoofr_match",
-                 "HOOFR matching against the previous frame: hw (the HOOFR matcher IP) or sw "
-                 "(the same on the CPU)",
-                 SIMCTRL_MAPPING_HOOFR_MATCH_SW}};
-    s.summary = summary_line;
-    s.set_registers(kRegisters, "ip/hoofr_match/README.md");
-    return s;
-  }();
+  static const ComponentSection section{
+      "hoofr_match",
+      "ips",
+      "the HOOFR matcher IP (seed 000)",
+      default_config<HoofrMatchConfig>,
+      bus_port_of<HoofrMatchConfig>,
+      validate,
+      false,
+      [](const Scenario&, const config::ComponentConfig& c) {
+        return hoofr_match::estimate(config_of<HoofrMatchConfig>(c));
+      },
+      {{"hoofr_match",
+        "HOOFR matching against the previous frame: hw (the HOOFR matcher IP) or sw (the same "
+        "on the CPU)",
+        SIMCTRL_MAPPING_HOOFR_MATCH_SW}},
+      summary_line,
+      register_table(kRegisters, "ip/hoofr_match/README.md")};
   return section;
 }
 

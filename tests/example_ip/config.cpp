@@ -64,19 +64,17 @@ std::string summary_line(const nlohmann::json& f) {
 }  // namespace
 
 const ComponentSection& line_stats_section() {
-  static const ComponentSection section = [] {
-    ComponentSection s{"line_stats",
-                       "ips",
-                       "the line-statistics IP (the example of adding an IP)",
-                       default_config<LineStatsConfig>,
-                       bus_port_of<LineStatsConfig>,
-                       validate,
-                       true};
-    s.estimate = estimate;
-    s.summary = summary_line;
-    s.set_registers(kRegisters, "tests/example_ip/README.md");
-    return s;
-  }();
+  static const ComponentSection section{"line_stats",
+                                        "ips",
+                                        "the line-statistics IP (the example of adding an IP)",
+                                        default_config<LineStatsConfig>,
+                                        bus_port_of<LineStatsConfig>,
+                                        validate,
+                                        true,
+                                        estimate,
+                                        {},
+                                        summary_line,
+                                        register_table(kRegisters, "tests/example_ip/README.md")};
   return section;
 }
 

@@ -47,7 +47,8 @@ std::vector<Documented> documented() {
       {"gic", "vp/periph/README.md", kGic, std::size(kGic)},
   };
   for (const vp::ComponentSection& c : vp::component_sections())
-    if (c.registers) d.push_back({c.name, c.readme, c.registers, c.register_count});
+    if (c.registers.rows)
+      d.push_back({c.name, c.registers.readme, c.registers.rows, c.registers.count});
   return d;
 }
 

@@ -1,5 +1,7 @@
 #include "components.h"
 
+#include "scenario.h"
+
 namespace vp {
 
 namespace {
@@ -13,6 +15,14 @@ std::vector<ComponentSection>& registry() {
 
 const std::vector<ComponentSection>& component_sections() {
   return registry();
+}
+
+uint64_t camera_width(const Scenario& s) {
+  return s.camera.width;
+}
+
+double pixel_clock_hz(const Scenario& s) {
+  return static_cast<double>(s.camera.pclk_hz.hz);
 }
 
 bool register_section(const ComponentSection& section) {

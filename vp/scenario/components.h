@@ -31,6 +31,17 @@ struct SoftwareStage {
   uint32_t sw_bit;  // sim control's MAPPING bit when sw (vp/periph/simctrl/regs.h)
 };
 
+// A register table and the README that shows it (from the source tree's root).
+struct RegisterTable {
+  const RegisterInfo* rows = nullptr;
+  size_t count = 0;
+  const char* readme = nullptr;
+};
+template <size_t N>
+constexpr RegisterTable register_table(const RegisterInfo (&rows)[N], const char* readme) {
+  return {rows, N, readme};
+}
+
 struct ComponentSection {
   const char* name;    // its section key, device instance and memory-map name
   const char* parent;  // the scenario section it sits in: "platform" or "ips"
@@ -50,17 +61,9 @@ struct ComponentSection {
   // Its run-summary line from its figures in metrics.json (`figures`: its
   // object there); empty: no line.
   std::string (*summary)(const nlohmann::json& figures) = nullptr;
-  // Its register table (regs.h) and the README that shows it (from the
-  // source tree's root), for the register-table tests.
-  const RegisterInfo* registers = nullptr;
-  size_t register_count = 0;
-  const char* readme = nullptr;
-  template <size_t N>
-  void set_registers(const RegisterInfo (&table)[N], const char* documented_in) {
-    registers = table;
-    register_count = N;
-    readme = documented_in;
-  }
+  // Its register table (regs.h) and the README that shows it, for the
+  // register-table tests.
+  RegisterTable registers{};
 };
 
 #define SLAMVP_DECLARE_SECTION(name) const ComponentSection& name##_section();
@@ -85,6 +88,15 @@ std::unique_ptr<config::ComponentConfig> default_config() {
 template <class T>
 const T& config_of(const config::ComponentConfig& c) {
   return static_cast<const config::ConfigOf<T>&>(c).value;
+}
+
+// For a section's estimate: an IP on the camera stream whose resources
+// follow from its config, the line width and the pixel clock (resources.h).
+uint64_t camera_width(const Scenario& s);
+double pixel_clock_hz(const Scenario& s);
+template <class T, IpEstimate (*Estimate)(const T&, uint64_t, double)>
+IpEstimate estimate_on_stream(const Scenario& s, const config::ComponentConfig& c) {
+  return Estimate(config_of<T>(c), camera_width(s), pixel_clock_hz(s));
 }
 
 // For a section's bus_port: the `port` key of config struct T.

@@ -29,11 +29,16 @@ constexpr vp::RegisterInfo kRegisters[] = {DMA_REGISTERS(SLAMVP_REGISTER)};
 }  // namespace
 
 const vp::ComponentSection& vp::dma_section() {
-  static const ComponentSection section = [] {
-    ComponentSection s{"dma", "platform", "the AXI DMA: memory to stream and stream to memory",
-                       default_config<DmaConfig>, bus_port_of<DmaConfig>};
-    s.set_registers(kRegisters, "vp/periph/axi_dma/README.md");
-    return s;
-  }();
+  static const ComponentSection section{"dma",
+                                        "platform",
+                                        "the AXI DMA: memory to stream and stream to memory",
+                                        default_config<DmaConfig>,
+                                        bus_port_of<DmaConfig>,
+                                        nullptr,
+                                        false,
+                                        nullptr,
+                                        {},
+                                        nullptr,
+                                        register_table(kRegisters, "vp/periph/axi_dma/README.md")};
   return section;
 }

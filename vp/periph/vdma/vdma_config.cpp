@@ -54,33 +54,32 @@ std::string summary_line(const nlohmann::json& f) {
 }  // namespace vp
 
 const vp::ComponentSection& vp::depth_vdma_section() {
-  static const ComponentSection section = [] {
-    ComponentSection s{
-        "depth_vdma",
-        "platform",
-        "a second AXI VDMA write channel: the RGB-D camera's depth stream (16-bit) into DDR",
-        default_config<DepthVdmaConfig>,
-        bus_port_of<DepthVdmaConfig>,
-        validate_depth,
-        true};
-    s.summary = summary_line;  // its registers are the VDMA's, shown in the VDMA's README
-    return s;
-  }();
+  // Its registers are the VDMA's, shown in the VDMA's README.
+  static const ComponentSection section{
+      "depth_vdma",
+      "platform",
+      "a second AXI VDMA write channel: the RGB-D camera's depth stream (16-bit) into DDR",
+      default_config<DepthVdmaConfig>,
+      bus_port_of<DepthVdmaConfig>,
+      validate_depth,
+      true,
+      nullptr,
+      {},
+      summary_line};
   return section;
 }
 
 const vp::ComponentSection& vp::vdma_section() {
-  static const ComponentSection section = [] {
-    ComponentSection s{"vdma",
-                       "platform",
-                       "the AXI VDMA write channel: camera frames into DDR",
-                       default_config<VdmaConfig>,
-                       bus_port_of<VdmaConfig>,
-                       nullptr,
-                       true};
-    s.summary = summary_line;
-    s.set_registers(kRegisters, "vp/periph/vdma/README.md");
-    return s;
-  }();
+  static const ComponentSection section{"vdma",
+                                        "platform",
+                                        "the AXI VDMA write channel: camera frames into DDR",
+                                        default_config<VdmaConfig>,
+                                        bus_port_of<VdmaConfig>,
+                                        nullptr,
+                                        true,
+                                        nullptr,
+                                        {},
+                                        summary_line,
+                                        register_table(kRegisters, "vp/periph/vdma/README.md")};
   return section;
 }

@@ -9,6 +9,8 @@ namespace vp {
 
 namespace {
 constexpr RegisterInfo kRegisters[] = {FAST_BRIEF_REGISTERS(SLAMVP_REGISTER)};
+constexpr RecordInterrupts kInterrupts{FAST_BRIEF_IRQ_FRAME, FAST_BRIEF_CONTROL_IRQ_FRAME,
+                                       FAST_BRIEF_IRQ_OVERFLOW, FAST_BRIEF_CONTROL_IRQ_OVERFLOW};
 }  // namespace
 
 FastBriefIp::FastBriefIp(sc_core::sc_module_name name, const Services& services,
@@ -42,18 +44,11 @@ FastBriefIp::FastBriefIp(sc_core::sc_module_name name, const Services& services,
   });
 }
 
-void FastBriefIp::raise(RecordEvent event) {
-  const uint32_t bit =
-      event == RecordEvent::FrameDone ? FAST_BRIEF_IRQ_FRAME : FAST_BRIEF_IRQ_OVERFLOW;
-  const uint32_t enable = event == RecordEvent::FrameDone ? FAST_BRIEF_CONTROL_IRQ_FRAME
-                                                          : FAST_BRIEF_CONTROL_IRQ_OVERFLOW;
-  irq_status_ |= bit;
-  if (control_ & enable) irq.raise();
-}
-
 FastBriefIp::Records::Hooks FastBriefIp::hooks() {
   Records::Hooks h;
-  h.raise = [this](RecordEvent e) { raise(e); };
+  h.raise = [this](RecordEvent e) {
+    raise_record_event(e, kInterrupts, irq_status_, control_, irq);
+  };
   h.seal_end = [](fast_brief_record& r, const Records::Frame& f) {
     r.flags = static_cast<uint16_t>((f.dropped ? FAST_BRIEF_END_OVERFLOW : 0u) |
                                     (f.lost ? FAST_BRIEF_END_LOST : 0u));

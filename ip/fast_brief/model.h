@@ -47,7 +47,6 @@ class FastBriefIp : public Device, public VideoSink {
 
  private:
   void start_frame(const VideoBeat& beat);
-  void raise(RecordEvent event);
   Records::Hooks hooks();
 
   FastBriefConfig config_;

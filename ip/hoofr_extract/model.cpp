@@ -10,6 +10,9 @@ namespace vp {
 
 namespace {
 constexpr RegisterInfo kRegisters[] = {HOOFR_EXTRACT_REGISTERS(SLAMVP_REGISTER)};
+constexpr RecordInterrupts kInterrupts{HOOFR_EXTRACT_IRQ_FRAME, HOOFR_EXTRACT_CONTROL_IRQ_FRAME,
+                                       HOOFR_EXTRACT_IRQ_OVERFLOW,
+                                       HOOFR_EXTRACT_CONTROL_IRQ_OVERFLOW};
 
 hoofr::Config algorithm_of(const HoofrExtractConfig& c) {
   hoofr::Config a;
@@ -76,18 +79,11 @@ HoofrExtractIp::HoofrExtractIp(sc_core::sc_module_name name, const Services& ser
   });
 }
 
-void HoofrExtractIp::raise(RecordEvent event) {
-  const uint32_t bit =
-      event == RecordEvent::FrameDone ? HOOFR_EXTRACT_IRQ_FRAME : HOOFR_EXTRACT_IRQ_OVERFLOW;
-  const uint32_t enable = event == RecordEvent::FrameDone ? HOOFR_EXTRACT_CONTROL_IRQ_FRAME
-                                                          : HOOFR_EXTRACT_CONTROL_IRQ_OVERFLOW;
-  irq_status_ |= bit;
-  if (control_ & enable) irq.raise();
-}
-
 HoofrExtractIp::Records::Hooks HoofrExtractIp::hooks() {
   Records::Hooks h;
-  h.raise = [this](RecordEvent e) { raise(e); };
+  h.raise = [this](RecordEvent e) {
+    raise_record_event(e, kInterrupts, irq_status_, control_, irq);
+  };
   h.seal_end = [](hoofr_record& r, const Records::Frame& f) {
     r.flags = static_cast<uint8_t>((f.dropped ? HOOFR_END_OVERFLOW : 0u) |
                                    (f.lost ? HOOFR_END_LOST : 0u) |

@@ -64,7 +64,6 @@ class HoofrExtractIp : public Device, public VideoSink {
  private:
   void start_frame(const VideoBeat& beat);
   void finish_cell_row(int cy);
-  void raise(RecordEvent event);
   Records::Hooks hooks();
 
   HoofrExtractConfig config_;

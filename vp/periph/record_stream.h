@@ -40,6 +40,20 @@ struct NoFrameData {};
 
 enum class RecordEvent { FrameDone, Overflow };
 
+// An IP's interrupt bits for the stream's events: IRQ_STATUS's bit and the
+// CONTROL bit that enables its interrupt.
+struct RecordInterrupts {
+  uint32_t frame_status, frame_enable, overflow_status, overflow_enable;
+};
+
+// Sets `event`'s IRQ_STATUS bit, and raises `irq` when CONTROL enables it.
+inline void raise_record_event(RecordEvent event, const RecordInterrupts& bits,
+                               uint32_t& irq_status, uint32_t control, const InterruptLine& irq) {
+  const bool frame = event == RecordEvent::FrameDone;
+  irq_status |= frame ? bits.frame_status : bits.overflow_status;
+  if (control & (frame ? bits.frame_enable : bits.overflow_enable)) irq.raise();
+}
+
 // metrics.json's leaves and frames.csv's columns for an IP's record stream.
 struct RecordStreamNames {
   std::string records;       // counter: records sent ("features")

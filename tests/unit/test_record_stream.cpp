@@ -12,6 +12,7 @@
 #include <functional>
 #include <vector>
 
+#include "tests/support/csv.h"
 #include "tests/support/services.h"
 #include "vp/periph/record_stream.h"
 
@@ -169,6 +170,8 @@ TEST(RecordStream, AListIsInMemoryAtItsLastRecordOrWithNoneAtItsEndRecord) {
   EXPECT_EQ(bench.list_times[0], bench.at_ns(80));
   EXPECT_EQ(bench.list_times[1], bench.at_ns(200));
   const std::string csv = bench.shared.frames.csv();
-  EXPECT_NE(csv.find("50.000"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("200.000"), std::string::npos) << csv;
+  EXPECT_EQ(test::csv_cell(csv, 0, "t_list_ns"), "50.000") << csv;
+  EXPECT_EQ(test::csv_cell(csv, 0, "records"), "2") << csv;
+  EXPECT_EQ(test::csv_cell(csv, 1, "t_list_ns"), "200.000") << csv;
+  EXPECT_EQ(test::csv_cell(csv, 1, "records"), "0") << csv;
 }
